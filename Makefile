@@ -1,0 +1,47 @@
+# dialnav: every target sets up .venv itself on first use (only Python 3 needed).
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+PIP := $(PY) -m pip --disable-pip-version-check -q
+# torch comes first and pinned, so that no later requirement can resolve a CUDA build.
+TORCH := torch==2.13.0
+
+.PHONY: demo test bench lint format clean
+
+$(VENV)/bin/python:
+	$(PYTHON) -m venv $(VENV)
+
+# Runtime install: what `make demo` needs (no torch).
+$(VENV)/.runtime: pyproject.toml | $(VENV)/bin/python
+	$(PIP) install -e '.[sim,infer,ros]'
+	touch $@
+
+# Development install: runtime + training + test tooling.
+$(VENV)/.dev: pyproject.toml $(VENV)/.runtime
+	$(PIP) install $(TORCH)
+	$(PIP) install -e '.[sim,infer,ros,train,eval,dev]'
+	touch $@
+
+demo: $(VENV)/.runtime
+	$(VENV)/bin/dialnav demo
+
+test: $(VENV)/.dev
+	$(VENV)/bin/ruff check src tests benchmarks
+	$(VENV)/bin/ruff format --check src tests benchmarks
+	$(VENV)/bin/mypy
+	$(PY) -m pytest
+
+bench: $(VENV)/.dev
+	$(PY) -m benchmarks
+
+lint: $(VENV)/.dev
+	$(VENV)/bin/ruff check src tests benchmarks
+	$(VENV)/bin/ruff format --check src tests benchmarks
+	$(VENV)/bin/mypy
+
+format: $(VENV)/.dev
+	$(VENV)/bin/ruff format src tests benchmarks
+	$(VENV)/bin/ruff check --fix src tests benchmarks
+
+clean:
+	rm -rf $(VENV) build dist src/*.egg-info .pytest_cache .mypy_cache .ruff_cache

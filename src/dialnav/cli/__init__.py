@@ -1,0 +1,1 @@
+"""The ``dialnav`` command line. Each module here contributes commands through :data:`COMMANDS`."""

@@ -1,0 +1,35 @@
+"""Helpers shared by CLI commands: reading text arguments safely and printing JSON."""
+
+from __future__ import annotations
+
+import json
+import sys
+from typing import Any
+
+from dialnav.errors import DialnavError
+
+__all__ = ["MAX_INPUT_BYTES", "print_json", "read_text_arg"]
+
+# Largest input read from stdin for one text argument.
+MAX_INPUT_BYTES = 1_000_000
+
+
+def read_text_arg(value: str, what: str) -> str:
+    """``value`` itself, or standard input when ``value`` is ``-``; never more than MAX_INPUT_BYTES.
+
+    Non-UTF-8 bytes raise :class:`DialnavError` naming ``what``.
+    """
+    if value != "-":
+        return value
+    raw = sys.stdin.buffer.read(MAX_INPUT_BYTES + 1)
+    if len(raw) > MAX_INPUT_BYTES:
+        raise DialnavError(f"{what} on standard input is over {MAX_INPUT_BYTES} bytes")
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise DialnavError(f"{what} is not valid UTF-8 (bad byte at offset {err.start})") from err
+
+
+def print_json(value: Any) -> None:
+    """Print ``value`` as one line of JSON."""
+    print(json.dumps(value, ensure_ascii=False))
