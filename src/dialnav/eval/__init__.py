@@ -1,0 +1,1 @@
+"""Eval side of dialnav: imports from the runtime, never imported by it."""

@@ -1,0 +1,1 @@
+"""Train side of dialnav: imports from the runtime, never imported by it."""
