@@ -12,7 +12,15 @@ from dataclasses import dataclass, field
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["FloatArray", "Int8Array", "LaserScan", "OccupancyGrid", "Pose2D", "wrap_angle"]
+__all__ = [
+    "FloatArray",
+    "Int8Array",
+    "LaserScan",
+    "OccupancyGrid",
+    "Pose2D",
+    "Twist",
+    "wrap_angle",
+]
 
 FloatArray = npt.NDArray[np.float64]
 Int8Array = npt.NDArray[np.int8]
@@ -63,6 +71,14 @@ class Pose2D:
     def as_tuple(self) -> tuple[float, float, float]:
         """``(x, y, yaw)``."""
         return (self.x, self.y, self.yaw)
+
+
+@dataclass(frozen=True, slots=True)
+class Twist:
+    """A velocity command in the robot frame: ``linear`` m/s along +x, ``angular`` rad/s (CCW)."""
+
+    linear: float = 0.0
+    angular: float = 0.0
 
 
 @dataclass(frozen=True, slots=True, eq=False)
