@@ -1,0 +1,33 @@
+"""Worlds: generated office floors, real map_server maps, and their hallway graphs (SPEC §5).
+
+from dialnav.world import make_world, load_map, save_map
+world = make_world("office-test-v0", 3)        # deterministic building 3 of the test family
+real = load_map("../shared/maps/willow_garage/willow.yaml")
+"""
+
+from dialnav.world.config import BuildingConfig
+from dialnav.world.generator import generate_building
+from dialnav.world.graph import NODE_KINDS, Edge, HallwayGraph, Node, Projection
+from dialnav.world.mapio import MapMetadata, load_map, read_map_yaml, save_map
+from dialnav.world.suites import SUITES, Suite, make_world, suite_ids
+from dialnav.world.world import Junction, World
+
+__all__ = [
+    "NODE_KINDS",
+    "SUITES",
+    "BuildingConfig",
+    "Edge",
+    "HallwayGraph",
+    "Junction",
+    "MapMetadata",
+    "Node",
+    "Projection",
+    "Suite",
+    "World",
+    "generate_building",
+    "load_map",
+    "make_world",
+    "read_map_yaml",
+    "save_map",
+    "suite_ids",
+]
