@@ -47,3 +47,16 @@ def hallway_loop(size: float = 20.0, corridor: float = 2.4, res: float = RES) ->
     fill(size - c - 1.0, 3.0, size - c, 4.0, OccupancyGrid.FREE)
     fill(3.0, mid + 3.0, 3.4, mid + 3.4, OccupancyGrid.OCCUPIED)  # a bin in the cross hall
     return OccupancyGrid(data, res, Pose2D(-margin, -margin, 0.0))
+
+
+# The hallway centres of :func:`hallway_loop` (default size): round the ring, then the cross hall.
+LOOP_ROUTE = [
+    (18.8, 1.2),
+    (18.8, 18.8),
+    (1.2, 18.8),
+    (1.2, 10.0),
+    (18.8, 10.0),
+    (18.8, 1.2),
+    (1.2, 1.2),
+]
+LOOP_START = Pose2D(1.2, 1.2, 0.0)

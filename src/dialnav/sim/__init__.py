@@ -11,6 +11,7 @@ The front door::
 
 from dialnav.sim.config import LidarConfig, OdometryConfig, RobotConfig, SimConfig
 from dialnav.sim.raycast import cast_rays
+from dialnav.sim.scripted import WaypointFollower
 from dialnav.sim.simulator import Simulator
 
 __all__ = [
@@ -19,5 +20,6 @@ __all__ = [
     "RobotConfig",
     "SimConfig",
     "Simulator",
+    "WaypointFollower",
     "cast_rays",
 ]
