@@ -27,7 +27,7 @@ class BuildingConfig:
     hall_width_m: Range = (1.6, 3.0)  # width of one hallway line
     keep_fraction: float = 0.75  # share of lattice segments kept (the floor stays connected)
     stubs: tuple[int, int] = (1, 3)  # dead-end hallways sticking out of the lattice
-    stub_length_m: Range = (3.5, 6.0)
+    stub_length_m: Range = (3.0, 6.0)  # beyond the junction (or lobby) it leaves
     lobbies: tuple[int, int] = (0, 1)  # open areas centred on lattice nodes
     lobby_size_m: Range = (5.0, 8.0)
     alcoves_per_m: float = 0.03  # recesses in hallway walls, per metre of hallway
@@ -35,7 +35,7 @@ class BuildingConfig:
     alcove_depth_m: Range = (0.6, 1.2)
     room_depth_m: Range = (3.0, 5.0)  # offices lining the hallways
     room_width_m: Range = (3.0, 5.0)
-    door_width_m: Range = (0.8, 0.9)  # narrower than the robot needs to keep rooms out of topology
+    door_width_m: Range = (0.75, 0.85)  # narrow enough that topology drops the rooms behind
     door_open_prob: float = 0.3  # an open office is free inside (LiDAR sees into it)
     clutter_per_m: float = 0.05  # fountains, bins, chairs against hallway walls, per metre
     min_passage_m: float = 1.1  # clutter always leaves this much hallway width free

@@ -1,9 +1,10 @@
 """The hallway graph: junction nodes and hallway edges with centreline polylines (metres).
 
 Node kinds: ``dead-end`` (1 branch), ``elbow`` (2 branches at an angle), ``T`` (3), ``4-way`` (4),
-``hub`` (5 or more, e.g. a lobby). An edge's polyline runs from node ``a`` to node ``b``; its
-``heading`` at arclength ``s`` points from ``a`` towards ``b``; ``lateral`` offsets are positive
-to the left of that direction.
+``hub`` (5 or more, e.g. a lobby), and rarely ``pass`` (2 branches in line, kept only to split a
+hallway that loops back to its own junction). An edge's polyline runs from node ``a`` to node
+``b``; its ``heading`` at arclength ``s`` points from ``a`` towards ``b``; ``lateral`` offsets are
+positive to the left of that direction.
 """
 
 from __future__ import annotations
@@ -19,12 +20,14 @@ from dialnav.types import FloatArray
 
 __all__ = ["NODE_KINDS", "Edge", "HallwayGraph", "Node", "Projection", "kind_of"]
 
-NODE_KINDS = ("dead-end", "elbow", "T", "4-way", "hub")
+NODE_KINDS = ("dead-end", "elbow", "T", "4-way", "hub", "pass")
 
 
-def kind_of(branches: int) -> str:
-    """Node kind from the number of hallway branches (2 branches are only kept when bent)."""
-    return NODE_KINDS[min(branches, 5) - 1]
+def kind_of(branches: int, bent: bool = True) -> str:
+    """Node kind from the number of hallway branches (and, for two, whether they bend)."""
+    if branches == 2 and not bent:
+        return "pass"
+    return NODE_KINDS[min(max(branches, 1), 5) - 1]
 
 
 @dataclass(frozen=True, slots=True)

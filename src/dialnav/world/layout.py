@@ -173,6 +173,21 @@ def sample_layout(cfg: BuildingConfig, rng: np.random.Generator) -> Layout:
     n_lattice = len(halls)
     node_w = {n: max(wx[n[0]] if d % 2 else wy[n[1]] for d in ds) for n, ds in dirs.items()}
 
+    base = {n: w / 2 for n, w in node_w.items()}  # stubs start at a square's or lobby's edge
+    lobbies = []
+    hubs = [n for n in sorted(dirs) if len(dirs[n]) >= 3]
+    for k in rng.permutation(len(hubs))[: _ints(rng, cfg.lobbies)]:
+        n = hubs[k]
+        gaps = [abs(xs[i + 1] - xs[i]) for i in range(len(xs) - 1)]
+        gaps += [abs(ys[j + 1] - ys[j]) for j in range(len(ys) - 1)]
+        side = min(_uniform(rng, cfg.lobby_size_m), min(gaps) - 5.0)
+        if side <= node_w[n] + 1.0:
+            continue
+        x, y = xy(n)
+        sx, sy = side * float(rng.uniform(0.8, 1.2)), side
+        lobbies.append(Rect(x - sx / 2, y - sy / 2, x + sx / 2, y + sy / 2))
+        base[n] = max(sx, sy) / 2
+
     junctions: list[Junction] = []
     stub_slots = [(n, d) for n in sorted(dirs) for d in range(4) if d not in dirs[n]]
     n_stubs = min(_ints(rng, cfg.stubs), len(stub_slots))
@@ -185,9 +200,10 @@ def sample_layout(cfg: BuildingConfig, rng: np.random.Generator) -> Layout:
         ni, nj = n[0] + _STEPS[d][0], n[1] + _STEPS[d][1]
         inside = 0 <= ni < len(xs) and 0 <= nj < len(ys)
         room = (abs(xs[ni] - xs[n[0]]) + abs(ys[nj] - ys[n[1]]) - 4.0) if inside else margin - 1.0
-        length = min(_uniform(rng, cfg.stub_length_m), room - node_w[n] / 2)
-        if length < cfg.stub_length_m[0]:
+        beyond = min(_uniform(rng, cfg.stub_length_m), room - base[n])
+        if beyond < cfg.stub_length_m[0]:
             continue
+        length = base[n] + beyond
         x0, y0 = xy(n)
         end = (x0 + _STEPS[d][0] * length, y0 + _STEPS[d][1] * length)
         w = min(wy[n[1]] if d % 2 == 0 else wx[n[0]], node_w[n])
@@ -205,19 +221,6 @@ def sample_layout(cfg: BuildingConfig, rng: np.random.Generator) -> Layout:
     for n, w in node_w.items():
         x, y = xy(n)
         squares.append(Rect(x - w / 2, y - w / 2, x + w / 2, y + w / 2))
-
-    lobbies = []
-    hubs = [n for n in sorted(dirs) if len(dirs[n]) >= 3]
-    for k in rng.permutation(len(hubs))[: _ints(rng, cfg.lobbies)]:
-        n = hubs[k]
-        gaps = [abs(xs[i + 1] - xs[i]) for i in range(len(xs) - 1)]
-        gaps += [abs(ys[j + 1] - ys[j]) for j in range(len(ys) - 1)]
-        side = min(_uniform(rng, cfg.lobby_size_m), min(gaps) - 5.0)
-        if side <= node_w[n] + 1.0:
-            continue
-        x, y = xy(n)
-        sx, sy = side * float(rng.uniform(0.8, 1.2)), side
-        lobbies.append(Rect(x - sx / 2, y - sy / 2, x + sx / 2, y + sy / 2))
 
     clear = max(node_w.values()) / 2 + 2.0  # alcoves stay this far from a hallway's ends
     alcoves = [a for h in halls[:n_lattice] for a in _alcoves(h, clear, cfg, rng)]

@@ -118,8 +118,11 @@ def _clutter(
         depth = min(reach, (0.4, 0.45, along)[kind])
         s = float(rng.uniform(lo + clear, hi - clear - along))
         box = _across(hall, side, (hall.width / 2 - depth, hall.width / 2), (s, s + along))
-        if cv.doors[cv.sl(box, 0.4)].any():
-            continue
+        behind = _across(
+            hall, side, (hall.width / 2 + cv.res, hall.width / 2 + 0.3), (s, s + along)
+        )
+        if cv.doors[cv.sl(box, 0.4)].any() or cv.free[cv.sl(behind)].any():
+            continue  # never in front of a door, never floating in an alcove's mouth
         rows, cols = cv.sl(box)
         patch = np.ones((rows.stop - rows.start, cols.stop - cols.start), dtype=bool)
         if kind == 1:  # a round bin inscribed in its box
