@@ -70,7 +70,8 @@ def test_graph_is_consistent(case):
         a, b = g.nodes[e.a], g.nodes[e.b]
         assert np.allclose(e.polyline[0], (a.x, a.y))
         assert np.allclose(e.polyline[-1], (b.x, b.y))
-        assert e.id in a.edges and e.id in b.edges
+        assert e.id in a.edges
+        assert e.id in b.edges
         assert w.is_free_many(e.polyline).all()
         assert e.width >= 2 * 0.45
 
