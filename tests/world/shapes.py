@@ -28,3 +28,5 @@ def corridor_world(rects: list[tuple[float, float, float, float]], size: float =
 PLUS = [(14.0, 3.0, 16.0, 27.0), (3.0, 14.0, 27.0, 16.0)]
 TEE = [(14.0, 3.0, 16.0, 16.0), (3.0, 14.0, 27.0, 16.0)]  # stem from the south
 ELL = [(14.0, 3.0, 16.0, 16.0), (14.0, 14.0, 27.0, 16.0)]  # north, then east
+# A north-south hallway with two branches off to the west (at y = 10 and y = 20).
+TWO_LEFTS = [(14.0, 3.0, 16.0, 27.0), (3.0, 9.0, 15.0, 11.0), (3.0, 19.0, 15.0, 21.0)]

@@ -6,10 +6,13 @@ real = load_map("../shared/maps/willow_garage/willow.yaml")
 """
 
 from dialnav.world.config import BuildingConfig
+from dialnav.world.coverage import coverage_route, sample_goal, sample_start
 from dialnav.world.generator import generate_building
 from dialnav.world.graph import NODE_KINDS, Edge, HallwayGraph, Node, Projection
 from dialnav.world.mapio import MapMetadata, load_map, read_map_yaml, save_map
+from dialnav.world.routes import PlanOutcome, execute_plan, route_plan
 from dialnav.world.suites import SUITES, Suite, make_world, suite_ids
+from dialnav.world.topology import TopologyConfig, extract_topology
 from dialnav.world.world import Junction, World
 
 __all__ = [
@@ -21,13 +24,21 @@ __all__ = [
     "Junction",
     "MapMetadata",
     "Node",
+    "PlanOutcome",
     "Projection",
     "Suite",
+    "TopologyConfig",
     "World",
+    "coverage_route",
+    "execute_plan",
+    "extract_topology",
     "generate_building",
     "load_map",
     "make_world",
     "read_map_yaml",
+    "route_plan",
+    "sample_goal",
+    "sample_start",
     "save_map",
     "suite_ids",
 ]
