@@ -1,0 +1,203 @@
+"""Typed configuration of the navigator (the move_base role), with defaults that work.
+
+Every length is in metres, every time in seconds of simulated (or robot) time, every angle in
+radians. :class:`Footprint` is the one place the robot's size is written down for navigation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from dialnav.errors import ConfigError
+
+__all__ = [
+    "ControllerConfig",
+    "CostmapConfig",
+    "Footprint",
+    "NavigatorConfig",
+    "PlannerConfig",
+    "RecoveryConfig",
+]
+
+
+def _require_positive(obj: object, *names: str) -> None:
+    for name in names:
+        value = getattr(obj, name)
+        if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+            raise ConfigError(
+                f"{type(obj).__name__}.{name} must be a positive finite number, got {value!r}"
+            )
+
+
+@dataclass(frozen=True, slots=True)
+class Footprint:
+    """A rectangular robot footprint centred on the base frame (Husky-like by default)."""
+
+    length: float = 1.0  # along +x (m)
+    width: float = 0.7  # along +y (m)
+
+    def __post_init__(self) -> None:
+        _require_positive(self, "length", "width")
+
+    @property
+    def inscribed_radius(self) -> float:
+        """Radius of the largest circle inside the footprint (half the width for a Husky)."""
+        return 0.5 * min(self.length, self.width)
+
+    @property
+    def circumscribed_radius(self) -> float:
+        """Radius of the smallest circle holding the footprint: what rotating in place sweeps."""
+        return 0.5 * math.hypot(self.length, self.width)
+
+
+@dataclass(frozen=True, slots=True)
+class CostmapConfig:
+    """How a SLAM occupancy grid becomes a planning costmap."""
+
+    # Planning resolution: the grid is max-pooled to about this cell size before planning.
+    resolution: float = 0.1
+    # Cells with occupancy >= this (percent) are obstacles (map_server's occupied_thresh 0.65).
+    occupied_threshold: int = 65
+    # Extra clearance added to the inscribed radius for the impassable (lethal) zone.
+    lethal_margin: float = 0.08
+    # Obstacle cost beyond the lethal zone: weight * exp(-decay * (d - lethal radius)) ...
+    inflation_weight: float = 12.0
+    inflation_decay: float = 1.8  # 1/m
+    # ... up to this distance from obstacles; far enough to pull paths to hallway centres.
+    inflation_radius: float = 2.5
+    # Cost of a free cell and of an unknown cell (move_base's allow_unknown, at a premium).
+    free_cost: float = 1.0
+    unknown_cost: float = 4.0
+    # The costmap covers known space and the start/goal, plus this margin (a crop: faster plans).
+    crop_margin: float = 3.0
+
+    def __post_init__(self) -> None:
+        _require_positive(
+            self, "resolution", "inflation_decay", "inflation_radius", "free_cost", "unknown_cost"
+        )
+        if not 0 < self.occupied_threshold <= 100:
+            raise ConfigError(
+                f"CostmapConfig.occupied_threshold must be in 1..100, got {self.occupied_threshold}"
+            )
+        if self.lethal_margin < 0 or self.inflation_weight < 0 or self.crop_margin < 0:
+            raise ConfigError("CostmapConfig margins and weights must not be negative")
+
+
+@dataclass(frozen=True, slots=True)
+class PlannerConfig:
+    """When and how the global path is (re)planned."""
+
+    # Replan at this period while driving (1 Hz, as Nav2's default planner rate).
+    replan_period: float = 1.0
+    # A goal whose cell is impassable is served by the cheapest passable cell this close to it.
+    goal_search_radius: float = 1.0
+
+    def __post_init__(self) -> None:
+        _require_positive(self, "replan_period")
+        if self.goal_search_radius < 0:
+            raise ConfigError("PlannerConfig.goal_search_radius must not be negative")
+
+
+@dataclass(frozen=True, slots=True)
+class ControllerConfig:
+    """Regulated pure pursuit for a differential-drive robot."""
+
+    max_linear: float = 1.0  # m/s (a Husky's top speed)
+    max_angular: float = 1.2  # rad/s
+    linear_accel: float = 1.0  # m/s^2, used to ramp commands and to size stopping distances
+    angular_accel: float = 3.0  # rad/s^2
+    # Lookahead distance = lookahead_time * speed, clamped to [min_lookahead, max_lookahead].
+    lookahead_time: float = 1.2
+    min_lookahead: float = 0.5
+    max_lookahead: float = 1.5
+    # Rotate in place when the heading error to the lookahead point is above this.
+    rotate_threshold: float = 0.8
+    # Curvature regulation: slow down on turns tighter than this radius.
+    regulated_min_radius: float = 0.9
+    # Proximity regulation: full speed with this much clearance beside the footprint, slower below.
+    slow_clearance: float = 0.8
+    min_speed_fraction: float = 0.25
+    # Footprint padding in collision checks of the arc ahead, and how far ahead to look (beyond
+    # the stopping distance).
+    collision_padding: float = 0.06
+    collision_lookahead: float = 0.5
+    # Obstacle points (scan returns, occupied map cells) within this radius are checked.
+    local_radius: float = 3.0
+    # Goal tolerance: position, and yaw when the goal asks for one.
+    xy_tolerance: float = 0.25
+    yaw_tolerance: float = 0.2
+
+    def __post_init__(self) -> None:
+        _require_positive(
+            self,
+            "max_linear",
+            "max_angular",
+            "linear_accel",
+            "angular_accel",
+            "lookahead_time",
+            "min_lookahead",
+            "max_lookahead",
+            "rotate_threshold",
+            "regulated_min_radius",
+            "slow_clearance",
+            "local_radius",
+            "xy_tolerance",
+            "yaw_tolerance",
+        )
+        if self.min_lookahead > self.max_lookahead:
+            raise ConfigError("ControllerConfig.min_lookahead must not exceed max_lookahead")
+        if not 0 < self.min_speed_fraction <= 1:
+            raise ConfigError("ControllerConfig.min_speed_fraction must be in (0, 1]")
+
+
+@dataclass(frozen=True, slots=True)
+class RecoveryConfig:
+    """When the robot counts as stuck, and what it does about it (Nav2's recovery tree)."""
+
+    # Stuck: less than progress_distance of progress towards the goal in progress_timeout.
+    progress_timeout: float = 6.0
+    progress_distance: float = 0.2
+    # Spin recovery: rotate in place by this angle; back-up recovery: reverse this far.
+    spin_angle: float = math.pi / 2
+    backup_distance: float = 0.3
+    backup_speed: float = 0.15
+    # Every recovery ends by this deadline (s), whatever happens.
+    recovery_timeout: float = 6.0
+    # Behaviours tried in turn while stuck (names in dialnav.navigation.recovery.RECOVERIES).
+    behaviours: tuple[str, ...] = ("clear", "spin", "backup")
+    # Give up (result ``blocked``) after this many recoveries without progress ...
+    max_recoveries: int = 6
+    # ... or after this many consecutive plans that find no path.
+    max_plan_failures: int = 3
+
+    def __post_init__(self) -> None:
+        _require_positive(
+            self,
+            "progress_timeout",
+            "progress_distance",
+            "spin_angle",
+            "backup_distance",
+            "backup_speed",
+            "recovery_timeout",
+            "max_recoveries",
+            "max_plan_failures",
+        )
+        if not self.behaviours:
+            raise ConfigError("RecoveryConfig.behaviours must name at least one behaviour")
+
+
+@dataclass(frozen=True, slots=True)
+class NavigatorConfig:
+    """Everything the :class:`~dialnav.navigation.Navigator` needs; each part has its defaults."""
+
+    footprint: Footprint = field(default_factory=Footprint)
+    costmap: CostmapConfig = field(default_factory=CostmapConfig)
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    controller: ControllerConfig = field(default_factory=ControllerConfig)
+    recovery: RecoveryConfig = field(default_factory=RecoveryConfig)
+    # Default deadline of one goal (s of simulated time) when go_to is given none.
+    goal_timeout: float = 600.0
+
+    def __post_init__(self) -> None:
+        _require_positive(self, "goal_timeout")

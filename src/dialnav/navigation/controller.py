@@ -1,0 +1,151 @@
+"""Regulated pure pursuit for a differential-drive robot (Nav2's RPP, in numpy).
+
+The controller follows a global path: it steers for a lookahead point on the path, rotates in place
+when that point is far off its heading, slows on tight turns, near obstacles and before the goal,
+and never commands a motion whose swept footprint would hit an obstacle within its stopping
+distance (it stops and says ``blocked`` instead).
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from dialnav.navigation.collision import FootprintChecker
+from dialnav.navigation.config import ControllerConfig, Footprint
+from dialnav.types import FloatArray, Pose2D, Twist, wrap_angle
+
+__all__ = ["Control", "ControlStatus", "PurePursuit", "heading_error"]
+
+# Resolution of the swept-footprint checks: metres along arcs, radians in rotations.
+_ARC_STEP = 0.05
+_ANGLE_STEP = 0.1
+# Below this speed (m/s) a collision-limited command counts as a stop.
+_CREEP = 0.05
+
+
+class ControlStatus(enum.StrEnum):
+    """What the controller did this step."""
+
+    TRACKING = "tracking"  # driving along the path
+    ROTATING = "rotating"  # turning in place towards the path
+    BLOCKED = "blocked"  # stopped: the motion it wanted would collide
+
+
+@dataclass(frozen=True, slots=True)
+class Control:
+    """One controller output: the command and what it means."""
+
+    twist: Twist
+    status: ControlStatus
+
+
+class PurePursuit:
+    """Path follower; keeps the index of the path point it has reached (reset per path)."""
+
+    def __init__(self, config: ControllerConfig, footprint: Footprint, padding: float) -> None:
+        self.config = config
+        self.checker = FootprintChecker(footprint)
+        self.padding = padding
+        self._index = 0
+        self._rotating = False
+
+    def reset(self) -> None:
+        """Forget progress along the path (call when the path changes)."""
+        self._index = 0
+        self._rotating = False
+
+    def remaining(self, pose: Pose2D, path: FloatArray) -> float:
+        """Distance (m) from ``pose`` to the path's end along the path, from the reached point."""
+        seg = np.hypot(*np.diff(path[self._index :], axis=0).T).sum() if path.shape[0] > 1 else 0.0
+        here = path[self._index]
+        return float(seg) + math.hypot(here[0] - pose.x, here[1] - pose.y)
+
+    def _advance(self, local: FloatArray) -> None:
+        """Move the reached index to the nearest path point within a window ahead."""
+        window = local[self._index : self._index + 60]
+        self._index += int(np.argmin(np.hypot(window[:, 0], window[:, 1])))
+
+    def _lookahead(self, local: FloatArray, distance: float) -> FloatArray:
+        ahead = local[self._index :]
+        far = np.flatnonzero(np.hypot(ahead[:, 0], ahead[:, 1]) >= distance)
+        target: FloatArray = ahead[int(far[0])] if far.size else ahead[-1]
+        return target
+
+    def rotate(self, error: float, obstacles: FloatArray) -> Control:
+        """Turn in place to cancel a heading ``error`` (rad), if the swept footprint is clear."""
+        cfg = self.config
+        free = self.checker.free_rotation(
+            obstacles,
+            math.copysign(min(abs(error), 0.5) + _ANGLE_STEP, error),
+            self.padding,
+            _ANGLE_STEP,
+        )
+        if free < min(abs(error), _ANGLE_STEP):
+            return Control(Twist(), ControlStatus.BLOCKED)
+        # Decelerate into the target heading: w <= sqrt(2 * alpha * remaining angle).
+        speed = min(cfg.max_angular, math.sqrt(2.0 * cfg.angular_accel * 0.5 * abs(error)))
+        return Control(Twist(0.0, math.copysign(max(speed, 0.15), error)), ControlStatus.ROTATING)
+
+    def compute(
+        self,
+        pose: Pose2D,
+        path: FloatArray,
+        obstacles: FloatArray,
+        *,
+        current: Twist,
+        goal_gap: float,
+        dt: float,
+    ) -> Control:
+        """The command that follows ``path`` (``(N, 2)``, map frame) from ``pose``.
+
+        ``obstacles`` are robot-frame points, ``current`` the last command (for the lookahead and
+        the ramp), ``goal_gap`` the distance (m) left to where the robot must stop, ``dt`` the
+        time (s) since the last command.
+        """
+        cfg = self.config
+        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+        dx, dy = path[:, 0] - pose.x, path[:, 1] - pose.y
+        local = np.stack((c * dx + s * dy, -s * dx + c * dy), axis=1)
+        self._advance(local)
+        lookahead = float(
+            np.clip(cfg.lookahead_time * abs(current.linear), cfg.min_lookahead, cfg.max_lookahead)
+        )
+        target = self._lookahead(local, lookahead)
+        error = math.atan2(float(target[1]), float(target[0]))
+        # Hysteresis: once turning in place, turn until well aligned.
+        threshold = 0.4 * cfg.rotate_threshold if self._rotating else cfg.rotate_threshold
+        if abs(error) > threshold and float(np.hypot(*target)) > 1e-3:
+            self._rotating = True
+            return self.rotate(error, obstacles)
+        self._rotating = False
+        dist2 = float(target[0] ** 2 + target[1] ** 2)
+        curvature = 2.0 * float(target[1]) / dist2 if dist2 > 1e-9 else 0.0
+        speed = cfg.max_linear
+        if abs(curvature) * cfg.regulated_min_radius > 1.0:  # tighter than the minimum radius
+            speed /= abs(curvature) * cfg.regulated_min_radius
+        clearance = self.checker.clearance(obstacles)
+        speed *= float(np.clip(clearance / cfg.slow_clearance, cfg.min_speed_fraction, 1.0))
+        # Brake at half the acceleration limit: margin for latency and the sim's own ramp.
+        brake = 0.5 * cfg.linear_accel
+        speed = min(speed, max(math.sqrt(2.0 * brake * max(goal_gap, 0.0)), 0.1))
+        horizon = speed**2 / (2.0 * brake) + cfg.collision_lookahead
+        free = self.checker.free_arc(obstacles, curvature, horizon, self.padding, _ARC_STEP)
+        speed = min(speed, math.sqrt(2.0 * brake * max(free - _ARC_STEP, 0.0)))
+        if speed < _CREEP:
+            return Control(Twist(), ControlStatus.BLOCKED)
+        # Ramp up (not down) at the acceleration limit so the arcs checked are the arcs driven.
+        speed = min(speed, max(current.linear, 0.0) + cfg.linear_accel * max(dt, 0.05))
+        angular = speed * curvature
+        if abs(angular) > cfg.max_angular:
+            angular = math.copysign(cfg.max_angular, angular)
+            speed = abs(angular / curvature)
+        return Control(Twist(speed, angular), ControlStatus.TRACKING)
+
+
+def heading_error(pose: Pose2D, yaw: float) -> float:
+    """Signed angle (rad) to turn from ``pose`` to face ``yaw``."""
+    return wrap_angle(yaw - pose.yaw)
