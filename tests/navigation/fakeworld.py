@@ -42,7 +42,13 @@ class FakeWorld:
         self.known = np.full_like(truth, -1) if self.reveal else truth
 
     def grid(self, t: float) -> OccupancyGrid:
-        return OccupancyGrid(self.known.copy(), RES, Pose2D(0.0, 0.0), stamp=t)
+        """The map so far, cropped to what has been seen (a SLAM map grows as it explores)."""
+        rows = np.flatnonzero((self.known >= 0).any(axis=1))
+        cols = np.flatnonzero((self.known >= 0).any(axis=0))
+        if not rows.size:
+            return OccupancyGrid(np.zeros((0, 0), np.int8), RES, Pose2D(0.0, 0.0), stamp=t)
+        crop = self.known[rows[0] : rows[-1] + 1, cols[0] : cols[-1] + 1].copy()
+        return OccupancyGrid(crop, RES, Pose2D(cols[0] * RES, rows[0] * RES), stamp=t)
 
     def scan(self, pose: Pose2D, t: float) -> LaserScan:
         angles = -math.pi + 2 * math.pi / N_BEAMS * np.arange(N_BEAMS)

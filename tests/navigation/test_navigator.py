@@ -125,19 +125,20 @@ def test_reaches_goal_yaw_when_asked(drive):
     "goal", [Pose2D(50.0, 1.0), Pose2D(-1.0, 2.0), Pose2D(2.0, 1e9), Pose2D(math.nan, 1.0)]
 )
 def test_goal_off_the_map_raises(goal):
-    grid = OccupancyGrid(np.zeros((100, 100), np.int8), 0.05)
-    nav = Navigator()
-    nav.step(Pose2D(1.0, 1.0), grid, None, 0.0)  # the navigator has seen the map
-    with pytest.raises(NavigationError, match="goal"):
-        nav.go_to(goal)
+    building = OccupancyGrid(np.zeros((100, 100), np.int8), 0.05)
+    with pytest.raises(NavigationError, match=r"goal .*(off the map.*x 0.00..5.00|not a finite)"):
+        Navigator().go_to(goal, within=building)
 
 
-def test_goal_off_the_map_raises_on_first_step():
-    grid = OccupancyGrid(np.zeros((100, 100), np.int8), 0.05)
+def test_goal_beyond_the_slam_map_is_planned_through_unknown_space():
+    """The SLAM map has not reached the goal yet: the costmap extends into unknown space."""
     nav = Navigator()
-    nav.go_to(Pose2D(20.0, 1.0))
-    with pytest.raises(NavigationError, match=r"off the map.*x 0.00..5.00"):
-        nav.step(Pose2D(1.0, 1.0), grid, None, 0.0)
+    tiny = OccupancyGrid(np.zeros((40, 40), np.int8), 0.05, Pose2D(0.5, 1.0))  # 2 x 2 m seen
+    nav.go_to(Pose2D(10.0, 10.5))
+    assert nav.step(Pose2D(1.5, 2.0, 0.0), tiny, None, 0.0).linear > 0
+    path = nav.path
+    assert path is not None
+    assert np.allclose(path.points[-1], (10.0, 10.5))
 
 
 def test_idle_navigator_is_done_and_still():

@@ -18,7 +18,7 @@ import numpy.typing as npt
 
 from dialnav._optional import require
 from dialnav.navigation.config import CostmapConfig, Footprint
-from dialnav.types import FloatArray, OccupancyGrid
+from dialnav.types import FloatArray, Int8Array, OccupancyGrid
 
 __all__ = ["BoolArray", "Costmap", "IntArray", "build_costmap"]
 
@@ -75,28 +75,42 @@ class Costmap:
         return 0 <= row < rows and 0 <= col < cols
 
 
-def _crop_window(
-    grid: OccupancyGrid, factor: int, margin_cells: int, points: Iterable[tuple[float, float]]
+def _window(
+    grid: OccupancyGrid, factor: int, margin: int, points: Iterable[tuple[float, float]]
 ) -> tuple[int, int, int, int]:
-    """Rows ``[r0, r1)`` and cols ``[c0, c1)`` of ``grid`` to keep, aligned to ``factor``."""
+    """Rows ``[r0, r1)`` and cols ``[c0, c1)`` of the planning window in ``grid``'s cells.
+
+    The window holds the known part of the grid and every point, ``margin`` cells around them; it
+    leaves the grid only to hold points beyond its edges (a goal in space not mapped yet). Its
+    corner and size are multiples of ``factor``.
+    """
     known_rows = np.flatnonzero((grid.data >= 0).any(axis=1))
     known_cols = np.flatnonzero((grid.data >= 0).any(axis=0))
-    rows: list[int] = []
-    cols: list[int] = []
-    if known_rows.size:
-        rows += [int(known_rows[0]), int(known_rows[-1])]
-        cols += [int(known_cols[0]), int(known_cols[-1])]
-    for x, y in points:
-        r, c = grid.world_to_cell(x, y)
-        rows.append(r)
-        cols.append(c)
+    cells = [grid.world_to_cell(x, y) for x, y in points]
+    rows = [r for r, _ in cells] + [int(r) for r in known_rows[[0, -1]]] * bool(known_rows.size)
+    cols = [c for _, c in cells] + [int(c) for c in known_cols[[0, -1]]] * bool(known_cols.size)
     if not rows:
-        return 0, grid.height, 0, grid.width
-    r0 = max(0, min(rows) - margin_cells) // factor * factor
-    c0 = max(0, min(cols) - margin_cells) // factor * factor
-    r1 = min(grid.height, max(rows) + margin_cells + 1)
-    c1 = min(grid.width, max(cols) + margin_cells + 1)
-    return r0, r1, c0, c1
+        rows, cols = [0, grid.height - 1], [0, grid.width - 1]
+    # Beyond the grid only as far as a point needs.
+    lo_r = min([0, *(r - margin for r, _ in cells)])
+    lo_c = min([0, *(c - margin for _, c in cells)])
+    hi_r = max([grid.height, *(r + margin + 1 for r, _ in cells)])
+    hi_c = max([grid.width, *(c + margin + 1 for _, c in cells)])
+    r0 = max(min(rows) - margin, lo_r) // factor * factor
+    c0 = max(min(cols) - margin, lo_c) // factor * factor
+    r1 = min(max(rows) + margin + 1, hi_r)
+    c1 = min(max(cols) + margin + 1, hi_c)
+    return r0, r0 + -(-(r1 - r0) // factor) * factor, c0, c0 + -(-(c1 - c0) // factor) * factor
+
+
+def _extract(grid: OccupancyGrid, r0: int, r1: int, c0: int, c1: int) -> Int8Array:
+    """``grid.data[r0:r1, c0:c1]``, with unknown cells wherever the window leaves the grid."""
+    out = np.full((r1 - r0, c1 - c0), OccupancyGrid.UNKNOWN, dtype=np.int8)
+    gr0, gr1 = max(r0, 0), min(r1, grid.height)
+    gc0, gc1 = max(c0, 0), min(c1, grid.width)
+    if gr0 < gr1 and gc0 < gc1:
+        out[gr0 - r0 : gr1 - r0, gc0 - c0 : gc1 - c0] = grid.data[gr0:gr1, gc0:gc1]
+    return out
 
 
 def _pool(mask: BoolArray, factor: int, how: str) -> BoolArray:
@@ -114,16 +128,13 @@ def build_costmap(
     *,
     include: Iterable[tuple[float, float]] = (),
 ) -> Costmap:
-    """The inflated costmap of ``grid``, covering its known part and every point in ``include``."""
+    """The inflated costmap of ``grid``, covering its known part and every point in ``include``
+    (points off the grid are covered too, in unknown space)."""
     ndimage = require("scipy.ndimage", "sim")
     factor = max(1, round(config.resolution / grid.resolution))
     margin = math.ceil(config.crop_margin / grid.resolution)
-    r0, r1, c0, c1 = _crop_window(grid, factor, margin, include)
-    sub = grid.data[r0:r1, c0:c1]
-    # Pad to whole blocks with unknown cells.
-    ph, pw = -sub.shape[0] % factor, -sub.shape[1] % factor
-    if ph or pw:
-        sub = np.pad(sub, ((0, ph), (0, pw)), constant_values=OccupancyGrid.UNKNOWN)
+    r0, r1, c0, c1 = _window(grid, factor, margin, include)
+    sub = _extract(grid, r0, r1, c0, c1)
     res = grid.resolution * factor
     obstacle = _pool(sub >= config.occupied_threshold, factor, "any")
     unknown = _pool(sub < 0, factor, "all")

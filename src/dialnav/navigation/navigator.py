@@ -81,16 +81,23 @@ class Navigator:
         self._controller = PurePursuit(ctl, self.config.footprint, ctl.collision_padding)
         self._run: _Run | None = None
         self._result: NavResult | None = None
-        self._grid: OccupancyGrid | None = None
 
     # -- Nav2's verbs ---------------------------------------------------------------------------
 
-    def go_to(self, goal: Pose2D, *, use_yaw: bool = False, timeout: float | None = None) -> None:
+    def go_to(
+        self,
+        goal: Pose2D,
+        *,
+        use_yaw: bool = False,
+        timeout: float | None = None,
+        within: OccupancyGrid | None = None,
+    ) -> None:
         """Start driving to ``goal`` (map frame); its yaw counts only with ``use_yaw``.
 
         ``timeout`` (s of the caller's clock, from the first step) defaults to the config's
-        ``goal_timeout``. A new goal replaces an active one. A goal that is not finite or lies off
-        the last map stepped with raises :class:`NavigationError`.
+        ``goal_timeout``. A new goal replaces an active one. The goal may lie in space the SLAM
+        map has not reached yet; ``within`` (e.g. the building's map) bounds where goals may be.
+        A goal that is not finite or lies off ``within`` raises :class:`NavigationError`.
         """
         if not all(math.isfinite(v) for v in goal.as_tuple()):
             raise NavigationError(f"goal {goal} has a coordinate that is not a finite number")
@@ -99,8 +106,8 @@ class Navigator:
             raise NavigationError(
                 f"goal timeout must be a positive number of seconds, got {timeout}"
             )
-        if self._grid is not None:
-            _check_on_map(goal, self._grid)
+        if within is not None:
+            _check_on_map(goal, within)
         self._run = _Run(goal=goal, use_yaw=use_yaw, timeout=timeout)
         self._result = None
         self._controller.reset()
@@ -146,12 +153,10 @@ class Navigator:
         ``pose`` is the robot's pose in the map frame of ``grid`` (the SLAM estimate), ``scan`` the
         latest LiDAR sweep in the robot frame (or ``None``), ``t`` the time in seconds.
         """
-        self._grid = grid
         run = self._run
         if run is None or self._result is not None:
             return Twist()
         if run.start_t is None:
-            _check_on_map(run.goal, grid)
             run.start_t, run.progress_t, run.progress_pose = t, t, pose
         dt = 0.1 if run.last_t is None else max(t - run.last_t, 0.0)
         if run.last_pose is not None:
