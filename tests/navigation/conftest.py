@@ -5,8 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import pytest
-
-from .fakeworld import Drive, run_drive
+from tests.navigation.fakeworld import Drive, run_drive
 
 
 @pytest.fixture

@@ -6,12 +6,11 @@ import math
 
 import numpy as np
 import pytest
+from tests.navigation.fakeworld import FakeWorld, block, walls
 
 from dialnav.errors import NavigationError
 from dialnav.navigation import Navigator, NavigatorConfig, NavPhase, NavStatus
 from dialnav.types import OccupancyGrid, Pose2D, Twist
-
-from .fakeworld import FakeWorld, block, walls
 
 
 def corner_world() -> FakeWorld:

@@ -1,0 +1,140 @@
+"""Costmap inflation and MCP planning on hand-made grids."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from dialnav.errors import ConfigError, NavigationError
+from dialnav.navigation import CostmapConfig, Footprint, MCPPlanner, build_costmap
+from dialnav.navigation.config import ControllerConfig, RecoveryConfig
+from dialnav.types import OccupancyGrid, Pose2D
+
+RES = 0.05
+
+
+def hallway(width: float, length: float = 10.0) -> OccupancyGrid:
+    """A hallway along +x of ``width`` m between 0.1 m walls, known free inside."""
+    rows = round((width + 0.2) / RES)
+    data = np.zeros((rows, round(length / RES)), np.int8)
+    data[:2, :] = data[-2:, :] = 100
+    return OccupancyGrid(data, RES, Pose2D(0.0, 0.0))
+
+
+def test_cells_within_the_lethal_radius_are_impassable():
+    grid = hallway(3.0)
+    cm = build_costmap(grid, Footprint(), CostmapConfig())
+    assert cm.resolution == pytest.approx(0.1)
+    lethal = Footprint().inscribed_radius + CostmapConfig().lethal_margin
+    assert cm.lethal_radius == pytest.approx(lethal)
+    finite = np.isfinite(cm.cost)
+    assert not finite[cm.distance < lethal].any()
+    assert finite[cm.distance >= lethal].all()
+    # Cost falls from the walls to the middle of the hallway.
+    col = cm.shape[1] // 2
+    profile = cm.cost[:, col]
+    mid = int(np.argmin(profile))
+    assert abs(cm.cells_to_world(np.array([[mid, col]]))[0, 1] - 1.6) <= 0.1
+    assert (np.diff(profile[np.isfinite(profile)][: mid // 2]) <= 0).all()
+
+
+def test_unknown_space_costs_more_than_free_space():
+    data = np.full((60, 60), -1, np.int8)
+    data[:, :30] = 0
+    cm = build_costmap(OccupancyGrid(data, RES), Footprint(), CostmapConfig())
+    assert np.isinf(cm.distance).all()
+    assert cm.cost[5, 5] == CostmapConfig().free_cost
+    assert cm.cost[5, 25] == CostmapConfig().unknown_cost
+
+
+def test_costmap_is_cropped_to_known_space_and_extended_to_points():
+    data = np.full((400, 400), -1, np.int8)  # 20 x 20 m, a 2 x 2 m patch known
+    data[100:140, 100:140] = 0
+    grid = OccupancyGrid(data, RES)
+    cfg = CostmapConfig(crop_margin=1.0)
+    cm = build_costmap(grid, Footprint(), cfg)
+    assert cm.shape[0] * cm.resolution == pytest.approx(4.0, abs=0.21)
+    assert cm.origin_x == pytest.approx(4.0, abs=0.11)
+    far = build_costmap(grid, Footprint(), cfg, include=[(30.0, -5.0)])
+    r, c = far.world_to_cell(30.0, -5.0)
+    assert far.contains(r, c)
+    assert far.cost[r, c] == cfg.unknown_cost
+
+
+def test_path_keeps_to_the_hallway_centre():
+    grid = hallway(3.0)
+    cm = build_costmap(grid, Footprint(), CostmapConfig())
+    path = MCPPlanner().plan(cm, (0.5, 0.8), (9.5, 2.4))
+    assert path is not None
+    assert path.exact_goal
+    assert np.allclose(path.points[0], (0.5, 0.8))
+    assert np.allclose(path.points[-1], (9.5, 2.4))
+    middle = path.points[(path.points[:, 0] > 3) & (path.points[:, 0] < 7)]
+    assert np.abs(middle[:, 1] - 1.6).max() <= 0.15
+    assert 9.0 <= path.length <= 10.5
+
+
+@pytest.mark.parametrize("width", [1.5, 2.0, 4.0])
+def test_every_path_cell_is_clear_of_walls(width):
+    grid = hallway(width)
+    cm = build_costmap(grid, Footprint(), CostmapConfig())
+    path = MCPPlanner().plan(cm, (0.5, 0.1 + width / 2), (9.5, 0.1 + width / 2))
+    assert path is not None
+    cells = np.array([cm.world_to_cell(x, y) for x, y in path.points])
+    assert (cm.distance[cells[:, 0], cells[:, 1]] >= cm.lethal_radius).all()
+
+
+def test_no_path_through_a_wall():
+    grid = hallway(2.0)
+    data = grid.data.copy()
+    data[:, 100:104] = 100  # a wall across at x = 5 m
+    cm = build_costmap(OccupancyGrid(data, RES), Footprint(), CostmapConfig())
+    assert MCPPlanner().plan(cm, (1.0, 1.1), (9.0, 1.1)) is None
+
+
+def test_start_too_close_to_a_wall_can_still_leave():
+    cm = build_costmap(hallway(3.0), Footprint(), CostmapConfig())
+    start = (2.0, 0.35)  # 0.25 m from the wall face: inside the lethal zone
+    assert math.isinf(cm.cost[cm.world_to_cell(*start)])
+    path = MCPPlanner().plan(cm, start, (8.0, 1.6))
+    assert path is not None
+    assert path.exact_goal
+
+
+def test_goal_on_a_wall_ends_at_the_nearest_passable_cell():
+    cm = build_costmap(hallway(3.0), Footprint(), CostmapConfig())
+    path = MCPPlanner().plan(cm, (1.0, 1.6), (8.0, 3.1))  # the top wall
+    assert path is not None
+    assert not path.exact_goal
+    end = path.points[-1]
+    assert math.hypot(end[0] - 8.0, end[1] - 3.1) <= 1.0
+
+
+def test_points_off_the_costmap_raise():
+    cm = build_costmap(hallway(3.0), Footprint(), CostmapConfig(crop_margin=0.0))
+    with pytest.raises(NavigationError, match=r"goal \(40.00, 1.00\) is outside"):
+        MCPPlanner().plan(cm, (1.0, 1.6), (40.0, 1.0))
+
+
+@pytest.mark.parametrize(
+    ("make", "match"),
+    [
+        (lambda: Footprint(length=0.0), "length"),
+        (lambda: CostmapConfig(resolution=-1.0), "resolution"),
+        (lambda: CostmapConfig(occupied_threshold=0), "occupied_threshold"),
+        (lambda: ControllerConfig(min_lookahead=2.0, max_lookahead=1.0), "lookahead"),
+        (lambda: ControllerConfig(max_linear=math.nan), "max_linear"),
+        (lambda: RecoveryConfig(behaviours=()), "behaviours"),
+    ],
+)
+def test_bad_config_raises(make, match):
+    with pytest.raises(ConfigError, match=match):
+        make()
+
+
+def test_footprint_radii():
+    fp = Footprint(1.0, 0.7)
+    assert fp.inscribed_radius == pytest.approx(0.35)
+    assert fp.circumscribed_radius == pytest.approx(math.hypot(0.5, 0.35))
