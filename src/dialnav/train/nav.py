@@ -1,0 +1,426 @@
+"""``dialnav train nav``: train the navigation CNN (SPEC §6, paper §VI-A/B) and export it to ONNX.
+
+The network: 4 convolutions on the crop, their features concatenated with the one-hot command,
+2 fully-connected layers, then two heads — goal ``(x, y)`` regression and 3-way status. Loss:
+status cross-entropy weighted by inverse class frequency + ``goal_weight`` × goal MSE. Training
+crops are cut from larger stored crops after a random rotation and sideways shift (the paper's
+augmentation); the goal labels move with them. The convolutions run once per map and are shared
+by all ten commands paired with it.
+
+Checkpoints (``checkpoint.pt`` every epoch, ``best.pt`` on the best validation score) carry the
+model arguments, training config, data manifest hash and metrics, so training resumes from one
+and the ONNX export (``nav-cnn-v1.onnx``) is built from one alone.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+import numpy.typing as npt
+
+from dialnav._optional import require
+from dialnav.data.nav.record import STORE_CROP, decode_crops
+from dialnav.data.nav.shards import atomic_write, iter_shards, load_manifest, manifest_hash
+from dialnav.errors import ConfigError, DataError, ModelError
+from dialnav.nav.cnn import model_metadata
+from dialnav.nav.crop import CropConfig
+from dialnav.plan.commands import COMMAND_NAMES
+
+__all__ = ["CHECKPOINT_FORMAT", "ModelArgs", "TrainConfig", "export_onnx", "train_nav"]
+
+CHECKPOINT_FORMAT = "dialnav-nav-ckpt-v1"
+N_COMMANDS = len(COMMAND_NAMES)
+
+
+@dataclass(frozen=True, slots=True)
+class ModelArgs:
+    """Shape of the network."""
+
+    crop: int = 64  # input crop side, cells
+    channels: tuple[int, ...] = (16, 32, 48, 64)  # the 4 convolutions (3×3, stride 2)
+    hidden: int = 128  # width of the 2 fully-connected layers
+
+
+@dataclass(frozen=True, slots=True)
+class TrainConfig:
+    """How to train."""
+
+    epochs: int = 12
+    batch_maps: int = 64  # maps per batch; each pairs with all 10 commands
+    lr: float = 2e-3  # AdamW, cosine-decayed to 5% over the run
+    weight_decay: float = 1e-4
+    goal_weight: float = 0.5  # goal MSE (m²) weight beside the status cross-entropy
+    max_rotation_deg: float = 12.0  # augmentation: yaw error of the robot
+    max_shift_m: float = 0.35  # augmentation: sideways offset from the hallway centre
+    val_every: int = 6  # every n-th building (by shard order) is held out for validation
+    frame_stride: int = 1  # use every n-th recorded frame (10 Hz frames are near-duplicates)
+    threads: int = 2  # torch intra-op threads
+    seed: int = 0
+    max_steps: int = 0  # stop after this many batches in all (0: no limit; smoke runs)
+
+    def __post_init__(self) -> None:
+        if self.epochs < 1 or self.batch_maps < 1 or self.val_every < 2 or self.frame_stride < 1:
+            raise ConfigError(
+                "epochs, batch_maps, frame_stride must be ≥ 1 and val_every ≥ 2, got "
+                f"{self.epochs}, {self.batch_maps}, {self.frame_stride}, {self.val_every}"
+            )
+
+
+class Reporter(Protocol):
+    """Progress sink of a training run (the CLI draws a rich progress bar)."""
+
+    def epoch(self, epoch: int, steps: int) -> None:
+        """An epoch of ``steps`` batches begins."""
+
+    def step(self, loss: float) -> None:
+        """One batch was trained."""
+
+    def validated(self, epoch: int, metrics: dict[str, float]) -> None:
+        """Validation metrics after an epoch."""
+
+
+def _torch() -> Any:
+    return require("torch", "train")
+
+
+def build_model(args: ModelArgs) -> Any:
+    """The network as a ``torch.nn.Module`` with ``features(crop)`` and ``head(feat, onehot)``."""
+    torch = _torch()
+    nn = torch.nn
+
+    class NavNet(nn.Module):  # type: ignore[misc, name-defined]
+        def __init__(self) -> None:
+            super().__init__()
+            layers: list[Any] = []
+            c_in = 3
+            for c_out in args.channels:
+                layers += [nn.Conv2d(c_in, c_out, 3, stride=2, padding=1), nn.BatchNorm2d(c_out)]
+                layers.append(nn.ReLU(inplace=True))
+                c_in = c_out
+            self.conv = nn.Sequential(*layers, nn.Flatten())
+            side = args.crop // 2 ** len(args.channels)
+            self.fc = nn.Sequential(
+                nn.Linear(c_in * side * side + N_COMMANDS, args.hidden),
+                nn.ReLU(inplace=True),
+                nn.Linear(args.hidden, args.hidden),
+                nn.ReLU(inplace=True),
+            )
+            self.goal = nn.Linear(args.hidden, 2)
+            self.status = nn.Linear(args.hidden, 3)
+
+        def features(self, crop: Any) -> Any:  # (B, 3, S, S) → (B, F)
+            return self.conv(crop)
+
+        def head(self, feat: Any, onehot: Any) -> tuple[Any, Any]:  # (B, F), (B, 10)
+            h = self.fc(torch.cat([feat, onehot], dim=1))
+            return self.goal(h), self.status(h)
+
+        def forward(self, crop: Any, onehot: Any) -> tuple[Any, Any]:
+            return self.head(self.features(crop), onehot)
+
+    return NavNet()
+
+
+@dataclass
+class _Split:
+    crops: npt.NDArray[np.uint8]  # (N, 2, 96, 96) stored crops
+    goals: npt.NDArray[np.float32]  # (N, 10, 2)
+    status: npt.NDArray[np.int64]  # (N, 10)
+    names: list[str] = field(default_factory=list)
+
+
+def _load(data_dir: Path, doc: dict[str, Any], cfg: TrainConfig) -> tuple[_Split, _Split]:
+    if doc["crop"] != STORE_CROP.to_dict():
+        raise DataError(
+            f"dataset crops are {doc['crop']}, the trainer expects {STORE_CROP.to_dict()}"
+        )
+    parts: dict[bool, list[tuple[str, dict[str, np.ndarray]]]] = {True: [], False: []}
+    for i, (entry, arrays) in enumerate(iter_shards(data_dir, doc)):
+        is_val = len(doc["shards"]) >= 2 and i % cfg.val_every == cfg.val_every - 1
+        parts[is_val].append(
+            (entry["name"], {k: v[:: cfg.frame_stride] for k, v in arrays.items()})
+        )
+    if not parts[False]:
+        raise DataError(f"{data_dir} has no shards to train on")
+    if not parts[True]:  # one building only: validate on its last tenth (smoke runs)
+        name, arr = parts[False][0]
+        cut = max(1, len(arr["crops"]) * 9 // 10)
+        parts[True] = [(name, {k: v[cut:] for k, v in arr.items()})]
+        parts[False] = [(name, {k: v[:cut] for k, v in arr.items()})]
+
+    def join(items: list[tuple[str, dict[str, np.ndarray]]]) -> _Split:
+        cat = {k: np.concatenate([a[k] for _, a in items]) for k in ("crops", "goals", "status")}
+        return _Split(
+            cat["crops"], cat["goals"], cat["status"].astype(np.int64), [n for n, _ in items]
+        )
+
+    return join(parts[False]), join(parts[True])
+
+
+def _cut(torch: Any, stored: Any, out: CropConfig, rot: Any, shift: Any) -> Any:
+    """Crops ``(B, 3, S, S)`` cut from stored crops for robots rotated by ``rot`` (rad) and shifted
+    sideways by ``shift`` (m) from the stored pose; bilinear resampling."""
+    b = stored.shape[0]
+    half_in = STORE_CROP.half_extent
+    scale = out.half_extent / half_in
+    c, s = torch.cos(rot), torch.sin(rot)
+    # Normalised image coords (u right = -y, v down = -x) of the new crop → the stored crop.
+    theta = torch.zeros(b, 2, 3, dtype=stored.dtype)
+    theta[:, 0, 0] = c * scale
+    theta[:, 0, 1] = s * scale
+    theta[:, 1, 0] = -s * scale
+    theta[:, 1, 1] = c * scale
+    theta[:, 0, 2] = -shift / half_in
+    grid = torch.nn.functional.affine_grid(theta, (b, 3, out.size, out.size), align_corners=False)
+    return torch.nn.functional.grid_sample(
+        stored, grid, mode="bilinear", padding_mode="border", align_corners=False
+    )
+
+
+def _move_goals(torch: Any, goals: Any, status: Any, rot: Any, shift: Any) -> Any:
+    """Goals ``(B, 10, 2)`` seen from the rotated, shifted robot (failure goals stay at 0)."""
+    c, s = torch.cos(rot)[:, None], torch.sin(rot)[:, None]
+    x, y = goals[..., 0], goals[..., 1] - shift[:, None]
+    moved = torch.stack([c * x + s * y, -s * x + c * y], dim=-1)
+    return torch.where((status == 2)[..., None], torch.zeros_like(moved), moved)
+
+
+def _batch(
+    torch: Any,
+    split: _Split,
+    idx: npt.NDArray[np.intp],
+    *,
+    out: CropConfig,
+    augment: TrainConfig | None,
+    gen: np.random.Generator,
+) -> tuple[Any, Any, Any]:
+    """Crops, goals and statuses of frames ``idx``, rotated and shifted at random by ``augment``."""
+    stored = torch.from_numpy(decode_crops(split.crops[idx]))
+    goals = torch.from_numpy(split.goals[idx])
+    status = torch.from_numpy(split.status[idx])
+    n = len(idx)
+    if augment is not None:
+        rot = torch.from_numpy(
+            gen.uniform(-1, 1, n).astype(np.float32) * math.radians(augment.max_rotation_deg)
+        )
+        shift = torch.from_numpy(gen.uniform(-1, 1, n).astype(np.float32) * augment.max_shift_m)
+    else:
+        rot = shift = torch.zeros(n)
+    return (
+        _cut(torch, stored, out, rot, shift),
+        _move_goals(torch, goals, status, rot, shift),
+        status,
+    )
+
+
+def _run(torch: Any, model: Any, crops: Any) -> tuple[Any, Any]:
+    """Goals ``(B, 10, 2)`` and logits ``(B, 10, 3)``: each map with all ten commands."""
+    b = crops.shape[0]
+    feat = model.features(crops).repeat_interleave(N_COMMANDS, dim=0)
+    onehot = torch.eye(N_COMMANDS).repeat(b, 1)
+    goal, logits = model.head(feat, onehot)
+    return goal.view(b, N_COMMANDS, 2), logits.view(b, N_COMMANDS, 3)
+
+
+def evaluate(torch: Any, model: Any, split: _Split, out: CropConfig) -> dict[str, float]:
+    """Validation metrics: status accuracy, failure recall, median goal error (m, non-failure)."""
+    model.eval()
+    preds, errs = [], []
+    gen = np.random.default_rng(0)
+    with torch.no_grad():
+        for start in range(0, len(split.crops), 256):
+            idx = np.arange(start, min(start + 256, len(split.crops)))
+            crops, goals, _ = _batch(torch, split, idx, out=out, augment=None, gen=gen)
+            goal, logits = _run(torch, model, crops)
+            preds.append(logits.argmax(-1).numpy())
+            errs.append(torch.linalg.norm(goal - goals, dim=-1).numpy())
+    pred, err = np.concatenate(preds), np.concatenate(errs)
+    truth = split.status
+    moving = truth != 2
+    failure = truth == 2
+    return {
+        "status_accuracy": float((pred == truth).mean()),
+        "failure_recall": float((pred[failure] == 2).mean()) if failure.any() else float("nan"),
+        "goal_median_m": float(np.median(err[moving])) if moving.any() else float("nan"),
+    }
+
+
+def _save(torch: Any, path: Path, state: dict[str, Any]) -> None:
+    buf = io.BytesIO()
+    torch.save(state, buf)
+    atomic_write(path, buf.getvalue())
+
+
+def load_checkpoint(path: str | Path) -> dict[str, Any]:
+    """A checkpoint written by :func:`train_nav`, checked for its format."""
+    torch = _torch()
+    try:
+        state: dict[str, Any] = torch.load(Path(path), map_location="cpu", weights_only=False)
+    except (OSError, RuntimeError, EOFError) as err:
+        raise ModelError(f"cannot read checkpoint {path}: {err}") from err
+    if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
+        raise ModelError(f"{path} is not a {CHECKPOINT_FORMAT} checkpoint")
+    return state
+
+
+def train_nav(
+    data_dir: str | Path,
+    out_dir: str | Path,
+    cfg: TrainConfig | None = None,
+    args: ModelArgs | None = None,
+    reporter: Reporter | None = None,
+) -> dict[str, Any]:
+    """Train (or resume from ``out_dir/checkpoint.pt``), then export ``best.pt`` to ONNX.
+
+    Returns the final checkpoint's summary: metrics per epoch, best validation metrics, timing.
+    """
+    torch = _torch()
+    cfg = cfg or TrainConfig()
+    args = args or ModelArgs()
+    data, out = Path(data_dir), Path(out_dir)
+    doc = load_manifest(data)
+    data_hash = manifest_hash(doc)
+    crop_out = CropConfig(size=args.crop, resolution=STORE_CROP.resolution)
+    torch.set_num_threads(cfg.threads)
+    torch.manual_seed(cfg.seed)
+    train, val = _load(data, doc, cfg)
+    model = build_model(args)
+    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    steps_per_epoch = math.ceil(len(train.crops) / cfg.batch_maps)
+    total = (
+        steps_per_epoch * cfg.epochs
+        if not cfg.max_steps
+        else min(cfg.max_steps, steps_per_epoch * cfg.epochs)
+    )
+    sched = torch.optim.lr_scheduler.LambdaLR(
+        opt, lambda k: 0.05 + 0.95 * 0.5 * (1 + math.cos(math.pi * min(k, total) / total))
+    )
+    counts = np.bincount(train.status.ravel(), minlength=3).astype(np.float64)
+    weights = torch.tensor(counts.sum() / np.maximum(counts, 1.0) / 3.0, dtype=torch.float32)
+    state: dict[str, Any] = {
+        "format": CHECKPOINT_FORMAT,
+        "model_args": asdict(args),
+        "config": asdict(cfg),
+        "data": {
+            "dir": str(data),
+            "manifest_hash": data_hash,
+            "train": train.names,
+            "val": val.names,
+        },
+        "epoch": 0,
+        "step": 0,
+        "history": [],
+        "best": None,
+        "train_seconds": 0.0,
+    }
+    ckpt = out / "checkpoint.pt"
+    if ckpt.exists():
+        old = load_checkpoint(ckpt)
+        if old["data"]["manifest_hash"] != data_hash or old["model_args"] != state["model_args"]:
+            raise ModelError(f"{ckpt} was trained on other data or another model; use a new --out")
+        model.load_state_dict(old["model"])
+        opt.load_state_dict(old["optimizer"])
+        sched.load_state_dict(old["scheduler"])
+        state.update({k: old[k] for k in ("epoch", "step", "history", "best", "train_seconds")})
+    gen = np.random.default_rng([cfg.seed, state["epoch"]])
+    while state["epoch"] < cfg.epochs and not (cfg.max_steps and state["step"] >= cfg.max_steps):
+        started = time.perf_counter()
+        model.train()
+        order = gen.permutation(len(train.crops))
+        if reporter is not None:
+            reporter.epoch(state["epoch"] + 1, steps_per_epoch)
+        for k in range(steps_per_epoch):
+            if cfg.max_steps and state["step"] >= cfg.max_steps:
+                break
+            idx = order[k * cfg.batch_maps : (k + 1) * cfg.batch_maps]
+            crops, goals, status = _batch(torch, train, idx, out=crop_out, augment=cfg, gen=gen)
+            goal, logits = _run(torch, model, crops)
+            ce = torch.nn.functional.cross_entropy(
+                logits.reshape(-1, 3), status.reshape(-1), weight=weights
+            )
+            mse = torch.nn.functional.mse_loss(goal, goals)
+            loss = ce + cfg.goal_weight * mse
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+            sched.step()
+            state["step"] += 1
+            if reporter is not None:
+                reporter.step(float(loss))
+        metrics = evaluate(torch, model, val, crop_out)
+        state["epoch"] += 1
+        state["train_seconds"] += time.perf_counter() - started
+        state["history"].append({"epoch": state["epoch"], "step": state["step"], **metrics})
+        score = metrics["status_accuracy"] - 0.05 * metrics["goal_median_m"]
+        state.update(
+            model=model.state_dict(), optimizer=opt.state_dict(), scheduler=sched.state_dict()
+        )
+        if state["best"] is None or score > state["best"]["score"]:
+            state["best"] = {"epoch": state["epoch"], "score": score, **metrics}
+            _save(torch, out / "best.pt", state)
+        _save(torch, ckpt, state)
+        if reporter is not None:
+            reporter.validated(state["epoch"], metrics)
+    export_onnx(out / "best.pt", out / "nav-cnn-v1.onnx")
+    summary = {
+        k: state[k]
+        for k in ("model_args", "config", "data", "history", "best", "train_seconds", "step")
+    }
+    atomic_write(out / "summary.json", (json.dumps(summary, indent=1) + "\n").encode())
+    return summary
+
+
+def export_onnx(checkpoint: str | Path, onnx_path: str | Path) -> Path:
+    """Export a checkpoint to the ONNX artefact :class:`~dialnav.nav.cnn.CnnPolicy` loads."""
+    torch = _torch()
+    onnx = require("onnx", "train")
+    state = load_checkpoint(checkpoint)
+    raw = state["model_args"]
+    args = ModelArgs(
+        crop=int(raw["crop"]), channels=tuple(raw["channels"]), hidden=int(raw["hidden"])
+    )
+    model = build_model(args)
+    model.load_state_dict(state["model"])
+    model.eval()
+    crop = torch.zeros(1, 3, args.crop, args.crop)
+    onehot = torch.zeros(1, N_COMMANDS)
+    buf = io.BytesIO()
+    with torch.no_grad():
+        torch.onnx.export(
+            model,
+            (crop, onehot),
+            buf,
+            dynamo=False,
+            input_names=["crop", "command"],
+            output_names=["goal", "status"],
+            dynamic_axes={
+                "crop": {0: "batch"},
+                "command": {0: "batch"},
+                "goal": {0: "batch"},
+                "status": {0: "batch"},
+            },
+            opset_version=17,
+        )
+    proto = onnx.load_from_string(buf.getvalue())
+    extra = {
+        "model_args": state["model_args"],
+        "data_manifest_hash": state["data"]["manifest_hash"],
+        "train_buildings": len(state["data"]["train"]),
+        "val_metrics": state["best"],
+        "epoch": state["epoch"],
+        "train_seconds": round(state["train_seconds"], 1),
+    }
+    crop_cfg = CropConfig(size=args.crop, resolution=STORE_CROP.resolution)
+    for key, value in model_metadata(crop_cfg, extra).items():
+        entry = proto.metadata_props.add()
+        entry.key, entry.value = key, value
+    path = Path(onnx_path)
+    atomic_write(path, proto.SerializeToString())
+    return path
