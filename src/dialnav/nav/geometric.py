@@ -21,7 +21,14 @@ from dialnav.errors import ConfigError
 from dialnav.nav.crop import CropConfig, local_to_crop
 from dialnav.nav.output import NavOutput
 from dialnav.nav.policy import check_crops, one_hot, register_policy
-from dialnav.nav.semantics import Direction, decide, direction_of, goal_score
+from dialnav.nav.semantics import (
+    FORWARD_HALF_ANGLE,
+    SIDE_LIMIT,
+    Direction,
+    decide,
+    direction_of,
+    goal_score,
+)
 from dialnav.plan import Command
 
 __all__ = ["GeometricConfig", "GeometricPolicy"]
@@ -38,10 +45,12 @@ class GeometricConfig:
     min_range: float = 1.0  # metres; nearer openings are the robot's own spot
     radius_step: float = 0.2  # metres between the circles searched for hallway cross-sections
     min_width: float = 1.0  # metres; narrower openings (doors, gaps) are not hallways
+    end_clearance: float = 1.2  # metres; a hallway centre needs this much free space beyond it
     max_span: float = math.radians(100.0)  # wider free arcs are open areas, not cross-sections
     occupied_blocks: float = 0.2  # a ray stops in a cell at least this occupied …
     unknown_blocks: float = 0.6  # … or at least this unknown
-    sector_half_width: float = 0.25 * math.pi  # radians; as the labeller's
+    forward_half_angle: float = FORWARD_HALF_ANGLE  # radians; sectors as the labeller's
+    side_limit: float = SIDE_LIMIT
 
     def __post_init__(self) -> None:
         if not 0.0 < self.min_range < self.max_range:
@@ -56,7 +65,8 @@ class GeometricConfig:
 def _ray_cells(crop: CropConfig, cfg: GeometricConfig) -> tuple[npt.NDArray[np.intp], F32Array]:
     """Flat crop-cell index of every ray sample ``(n_rays, n_steps)`` and the sample radii."""
     step = 0.5 * crop.resolution
-    radii = np.arange(step, cfg.max_range + step, step, dtype=np.float64)
+    far = min(cfg.max_range + cfg.end_clearance, crop.half_extent)
+    radii = np.arange(step, far + step, step, dtype=np.float64)
     bearings = np.arange(cfg.n_rays) * (2.0 * math.pi / cfg.n_rays)
     x = np.cos(bearings)[:, None] * radii[None, :]
     y = np.sin(bearings)[:, None] * radii[None, :]
@@ -80,7 +90,8 @@ class GeometricPolicy:
         return self.crop
 
     def free_range(self, crop: F32Array) -> F32Array:
-        """Metres of free space along each ray, shape ``(n_rays,)``, capped at ``max_range``."""
+        """Metres of free space along each ray, shape ``(n_rays,)``, capped at
+        ``max_range + end_clearance`` (or the crop's edge)."""
         cells, radii = _ray_cells(self.crop, self.config)
         unknown = crop[0].reshape(-1)[cells]
         occupied = crop[2].reshape(-1)[cells]
@@ -111,11 +122,12 @@ class GeometricPolicy:
                 span = (stop - start) * dtheta
                 if span > cfg.max_span or 2.0 * radius * math.sin(0.5 * span) < cfg.min_width:
                     continue
+                mid_ray = (shift + (start + stop - 1) // 2) % cfg.n_rays
+                if reach[mid_ray] < radius + cfg.end_clearance:
+                    continue  # too near a wall ahead: the end of a hallway, not its centre
                 mid = (shift + 0.5 * (start + stop - 1)) * dtheta
                 point = (float(radius * math.cos(mid)), float(radius * math.sin(mid)))
-                direction = direction_of(*point, cfg.sector_half_width)
-                if direction is None:
-                    continue
+                direction = direction_of(*point, cfg.forward_half_angle, cfg.side_limit)
                 score = goal_score(direction, *point)
                 if direction not in best or score > best[direction][0]:
                     best[direction] = (score, point)
@@ -129,4 +141,10 @@ class GeometricPolicy:
         """Goal and status for each crop and command (one at a time; rays are cheap)."""
         arr = check_crops(crops, self.crop, len(commands))
         one_hot(commands)  # validates the commands before any work
-        return [decide(cmd, self.goals(c)) for c, cmd in zip(arr, commands, strict=True)]
+        out: list[NavOutput] = []
+        goals: dict[Direction, tuple[float, float]] = {}
+        for i, (crop, command) in enumerate(zip(arr, commands, strict=True)):
+            if i == 0 or not np.array_equal(crop, arr[i - 1]):  # one map, many commands: once
+                goals = self.goals(crop)
+            out.append(decide(command, goals))
+        return out

@@ -23,6 +23,8 @@ from dialnav.plan.commands import COMMAND_NAMES
 __all__ = [
     "COMMAND_NEEDS",
     "DIRECTIONS",
+    "FORWARD_HALF_ANGLE",
+    "SIDE_LIMIT",
     "Direction",
     "decide",
     "direction_index",
@@ -96,24 +98,42 @@ def intersection_types(available: frozenset[Direction] | set[Direction]) -> froz
     return _TABLE_VI[frozenset(available)]
 
 
+# Default sectors: forward within ±45° of the heading; left/right from there to ±110°; backward
+# beyond. The side sectors lean forward so that a branch the robot has just passed (behind its
+# shoulder) no longer counts as "on the left".
+FORWARD_HALF_ANGLE = math.radians(45.0)
+SIDE_LIMIT = math.radians(110.0)
+
+
 def direction_index(
-    x: npt.ArrayLike, y: npt.ArrayLike, sector_half_width: float = 0.25 * math.pi
+    x: npt.ArrayLike,
+    y: npt.ArrayLike,
+    forward_half_angle: float = FORWARD_HALF_ANGLE,
+    side_limit: float = SIDE_LIMIT,
 ) -> npt.NDArray[np.intp]:
-    """Index into :data:`DIRECTIONS` of the direction each robot-frame point lies in; -1 between
-    sectors. Sectors are centred on the four axes; ``sector_half_width`` (radians, ≤ π/4) narrows
-    them (at exactly π/4 a diagonal counts as forward or backward)."""
+    """Index into :data:`DIRECTIONS` of the direction each robot-frame point lies in.
+
+    Bearing ``b`` (radians from +x): ``|b| ≤ forward_half_angle`` forward, up to ``side_limit``
+    left (``b > 0``) or right, beyond that backward.
+    """
     bearing = np.arctan2(y, x)
-    out = np.full(np.shape(bearing), -1, dtype=np.intp)
-    for i, direction in reversed(list(enumerate(DIRECTIONS))):
-        off = np.abs((bearing - _AXIS[direction] + math.pi) % (2.0 * math.pi) - math.pi)
-        out[off <= sector_half_width] = i
+    off = np.abs(bearing)
+    out = np.full(np.shape(bearing), DIRECTIONS.index(Direction.BACKWARD), dtype=np.intp)
+    side = (off > forward_half_angle) & (off <= side_limit)
+    out[side & (bearing > 0)] = DIRECTIONS.index(Direction.LEFT)
+    out[side & (bearing < 0)] = DIRECTIONS.index(Direction.RIGHT)
+    out[off <= forward_half_angle] = DIRECTIONS.index(Direction.FORWARD)
     return out
 
 
-def direction_of(x: float, y: float, sector_half_width: float = 0.25 * math.pi) -> Direction | None:
-    """The direction a robot-frame point lies in, or ``None`` between sectors."""
-    i = int(direction_index(x, y, sector_half_width))
-    return DIRECTIONS[i] if i >= 0 else None
+def direction_of(
+    x: float,
+    y: float,
+    forward_half_angle: float = FORWARD_HALF_ANGLE,
+    side_limit: float = SIDE_LIMIT,
+) -> Direction:
+    """The direction a robot-frame point lies in (see :func:`direction_index`)."""
+    return DIRECTIONS[int(direction_index(x, y, forward_half_angle, side_limit))]
 
 
 def turn_command(command: Command) -> tuple[str, tuple[Direction, ...]]:

@@ -19,7 +19,15 @@ import numpy.typing as npt
 from dialnav._optional import require
 from dialnav.errors import ConfigError
 from dialnav.nav.output import STATUSES
-from dialnav.nav.semantics import DIRECTIONS, Direction, decide, direction_index, goal_score
+from dialnav.nav.semantics import (
+    DIRECTIONS,
+    FORWARD_HALF_ANGLE,
+    SIDE_LIMIT,
+    Direction,
+    decide,
+    direction_index,
+    goal_score,
+)
 from dialnav.plan import Command
 from dialnav.plan.commands import COMMAND_NAMES
 from dialnav.types import FloatArray, Pose2D
@@ -35,7 +43,8 @@ class LabelConfig:
 
     radius: float = 5.0  # metres; positions this near the crop centre count (the paper's 5 m)
     min_dist: float = 1.0  # metres; nearer positions are the robot's own spot
-    sector_half_width: float = 0.25 * math.pi  # radians; four 90° sectors
+    forward_half_angle: float = FORWARD_HALF_ANGLE  # radians; forward sector ±45°
+    side_limit: float = SIDE_LIMIT  # radians; left/right sectors reach ±110°, backward beyond
     link: float = 0.25  # metres; raster cell for joining positions (≥ spacing of positions)
 
     def __post_init__(self) -> None:
@@ -49,7 +58,8 @@ class LabelConfig:
         return {
             "radius": self.radius,
             "min_dist": self.min_dist,
-            "sector_half_width": self.sector_half_width,
+            "forward_half_angle": self.forward_half_angle,
+            "side_limit": self.side_limit,
             "link": self.link,
         }
 
@@ -87,7 +97,7 @@ def available_goals(
         return {}
     keep = _joined(local, cfg) & (dist >= cfg.min_dist)
     local = local[keep]
-    sector = direction_index(local[:, 0], local[:, 1], cfg.sector_half_width)
+    sector = direction_index(local[:, 0], local[:, 1], cfg.forward_half_angle, cfg.side_limit)
     goals: dict[Direction, tuple[float, float]] = {}
     for i, direction in enumerate(DIRECTIONS):
         pts = local[sector == i]
