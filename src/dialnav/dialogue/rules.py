@@ -1,0 +1,91 @@
+"""``RuleParser``: the deterministic, weight-free baseline parser (SPEC §4, STYLE "baselines").
+
+normalise (:mod:`rules_normalize`) → scan phrases into cues (:mod:`rules_lexicon`) → read the cues
+into the reply's own plan (:mod:`rules_builder`) → fit that answer into the current plan: the reply
+fills the plan's first ``?`` (:func:`dialnav.plan.merge`), after two repairs a person's answer
+needs — "when you get off the elevator …" after a ride is already in the plan drops the ride it
+implies, and an answer about the start that restates known steps ("go straight and take the first
+right" to ``[?, int-R, right, goal-L]``) keeps those steps once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from dialnav.dialogue.protocol import ParseResult, result_for, truncate
+from dialnav.dialogue.rules_builder import build_plan
+from dialnav.dialogue.rules_lexicon import scan
+from dialnav.dialogue.rules_normalize import normalize
+from dialnav.plan import CHANGE_FLOOR, UNKNOWN, Category, Plan, category, merge
+
+__all__ = ["RuleParser", "RuleParserConfig"]
+
+
+@dataclass(frozen=True, slots=True)
+class RuleParserConfig:
+    """Settings of the rule parser."""
+
+    max_tokens: int = 200  # transcript tokens read (SPEC §4); the rest is dropped with a warning
+    destination: str = "the destination"  # named in the follow-up question
+
+
+class RuleParser:
+    """Keyword-and-pattern grammar for route directions; homophone-tolerant, no weights.
+
+    ``RuleParser().parse(Plan.unknown(), "go straight and turn left at the end")`` →
+    ``[forward, end, left, ?]``, category need-last, "What do I do after turning left at the end
+    of the hallway?". About a millisecond per turn (``python -m benchmarks parser``).
+    """
+
+    name = "rule"
+
+    def __init__(self, config: RuleParserConfig | None = None) -> None:
+        self.config = config or RuleParserConfig()
+
+    def read(self, text: str) -> Plan:
+        """The plan ``text`` describes on its own (as a first turn, from ``[?]``)."""
+        return build_plan(scan(normalize(truncate(text, self.config.max_tokens))))
+
+    def parse(self, plan_in: Plan, text: str) -> ParseResult:
+        """The plan after ``text`` is said in reply to ``plan_in``'s follow-up question."""
+        if not isinstance(text, str):
+            text = ""
+        return result_for(fit(plan_in, self.read(text)), self.config.destination)
+
+
+def fit(current: Plan, answer: Plan) -> Plan:
+    """``answer`` (a reply's own plan) fitted into ``current``'s first ``?``."""
+    if current.tokens == (UNKNOWN,) or answer.tokens == (UNKNOWN,) or current.is_complete:
+        return merge(current, answer)
+    answer = _after_ride(current, answer)
+    if category(current) is Category.NEED_FIRST:
+        answer = _without_restated_steps(current, answer)
+    return merge(current, answer)
+
+
+def _after_ride(current: Plan, answer: Plan) -> Plan:
+    """Drop an answer's leading ``[?, change-floor]`` when the hole is already past a ride."""
+    hole = current.first_unknown()
+    tokens = answer.tokens
+    rode = hole is not None and hole > 0 and current.tokens[hole - 1] == CHANGE_FLOOR
+    if rode and tokens[:2] == (UNKNOWN, CHANGE_FLOOR):
+        return Plan(tokens[2:])
+    return answer
+
+
+def _without_restated_steps(current: Plan, answer: Plan) -> Plan:
+    """For an unknown start: cut the answer's steps that repeat the current plan's first steps.
+
+    ``[?, int-R, right, goal-L]`` + ``[forward, int-R, right, goal-L]`` → the answer's start
+    only, so merging does not list ``int-R, right`` twice.
+    """
+    first = current.segments[0]
+    if first.is_unknown or len(answer.segments) > 1:
+        return answer
+    known = answer.tokens[:-1]  # start and steps; the tail is the current plan's business
+    after = current.tokens[1 : len(first.tokens) - 1]  # the current plan's known steps
+    for k in range(min(len(known) - 1, len(after)), 0, -1):
+        if known[-k:] == after[:k] and known[-k] in {"int-L", "int-R", "end", "elbow", "turn-around"}:
+            head = known[:-k]
+            return Plan((*head, UNKNOWN)) if head != (UNKNOWN,) else Plan.unknown()
+    return answer

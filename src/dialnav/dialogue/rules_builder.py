@@ -1,0 +1,270 @@
+"""From route cues to a plan: the rule parser's grammar (SPEC §2 and the labelling conventions).
+
+The cues of one utterance (:func:`rules_lexicon.scan`) are read in order into segments:
+
+- the first movement sets a segment's start: "go straight" → ``forward``, "turn left" →
+  ``left``, "turn around" → ``turn-around``; a turn *at* a place with no earlier movement leaves
+  the start unknown ("turn right at the end" → ``[?, end, right, ?]``); counting ("the second
+  left") or passing implies driving ``forward`` first;
+- a turn is bound to the place it happens at, said before it in the same or an earlier clause
+  ("at the end, turn right") or after it in the same clause ("turn right at the end"); unbound, it
+  takes the next branch on that side (``int-L, left``); ordinals pass branches first;
+- goals: a side named for the destination (``goal-L``/``goal-R``) wins over "ahead"; a route that
+  ends on a turn or an open "go straight" ends in ``?``; "I'm not sure" drops a guessed goal;
+- a ride in an elevator (or up/down stairs) closes the segment, with the elevator as its goal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from dialnav.dialogue.rules_lexicon import Cue, CueKind
+from dialnav.errors import PlanError
+from dialnav.plan import CHANGE_FLOOR, UNKNOWN, Plan
+
+__all__ = ["build_plan"]
+
+_STEPISH = frozenset(
+    {
+        CueKind.TURN,
+        CueKind.BACK,
+        CueKind.PASS,
+        CueKind.ELBOW,
+        CueKind.RIDE,
+        CueKind.OFF_ELEVATOR,
+        CueKind.GOAL,
+        CueKind.ELEVATOR_AT,
+    }
+)
+_INT = {"left": "int-L", "right": "int-R"}
+_GOAL = {"left": "goal-L", "right": "goal-R", "F": "goal-F"}
+
+
+@dataclass
+class _Segment:
+    """One floor's route as it is read: start, steps and the goal evidence since the last step."""
+
+    start: str | None = None
+    steps: list[tuple[str, ...]] = field(default_factory=list)
+    goal: str | None = None  # "left", "right" or "F"
+    goal_strong: bool = False
+    unsure: bool = False
+    elevator: bool = False  # the segment leads to an elevator ("the elevator is on your left")
+    start_clause: int = -1  # clause in which a MOVE set the start
+
+    @property
+    def empty(self) -> bool:
+        return self.start is None and not self.steps and self.goal is None
+
+    def begin(self, start: str) -> None:
+        if self.start is None:
+            self.start = start
+
+    def add(self, *step: str) -> None:
+        self.steps.append(step)
+        self.goal, self.goal_strong, self.unsure = None, False, False
+
+    def branches(self, side: str, passed: int, take: bool) -> None:
+        for _ in range(max(passed, 0)):
+            self.add(_INT[side], "forward")
+        if take:
+            self.add(_INT[side], side)
+
+    def see_goal(self, where: str, strong: bool) -> None:
+        if where == "F" and self.goal in {"left", "right"} and self.goal_strong:
+            return  # "the last room on the right … stop in front of the sink"
+        self.goal, self.goal_strong = where, strong
+
+    def tokens(self, at_elevator: bool) -> tuple[str, ...]:
+        goal = UNKNOWN
+        if self.goal is not None and not (self.unsure and self.goal == "F" and not self.goal_strong):
+            goal = _GOAL[self.goal]
+        elif at_elevator and not self.empty:
+            goal = _GOAL["F"]
+        start = self.start or UNKNOWN
+        if start == UNKNOWN and not self.steps and goal == UNKNOWN:
+            return (UNKNOWN,)
+        return (start, *(t for step in self.steps for t in step), goal)
+
+
+def build_plan(cues: list[Cue]) -> Plan:
+    """The plan the cues of one utterance describe, read from ``[?]``; always a valid plan."""
+    return _Reader(cues).read()
+
+
+class _Reader:
+    """One pass over the cues, keeping the segments read so far."""
+
+    def __init__(self, cues: list[Cue]) -> None:
+        self.cues = cues
+        self.binds = _bind(cues)
+        self.bound = set(self.binds.values())
+        self.done: list[tuple[str, ...]] = []
+        self.seg = _Segment()
+        self.just_rode = False  # a floor change closed the last segment (the new one may be empty)
+        self.clause = 0
+        self.clause_moved = -1  # clause that had a MOVE
+
+    def read(self) -> Plan:
+        skip = False
+        for i, cue in enumerate(self.cues):
+            if cue.kind is CueKind.BOUNDARY:
+                self.clause += 1
+                skip = False
+            elif cue.kind is CueKind.NEGATION:
+                skip = True
+            elif not skip:
+                self._cue(i, cue)
+        if self.seg.elevator:
+            self._ride()
+        self.done.append(self.seg.tokens(at_elevator=False))
+        tokens: list[str] = []
+        for n, seg in enumerate(self.done):
+            tokens.extend(((CHANGE_FLOOR,) if n else ()) + seg)
+        try:
+            return Plan(tuple(tokens))
+        except PlanError:  # pragma: no cover - segments are built valid; kept as a safety net
+            return Plan.unknown()
+
+    def _cue(self, i: int, cue: Cue) -> None:
+        seg, kind = self.seg, cue.kind
+        if kind is CueKind.MOVE:
+            self._move()
+        elif kind is CueKind.TURN:
+            self._turn(i, cue)
+        elif kind is CueKind.BACK:
+            self._back()
+        elif kind is CueKind.PASS:
+            side = cue.side or self._next_turn_side(i)
+            if side is not None:
+                seg.begin("forward")
+                seg.branches(side, cue.n or 1, take=False)
+        elif kind is CueKind.ELBOW:
+            seg.begin("forward")
+            seg.add("elbow", cue.side or "either")
+        elif kind is CueKind.PLACE and i not in self.bound:
+            self._place(cue)
+        elif kind is CueKind.GOAL:
+            seg.see_goal(cue.side or "F", strong=cue.flag != "weak")
+        elif kind is CueKind.UNSURE:
+            seg.unsure = not seg.empty
+        elif kind is CueKind.ELEVATOR_AT:
+            seg.elevator = True
+            if cue.flag == "to":
+                seg.begin("forward")
+                seg.see_goal("F", strong=False)
+        elif kind is CueKind.RIDE or (kind is CueKind.OFF_ELEVATOR and cue.flag == "strong"):
+            if not (self.just_rode and seg.empty):
+                self._ride()
+        elif kind is CueKind.OFF_ELEVATOR and not (self.just_rode and seg.empty):
+            self._move()  # "get out of here" when no elevator was taken
+
+    def _move(self) -> None:
+        if self.seg.start is None:
+            self.seg.start = "forward"
+            self.seg.start_clause = self.clause
+        self.clause_moved = self.clause
+
+    def _ride(self) -> None:
+        self.done.append(self.seg.tokens(at_elevator=True))
+        self.seg = _Segment()
+        self.just_rode = True
+
+    def _back(self) -> None:
+        seg = self.seg
+        if seg.start is None:
+            seg.start = "turn-around"
+        elif seg.steps and seg.steps[-1] == ("turn-around",):
+            return
+        elif not seg.steps and seg.start == "turn-around":
+            return
+        elif not seg.steps and seg.start == "forward" and seg.start_clause == self.clause:
+            seg.start = "turn-around"  # "go back": the MOVE and the turn are one act
+        else:
+            seg.add("turn-around")
+
+    def _turn(self, i: int, cue: Cue) -> None:
+        seg = self.seg
+        place_at = self.binds.get(i)
+        if place_at is not None:
+            place = self.cues[place_at]
+            side = cue.side or place.side
+            what = place.flag.split(":")[0]
+            seg.begin(UNKNOWN)
+            if what in {"elbow", "around"}:
+                seg.add("elbow", side or "either")
+            elif side is None:
+                return
+            elif what == "end":
+                seg.add("end", side)
+            else:
+                seg.branches(side, (cue.n or place.n or 1) - 1, take=True)
+            return
+        if cue.side is None:
+            if self._next_turn_side(i, adjacent=True) is None:
+                seg.begin(UNKNOWN)  # "turn to the next doorway": which way is not said
+            return
+        self._take(cue.side, cue.n, complement=cue.flag == "complement")
+
+    def _take(self, side: str, n: int | None, *, complement: bool) -> None:
+        seg = self.seg
+        moved_now = seg.start_clause == self.clause and not seg.steps
+        if seg.start is None and n is None:
+            seg.start = side
+        elif complement and moved_now and seg.start == "forward":
+            seg.start = side  # "head down the hall to the left"
+        else:
+            seg.begin("forward")
+            seg.branches(side, (n or 1) - 1, take=True)
+
+    def _place(self, cue: Cue) -> None:
+        what, _, to = cue.flag.partition(":")
+        seg = self.seg
+        if what == "around":
+            seg.begin("forward")
+            seg.add("elbow", cue.side or "either")
+        elif what == "int" and cue.side is not None and self.clause_moved == self.clause:
+            self._take(cue.side, None, complement=True)  # "go down the hallway on the right"
+        elif what in {"end", "elbow"} or to:
+            if to:
+                seg.begin("forward")
+            seg.see_goal("F", strong=False)
+
+    def _next_turn_side(self, i: int, *, adjacent: bool = False) -> str | None:
+        """Side of the next turn after cue ``i`` (only the very next cue when ``adjacent``)."""
+        for cue in self.cues[i + 1 :]:
+            if cue.kind is CueKind.TURN and cue.side is not None:
+                return cue.side
+            if adjacent and cue.kind not in {CueKind.BOUNDARY, CueKind.MOVE}:
+                return None
+        return None
+
+
+def _bind(cues: list[Cue]) -> dict[int, int]:
+    """Turn index → index of the place it happens at."""
+    binds: dict[int, int] = {}
+    used: set[int] = set()
+    for i, cue in enumerate(cues):
+        if cue.kind is not CueKind.TURN or cue.flag == "complement":
+            continue
+        found = None
+        for j in range(i + 1, len(cues)):
+            kind = cues[j].kind
+            if kind is CueKind.BOUNDARY or kind in _STEPISH:
+                break
+            if kind is CueKind.PLACE and j not in used:
+                found = j
+                break
+        if found is None:
+            for j in range(i - 1, -1, -1):
+                kind = cues[j].kind
+                if kind in _STEPISH:
+                    break
+                if kind is CueKind.PLACE:
+                    if j not in used:
+                        found = j
+                    break
+        if found is not None:
+            binds[i] = found
+            used.add(found)
+    return binds

@@ -1,0 +1,374 @@
+"""The rule parser's phrase table: normalised words → a sequence of route cues.
+
+Each rule is a regular expression over the canonical words of :mod:`rules_normalize`; all rules are
+compiled into one alternation, tried left to right at each position, earlier rules first, so the
+table order is the priority ("turn around" before "turn", "to the left" before "to the …"). A rule
+names the :class:`CueKind` it yields and may capture ``side`` (left/right) and ``n`` (a count or
+ordinal) in groups named ``<rule>_side`` / ``<rule>_n``.
+"""
+
+from __future__ import annotations
+
+import enum
+import re
+from dataclasses import dataclass
+from typing import Final
+
+
+__all__ = ["Cue", "CueKind", "scan"]
+
+
+class CueKind(enum.Enum):
+    """What a matched phrase says about the route."""
+
+    BOUNDARY = "boundary"  # clause break
+    UNSURE = "unsure"  # "I'm not sure", "I don't know"
+    NEGATION = "negation"  # "don't go into the library": the rest of the clause is ignored
+    IGNORE = "ignore"  # landmarks passed ("past the kitchen on the right")
+    RIDE = "ride"  # take the elevator / stairs: a floor change
+    ELEVATOR_AT = "elevator-at"  # "the elevator is …": the next goal is the elevator's side
+    OFF_ELEVATOR = "off-elevator"  # "when you get off": what follows is on the new floor
+    BACK = "back"  # turn around
+    ELBOW = "elbow"  # the hallway bends (side or either)
+    PLACE = "place"  # an intersection a turn can happen at: end, elbow, int (side, ordinal)
+    PASS = "pass"  # pass n branches (side)
+    TURN = "turn"  # take a direction (side or None, ordinal)
+    GOAL = "goal"  # where the destination is (side, or F)
+    MOVE = "move"  # drive on (go, walk, straight, down the hall)
+
+
+@dataclass(frozen=True, slots=True)
+class Cue:
+    """One matched phrase: its kind and details.
+
+    ``side`` is ``left``/``right``/``None`` (``F`` for a goal ahead); ``n`` a count or ordinal;
+    ``flag`` a rule-specific detail (e.g. ``to`` for a place one drives *to*, ``weak`` for a goal
+    inferred from "through the door", ``verb`` for a turn said with a verb).
+    """
+
+    kind: CueKind
+    side: str | None = None
+    n: int | None = None
+    flag: str = ""
+
+
+_SIDE = r"(?P<{}_side>left|right)"
+_HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
+_BRANCH = (
+    r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch"
+    r"|turnoff|turn off|side hall|side hallway|side corridor)"
+)
+_DOOR = (
+    r"(?:doors?|doorway|room|office|entrance|opening|lab|classroom|suite|one|bathroom|restroom"
+    r"|kitchen|bedroom|closet|space|area|place|destination|conference room|cubicle|desk|bench)"
+)
+_COPULA = (
+    r"(?:its|it is|itll be|it will be|it should be|it would be|it going to be|it is going to be"
+    r"|youll (?:see|find) it|you will (?:see|find) it|youll see|you will see|should be|will be"
+    r"|would be|is|are|thats|which is|there is|theres)"
+)
+_MOVE_VERB = (
+    r"(?:go|goes|going|walk|walking|head|heading|drive|driving|move|moving|continue|continuing"
+    r"|proceed|travel|navigate|roll|pull|come|follow|exit|leave|leaving|exiting|run|keep)"
+)
+_TURN_VERB = r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|head|keep|stay|stick|hug)"
+_ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
+_STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"
+_FLOORISH = r"(?:o\d+|n\d+|top|ground|basement|lobby|next|main|upper|lower|other)"
+
+# (rule name, cue kind, flag, pattern). Order is priority at a given position.
+_RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
+    ("bd", CueKind.BOUNDARY, "", r"\|"),
+    (
+        "un",
+        CueKind.UNSURE,
+        "",
+        r"(?:im|i am) not (?:\w+ )?(?:sure|certain|positive)|not (?:sure|certain)"
+        r"|(?:i )?(?:dont|do not|didnt) (?:\w+ )?(?:know|remember|recall)|no (?:idea|clue)"
+        r"|i (?:forget|forgot)|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
+        r"|(?:never|not) been|beats me|who knows|no (?:\w+ )?idea",
+    ),
+    (
+        "ng",
+        CueKind.NEGATION,
+        "",
+        r"(?:dont|do not|never|shouldnt|should not|avoid|not) (?:\w+ )?(?:go|turn|take|make|enter"
+        r"|walk|head)\b",
+    ),
+    (
+        "lm",
+        CueKind.IGNORE,
+        "",
+        rf"(?:past|by|next to|beside|near|across from|opposite|after|before) (?:the |a |an )?"
+        rf"(?:\w+ )?(?:{_ELEVATOR}|{_STAIRS})",
+    ),
+    (
+        "rd",
+        CueKind.RIDE,
+        "",
+        rf"(?:take|ride|use|get in|get on|get into|hop in|hop on|catch|board|jump in|climb)"
+        rf"(?: the| an| one of the| that| those)? (?:{_ELEVATOR}|{_STAIRS})"
+        rf"(?: (?:up|down))?(?: (?:to )?(?:the )?{_FLOORISH}(?: floor| level)?)?",
+    ),
+    (
+        "rs",
+        CueKind.RIDE,
+        "",
+        rf"(?:(?:go|walk|head|come|run|climb|take it|ride it|take them|take that|it) )?(?:up|down)"
+        rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
+        rf"|(?:up|down)stairs"
+        rf"|(?:(?:go|head|take it|ride it|it|come|ride) )?(?:up|down) (?:to )?(?:the )?"
+        rf"{_FLOORISH}(?: floor| level)?(?! {_HALL})"
+        rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
+        rf"|(?:to|on) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
+        rf"|(?:to|on) (?:floor|level) n\d+|o\d+ floor",
+    ),
+    (
+        "of",
+        CueKind.OFF_ELEVATOR,
+        "strong",
+        rf"(?:(?:once|when|after|as soon as) you )?(?:get|getting|step|stepping|come|coming)"
+        rf" off(?: (?:of )?(?:the )?{_ELEVATOR})?(?: (?:on|at) (?:n\d+|o\d+|the \w+ floor))?"
+        rf"|(?:get|step|come) out of (?:the )?{_ELEVATOR}|(?:exit|leave|leaving|exiting)"
+        rf" (?:the )?{_ELEVATOR}|out of the {_ELEVATOR}",
+    ),
+    ("ow", CueKind.OFF_ELEVATOR, "weak", r"(?:(?:once|when) you )?(?:get|step) out"),
+    (
+        "ea",
+        CueKind.ELEVATOR_AT,
+        "to",
+        rf"(?:to|toward|towards|reach|get to|find) (?:the |an )?{_ELEVATOR}",
+    ),
+    (
+        "eb",
+        CueKind.ELEVATOR_AT,
+        "",
+        rf"(?:theres an? |there is an? |youll see (?:the |an )?|you will see (?:the |an )?)?"
+        rf"(?:the )?{_ELEVATOR}(?: (?:is|are|will be|should be|ll be|re))?"
+        rf"|(?:the )?{_STAIRS} (?:is|are|will be|should be)",
+    ),
+    (
+        "ue",
+        CueKind.ELBOW,
+        "",
+        r"(?P<ue_side>left|right) u turn|u turn (?:to the |to your )?(?P<ue_side2>left|right)"
+        r"|u turn around",
+    ),
+    (
+        "bk",
+        CueKind.BACK,
+        "",
+        r"turn (?:back )?around|turn n180(?: degrees?)?|(?:do|make|pull|take|hang) an? (?:n180|u turn)"
+        r"|u turn|about face|(?:go|head|walk|come|drive|move|turn|go right|come right|head straight)"
+        r" back(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
+        r"|back the way you came|the way you came|behind you|(?:go )?backwards?|reverse"
+        r"|(?:spin|flip|turn yourself) around|opposite direction",
+    ),
+    (
+        "sl",
+        CueKind.MOVE,
+        "straight",
+        r"(?:(?:turn|bear|veer|go|head|angle) )?(?:slight|slightly|a little|a bit|a little bit"
+        r"|a tad)(?: to)?(?: the| your)? (?:left|right)",
+    ),
+    (
+        "ps",
+        CueKind.PASS,
+        "",
+        rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after)"
+        rf"(?: by)? (?:the |a |an |your )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
+        rf"(?:(?P<ps_side>left|right) )?(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches)"
+        rf"(?: (?:on|to) (?:your|the) (?P<ps_side2>left|right)(?: side)?)?",
+    ),
+    (
+        "pl",
+        CueKind.IGNORE,
+        "",
+        r"(?:pass|past|passing|go by|walk by|going by) (?:the |a |an |some )?(?:\w+ ){0,3}?"
+        r"(?:on|to) (?:your|the) (?:left|right)(?: side)?",
+    ),
+    (
+        "eh",
+        CueKind.ELBOW,
+        "",
+        rf"(?:the )?(?:{_HALL}|it|that|this)(?: {_HALL})? (?:kind of |sort of |will |then )?"
+        rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes|bend|curve)(?: around)?"
+        rf"(?: to)?(?: the| your)? (?P<eh_side>left|right)",
+    ),
+    (
+        "ei",
+        CueKind.ELBOW,
+        "",
+        r"(?:as|where) (?:it|the hall|the hallway|the corridor) (?:bends|curves|turns)(?: around)?"
+        r"(?: to)?(?: the| your)? (?P<ei_side>left|right)",
+    ),
+    (
+        "pa",
+        CueKind.PLACE,
+        "around",
+        rf"(?:turn |take )?(?:around|round) (?:the |a |that )?(?:corner|bend|curve)"
+        rf"(?: (?:to|on) (?:the|your) (?P<pa_side>left|right))?"
+        rf"|turn (?:the|that|a) (?:corner|bend)(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
+        rf"|(?:{_HALL}|it) (?:all the way )?around|(?:all the way |the way )around"
+        rf"|(?:as|where) (?:it|the hall|the hallway) (?:bends|curves)",
+    ),
+    (
+        "pc",
+        CueKind.PLACE,
+        "elbow",
+        r"(?:at |to |reach |until )?(?:the |a |your )?(?:o\d+ |next )?(?:corner|bend|curve)",
+    ),
+    (
+        "pe",
+        CueKind.PLACE,
+        "end",
+        rf"(?P<pe_to>to|until|till|reach|reaches|get to|hit|toward|towards|all the way to"
+        rf"|all the way down to|down to|up to)? ?(?:the )?(?:very )?(?:far )?end"
+        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t\b"
+        rf"(?: junction| intersection)?|t (?:junction|intersection)"
+        rf"|(?:where |until |till )?(?:it|the hall|the hallway|the corridor) (?:ends|stops|splits)"
+        rf"|(?:the |a )?fork",
+    ),
+    (
+        "pi",
+        CueKind.PLACE,
+        "int",
+        rf"(?P<pi_to>at|to|reach|get to|hit|until|till|into)? ?(?:the |a |an |your )?"
+        rf"(?:(?:o(?P<pi_n>\d+)|next) )?(?:(?P<pi_side>left|right) )?"
+        rf"(?:intersection|junction|crossing|crossroads|cross hall|four way|n4 way|branch)"
+        rf"(?: (?:on|to) (?:your|the) (?P<pi_side2>left|right))?"
+        rf"|(?P<pi_to2>at|to|reach|get to|hit|until|till|into)? ?(?:the |a |an |your )?"
+        rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
+        rf"{_BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
+        rf"|(?:the |a |an )?{_BRANCH} (?:on|to) (?:your|the) (?P<pi_side6>left|right)(?: side)?",
+    ),
+    (
+        "tv",
+        CueKind.TURN,
+        "verb",
+        rf"{_TURN_VERB}(?: a| an| the| your| to the| to your| on the| off to the| over to the"
+        rf"| back to the| back to your| back)?(?: o(?P<tv_n>\d+)| next| another)?"
+        rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?: turn| hand turn)?"
+        rf"(?: n90 degrees?)?",
+    ),
+    (
+        "to",
+        CueKind.TURN,
+        "",
+        r"(?:the |your |a |an )?(?:o(?P<to_n>\d+)|next|another|immediate)(?: hard| sharp)?"
+        r" (?P<to_side>left|right)(?: turn)?",
+    ),
+    (
+        "ga",
+        CueKind.GOAL,
+        "",
+        rf"{_COPULA}(?: \w+){{0,7}}? (?:on|to) (?:your|the) (?P<ga_side>left|right)(?: side)?",
+    ),
+    (
+        "gc",
+        CueKind.GOAL,
+        "",
+        rf"(?:the |your )?(?P<gc_side>left|right) {_DOOR}",
+    ),
+    (
+        "tc",
+        CueKind.TURN,
+        "complement",
+        rf"(?:to|towards|toward) (?:the|your) (?P<tc_side>left|right)(?! {_DOOR})(?: side)?",
+    ),
+    (
+        "gb",
+        CueKind.GOAL,
+        "",
+        rf"{_DOOR}(?: \w+){{0,3}}? (?:on|to) (?:your|the) (?P<gb_side>left|right)(?: side)?",
+    ),
+    ("gd", CueKind.GOAL, "weak", r"on (?:your|the) (?P<gd_side>left|right)(?: side)?"),
+    (
+        "gf",
+        CueKind.GOAL,
+        "F",
+        rf"{_COPULA}(?: right| just| directly| straight)? (?:in front of you|in front"
+        r"|ahead(?: of you)?|straight ahead|dead ahead|there|at the (?:very )?end(?: of \w+ \w+)?"
+        r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
+        r"|in front of you|dead ahead|directly ahead|straight in front"
+        r"|stop|halt|wait|park|you are there|youll be there|you will be there|youve arrived"
+        r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
+        r"|you made it|youll find it|you will find it|youll see it|you will see it",
+    ),
+    ("tn", CueKind.TURN, "verb", r"take (?:that|it|this|the o(?P<tn_n>\d+))(?: one)?|turn"),
+    ("tb", CueKind.TURN, "", r"(?P<tb_side>left|right)(?: turn)?"),
+    (
+        "gw",
+        CueKind.GOAL,
+        "weak",
+        rf"(?:through|into|in|enter|entering)(?: the| a| an| that| this| those)?(?: \w+)?"
+        rf" {_DOOR}|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
+        rf" (?:the|a|an|that|this)(?: \w+){{1,2}}|all the way(?: down| there)?"
+        rf"|until you (?:reach|get to|see|hit|find|come to|arrive)",
+    ),
+    (
+        "mv",
+        CueKind.MOVE,
+        "",
+        rf"{_MOVE_VERB}|straight|forward|ahead|upwards|onward|down (?:the|this|that) {_HALL}"
+        rf"|down there|down a bit|down it|until|till",
+    ),
+)
+
+_HALL_WORD = re.compile(r"\b(?:hallway|hall|corridor|intersection)\b")
+_SCANNER = re.compile(
+    "|".join(rf"(?<![a-z0-9])(?P<{name}>{pattern})(?![a-z0-9])" for name, _, _, pattern in _RULES)
+)
+_BY_NAME = {name: (kind, flag) for name, kind, flag, _ in _RULES}
+_FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
+    name: {
+        field: tuple(
+            g
+            for g in _SCANNER.groupindex
+            if g.startswith(f"{name}_") and g[len(name) + 1 :].rstrip("0123456789") == field
+        )
+        for field in ("side", "n", "to", "noun")
+    }
+    for name, *_ in _RULES
+}
+
+
+def scan(words: str) -> list[Cue]:
+    """The cues of normalised ``words``, in order of appearance."""
+    cues: list[Cue] = []
+    for m in _SCANNER.finditer(words):
+        name = m.lastgroup
+        if name is None:  # pragma: no cover - every alternative is a named group
+            continue
+        kind, flag = _BY_NAME[name]
+        fields = {
+            field: next((m.group(g) for g in names if m.group(g)), None)
+            for field, names in _FIELDS[name].items()
+        }
+        n = int(fields["n"]) if fields["n"] else None
+        cues.append(_refine(name, kind, flag, fields, n, m.group(name)))
+    return cues
+
+
+def _refine(
+    name: str, kind: CueKind, flag: str, fields: dict[str, str | None], n: int | None, text: str
+) -> Cue:
+    """The cue of one match; some details depend on the matched words rather than on groups."""
+    side = fields["side"]
+    if kind is CueKind.PASS:
+        noun = fields["noun"] or ""
+        if side is None and noun.startswith(("left", "right")):
+            side = "left" if noun.startswith("left") else "right"
+        return Cue(kind, side, n or 1)
+    if kind is CueKind.PLACE:
+        to = fields["to"]
+        if flag == "elbow" and text.startswith(("to ", "reach ", "until ")):
+            to = "to"
+        if flag in {"int", "end", "elbow"} and to and to not in {"at", "into"}:
+            return Cue(kind, side, n, f"{flag}:to")
+        return Cue(kind, side, n, flag)
+    if kind is CueKind.GOAL:
+        if name == "ga" and _HALL_WORD.search(text):
+            return Cue(CueKind.PLACE, side, None, "int")  # "the hallway is on your right"
+        return Cue(kind, side or "F", None, flag if flag == "weak" else "")
+    return Cue(kind, side, n, flag)

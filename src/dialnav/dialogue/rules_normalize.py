@@ -1,0 +1,201 @@
+"""Text normalisation for the rule parser: raw (often speech-recogniser) text → canonical words.
+
+The output is lower-case ASCII words separated by single spaces, with ``|`` marking a clause break
+(punctuation, "and", "then", …). Along the way: tags such as ``<pause .5>`` and fillers go, ASR
+homophones are mapped (write/rite → right, lift → left or elevator, for → four and to/too → two
+before a count), numbers become ``n<digits>`` and ordinals ``o<digits>``, an intensifier "right"
+("right in front of you") is dropped, and self-corrections keep the last word ("left, no sorry,
+right" → "right").
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from typing import Final
+
+__all__ = ["BOUNDARY", "normalize"]
+
+BOUNDARY: Final = "|"
+
+_TAG = re.compile(r"<[^<>]{0,40}>|\[[^\[\]]{0,40}\]")
+_APOSTROPHE = re.compile(r"['’‘`´]")
+_HYPHEN = re.compile(r"(?<=[a-z0-9])[-–—/](?=[a-z0-9])")
+_ORDINAL_DIGITS = re.compile(r"\b(\d+)(?:st|nd|rd|th)\b")
+_DIGITS = re.compile(r"\b(\d+)\b")
+_PUNCT = re.compile(r"[.,;:!?…]+")
+_OTHER = re.compile(r"[^a-z0-9| ]+")
+
+_CARDINALS = {
+    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "twenty": 20, "thirty": 30,
+    "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90,
+    "hundred": 100,
+}  # fmt: skip
+_ORDINALS = {
+    "first": 1, "second": 2, "third": 3, "fourth": 4, "forth": 4, "fifth": 5, "sixth": 6,
+    "seventh": 7, "eighth": 8, "ninth": 9, "tenth": 10,
+}  # fmt: skip
+
+# One-word fixes: ASR homophones, misspellings, split or glued words.
+_WORD_MAP = {
+    "write": "right", "rite": "right", "wright": "right", "writes": "rights", "rights": "rights",
+    "rght": "right", "rigth": "right", "lef": "left", "leaft": "left", "lefft": "left",
+    "strait": "straight", "straigt": "straight", "streight": "straight", "strat": "straight",
+    "threw": "through", "thru": "through", "throught": "through", "forwards": "forward",
+    "elevater": "elevator", "elevaters": "elevators", "elavator": "elevator",
+    "hallways": "hallways", "hallwa": "hallway", "haul": "hall", "corrider": "corridor",
+    "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
+    "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
+    "gotta": "got to", "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your",
+    "youre": "you are", "yourre": "you are", "u": "you", "lifts": "elevators",
+}  # fmt: skip
+_BIGRAM_MAP = {
+    ("hall", "way"): "hallway", ("door", "way"): "doorway", ("dead", "end"): "deadend",
+    ("in", "to"): "into", ("on", "to"): "onto", ("a", "couple"): "n2", ("a", "few"): "n3",
+    ("left", "hand"): "left", ("right", "hand"): "right", ("one", "eighty"): "n180",
+    ("all", "right"): "", ("thats", "right"): "", ("after", "that"): "|", ("after", "which"): "|",
+}  # fmt: skip
+
+# Words that carry no route information.
+_FILLERS = frozenset(
+    "uh uhh um umm uhm uhmm er erm ah ahh hmm hm hmmm mm mhm mmm oh eh okay ok alright yeah yes "
+    "yep yup sure so well please basically just kinda sorta like literally "
+    "probably maybe perhaps hey hi hello robot alrighty cool great".split()
+)
+_FILLER_BIGRAMS = frozenset(
+    {("you", "know"), ("i", "think"), ("i", "guess"), ("i", "believe"), ("kind", "of"),
+     ("sort", "of")}
+)  # fmt: skip
+_BOUNDARY_WORDS = frozenset({"and", "then", "but", "instead", "afterwards", "also", "plus"})
+
+# Nouns a count can precede: "two hallways", "to halls" (ASR), "for doors" (ASR).
+_COUNT_NOUNS = frozenset(
+    "hallways halls doors doorways intersections lefts rights corridors turns openings blocks "
+    "floors flights rooms offices junctions branches hallway hall door floor".split()
+)
+# Words before "right" that make it a direction ("turn right", "your right", "first right").
+_DIRECTION_LEAD = frozenset(
+    "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first "
+    "next another hard sharp quick immediate immediately slight slightly back".split()
+)
+# Words after "right" that make it an intensifier ("right in front", "right at the end").
+_INTENSIFIED = frozenset(
+    "in there here away next beside behind outside inside across by past after before when as "
+    "around at into through on off near ahead opposite up down over".split()
+)
+_CORRECTION_MARKERS = r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that)"  # noqa: E501
+_CORRECTION = re.compile(
+    r"\b(?:(?:go|turn|take a|make a|head|keep|bear|hang a|take your|to the|to your) )?"
+    rf"(?:left|right|straight)(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+ "
+    r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|hang|head) ){0,3}"
+    r"(?:left|right|straight|turn around|around))"
+)
+_NOT_CORRECTION = re.compile(r"\b(left|right)(?: \|)? (?:and )?not (?:to )?(?:the |your )?(?:left|right)\b")
+_SPACES = re.compile(r" +")
+_BOUNDARIES = re.compile(r"(?:\| )+")
+
+
+def normalize(text: str) -> str:
+    """Canonical words of ``text`` (see the module docstring); ``""`` when nothing is left."""
+    s = unicodedata.normalize("NFKC", text).lower()
+    s = s.encode("ascii", "ignore").decode("ascii")  # drops emoji, accents' residue, surrogates
+    s = _TAG.sub(" ", s)
+    s = _APOSTROPHE.sub("", s)
+    s = _HYPHEN.sub(" ", s)
+    s = _ORDINAL_DIGITS.sub(r" o\1 ", s)
+    s = _DIGITS.sub(r" n\1 ", s)
+    s = _PUNCT.sub(" | ", s)
+    s = _OTHER.sub(" ", s)
+    words = _map_words(s.split())
+    s = " ".join(words)
+    s = _NOT_CORRECTION.sub(r"\1", s)
+    s = _CORRECTION.sub("", s)
+    s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
+    return s.strip(" |")
+
+
+def _map_words(raw: list[str]) -> list[str]:
+    words: list[str] = []
+    for w in raw:
+        mapped = _WORD_MAP.get(w, w)
+        words.extend(mapped.split())
+    out: list[str] = []
+    i, n = 0, len(words)
+    while i < n:
+        w = words[i]
+        nxt = words[i + 1] if i + 1 < n else ""
+        pair = _BIGRAM_MAP.get((w, nxt))
+        if pair is not None:
+            if pair:
+                out.append(pair)
+            i += 2
+            continue
+        if (w, nxt) in _FILLER_BIGRAMS:
+            i += 2
+            continue
+        out.extend(_map_one(w, out[-1] if out else "", nxt, words[i + 2] if i + 2 < n else ""))
+        i += 1
+    return _join_numbers(out)
+
+
+def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
+    """The canonical form of word ``w`` given its neighbours (prev is already mapped)."""
+    if w in _FILLERS:
+        return []
+    if w in _BOUNDARY_WORDS:
+        return [BOUNDARY]
+    if w in _CARDINALS:
+        return [f"n{_CARDINALS[w]}"]
+    if w in _ORDINALS:
+        if w == "second" and prev == "a" and nxt not in {"left", "right", "hallway", "door"}:
+            return []  # "wait a second"
+        return [f"o{_ORDINALS[w]}"]
+    if w in {"to", "too"} and (nxt in _COUNT_NOUNS or (prev == "to" and w == "to")):
+        return ["n2"]  # ASR "pass to hallways", "up to to"
+    if w == "too":
+        return []
+    if w == "for" and (nxt in _COUNT_NOUNS or prev in {"to", "floor"}):
+        return ["n4"]
+    if w == "won" and nxt in _COUNT_NOUNS:
+        return ["n1"]
+    if w == "lift":
+        elevator = prev in {"the", "ride", "use", "in", "into", "elevator"} or nxt in {
+            "up", "down", "to", "lobby", "is", "are", "doors",
+        }  # fmt: skip
+        return ["elevator" if elevator else "left"]
+    if w == "right":
+        return _right(prev, nxt, after)
+    if w == "hand" and prev in {"left", "right"}:
+        return []
+    return [w]
+
+
+def _right(prev: str, nxt: str, after: str) -> list[str]:
+    if prev in _DIRECTION_LEAD:
+        return ["right"]
+    if nxt in _INTENSIFIED and not (nxt in {"at", "after", "past", "on"} and after in {"the"}):
+        return []  # "right in front of you", "right there"
+    if nxt in {"at", "after", "past", "on"} and prev in {"is", "its", "be", "it", "thats"}:
+        return []  # "it's right at the end"
+    if prev in {"thats", "is"} and nxt in {BOUNDARY, ""}:
+        return []  # "that's right"
+    return ["right"]
+
+
+def _join_numbers(words: list[str]) -> list[str]:
+    """Join spelled-out compounds: "n1 n80" (one eighty) → n180, "n20 n1" → n21."""
+    out: list[str] = []
+    for w in words:
+        if out and w.startswith("n") and out[-1].startswith("n") and w[1:].isdigit():
+            a, b = out[-1][1:], w[1:]
+            if a.isdigit():
+                x, y = int(a), int(b)
+                if x == 1 and y in {80, 90}:
+                    out[-1] = f"n{100 + y}"
+                    continue
+                if x >= 20 and x % 10 == 0 and y < 10:
+                    out[-1] = f"n{x + y}"
+                    continue
+        out.append(w)
+    return out
