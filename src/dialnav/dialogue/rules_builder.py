@@ -64,6 +64,15 @@ class _Segment:
         self.steps.append(step)
         self.goal, self.goal_strong, self.unsure = None, False, False
 
+    def passed(self, side: str) -> int:
+        """Branches on ``side`` passed since the last other step ("skip the first right")."""
+        count = 0
+        for step in reversed(self.steps):
+            if step != (_INT[side], "forward"):
+                break
+            count += 1
+        return count
+
     def branches(self, side: str, passed: int, take: bool) -> None:
         for _ in range(max(passed, 0)):
             self.add(_INT[side], "forward")
@@ -145,6 +154,8 @@ class _Reader:
         elif kind is CueKind.PLACE and i not in self.bound:
             self._place(cue)
         elif kind is CueKind.GOAL:
+            if cue.flag == "weak" and cue.side == "F":
+                seg.begin("forward")  # "through the door", "until you reach …": driving on
             seg.see_goal(cue.side or "F", strong=cue.flag != "weak")
         elif kind is CueKind.UNSURE:
             seg.unsure = not seg.empty
@@ -198,13 +209,23 @@ class _Reader:
             elif what == "end":
                 seg.add("end", side)
             else:
-                seg.branches(side, (cue.n or place.n or 1) - 1, take=True)
+                seg.branches(side, self._to_pass(side, cue.n or place.n), take=True)
             return
-        if cue.side is None:
-            if self._next_turn_side(i, adjacent=True) is None:
+        side = cue.side
+        if side is None:
+            if self._next_turn_side(i, adjacent=True) is not None:
+                return  # "turn … turn left": a restart
+            side = self._last_pass_side(i)  # "pass the first left and take the next one"
+            if side is None:
                 seg.begin(UNKNOWN)  # "turn to the next doorway": which way is not said
-            return
-        self._take(cue.side, cue.n, complement=cue.flag == "complement")
+                return
+        self._take(side, cue.n, complement=cue.flag == "complement")
+
+    def _to_pass(self, side: str, ordinal: int | None) -> int:
+        """Branches to pass before taking the ``ordinal``-th one (some may be passed already)."""
+        if ordinal is None:
+            return 0
+        return max(ordinal - 1 - self.seg.passed(side), 0)
 
     def _take(self, side: str, n: int | None, *, complement: bool) -> None:
         seg = self.seg
@@ -215,11 +236,13 @@ class _Reader:
             seg.start = side  # "head down the hall to the left"
         else:
             seg.begin("forward")
-            seg.branches(side, (n or 1) - 1, take=True)
+            seg.branches(side, self._to_pass(side, n), take=True)
 
     def _place(self, cue: Cue) -> None:
         what, _, to = cue.flag.partition(":")
         seg = self.seg
+        if what == "landmark":
+            return  # "at the water cooler" with no turn there says nothing
         if what == "around":
             seg.begin("forward")
             seg.add("elbow", cue.side or "either")
@@ -229,6 +252,14 @@ class _Reader:
             if to:
                 seg.begin("forward")
             seg.see_goal("F", strong=False)
+
+    def _last_pass_side(self, i: int) -> str | None:
+        for cue in reversed(self.cues[:i]):
+            if cue.kind is CueKind.PASS and cue.side is not None:
+                return cue.side
+            if cue.kind in _STEPISH:
+                return None
+        return None
 
     def _next_turn_side(self, i: int, *, adjacent: bool = False) -> str | None:
         """Side of the next turn after cue ``i`` (only the very next cue when ``adjacent``)."""
@@ -250,7 +281,7 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
         found = None
         for j in range(i + 1, len(cues)):
             kind = cues[j].kind
-            if kind is CueKind.BOUNDARY or kind in _STEPISH:
+            if kind is CueKind.BOUNDARY or kind is CueKind.MOVE or kind in _STEPISH:
                 break
             if kind is CueKind.PLACE and j not in used:
                 found = j

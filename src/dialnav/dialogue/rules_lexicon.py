@@ -69,7 +69,8 @@ _COPULA = (
 )
 _MOVE_VERB = (
     r"(?:go|goes|going|walk|walking|head|heading|drive|driving|move|moving|continue|continuing"
-    r"|proceed|travel|navigate|roll|pull|come|follow|exit|leave|leaving|exiting|run|keep)"
+    r"|proceed|travel|navigate|roll|pull|come|follow|exit|leave|leaving|exiting|run|keep|cross"
+    r"|pass|enter)"
 )
 _TURN_VERB = r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|head|keep|stay|stick|hug)"
 _ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
@@ -84,9 +85,10 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.UNSURE,
         "",
         r"(?:im|i am) not (?:\w+ )?(?:sure|certain|positive)|not (?:sure|certain)"
-        r"|(?:i )?(?:dont|do not|didnt) (?:\w+ )?(?:know|remember|recall)|no (?:idea|clue)"
+        r"|(?:i )?(?:dont|do not|didnt) (?:\w+ )?(?:know|remember|recall)"
+        r"(?: where (?:the |it )?(?:\w+ )?(?:is|are))?|no (?:idea|clue)"
         r"|i (?:forget|forgot)|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
-        r"|(?:never|not) been|beats me|who knows|no (?:\w+ )?idea",
+        r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?|beats me|who knows|no (?:\w+ )?idea",
     ),
     (
         "ng",
@@ -118,7 +120,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
         rf"|(?:up|down)stairs"
         rf"|(?:(?:go|head|take it|ride it|it|come|ride) )?(?:up|down) (?:to )?(?:the )?"
-        rf"{_FLOORISH}(?: floor| level)?(?! {_HALL})"
+        rf"(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
+        rf"|(?:up|down) (?:to )?(?:the )?{_FLOORISH} (?:floor|level)"
         rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
         rf"|(?:to|on) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
         rf"|(?:to|on) (?:floor|level) n\d+|o\d+ floor",
@@ -182,7 +185,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
     ),
     (
         "pl",
-        CueKind.IGNORE,
+        CueKind.MOVE,
         "",
         r"(?:pass|past|passing|go by|walk by|going by) (?:the |a |an |some )?(?:\w+ ){0,3}?"
         r"(?:on|to) (?:your|the) (?:left|right)(?: side)?",
@@ -209,7 +212,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:turn |take )?(?:around|round) (?:the |a |that )?(?:corner|bend|curve)"
         rf"(?: (?:to|on) (?:the|your) (?P<pa_side>left|right))?"
         rf"|turn (?:the|that|a) (?:corner|bend)(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
-        rf"|(?:{_HALL}|it) (?:all the way )?around|(?:all the way |the way )around"
+        rf"|(?:{_HALL}|it) (?:all the way )?around(?! (?:the |a )?(?:corner|bend|curve))"
+        rf"|(?:all the way |the way )around(?! (?:the |a )?(?:corner|bend|curve))"
         rf"|(?:as|where) (?:it|the hall|the hallway) (?:bends|curves)",
     ),
     (
@@ -222,7 +226,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pe",
         CueKind.PLACE,
         "end",
-        rf"(?P<pe_to>to|until|till|reach|reaches|get to|hit|toward|towards|all the way to"
+        rf"(?P<pe_to>at|to|until|till|reach|reaches|get to|hit|toward|towards|all the way to"
         rf"|all the way down to|down to|up to)? ?(?:the )?(?:very )?(?:far )?end"
         rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t\b"
         rf"(?: junction| intersection)?|t (?:junction|intersection)"
@@ -241,6 +245,13 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
         rf"{_BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
         rf"|(?:the |a |an )?{_BRANCH} (?:on|to) (?:your|the) (?P<pi_side6>left|right)(?: side)?",
+    ),
+    (
+        "lp",
+        CueKind.PLACE,
+        "landmark",
+        r"(?:at|after|when you (?:reach|get to|see|come to)|once you (?:reach|pass|see|get to))"
+        r" (?:the|a|an|that|this) (?!end|corner)(?:\w+ ){0,2}?\w+",
     ),
     (
         "tv",
@@ -262,13 +273,13 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ga",
         CueKind.GOAL,
         "",
-        rf"{_COPULA}(?: \w+){{0,7}}? (?:on|to) (?:your|the) (?P<ga_side>left|right)(?: side)?",
+        rf"{_COPULA}(?: \w+){{0,7}}? (?:on|to) (?:your |the )?(?:far |very )?(?P<ga_side>left|right)(?: side)?",
     ),
     (
         "gc",
         CueKind.GOAL,
         "",
-        rf"(?:the |your )?(?P<gc_side>left|right) {_DOOR}",
+        rf"(?:(?:to|towards|toward|into|through) )?(?:the |your )?(?P<gc_side>left|right) {_DOOR}",
     ),
     (
         "tc",
@@ -280,14 +291,14 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gb",
         CueKind.GOAL,
         "",
-        rf"{_DOOR}(?: \w+){{0,3}}? (?:on|to) (?:your|the) (?P<gb_side>left|right)(?: side)?",
+        rf"{_DOOR}(?: \w+){{0,3}}? (?:on|to) (?:your |the )?(?:far |very )?(?P<gb_side>left|right)(?: side)?",
     ),
-    ("gd", CueKind.GOAL, "weak", r"on (?:your|the) (?P<gd_side>left|right)(?: side)?"),
+    ("gd", CueKind.GOAL, "weak", r"on (?:your |the )?(?:far |very )?(?P<gd_side>left|right)(?: side)?"),
     (
         "gf",
         CueKind.GOAL,
         "F",
-        rf"{_COPULA}(?: right| just| directly| straight)? (?:in front of you|in front"
+        rf"{_COPULA}(?: \w+){{0,3}}?(?: right| just| directly| straight)? (?:in front of you|in front"
         r"|ahead(?: of you)?|straight ahead|dead ahead|there|at the (?:very )?end(?: of \w+ \w+)?"
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
         r"|in front of you|dead ahead|directly ahead|straight in front"
@@ -295,7 +306,12 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
         r"|you made it|youll find it|you will find it|youll see it|you will see it",
     ),
-    ("tn", CueKind.TURN, "verb", r"take (?:that|it|this|the o(?P<tn_n>\d+))(?: one)?|turn"),
+    (
+        "tn",
+        CueKind.TURN,
+        "verb",
+        r"take (?:that|it|this|the next|the o(?P<tn_n>\d+))(?: one| n1)?|turn",
+    ),
     ("tb", CueKind.TURN, "", r"(?P<tb_side>left|right)(?: turn)?"),
     (
         "gw",
@@ -303,7 +319,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "weak",
         rf"(?:through|into|in|enter|entering)(?: the| a| an| that| this| those)?(?: \w+)?"
         rf" {_DOOR}|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
-        rf" (?:the|a|an|that|this)(?: \w+){{1,2}}|all the way(?: down| there)?"
+        rf" (?:the|a|an|that|this) (?!left|right)\w+(?! (?:\w+ )?(?:on|to) (?:your |the )?(?:left|right))"
+        rf"|all the way(?: there)?"
         rf"|until you (?:reach|get to|see|hit|find|come to|arrive)",
     ),
     (
@@ -315,6 +332,9 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
     ),
 )
 
+_NEXT = re.compile(r"\b(?:next|another)\b")
+_ORDINAL = re.compile(r"\bo(\d+)\b")
+_IT = re.compile(r"(?:its|it|itll|youll see it|you will see it)\b")
 _HALL_WORD = re.compile(r"\b(?:hallway|hall|corridor|intersection)\b")
 _SCANNER = re.compile(
     "|".join(rf"(?<![a-z0-9])(?P<{name}>{pattern})(?![a-z0-9])" for name, _, _, pattern in _RULES)
@@ -362,13 +382,18 @@ def _refine(
         return Cue(kind, side, n or 1)
     if kind is CueKind.PLACE:
         to = fields["to"]
+        if flag == "landmark":
+            ordinal = _ORDINAL.search(text)
+            n = int(ordinal.group(1)) if ordinal else None
         if flag == "elbow" and text.startswith(("to ", "reach ", "until ")):
             to = "to"
         if flag in {"int", "end", "elbow"} and to and to not in {"at", "into"}:
             return Cue(kind, side, n, f"{flag}:to")
         return Cue(kind, side, n, flag)
     if kind is CueKind.GOAL:
-        if name == "ga" and _HALL_WORD.search(text):
+        if name == "ga" and _HALL_WORD.search(text) and not _IT.match(text):
             return Cue(CueKind.PLACE, side, None, "int")  # "the hallway is on your right"
         return Cue(kind, side or "F", None, flag if flag == "weak" else "")
+    if kind is CueKind.TURN and n is None and _NEXT.search(text):
+        n = 1  # "take the next left": the first branch from here, so drive on to it
     return Cue(kind, side, n, flag)

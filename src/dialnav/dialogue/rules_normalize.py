@@ -48,7 +48,7 @@ _WORD_MAP = {
     "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
     "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
     "gotta": "got to", "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your",
-    "youre": "you are", "yourre": "you are", "u": "you", "lifts": "elevators",
+    "youre": "you are", "yourre": "you are", "lifts": "elevators",
 }  # fmt: skip
 _BIGRAM_MAP = {
     ("hall", "way"): "hallway", ("door", "way"): "doorway", ("dead", "end"): "deadend",
@@ -92,6 +92,13 @@ _CORRECTION = re.compile(
     r"(?:left|right|straight|turn around|around))"
 )
 _NOT_CORRECTION = re.compile(r"\b(left|right)(?: \|)? (?:and )?not (?:to )?(?:the |your )?(?:left|right)\b")
+# "you're going to take …", "you want to turn …": the intention wrapper says nothing.
+_WRAPPER = re.compile(
+    r"\b(?:(?:you|we) (?:are |will |would )?|i would |id )?(?:going to|want to|need to|have to|got to"
+    r"|will want to|will need to|should|can|could|might|may|must)"
+    r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
+    r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive)\b)"
+)
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
 
@@ -108,7 +115,7 @@ def normalize(text: str) -> str:
     s = _PUNCT.sub(" | ", s)
     s = _OTHER.sub(" ", s)
     words = _map_words(s.split())
-    s = " ".join(words)
+    s = _WRAPPER.sub("", " ".join(words))
     s = _NOT_CORRECTION.sub(r"\1", s)
     s = _CORRECTION.sub("", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
@@ -145,6 +152,8 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return []
     if w in _BOUNDARY_WORDS:
         return [BOUNDARY]
+    if w == "one" and (prev in {"the", "this", "that", "next", "last", "first"} or prev[1:].isdigit()):
+        return ["one"]  # "the next one", "the third one": a pronoun, not a count
     if w in _CARDINALS:
         return [f"n{_CARDINALS[w]}"]
     if w in _ORDINALS:
