@@ -1,6 +1,6 @@
-"""Dialogue (SPEC §4): parsers turn a reply into an updated plan; the manager asks until it knows."""
+"""Dialogue (SPEC §4): a parser turns each reply into an updated plan; the manager asks on."""
 
-from dialnav.dialogue.protocol import MAX_INPUT_TOKENS, ParseResult, Parser, result_for, truncate
+from dialnav.dialogue.protocol import MAX_INPUT_TOKENS, Parser, ParseResult, result_for, truncate
 from dialnav.dialogue.rules import RuleParser, RuleParserConfig
 
 __all__ = [

@@ -1,4 +1,4 @@
-"""The ``Parser`` contract (SPEC §4): (current plan, transcript) → updated plan + follow-up question.
+"""The ``Parser`` contract (SPEC §4): (current plan, transcript) → updated plan and follow-up.
 
 Every parser (the rule baseline, the learned one) sits behind this protocol, so the dialogue
 manager, the CLI and the evaluations drive them all the same way.
@@ -69,9 +69,7 @@ class Parser(Protocol):
 
 def truncate(text: str, max_tokens: int = MAX_INPUT_TOKENS) -> str:
     """``text`` cut after its first ``max_tokens`` whitespace-separated tokens (warns if cut)."""
-    count = 0
-    for match in _TOKEN.finditer(text):
-        count += 1
+    for count, match in enumerate(_TOKEN.finditer(text), 1):
         if count > max_tokens:
             log.warning(
                 "transcript is longer than %d tokens; only the first %d are read",

@@ -85,7 +85,13 @@ def _without_restated_steps(current: Plan, answer: Plan) -> Plan:
     known = answer.tokens[:-1]  # start and steps; the tail is the current plan's business
     after = current.tokens[1 : len(first.tokens) - 1]  # the current plan's known steps
     for k in range(min(len(known) - 1, len(after)), 0, -1):
-        if known[-k:] == after[:k] and known[-k] in {"int-L", "int-R", "end", "elbow", "turn-around"}:
+        if known[-k:] == after[:k] and known[-k] in {
+            "int-L",
+            "int-R",
+            "end",
+            "elbow",
+            "turn-around",
+        }:
             head = known[:-k]
             return Plan((*head, UNKNOWN)) if head != (UNKNOWN,) else Plan.unknown()
     return answer

@@ -86,7 +86,9 @@ class _Segment:
 
     def tokens(self, at_elevator: bool) -> tuple[str, ...]:
         goal = UNKNOWN
-        if self.goal is not None and not (self.unsure and self.goal == "F" and not self.goal_strong):
+        if self.goal is not None and not (
+            self.unsure and self.goal == "F" and not self.goal_strong
+        ):
             goal = _GOAL[self.goal]
         elif at_elevator and not self.empty:
             goal = _GOAL["F"]
@@ -185,10 +187,8 @@ class _Reader:
         seg = self.seg
         if seg.start is None:
             seg.start = "turn-around"
-        elif seg.steps and seg.steps[-1] == ("turn-around",):
-            return
-        elif not seg.steps and seg.start == "turn-around":
-            return
+        elif (seg.steps[-1:] or [(seg.start,)])[-1] == ("turn-around",):
+            return  # said twice
         elif not seg.steps and seg.start == "forward" and seg.start_clause == self.clause:
             seg.start = "turn-around"  # "go back": the MOVE and the turn are one act
         else:
@@ -219,6 +219,8 @@ class _Reader:
             if side is None:
                 seg.begin(UNKNOWN)  # "turn to the next doorway": which way is not said
                 return
+        if cue.flag == "complement" and self.clause_moved != self.clause:
+            return  # "a fireplace towards your right": no movement, so no turn
         self._take(side, cue.n, complement=cue.flag == "complement")
 
     def _to_pass(self, side: str, ordinal: int | None) -> int:

@@ -14,7 +14,6 @@ import re
 from dataclasses import dataclass
 from typing import Final
 
-
 __all__ = ["Cue", "CueKind", "scan"]
 
 
@@ -52,7 +51,8 @@ class Cue:
     flag: str = ""
 
 
-_SIDE = r"(?P<{}_side>left|right)"
+# "on your left", "to the far right": the side of a door, a goal or a branch.
+_ON_SIDE = r"(?:on|to) (?:your |the )?(?:far |very )?"
 _HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
 _BRANCH = (
     r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch"
@@ -88,7 +88,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|(?:i )?(?:dont|do not|didnt) (?:\w+ )?(?:know|remember|recall)"
         r"(?: where (?:the |it )?(?:\w+ )?(?:is|are))?|no (?:idea|clue)"
         r"|i (?:forget|forgot)|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
-        r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?|beats me|who knows|no (?:\w+ )?idea",
+        r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
+        r"|beats me|who knows|no (?:\w+ )?idea",
     ),
     (
         "ng",
@@ -161,9 +162,10 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "bk",
         CueKind.BACK,
         "",
-        r"turn (?:back )?around|turn n180(?: degrees?)?|(?:do|make|pull|take|hang) an? (?:n180|u turn)"
-        r"|u turn|about face|(?:go|head|walk|come|drive|move|turn|go right|come right|head straight)"
-        r" back(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
+        r"turn (?:back )?around|turn n180(?: degrees?)?"
+        r"|(?:do|make|pull|take|hang) an? (?:n180|u turn(?! around))|u turn(?! around)|about face"
+        r"|(?:go|head|walk|come|drive|move|turn|go right|come right|head straight) back"
+        r"(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
         r"|back the way you came|the way you came|behind you|(?:go )?backwards?|reverse"
         r"|(?:spin|flip|turn yourself) around|opposite direction",
     ),
@@ -211,7 +213,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "around",
         rf"(?:turn |take )?(?:around|round) (?:the |a |that )?(?:corner|bend|curve)"
         rf"(?: (?:to|on) (?:the|your) (?P<pa_side>left|right))?"
-        rf"|turn (?:the|that|a) (?:corner|bend)(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
+        rf"|turn (?:the|that|a) (?:corner|bend)"
+        rf"(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
         rf"|(?:{_HALL}|it) (?:all the way )?around(?! (?:the |a )?(?:corner|bend|curve))"
         rf"|(?:all the way |the way )around(?! (?:the |a )?(?:corner|bend|curve))"
         rf"|(?:as|where) (?:it|the hall|the hallway) (?:bends|curves)",
@@ -259,7 +262,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "verb",
         rf"{_TURN_VERB}(?: a| an| the| your| to the| to your| on the| off to the| over to the"
         rf"| back to the| back to your| back)?(?: o(?P<tv_n>\d+)| next| another)?"
-        rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?: turn| hand turn)?"
+        rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?! u turn)"
+        rf"(?: turn| hand turn)?"
         rf"(?: n90 degrees?)?",
     ),
     (
@@ -273,7 +277,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ga",
         CueKind.GOAL,
         "",
-        rf"{_COPULA}(?: \w+){{0,7}}? (?:on|to) (?:your |the )?(?:far |very )?(?P<ga_side>left|right)(?: side)?",
+        rf"{_COPULA}(?: \w+){{0,7}}? {_ON_SIDE}(?P<ga_side>left|right)(?: side)?",
     ),
     (
         "gc",
@@ -291,14 +295,20 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gb",
         CueKind.GOAL,
         "",
-        rf"{_DOOR}(?: \w+){{0,3}}? (?:on|to) (?:your |the )?(?:far |very )?(?P<gb_side>left|right)(?: side)?",
+        rf"{_DOOR}(?: \w+){{0,3}}? {_ON_SIDE}(?P<gb_side>left|right)(?: side)?",
     ),
-    ("gd", CueKind.GOAL, "weak", r"on (?:your |the )?(?:far |very )?(?P<gd_side>left|right)(?: side)?"),
+    (
+        "gd",
+        CueKind.GOAL,
+        "weak",
+        r"on (?:your |the )?(?:far |very )?(?P<gd_side>left|right)(?! wall| side of)(?: side)?",
+    ),
     (
         "gf",
         CueKind.GOAL,
         "F",
-        rf"{_COPULA}(?: \w+){{0,3}}?(?: right| just| directly| straight)? (?:in front of you|in front"
+        rf"{_COPULA}(?: \w+){{0,3}}?(?: right| just| directly| straight)?"
+        r" (?:in front of you|in front"
         r"|ahead(?: of you)?|straight ahead|dead ahead|there|at the (?:very )?end(?: of \w+ \w+)?"
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
         r"|in front of you|dead ahead|directly ahead|straight in front"
@@ -318,8 +328,9 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.GOAL,
         "weak",
         rf"(?:through|into|in|enter|entering)(?: the| a| an| that| this| those)?(?: \w+)?"
-        rf" {_DOOR}|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
-        rf" (?:the|a|an|that|this) (?!left|right)\w+(?! (?:\w+ )?(?:on|to) (?:your |the )?(?:left|right))"
+        rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
+        rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
+        rf" (?:the|a|an|that|this) (?!left|right)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
         rf"|all the way(?: there)?"
         rf"|until you (?:reach|get to|see|hit|find|come to|arrive)",
     ),
@@ -360,21 +371,19 @@ def scan(words: str) -> list[Cue]:
         name = m.lastgroup
         if name is None:  # pragma: no cover - every alternative is a named group
             continue
-        kind, flag = _BY_NAME[name]
-        fields = {
-            field: next((m.group(g) for g in names if m.group(g)), None)
-            for field, names in _FIELDS[name].items()
-        }
-        n = int(fields["n"]) if fields["n"] else None
-        cues.append(_refine(name, kind, flag, fields, n, m.group(name)))
+        cues.append(_cue(name, m))
     return cues
 
 
-def _refine(
-    name: str, kind: CueKind, flag: str, fields: dict[str, str | None], n: int | None, text: str
-) -> Cue:
+def _cue(name: str, m: re.Match[str]) -> Cue:
     """The cue of one match; some details depend on the matched words rather than on groups."""
-    side = fields["side"]
+    kind, flag = _BY_NAME[name]
+    fields = {
+        field: next((m.group(g) for g in names if m.group(g)), None)
+        for field, names in _FIELDS[name].items()
+    }
+    n = int(fields["n"]) if fields["n"] else None
+    side, text = fields["side"], m.group(name)
     if kind is CueKind.PASS:
         noun = fields["noun"] or ""
         if side is None and noun.startswith(("left", "right")):

@@ -26,6 +26,11 @@ _DIGITS = re.compile(r"\b(\d+)\b")
 _PUNCT = re.compile(r"[.,;:!?…]+")
 _OTHER = re.compile(r"[^a-z0-9| ]+")
 
+
+def _wordset(words: str) -> frozenset[str]:
+    return frozenset(words.split())
+
+
 _CARDINALS = {
     "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
     "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "twenty": 20, "thirty": 30,
@@ -58,10 +63,10 @@ _BIGRAM_MAP = {
 }  # fmt: skip
 
 # Words that carry no route information.
-_FILLERS = frozenset(
+_FILLERS = _wordset(
     "uh uhh um umm uhm uhmm er erm ah ahh hmm hm hmmm mm mhm mmm oh eh okay ok alright yeah yes "
     "yep yup sure so well please basically just kinda sorta like literally "
-    "probably maybe perhaps hey hi hello robot alrighty cool great".split()
+    "probably maybe perhaps hey hi hello robot alrighty cool great"
 )
 _FILLER_BIGRAMS = frozenset(
     {("you", "know"), ("i", "think"), ("i", "guess"), ("i", "believe"), ("kind", "of"),
@@ -70,32 +75,37 @@ _FILLER_BIGRAMS = frozenset(
 _BOUNDARY_WORDS = frozenset({"and", "then", "but", "instead", "afterwards", "also", "plus"})
 
 # Nouns a count can precede: "two hallways", "to halls" (ASR), "for doors" (ASR).
-_COUNT_NOUNS = frozenset(
+_COUNT_NOUNS = _wordset(
     "hallways halls doors doorways intersections lefts rights corridors turns openings blocks "
-    "floors flights rooms offices junctions branches hallway hall door floor".split()
+    "floors flights rooms offices junctions branches hallway hall door floor"
 )
 # Words before "right" that make it a direction ("turn right", "your right", "first right").
-_DIRECTION_LEAD = frozenset(
+_DIRECTION_LEAD = _wordset(
     "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first "
-    "next another hard sharp quick immediate immediately slight slightly back".split()
+    "next another hard sharp quick immediate immediately slight slightly back"
 )
 # Words after "right" that make it an intensifier ("right in front", "right at the end").
-_INTENSIFIED = frozenset(
+_INTENSIFIED = _wordset(
     "in there here away next beside behind outside inside across by past after before when as "
-    "around at into through on off near ahead opposite up down over".split()
+    "around at into through on off near ahead opposite up down over"
 )
-_CORRECTION_MARKERS = r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that)"  # noqa: E501
+_CORRECTION_MARKERS = (
+    r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that)"
+)
 _CORRECTION = re.compile(
     r"\b(?:(?:go|turn|take a|make a|head|keep|bear|hang a|take your|to the|to your) )?"
     rf"(?:left|right|straight)(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+ "
     r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|hang|head) ){0,3}"
     r"(?:left|right|straight|turn around|around))"
 )
-_NOT_CORRECTION = re.compile(r"\b(left|right)(?: \|)? (?:and )?not (?:to )?(?:the |your )?(?:left|right)\b")
+_NOT_CORRECTION = re.compile(
+    r"\b(left|right)(?: \|)? (?:and )?not (?:to )?(?:the |your )?(?:left|right)\b"
+)
 # "you're going to take …", "you want to turn …": the intention wrapper says nothing.
 _WRAPPER = re.compile(
-    r"\b(?:(?:you|we) (?:are |will |would )?|i would |id )?(?:going to|want to|need to|have to|got to"
-    r"|will want to|will need to|should|can|could|might|may|must)"
+    r"\b(?:(?:you|we) (?:are |will |would )?|i would |id )?"
+    r"(?:going to|want to|need to|have to|got to|will want to|will need to|should|can|could"
+    r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
     r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive)\b)"
 )
@@ -152,7 +162,9 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return []
     if w in _BOUNDARY_WORDS:
         return [BOUNDARY]
-    if w == "one" and (prev in {"the", "this", "that", "next", "last", "first"} or prev[1:].isdigit()):
+    if w == "one" and (
+        prev in {"the", "this", "that", "next", "last", "first"} or prev[1:].isdigit()
+    ):
         return ["one"]  # "the next one", "the third one": a pronoun, not a count
     if w in _CARDINALS:
         return [f"n{_CARDINALS[w]}"]
