@@ -1,0 +1,31 @@
+"""The one registry of parsers: ``--parser NAME`` everywhere looks names up here."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from dialnav.dialogue.protocol import Parser
+from dialnav.dialogue.rules import RuleParser
+from dialnav.errors import ConfigError
+
+__all__ = ["PARSERS", "make_parser", "register_parser"]
+
+# name → factory; a factory may raise MissingExtraError / ModelError when its model is absent.
+PARSERS: dict[str, Callable[[], Parser]] = {"rule": RuleParser}
+
+
+def register_parser(name: str, factory: Callable[[], Parser]) -> None:
+    """Add a parser under ``name`` (once)."""
+    if name in PARSERS:
+        raise ConfigError(f"a parser named {name!r} is already registered")
+    PARSERS[name] = factory
+
+
+def make_parser(name: str) -> Parser:
+    """A new parser of kind ``name``; unknown names raise :class:`ConfigError` listing the known."""
+    try:
+        factory = PARSERS[name]
+    except KeyError:
+        known = ", ".join(sorted(PARSERS))
+        raise ConfigError(f"unknown parser {name!r}; known parsers: {known}") from None
+    return factory()
