@@ -1,4 +1,4 @@
-"""``dialnav talk`` (a text dialogue on the terminal) and ``dialnav parse`` (one turn, or a batch)."""
+"""``dialnav talk`` (a text dialogue on the terminal) and ``dialnav parse`` (a turn or a batch)."""
 
 from __future__ import annotations
 
