@@ -171,14 +171,16 @@ def exterior_mask(data: Int8Array, resolution: float, gap_m: float = 1.0) -> npt
     than ``gap_m`` (so doorways and broken wall segments do not let the outside in)."""
     ndimage = require("scipy.ndimage", "sim")
     free = data == 0
-    if not free.any():
-        return np.zeros_like(free)
+    if not (free[0].any() or free[-1].any() or free[:, 0].any() or free[:, -1].any()):
+        return np.zeros_like(free)  # nothing free on the border: nothing free is outside
     r = max(1, round(gap_m / 2 / resolution))
-    core = ndimage.distance_transform_edt(np.pad(free, 1, constant_values=True))[1:-1, 1:-1] > r
+    size = 2 * r + 1  # square windows: separable, so cheap on big maps
+    padded = np.pad(free, r + 1, constant_values=True)  # beyond the image counts as outside
+    core = ndimage.minimum_filter(padded.view(np.uint8), size=size)[r + 1 : -r - 1, r + 1 : -r - 1]
     labels, _ = ndimage.label(core)
     border = np.unique(np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]]))
-    reached = np.isin(labels, border[border > 0])
-    grown = ndimage.distance_transform_edt(~reached) <= r + 1
+    reached = np.isin(labels, border[border > 0]).view(np.uint8)
+    grown = ndimage.maximum_filter(reached, size=size + 2) > 0
     outside: npt.NDArray[np.bool_] = grown & free
     return outside
 
