@@ -19,7 +19,7 @@ import numpy as np
 
 from dialnav._optional import require
 from dialnav.errors import ConfigError, MapFormatError
-from dialnav.types import FloatArray
+from dialnav.types import FloatArray, OccupancyGrid, Pose2D
 from dialnav.world.graph import Edge, HallwayGraph, Node, kind_of
 from dialnav.world.skeleton import PixelGraph, trace_skeleton
 from dialnav.world.world import BoolArray, World
@@ -358,10 +358,25 @@ def _freeze(w: _Work, elbow_deg: float) -> HallwayGraph:
     return HallwayGraph(tuple(nodes), tuple(edges))
 
 
+def _crop_to_free(world: World, pad: int = 2) -> World:
+    """The same world cut down to the bounding box of its free space (plus ``pad`` cells)."""
+    free = world.free_mask()
+    rows, cols = np.nonzero(free.any(axis=1))[0], np.nonzero(free.any(axis=0))[0]
+    if rows.size == 0:
+        return world
+    g = world.grid
+    r0, r1 = max(int(rows[0]) - pad, 0), min(int(rows[-1]) + pad + 1, g.height)
+    c0, c1 = max(int(cols[0]) - pad, 0), min(int(cols[-1]) + pad + 1, g.width)
+    origin = Pose2D(g.origin.x + c0 * g.resolution, g.origin.y + r0 * g.resolution)
+    sub = OccupancyGrid(g.data[r0:r1, c0:c1], g.resolution, origin, g.stamp)
+    return World(world.name, sub, world.meta, world.junctions)
+
+
 def extract_topology(world: World, cfg: TopologyConfig | None = None) -> HallwayGraph:
     """The hallway graph of ``world``'s free space (see the module docstring for the steps)."""
     cfg = cfg or TopologyConfig()
     morphology = require("skimage.morphology", "sim")
+    world = _crop_to_free(world)
     core, clear = hallway_core(world, cfg)
     skel = morphology.skeletonize(core)
     work = _Work(trace_skeleton(skel), clear, world)
