@@ -87,7 +87,8 @@ class Edge:
         return math.atan2(y1 - y0, x1 - x0)
 
     def project(self, x: float, y: float) -> tuple[float, float, float]:
-        """``(s, distance, lateral)`` of the centreline point closest to ``(x, y)``."""
+        """``(s, distance, lateral)`` of the centreline point closest to ``(x, y)``; ``lateral`` is
+        the signed sideways offset (left of a→b positive, ``|lateral| <= distance``)."""
         p0, p1 = self.polyline[:-1], self.polyline[1:]
         d = p1 - p0
         dd = np.maximum((d * d).sum(axis=1), 1e-12)
@@ -95,8 +96,9 @@ class Edge:
         qx, qy = p0[:, 0] + t * d[:, 0], p0[:, 1] + t * d[:, 1]
         dist = np.hypot(x - qx, y - qy)
         i = int(np.argmin(dist))
-        cross = d[i, 0] * (y - qy[i]) - d[i, 1] * (x - qx[i])
-        lateral = float(math.copysign(dist[i], cross)) if cross else 0.0
+        # Signed offset across the closest segment's direction (left positive); past an end of
+        # the polyline only the sideways part counts.
+        lateral = float((d[i, 0] * (y - qy[i]) - d[i, 1] * (x - qx[i])) / math.sqrt(dd[i]))
         return float(self.cum[i] + t[i] * math.sqrt(dd[i])), float(dist[i]), lateral
 
 
