@@ -4,6 +4,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
@@ -171,3 +172,39 @@ def test_real_maps_load(real_map_path):
         assert w.resolution == 0.1
         # the plan's white outside is exterior, not free: well under the 54 × 58.7 m image
         assert 1200 < w.free_area_m2 < 2200
+
+
+values = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(-5, 300),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.text(max_size=8),
+    st.lists(st.one_of(st.integers(-3, 3), st.floats(-3, 3), st.text(max_size=2)), max_size=4),
+)
+KEYS = ("image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode")
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.dictionaries(st.sampled_from(KEYS), values, max_size=len(KEYS)))
+def test_any_yaml_is_a_map_or_a_map_format_error(tmp_path_factory, doc):
+    tmp = tmp_path_factory.mktemp("fuzz")
+    (tmp / "m.pgm").write_bytes(encode_pgm(PIXELS))
+    (tmp / "m.yaml").write_text(yaml.safe_dump(doc))
+    try:
+        world = load_map(tmp / "m.yaml")
+    except MapFormatError:
+        return
+    assert world.grid.data.shape == PIXELS.shape
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.binary(max_size=64))
+def test_any_image_bytes_are_a_map_or_a_map_format_error(tmp_path_factory, payload):
+    tmp = tmp_path_factory.mktemp("fuzz")
+    path = write_map(tmp)
+    (tmp / "m.pgm").write_bytes(b"P5\n" + payload if payload[:1] == b"\x00" else payload)
+    try:
+        load_map(path)
+    except MapFormatError:
+        pass
