@@ -205,6 +205,7 @@ def test_any_image_bytes_are_a_map_or_a_map_format_error(tmp_path_factory, paylo
     path = write_map(tmp)
     (tmp / "m.pgm").write_bytes(b"P5\n" + payload if payload[:1] == b"\x00" else payload)
     try:
-        load_map(path)
+        world = load_map(path)
     except MapFormatError:
-        pass
+        return
+    assert world.grid.data.size > 0
