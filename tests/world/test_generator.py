@@ -25,6 +25,8 @@ def test_same_id_and_index_give_identical_grid(case, worlds):
     again = make_world(*case)
     assert np.array_equal(again.grid.data, worlds[case].grid.data)
     assert again.junctions == worlds[case].junctions
+    assert (again.meta["suite"], again.meta["index"]) == case
+    assert again.meta["entropy"] == [SUITES[case[0]].key, case[1]]
 
 
 def test_different_indices_and_families_differ(worlds):

@@ -1,7 +1,7 @@
 """PNG previews of a world's map, optionally with its hallway graph drawn on top.
 
 Free is white, occupied black, unknown grey; hallway centrelines blue; junctions are dots coloured
-by kind (dead end red, elbow orange, T green, 4-way purple, larger hubs cyan).
+by kind (dead end red, elbow orange, T green, 4-way purple, larger hubs cyan, pass grey-blue).
 """
 
 from __future__ import annotations
@@ -27,6 +27,7 @@ KIND_COLOURS: dict[str, tuple[int, int, int]] = {
     "T": (0, 170, 0),
     "4-way": (150, 0, 200),
     "hub": (0, 190, 220),
+    "pass": (120, 120, 200),
 }
 
 

@@ -8,7 +8,7 @@ changes.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -39,8 +39,7 @@ class Suite:
             raise ConfigError(f"building index must be an integer >= 0, got {index!r}")
         seq = np.random.SeedSequence([self.key, index])
         world = generate_building(self.config, seq, name=f"{self.id}-{index:04d}")
-        world.meta.update({"suite": self.id, "index": index})
-        return world
+        return replace(world, meta={**world.meta, "suite": self.id, "index": index})
 
 
 SUITES: dict[str, Suite] = {
