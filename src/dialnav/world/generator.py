@@ -9,6 +9,8 @@ import math
 
 import numpy as np
 
+from dialnav._optional import require
+
 from dialnav.types import Int8Array, OccupancyGrid
 from dialnav.world.config import BuildingConfig
 from dialnav.world.layout import sample_layout
@@ -32,15 +34,15 @@ def rotate_grid(
     c, s = math.cos(angle), math.sin(angle)
     nw = math.ceil(abs(w * c) + abs(h * s))
     nh = math.ceil(abs(w * s) + abs(h * c))
-    # Output cell centres relative to the output centre, rotated back into the input grid.
-    yy, xx = np.mgrid[0:nh, 0:nw].astype(np.float64)
-    xx -= nw / 2 - 0.5
-    yy -= nh / 2 - 0.5
-    src_c = np.floor(c * xx + s * yy + w / 2).astype(np.intp)
-    src_r = np.floor(-s * xx + c * yy + h / 2).astype(np.intp)
-    ok = (src_c >= 0) & (src_c < w) & (src_r >= 0) & (src_r < h)
-    out = np.full((nh, nw), -1, dtype=np.int8)
-    out[ok] = grid[src_r[ok], src_c[ok]]
+    # Output cell (r', c') samples input cell (row, col) = M @ (r', c') + offset, the inverse
+    # rotation about the two grids' centres (nearest cell).
+    cx, cy = nw / 2 - 0.5, nh / 2 - 0.5
+    matrix = np.array([[c, -s], [s, c]])
+    offset = np.array([s * cx - c * cy + h / 2 - 0.5, -c * cx - s * cy + w / 2 - 0.5])
+    ndimage = require("scipy.ndimage", "sim")
+    out: Int8Array = ndimage.affine_transform(
+        grid, matrix, offset, output_shape=(nh, nw), order=0, mode="constant", cval=-1
+    )
     moved = []
     for x, y in points:
         dx, dy = x - w * res / 2, y - h * res / 2

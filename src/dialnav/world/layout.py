@@ -191,18 +191,23 @@ def sample_layout(cfg: BuildingConfig, rng: np.random.Generator) -> Layout:
     junctions: list[Junction] = []
     stub_slots = [(n, d) for n in sorted(dirs) for d in range(4) if d not in dirs[n]]
     n_stubs = min(_ints(rng, cfg.stubs), len(stub_slots))
+    blocked: set[tuple[tuple[int, int], int]] = set()  # slots facing a stub already placed
     for k in rng.permutation(len(stub_slots))[: 4 * n_stubs]:
         if n_stubs == 0:
             break
         n, d = stub_slots[k]
-        if d in dirs[n]:
+        if d in dirs[n] or (n, d) in blocked:
             continue
         ni, nj = n[0] + _STEPS[d][0], n[1] + _STEPS[d][1]
         inside = 0 <= ni < len(xs) and 0 <= nj < len(ys)
         room = (abs(xs[ni] - xs[n[0]]) + abs(ys[nj] - ys[n[1]]) - 4.0) if inside else margin - 1.0
-        beyond = min(_uniform(rng, cfg.stub_length_m), room - base[n])
-        if beyond < cfg.stub_length_m[0]:
+        # A stub must be longer than the hallway is wide to read as a hallway, not a recess.
+        shortest = cfg.stub_length_m[0] + node_w[n] / 2
+        beyond = min(max(_uniform(rng, cfg.stub_length_m), shortest), room - base[n])
+        if beyond < shortest:
             continue
+        if inside:
+            blocked.add(((ni, nj), (d + 2) % 4))
         length = base[n] + beyond
         x0, y0 = xy(n)
         end = (x0 + _STEPS[d][0] * length, y0 + _STEPS[d][1] * length)
