@@ -10,7 +10,6 @@ import math
 import numpy as np
 
 from dialnav._optional import require
-
 from dialnav.types import Int8Array, OccupancyGrid
 from dialnav.world.config import BuildingConfig
 from dialnav.world.layout import sample_layout
