@@ -12,7 +12,7 @@ from dialnav.plan import Plan
 from dialnav.types import Pose2D
 from dialnav.world import load_map, make_world
 from dialnav.world.coverage import coverage_route, sample_goal, sample_start
-from dialnav.world.routes import execute_plan, route_plan
+from dialnav.world.routes import execute_plan, route_plan, sample_trial
 from dialnav.world.topology import extract_topology
 
 NORTH, SOUTH, EAST, WEST = math.pi / 2, -math.pi / 2, 0.0, math.pi
@@ -166,3 +166,20 @@ def test_placement_is_in_hallways():
         assert w.is_free(start.x, start.y)
         assert w.is_free(*goal)
         assert g.project(*goal).distance > 0.2
+
+
+@pytest.mark.parametrize("min_turns", [0, 2])
+def test_sample_trial(min_turns):
+    g = extract_topology(make_world("office-test-v0", 5))
+    rng = np.random.default_rng(min_turns)
+    for _ in range(5):
+        trial = sample_trial(g, rng, min_turns=min_turns, yaw_jitter=0.3)
+        turns = [s for s in trial.plan.segments[0].steps if s[-1] != "forward"]
+        assert len(turns) >= min_turns
+        assert execute_plan(g, trial.start, trial.plan).reaches(trial.goal_edge)
+
+
+def test_sample_trial_gives_up_with_a_typed_error():
+    g = extract_topology(corridor_world(ELL))
+    with pytest.raises(NavigationError, match="at least 3 turn"):
+        sample_trial(g, np.random.default_rng(0), min_turns=3, tries=20)

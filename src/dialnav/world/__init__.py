@@ -10,7 +10,7 @@ from dialnav.world.coverage import coverage_route, sample_goal, sample_start
 from dialnav.world.generator import generate_building
 from dialnav.world.graph import NODE_KINDS, Edge, HallwayGraph, Node, Projection
 from dialnav.world.mapio import MapMetadata, load_map, read_map_yaml, save_map
-from dialnav.world.routes import PlanOutcome, execute_plan, route_plan
+from dialnav.world.routes import PlanOutcome, Trial, execute_plan, route_plan, sample_trial
 from dialnav.world.suites import SUITES, Suite, make_world, suite_ids
 from dialnav.world.topology import TopologyConfig, extract_topology
 from dialnav.world.world import Junction, World
@@ -28,6 +28,7 @@ __all__ = [
     "Projection",
     "Suite",
     "TopologyConfig",
+    "Trial",
     "World",
     "coverage_route",
     "execute_plan",
@@ -39,6 +40,7 @@ __all__ = [
     "route_plan",
     "sample_goal",
     "sample_start",
+    "sample_trial",
     "save_map",
     "suite_ids",
 ]

@@ -15,6 +15,8 @@ import math
 from dataclasses import dataclass
 from itertools import pairwise
 
+import numpy as np
+
 from dialnav.errors import NavigationError, PlanError
 from dialnav.plan import Plan
 from dialnav.plan.concepts import (
@@ -33,10 +35,19 @@ from dialnav.plan.concepts import (
     TURN_AROUND,
 )
 from dialnav.types import Pose2D, wrap_angle
+from dialnav.world.coverage import sample_goal, sample_start
 from dialnav.world.graph import HallwayGraph, Projection
 from dialnav.world.turns import branch_directions, intersection_types
 
-__all__ = ["Leg", "PlanOutcome", "execute_plan", "route_plan", "start_direction"]
+__all__ = [
+    "Leg",
+    "PlanOutcome",
+    "Trial",
+    "execute_plan",
+    "route_plan",
+    "sample_trial",
+    "start_direction",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -317,3 +328,42 @@ def execute_plan(graph: HallwayGraph, start: Pose2D, plan: Plan) -> PlanOutcome:
         else:
             return outcome(False, number, f"drove in a loop without finding {inter}")
     return outcome(True)
+
+
+@dataclass(frozen=True, slots=True)
+class Trial:
+    """A start pose, a goal place beside a hallway, its hallway and the true plan there."""
+
+    start: Pose2D
+    goal: tuple[float, float]
+    goal_edge: int
+    plan: Plan
+
+
+def sample_trial(
+    graph: HallwayGraph,
+    rng: np.random.Generator,
+    *,
+    min_turns: int = 0,
+    yaw_jitter: float = 0.0,
+    minimal: bool = False,
+    tries: int = 200,
+) -> Trial:
+    """A random trial whose goal a plan can describe, with at least ``min_turns`` turns.
+
+    Start and goal are drawn with :func:`sample_start`/:func:`sample_goal` until
+    :func:`route_plan` finds a describable route (a hub can hide some hallways from every plan).
+    """
+    for _ in range(tries):
+        start = sample_start(graph, rng, yaw_jitter=yaw_jitter)
+        goal = sample_goal(graph, rng)
+        try:
+            plan = route_plan(graph, start, goal, minimal=minimal)
+        except NavigationError:
+            continue
+        turns = sum(1 for step in plan.segments[0].steps if step[-1] != FORWARD)
+        if turns >= min_turns:
+            return Trial(start, goal, graph.project(*goal).edge, plan)
+    raise NavigationError(
+        f"no trial with at least {min_turns} turn(s) found in {tries} tries on this graph"
+    )
