@@ -1,0 +1,34 @@
+"""Typed configuration of the command executor (paper §VI-C)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from dialnav.errors import ConfigError
+
+__all__ = ["ExecutorConfig"]
+
+
+@dataclass(frozen=True, slots=True)
+class ExecutorConfig:
+    """Defaults follow the paper: a 10-output window at 10 Hz, 10 more outputs to decide."""
+
+    window: int = 10  # policy outputs voted over while driving
+    confirm: int = 10  # further outputs taken, stopped, before a transition/failure decision
+    regoal_distance: float = 0.75  # m; a forward goal that moved this far replaces the active one
+    regoal_period: float = 1.0  # s; the forward goal is refreshed at least this often
+    turn_timeout: float = 60.0  # s allowed to drive to a transition goal
+    finish_distance: float = 1.0  # m driven on along the goal hallway after the last command
+    finish_timeout: float = 30.0  # s allowed for that last stretch
+    stuck_goals: int = 5  # forward goals in a row the navigator cannot reach before giving up
+    deadline: float = 900.0  # s of simulated time for the whole plan
+
+    def __post_init__(self) -> None:
+        for name in ("window", "confirm", "stuck_goals"):
+            if getattr(self, name) < 1:
+                raise ConfigError(f"executor {name} must be ≥ 1, got {getattr(self, name)!r}")
+        for name in ("regoal_period", "turn_timeout", "finish_timeout", "deadline"):
+            if not getattr(self, name) > 0:
+                raise ConfigError(f"executor {name} must be > 0 s, got {getattr(self, name)!r}")
+        if self.regoal_distance < 0 or self.finish_distance < 0:
+            raise ConfigError("executor distances must be ≥ 0 m")

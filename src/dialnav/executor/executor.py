@@ -1,0 +1,306 @@
+"""The command executor (paper §VI-C): policy outputs voted over a window drive the navigator.
+
+Stepped by the caller at the policy rate (10 Hz of simulated time), pure: no threads, no sleeps,
+and every wait has a deadline. Per tick the policy reads a crop of the current SLAM map with the
+current command; the last ``window`` outputs are voted on:
+
+- majority ``forward``: drive to the newest forward goal;
+- majority ``transition`` or ``failure``: stop and take ``confirm`` more outputs, then
+  ``transition`` → drive to the mean of their transition goals and advance to the next command,
+  ``failure`` → stop: the plan cannot be executed here, ``forward`` → drive on.
+
+After the last command the robot drives on ``finish_distance`` metres along the goal hallway.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter, deque
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from dialnav.errors import NavigationError
+from dialnav.executor.config import ExecutorConfig
+from dialnav.executor.result import (
+    CommandLog,
+    ExecPhase,
+    ExecStatus,
+    ExecutionFeedback,
+    ExecutionResult,
+)
+from dialnav.nav import NavOutput, NavPolicy, Status, crop_grid
+from dialnav.navigation import Navigator, NavStatus
+from dialnav.plan import Command, CommandKind
+from dialnav.types import LaserScan, OccupancyGrid, Pose2D, Twist, wrap_angle
+
+__all__ = ["FINISH_COMMAND", "CommandExecutor"]
+
+# Driving on along a hallway: int-L_forward's goals point ahead whether or not a branch is there,
+# and it fails only where the hallway ends.
+FINISH_COMMAND = Command.from_name("int-L_forward")
+
+
+@dataclass(frozen=True, slots=True)
+class _Vote:
+    output: NavOutput
+    goal: Pose2D  # the output's goal in the map frame
+
+
+class CommandExecutor:
+    """Executes a sequence of commands with a :class:`NavPolicy` and a :class:`Navigator`."""
+
+    def __init__(
+        self,
+        policy: NavPolicy,
+        navigator: Navigator | None = None,
+        config: ExecutorConfig | None = None,
+    ) -> None:
+        self.policy = policy
+        self.navigator = navigator or Navigator()
+        self.config = config or ExecutorConfig()
+        self._commands: tuple[Command, ...] = ()
+        self._result: ExecutionResult | None = None
+        self._phase = ExecPhase.STOPPED
+        self._reset_run()
+
+    def _reset_run(self) -> None:
+        self._index = 0
+        self._log: list[CommandLog] = []
+        self._window: deque[_Vote] = deque(maxlen=self.config.window)
+        self._confirm: list[_Vote] = []
+        self._t0: float | None = None
+        self._cmd_t0 = 0.0
+        self._cmd_pose: Pose2D | None = None
+        self._outputs = 0
+        self._goal: Pose2D | None = None
+        self._goal_t = -math.inf
+        self._stuck = 0
+        self._finish_from: Pose2D | None = None
+        self._last_pose = Pose2D(0.0, 0.0, 0.0)
+        self._now = 0.0
+        self._active_goal: Pose2D | None = None
+
+    # -- Nav2-style verbs ------------------------------------------------------------------------
+    def execute(self, commands: Sequence[Command]) -> None:
+        """Start executing ``commands`` (turn commands and change-floor) from the next step."""
+        self.navigator.cancel()
+        self._commands = tuple(commands)
+        self._result = None
+        self._reset_run()
+        self._phase = ExecPhase.DRIVING if self._commands else ExecPhase.FINISHING
+
+    def cancel(self) -> None:
+        """Stop now; the result becomes ``canceled``."""
+        if self._result is None and self._phase is not ExecPhase.STOPPED:
+            self._stop(ExecStatus.CANCELED, "canceled by the caller", "canceled")
+
+    def is_done(self) -> bool:
+        """Whether nothing is being executed."""
+        return self._phase is ExecPhase.STOPPED
+
+    def result(self) -> ExecutionResult | None:
+        """The outcome, once done."""
+        return self._result
+
+    def feedback(self) -> ExecutionFeedback:
+        """Which command runs and how the vote stands."""
+        votes = Counter(str(v.output.status) for v in self._window)
+        current = self._current()
+        return ExecutionFeedback(
+            self._phase, self._index, current.name if current else None, dict(votes)
+        )
+
+    @property
+    def log(self) -> tuple[CommandLog, ...]:
+        """Per-command log so far."""
+        return tuple(self._log)
+
+    # -- the step -------------------------------------------------------------------------------
+    def step(self, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float) -> Twist:
+        """The velocity command for this tick; ``pose`` is the SLAM pose in ``grid``'s frame."""
+        if self._phase is ExecPhase.STOPPED:
+            return Twist()
+        self._last_pose, self._now = pose, t
+        if self._t0 is None:
+            self._t0, self._cmd_t0, self._cmd_pose = t, t, pose
+        if t - self._t0 > self.config.deadline:
+            return self._stop(ExecStatus.TIMEOUT, "the plan's deadline passed", "timeout")
+        if self._phase is ExecPhase.TURNING:
+            return self._turning(pose, grid, scan, t)
+        command = self._current()
+        if command is not None and command.kind is CommandKind.CHANGE_FLOOR:
+            return self._stop(
+                ExecStatus.NEEDS_ELEVATOR,
+                f"reached the elevator ({command.goal}); this robot cannot change floors",
+                "needs_elevator",
+            )
+        vote = self._observe(pose, grid, FINISH_COMMAND if command is None else command)
+        if self._phase is ExecPhase.FINISHING:
+            return self._finishing(vote, pose, grid, scan, t)
+        if self._phase is ExecPhase.CONFIRMING:
+            return self._confirming(vote, pose, grid, scan, t)
+        return self._driving(vote, pose, grid, scan, t)
+
+    def _current(self) -> Command | None:
+        return self._commands[self._index] if self._index < len(self._commands) else None
+
+    def _observe(self, pose: Pose2D, grid: OccupancyGrid, command: Command) -> _Vote:
+        crop = crop_grid(grid, pose, self.policy.crop_config)
+        out = self.policy.predict(crop, command)
+        self._outputs += 1
+        return _Vote(out, out.goal_pose(pose))
+
+    def _driving(
+        self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+    ) -> Twist:
+        self._window.append(vote)
+        if (
+            len(self._window) == self._window.maxlen
+            and _majority(self._window) is not Status.FORWARD
+        ):
+            self.navigator.cancel()
+            self._phase, self._confirm = ExecPhase.CONFIRMING, []
+            return Twist()
+        forward = next(
+            (v for v in reversed(self._window) if v.output.status is Status.FORWARD), None
+        )
+        if forward is None:
+            return Twist()
+        return self._pursue(forward.goal, pose, grid, scan, t)
+
+    def _pursue(
+        self, goal: Pose2D, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+    ) -> Twist:
+        """Drive toward a forward goal, replacing the active one when it moved or went stale."""
+        cfg = self.config
+        stale = self._goal is None or t - self._goal_t >= cfg.regoal_period
+        moved = self._goal is not None and self._goal.distance_to(goal) > cfg.regoal_distance
+        if self.navigator.is_done() or stale or moved:
+            result = self.navigator.result()
+            if result is not None and result.status is NavStatus.BLOCKED:
+                self._stuck += 1
+            self._goal, self._goal_t = goal, t
+            try:
+                self._go(goal)
+            except NavigationError as err:
+                return self._stop(ExecStatus.BLOCKED, f"bad goal from the policy: {err}", "blocked")
+        if self._stuck >= cfg.stuck_goals:
+            return self._stop(
+                ExecStatus.BLOCKED,
+                f"{self._stuck} goals in a row could not be reached",
+                "blocked",
+            )
+        twist = self.navigator.step(pose, grid, scan, t)
+        result = self.navigator.result()
+        if result is not None and result.status is NavStatus.REACHED:
+            self._stuck = 0
+        return twist
+
+    def _confirming(
+        self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+    ) -> Twist:
+        self._confirm.append(vote)
+        if len(self._confirm) < self.config.confirm:
+            return Twist()
+        decision = _majority(self._confirm)
+        if decision is Status.FAILURE:
+            command = self._current()
+            name = command.name if command else FINISH_COMMAND.name
+            return self._stop(
+                ExecStatus.CANNOT_FOLLOW,
+                f"{name}: the hallway ends without the intersection this command needs",
+                "failure",
+            )
+        if decision is Status.TRANSITION:
+            self._go(_mean_goal([v.goal for v in self._confirm if v.output.status is decision]))
+            self._phase = ExecPhase.TURNING
+            return self.navigator.step(pose, grid, scan, t)
+        self._phase = ExecPhase.DRIVING
+        self._window.clear()
+        self._window.extend(self._confirm)
+        return self._driving(self._confirm[-1], pose, grid, scan, t)
+
+    def _turning(
+        self, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+    ) -> Twist:
+        twist = self.navigator.step(pose, grid, scan, t)
+        result = self.navigator.result()
+        if result is None:
+            return twist
+        if result.status is not NavStatus.REACHED and pose.distance_to(result.goal) > 1.5:
+            return self._stop(
+                ExecStatus.BLOCKED, f"could not drive the turn: {result.reason}", str(result.status)
+            )
+        self._close_command("transition", pose, t)
+        self._index += 1
+        self._window.clear()
+        self._goal = None
+        self._phase = ExecPhase.DRIVING if self._current() is not None else ExecPhase.FINISHING
+        return Twist()
+
+    def _finishing(
+        self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+    ) -> Twist:
+        cfg = self.config
+        if self._finish_from is None:
+            self._finish_from, self._cmd_t0, self._cmd_pose = pose, t, pose
+        driven = pose.distance_to(self._finish_from)
+        out_of_time = t - self._cmd_t0 > cfg.finish_timeout
+        if driven >= cfg.finish_distance or vote.output.status is Status.FAILURE or out_of_time:
+            return self._stop(ExecStatus.DONE, "in the goal hallway", "finish")
+        # Aim ahead along the hallway, no further than the distance still to drive.
+        remaining = cfg.finish_distance - driven
+        gx, gy = vote.output.goal
+        scale = min(1.0, remaining / max(math.hypot(gx, gy), 1e-6))
+        return self._pursue(
+            Pose2D(*pose.to_parent(gx * scale, gy * scale), vote.goal.yaw), pose, grid, scan, t
+        )
+
+    # -- bookkeeping ------------------------------------------------------------------------------
+    @property
+    def goal(self) -> Pose2D | None:
+        """The goal the navigator is driving to now (map frame), if any."""
+        return None if self.navigator.is_done() else self._active_goal
+
+    def _go(self, goal: Pose2D) -> None:
+        self.navigator.go_to(goal, timeout=self.config.turn_timeout)
+        self._active_goal = goal
+
+    def _close_command(self, status: str, pose: Pose2D, t: float) -> None:
+        command = self._current()
+        self._log.append(
+            CommandLog(
+                name=command.name if command else "finish",
+                status=status,
+                start_time=self._cmd_t0,
+                end_time=t,
+                start_pose=self._cmd_pose or pose,
+                end_pose=pose,
+                outputs=self._outputs,
+            )
+        )
+        self._cmd_t0, self._cmd_pose, self._outputs = t, pose, 0
+
+    def _stop(self, status: ExecStatus, reason: str, log_status: str) -> Twist:
+        pose = self._last_pose
+        if self._current() is not None or status is ExecStatus.DONE:
+            self._close_command(log_status, pose, self._now)
+        self.navigator.cancel()
+        self._phase = ExecPhase.STOPPED
+        self._result = ExecutionResult(status, reason, tuple(self._log), pose, self._index)
+        return Twist()
+
+
+def _majority(votes: Sequence[_Vote] | deque[_Vote]) -> Status:
+    """The most common status; ties go to ``forward`` (keep driving), then ``transition``."""
+    counts = Counter(v.output.status for v in votes)
+    return max((Status.FORWARD, Status.TRANSITION, Status.FAILURE), key=lambda s: counts[s])
+
+
+def _mean_goal(goals: Sequence[Pose2D]) -> Pose2D:
+    xs = np.array([g.x for g in goals])
+    ys = np.array([g.y for g in goals])
+    yaw = math.atan2(sum(math.sin(g.yaw) for g in goals), sum(math.cos(g.yaw) for g in goals))
+    return Pose2D(float(xs.mean()), float(ys.mean()), wrap_angle(yaw))
