@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import json
+import os
 import sys
+import tempfile
+from pathlib import Path
 from typing import Any
 
 from dialnav.errors import DialnavError
 
-__all__ = ["MAX_INPUT_BYTES", "print_json", "read_text_arg"]
+__all__ = ["MAX_INPUT_BYTES", "print_json", "read_text_arg", "write_json_atomic"]
 
 # Largest input read from stdin for one text argument.
 MAX_INPUT_BYTES = 1_000_000
@@ -33,3 +36,21 @@ def read_text_arg(value: str, what: str) -> str:
 def print_json(value: Any) -> None:
     """Print ``value`` as one line of JSON."""
     print(json.dumps(value, ensure_ascii=False))
+
+
+def write_json_atomic(path: Path, value: Any) -> None:
+    """Write ``value`` as JSON to ``path`` via a temp file and a rename: never half-written."""
+    path = Path(path)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(suffix=".json.tmp", dir=path.parent)
+    except OSError as err:
+        raise DialnavError(f"cannot write {path}: {err.strerror}") from err
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            json.dump(value, fh, indent=2, ensure_ascii=False)
+            fh.write("\n")
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
