@@ -1,0 +1,75 @@
+"""``dialnav data dialogue``: generate the dialogue corpus (shards, manifest, statistics report)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+from dialnav.cli.registry import Runner, command
+from dialnav.data.dialogue.corpus import build_corpus
+from dialnav.data.dialogue.generate import CorpusConfig
+from dialnav.data.dialogue.sample import Sample
+from dialnav.data.dialogue.speakers import SPEAKER_NAMES
+from dialnav.errors import ConfigError
+
+DESCRIPTION = f"""\
+Generate the dialogue corpus: (current plan, transcript) → (updated plan, follow-up question)
+samples from {len(SPEAKER_NAMES)} speaker styles in 5 folds, with the paper's augmentation,
+follow-on turns and ASR noise, as JSONL shards with a manifest and a statistics report
+(stats.md and stats.json).
+The same seed gives byte-identical files.
+
+examples:
+  dialnav data dialogue --out data/dialogue
+  dialnav data dialogue --out /tmp/small --samples 2000 --seed 7 --force
+  dialnav data dialogue --out /tmp/two --speakers ada bea --samples 500
+"""
+
+
+@command("data", "dialogue", help="generate the dialogue corpus", description=DESCRIPTION)
+def _setup(parser: argparse.ArgumentParser) -> Runner:
+    parser.add_argument("--out", required=True, type=Path, help="output folder")
+    parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    parser.add_argument(
+        "--samples", type=int, default=60_000, help="generated samples (default 60000)"
+    )
+    parser.add_argument("--speakers", nargs="+", metavar="NAME", help="only these speakers")
+    parser.add_argument("--no-noise", action="store_true", help="typed text only (no ASR channel)")
+    parser.add_argument("--force", action="store_true", help="overwrite a non-empty output folder")
+
+    def run(args: argparse.Namespace) -> int:
+        if str(args.out).strip() in ("", "."):
+            raise ConfigError("--out must name a folder for the corpus, e.g. data/dialogue")
+        config = CorpusConfig(
+            samples=args.samples,
+            seed=args.seed,
+            speakers=tuple(args.speakers) if args.speakers else None,
+            noise=not args.no_noise,
+        )
+        console = Console(stderr=True)
+        columns = (
+            TextColumn("[bold]dialogue corpus"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TimeRemainingColumn(),
+        )
+        with Progress(*columns, console=console, transient=True) as bar:
+            task = bar.add_task("generate", total=config.samples)
+
+            done = [0]
+
+            def tick(_: Sample) -> None:
+                done[0] += 1
+                if done[0] % 500 == 0:
+                    bar.update(task, completed=done[0])
+
+            manifest = build_corpus(config, args.out, force=args.force, on_sample=tick)
+        print((args.out / "stats.md").read_text(encoding="utf-8"))
+        n, shards = manifest["counts"]["samples"], len(manifest["shards"])
+        print(f"wrote {n:,} samples in {shards} shards to {args.out}")
+        return 0
+
+    return run

@@ -1,0 +1,120 @@
+"""Corpus statistics like the paper's Table II, plus the diversity numbers the corpus is held to.
+
+Diversity: distinct normalised transcripts / samples; distinct word 3-grams; and, per fold, the
+share of its transcripts whose normalised wording also occurs in another fold (what a model
+trained leave-one-fold-out could have memorised).
+"""
+
+from __future__ import annotations
+
+from collections import Counter, defaultdict
+from collections.abc import Sequence
+from typing import Any
+
+from dialnav.data.dialogue.noise import normalize
+from dialnav.data.dialogue.sample import Sample
+from dialnav.plan import Category
+
+__all__ = ["corpus_stats", "stats_markdown"]
+
+_CATEGORIES = [str(c) for c in Category]
+
+
+def corpus_stats(samples: Sequence[Sample]) -> dict[str, Any]:
+    """The statistics report of ``samples`` as a JSON-ready dict."""
+    n = len(samples)
+    keys = [normalize(s.text) for s in samples]
+    folds_of: dict[str, set[int]] = defaultdict(set)
+    trigrams: set[tuple[str, ...]] = set()
+    vocab: set[str] = set()
+    n_words = 0
+    for s, key in zip(samples, keys, strict=True):
+        folds_of[key].add(s.fold)
+        words = key.split()
+        n_words += len(words)
+        vocab.update(words)
+        trigrams.update(zip(words, words[1:], words[2:], strict=False))
+    fold_n: Counter[int] = Counter(s.fold for s in samples)
+    leaked: Counter[int] = Counter(
+        s.fold for s, key in zip(samples, keys, strict=True) if len(folds_of[key]) > 1
+    )
+    leak = {str(f): leaked[f] / fold_n[f] for f in sorted(fold_n)}
+    before = Counter(s.category for s in samples if s.source == "generated")
+    after = Counter(s.category for s in samples)
+    per_fold_cat: dict[str, dict[str, int]] = defaultdict(dict)
+    for (f, c), v in sorted(Counter((s.fold, s.category) for s in samples).items()):
+        per_fold_cat[str(f)][c] = v
+    return {
+        "samples": n,
+        "categories": {
+            c: {"before": before.get(c, 0), "after": after.get(c, 0), "share": after.get(c, 0) / n}
+            for c in _CATEGORIES
+        },
+        "sources": dict(sorted(Counter(s.source for s in samples).items())),
+        "speakers": dict(sorted(Counter(s.speaker for s in samples).items())),
+        "folds": {str(f): fold_n[f] for f in sorted(fold_n)},
+        "fold_categories": dict(per_fold_cat),
+        "plan_length": {
+            str(k): v for k, v in sorted(Counter(len(s.plan_out) for s in samples).items())
+        },
+        "vocabulary": len(vocab),
+        "mean_words": n_words / n if n else 0.0,
+        "distinct_transcripts": len(folds_of),
+        "distinct_ratio": len(folds_of) / n if n else 0.0,
+        "distinct_trigrams": len(trigrams),
+        "cross_fold_wording_share": leak,
+        "cross_fold_wording_max": max(leak.values(), default=0.0),
+    }
+
+
+def _table(header: Sequence[str], rows: Sequence[Sequence[object]]) -> list[str]:
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(str(x) for x in row) + " |" for row in rows]
+    return [*out, ""]
+
+
+def stats_markdown(stats: dict[str, Any], title: str = "Dialogue corpus") -> str:
+    """The report as Markdown: categories (Table II), folds, lengths, diversity, speakers."""
+    lines = [f"# {title}", ""]
+    lines += [f"{stats['samples']:,} samples.", ""]
+    lines += ["## Categories (paper Table II)", ""]
+    cats = stats["categories"]
+    lines += _table(
+        ("category", "before augmentation", "after", "share"),
+        [(c, v["before"], v["after"], f"{100 * v['share']:.1f}%") for c, v in cats.items()],
+    )
+    lines += ["## Sources", ""]
+    lines += _table(("source", "samples"), list(stats["sources"].items()))
+    lines += ["## Folds (speakers are the unit)", ""]
+    leak = stats["cross_fold_wording_share"]
+    lines += _table(
+        ("fold", "samples", *_CATEGORIES, "wording also in other folds"),
+        [
+            (
+                f,
+                v,
+                *(stats["fold_categories"][f].get(c, 0) for c in _CATEGORIES),
+                f"{100 * leak[f]:.2f}%",
+            )
+            for f, v in stats["folds"].items()
+        ],
+    )
+    lines += ["## Plan length (tokens of plan_out)", ""]
+    lines += _table(("length", "samples"), list(stats["plan_length"].items()))
+    lines += ["## Diversity", ""]
+    lines += _table(
+        ("measure", "value"),
+        [
+            ("distinct transcripts / samples", f"{stats['distinct_ratio']:.4f}"),
+            ("distinct word 3-grams", f"{stats['distinct_trigrams']:,}"),
+            ("vocabulary (distinct words)", f"{stats['vocabulary']:,}"),
+            ("mean words per transcript", f"{stats['mean_words']:.1f}"),
+            (
+                "max share of a fold's wording seen in other folds",
+                f"{100 * stats['cross_fold_wording_max']:.2f}%",
+            ),
+        ],
+    )
+    lines += ["## Speakers", ""]
+    lines += _table(("speaker", "samples"), list(stats["speakers"].items()))
+    return "\n".join(lines)
