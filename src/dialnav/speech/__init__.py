@@ -1,0 +1,63 @@
+"""Offline speech: text-to-speech, recognition, voice activity and audio devices (SPEC §4).
+
+Everything heavy (piper, faster-whisper, pocketsphinx, sounddevice) comes with the ``[speech]``
+extra and is imported only when an engine is first used::
+
+    from dialnav.speech import make_asr, make_tts
+    audio = make_tts("piper").synthesize("turn left at the end of the hall")
+    print(make_asr("whisper").transcribe(audio).text)
+"""
+
+from dialnav.speech.audio import (
+    ASR_SAMPLE_RATE,
+    Audio,
+    add_white_noise,
+    read_wav,
+    resample,
+    write_wav,
+)
+from dialnav.speech.espeak_tts import EspeakConfig, EspeakTTS
+from dialnav.speech.piper_tts import PiperConfig, PiperTTS
+from dialnav.speech.protocols import ASR, TTS, Transcript
+from dialnav.speech.registry import (
+    ASR_ENGINES,
+    DEFAULT_ASR,
+    DEFAULT_TTS,
+    TTS_ENGINES,
+    make_asr,
+    make_tts,
+)
+from dialnav.speech.sphinx_asr import PocketsphinxASR, SphinxConfig
+from dialnav.speech.text import spoken_form, words
+from dialnav.speech.whisper_asr import WhisperASR, WhisperConfig
+from dialnav.speech.whisper_model import default_cache_dir, whisper_base_dir
+
+__all__ = [
+    "ASR",
+    "ASR_ENGINES",
+    "ASR_SAMPLE_RATE",
+    "DEFAULT_ASR",
+    "DEFAULT_TTS",
+    "TTS",
+    "TTS_ENGINES",
+    "Audio",
+    "EspeakConfig",
+    "EspeakTTS",
+    "PiperConfig",
+    "PiperTTS",
+    "PocketsphinxASR",
+    "SphinxConfig",
+    "Transcript",
+    "WhisperASR",
+    "WhisperConfig",
+    "add_white_noise",
+    "default_cache_dir",
+    "make_asr",
+    "make_tts",
+    "read_wav",
+    "resample",
+    "spoken_form",
+    "whisper_base_dir",
+    "words",
+    "write_wav",
+]

@@ -1,0 +1,70 @@
+"""pocketsphinx recognition (CMU Sphinx, its bundled US English model): the light fallback.
+
+Far less accurate than Whisper on open speech, but small, quick and a different kind of model, so
+it is the second opinion and the fallback.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from typing import Any
+
+from dialnav._optional import require
+from dialnav.errors import SpeechError
+from dialnav.speech.audio import ASR_SAMPLE_RATE, Audio, resample
+from dialnav.speech.protocols import Transcript
+from dialnav.speech.text import spoken_form
+
+__all__ = ["PocketsphinxASR", "SphinxConfig"]
+
+_NOT_A_WORD = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+)$")  # <s>, <sil>, [NOISE], ++UH++
+
+
+@dataclass(frozen=True, slots=True)
+class SphinxConfig:
+    """Settings of the pocketsphinx recogniser (model: the package's bundled en-us)."""
+
+    # Language-model weight (pocketsphinx -lw); higher trusts word statistics over the sound.
+    language_weight: float = 6.5
+
+
+class PocketsphinxASR:
+    """Recognises an utterance with pocketsphinx; the decoder is built on the first call."""
+
+    name = "pocketsphinx"
+
+    def __init__(self, config: SphinxConfig | None = None) -> None:
+        self.config = config or SphinxConfig()
+        self._decoder: Any = None
+
+    def _load(self) -> Any:
+        if self._decoder is None:
+            ps = require("pocketsphinx", "speech")
+            try:
+                decoder = ps.Decoder(loglevel="FATAL", lw=self.config.language_weight)
+            except (RuntimeError, ValueError) as err:
+                raise SpeechError(f"cannot set up pocketsphinx: {err}") from err
+            self._decoder = decoder
+        return self._decoder
+
+    def transcribe(self, audio: Audio) -> Transcript:
+        """What was said in ``audio`` (any rate; resampled to 16 kHz)."""
+        decoder = self._load()
+        pcm = resample(audio, ASR_SAMPLE_RATE).to_pcm16()
+        try:
+            decoder.start_utt()
+            decoder.process_raw(pcm, no_search=False, full_utt=True)
+            decoder.end_utt()
+            hyp = decoder.hyp()
+            # seg.prob is the word's posterior probability (linear, in [0, 1]).
+            posteriors = [s.prob for s in decoder.seg() if not _NOT_A_WORD.match(s.word)]
+        except RuntimeError as err:
+            raise SpeechError(f"pocketsphinx failed on {audio.duration:.1f} s: {err}") from err
+        raw = hyp.hypstr if hyp is not None else ""
+        if not raw.strip() or not posteriors:
+            return Transcript("", 0.0, raw)
+        # Geometric mean of the word posteriors: one doubtful word lowers the whole.
+        confidence = math.exp(sum(math.log(max(p, 1e-6)) for p in posteriors) / len(posteriors))
+        return Transcript(spoken_form(raw), min(1.0, max(0.0, confidence)), raw)
