@@ -16,6 +16,7 @@ from dialnav.speech.audio import (
     resample,
     write_wav,
 )
+from dialnav.speech.devices import Microphone, Speaker, audio_device
 from dialnav.speech.espeak_tts import EspeakConfig, EspeakTTS
 from dialnav.speech.piper_tts import PiperConfig, PiperTTS
 from dialnav.speech.protocols import ASR, TTS, Transcript
@@ -29,6 +30,16 @@ from dialnav.speech.registry import (
 )
 from dialnav.speech.sphinx_asr import PocketsphinxASR, SphinxConfig
 from dialnav.speech.text import spoken_form, words
+from dialnav.speech.turns import (
+    TurnSink,
+    TurnSource,
+    WavDirSink,
+    WavDirSource,
+    hear,
+    say,
+    turn_files,
+)
+from dialnav.speech.vad import Endpointer, Utterance, VadConfig, cut_utterance, find_utterance
 from dialnav.speech.whisper_asr import WhisperASR, WhisperConfig
 from dialnav.speech.whisper_model import default_cache_dir, whisper_base_dir
 
@@ -41,22 +52,37 @@ __all__ = [
     "TTS",
     "TTS_ENGINES",
     "Audio",
+    "Endpointer",
     "EspeakConfig",
     "EspeakTTS",
+    "Microphone",
     "PiperConfig",
     "PiperTTS",
     "PocketsphinxASR",
+    "Speaker",
     "SphinxConfig",
     "Transcript",
+    "TurnSink",
+    "TurnSource",
+    "Utterance",
+    "VadConfig",
+    "WavDirSink",
+    "WavDirSource",
     "WhisperASR",
     "WhisperConfig",
     "add_white_noise",
+    "audio_device",
+    "cut_utterance",
     "default_cache_dir",
+    "find_utterance",
+    "hear",
     "make_asr",
     "make_tts",
     "read_wav",
     "resample",
+    "say",
     "spoken_form",
+    "turn_files",
     "whisper_base_dir",
     "words",
     "write_wav",
