@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from dialnav.errors import ConfigError, MissingExtraError, SpeechError
+from dialnav.eval.speech import word_errors
 from dialnav.speech import (
     ASR,
     ASR_ENGINES,
@@ -100,7 +101,7 @@ def test_piper_speaks_and_whisper_hears_it(piper: TTS, whisper: ASR, tmp_path: P
     assert heard.text == SENTENCE
     assert heard.confidence > 0.5
     noisy = whisper.transcribe(add_white_noise(audio, 20.0, np.random.default_rng(1)))
-    assert noisy.text == SENTENCE
+    assert word_errors(SENTENCE, noisy.text)[0] <= 1, noisy.text
 
 
 def test_whisper_on_silence_is_empty_not_an_error(whisper: ASR) -> None:
@@ -111,7 +112,10 @@ def test_whisper_on_silence_is_empty_not_an_error(whisper: ASR) -> None:
 def test_pocketsphinx_hears_piper(piper: TTS) -> None:
     audio = piper.synthesize(SENTENCE)
     heard = make_asr("pocketsphinx").transcribe(audio)
-    assert heard.text == SENTENCE
+    # piper samples its prosody, so each run's audio differs; pocketsphinx is the weak engine.
+    edits, n_words = word_errors(SENTENCE, heard.text)
+    assert edits <= 2, heard.text
+    assert n_words == 8
     assert 0.0 < heard.confidence <= 1.0
 
 

@@ -19,6 +19,7 @@ from dialnav.speech.vad import Endpointer, Event, VadConfig, frame_energy_db
 
 __all__ = ["Microphone", "Speaker", "audio_device", "sounddevice_module"]
 
+_WAV_HINT = {"input": "--audio-in DIR, or a WAV file", "output": "--audio-out DIR, --out FILE"}
 _CALIBRATION_MS = 300.0  # first stretch of a turn used to measure the room's noise floor
 
 
@@ -38,10 +39,9 @@ def audio_device(kind: str, device: int | str | None = None) -> dict[str, Any]:
     try:
         info = sd.query_devices(device, kind=kind)
     except (ValueError, sd.PortAudioError) as err:
-        flag = "--audio-in DIR" if kind == "input" else "--audio-out DIR"
         which = "default" if device is None else repr(device)
         raise SpeechError(
-            f"no audio {kind} device ({which}: {err}); use {flag} to work with WAV files"
+            f"no audio {kind} device ({which}: {err}); use WAV files instead ({_WAV_HINT[kind]})"
         ) from err
     return dict(info)
 
