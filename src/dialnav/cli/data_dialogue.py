@@ -73,3 +73,57 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         return 0
 
     return run
+
+
+ASR_DESCRIPTION = """\
+Measure the ASR noise channel: speak generated utterances with real voices (piper joe, espeak-ng;
+clean and with 15/8 dB white noise), recognise them with Whisper base, and fit substitution,
+deletion and insertion rates by word alignment. Writes asr_pairs.jsonl, tts_asr.jsonl (the real
+TTS → ASR samples, a shard of their own in every corpus) and asr_channel.json. Needs the [speech]
+extra; downloads nothing.
+
+examples:
+  dialnav data dialogue-asr --out src/dialnav/data/dialogue/assets --force
+  dialnav data dialogue-asr --out /tmp/asr --utterances 30
+"""
+
+
+@command(
+    "data",
+    "dialogue-asr",
+    help="fit the ASR noise channel on real TTS → ASR pairs",
+    description=ASR_DESCRIPTION,
+)
+def _setup_asr(parser: argparse.ArgumentParser) -> Runner:
+    parser.add_argument("--out", required=True, type=Path, help="output folder for the assets")
+    parser.add_argument("--utterances", type=int, default=240, help="how many (default 240)")
+    parser.add_argument("--force", action="store_true", help="overwrite existing assets")
+
+    def run(args: argparse.Namespace) -> int:
+        from dialnav.data.dialogue.asr_collect import CollectConfig, collect, write_assets
+
+        if args.utterances < 1:
+            raise ConfigError(f"--utterances must be at least 1, got {args.utterances}")
+        if (args.out / "asr_channel.json").exists() and not args.force:
+            raise ConfigError(
+                f"{args.out} already has asr_channel.json; pass --force to replace it"
+            )
+        config = CollectConfig(utterances=args.utterances)
+        with Progress(
+            TextColumn("[bold]TTS → ASR"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+            console=Console(stderr=True), transient=True,
+        ) as bar:  # fmt: skip
+            task = bar.add_task("speak", total=config.utterances)
+            pairs, samples = collect(config, lambda n: bar.update(task, completed=n))
+        table = write_assets(args.out, pairs, samples)
+        g = table["global"]
+        print(
+            f"{table['utterances']} utterances, {table['ref_words']} words: WER {table['wer']:.3f} "
+            f"(sub {g['sub']:.3f}, del {g['del']:.3f}, ins {g['ins']:.3f}); "
+            f"exact {table['exact_utterances']}/{table['utterances']}"
+        )
+        for name, c in table["conditions"].items():
+            print(f"  {name}: {c['utterances']} utterances, WER {c['wer']:.3f}")
+        return 0
+
+    return run

@@ -141,7 +141,7 @@ def correction(talk: Talk) -> Turn:
         options.append(("end", ends[0] + 1))
     if tokens[0] in ("left", "right"):
         options.append(("start", 0))
-    if tokens[0] == "forward":
+    if tokens[0] == "forward" and tokens[1] != "turn-around":
         options.append(("around", 0))
     if not options:
         return follow_on(talk)

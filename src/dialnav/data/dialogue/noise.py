@@ -14,17 +14,15 @@ from __future__ import annotations
 
 import json
 import random
-import re
 from dataclasses import dataclass, field
 from importlib import resources
 from typing import Any, Final
 
 from dialnav.errors import DataError
+from dialnav.speech.text import spoken_form
 
 __all__ = ["HOMOPHONES", "PROTECTED", "AsrChannel", "normalize"]
 
-_PUNCT = re.compile(r"[^\w'\s]+")
-_SPACES = re.compile(r"\s+")
 
 # Phonetic prior of confusions (used with the word's fitted substitution rate).
 HOMOPHONES: Final[dict[str, tuple[str, ...]]] = {
@@ -56,7 +54,7 @@ HOMOPHONES: Final[dict[str, tuple[str, ...]]] = {
     "hallway": ("hall way", "hallways"),
     "second": ("2nd", "seconds"),
     "third": ("3rd", "thirds"),
-    "u-turn": ("you turn", "u turn"),
+    "u": ("you", "a"),
     "past": ("passed", "pass"),
     "take": ("takes", "taken"),
     "go": ("goal", "so"),
@@ -67,16 +65,16 @@ PROTECTED: Final = frozenset(
     (
         "left", "right", "around", "back", "straight", "forward", "end", "corner", "bend",
         "elevator", "elevators", "lift", "stairs", "floor", "first", "second", "third", "fourth",
-        "fifth", "two", "three", "four", "one", "five", "u-turn", "hallway", "hall", "corridor",
+        "fifth", "two", "three", "four", "one", "five", "u", "hallway", "hall", "corridor",
         "pass", "past", "not", "no", "don't", "ahead", "front",
     )
 )  # fmt: skip
 
 
 def normalize(text: str) -> str:
-    """Lower case, punctuation removed (apostrophes and in-word hyphens kept), spaces collapsed."""
-    text = _PUNCT.sub(" ", text.lower().replace(" - ", " ").replace("—", " "))
-    return _SPACES.sub(" ", text).strip()
+    """The spoken form of ``text`` (as the runtime recogniser writes it): lower-case words, no
+    punctuation, numbers spelled out — :func:`dialnav.speech.text.spoken_form`."""
+    return spoken_form(text)
 
 
 @dataclass(frozen=True, slots=True)
