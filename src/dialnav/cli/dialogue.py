@@ -54,13 +54,17 @@ def _parser_arg(parser: argparse.ArgumentParser) -> None:
     )
 
 
+class _ToStderr(logging.Handler):
+    """Warnings as one ``dialnav: warning: …`` line on whatever ``sys.stderr`` is now."""
+
+    def emit(self, record: logging.LogRecord) -> None:
+        print(f"dialnav: warning: {record.getMessage()}", file=sys.stderr)
+
+
 def _warnings_to_stderr() -> None:
     log = logging.getLogger("dialnav")
-    if not log.handlers:
-        handler = logging.StreamHandler(sys.stderr)
-        handler.setFormatter(logging.Formatter("dialnav: warning: %(message)s"))
-        log.addHandler(handler)
-        log.propagate = False
+    if not any(isinstance(h, _ToStderr) for h in log.handlers):
+        log.addHandler(_ToStderr(logging.WARNING))
 
 
 def describe_parse(parser: Parser, plan_in: Plan, text: str, destination: str) -> dict[str, Any]:

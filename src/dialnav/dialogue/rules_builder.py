@@ -156,7 +156,7 @@ class _Reader:
         elif kind is CueKind.PLACE and i not in self.bound:
             self._place(cue)
         elif kind is CueKind.GOAL:
-            if cue.flag == "weak" and cue.side == "F":
+            if cue.flag == "move" or (cue.flag == "weak" and cue.side == "F"):
                 seg.begin("forward")  # "through the door", "until you reach …": driving on
             seg.see_goal(cue.side or "F", strong=cue.flag != "weak")
         elif kind is CueKind.UNSURE:

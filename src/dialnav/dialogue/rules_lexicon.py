@@ -229,12 +229,11 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pe",
         CueKind.PLACE,
         "end",
-        rf"(?P<pe_to>at|to|until|till|reach|reaches|get to|hit|toward|towards|all the way to"
-        rf"|all the way down to|down to|up to)? ?(?:the )?(?:very )?(?:far )?end"
-        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t\b"
-        rf"(?: junction| intersection)?|t (?:junction|intersection)"
-        rf"|(?:where |until |till )?(?:it|the hall|the hallway|the corridor) (?:ends|stops|splits)"
-        rf"|(?:the |a )?fork",
+        rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|hit|toward|towards|all the way to"
+        rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?end"
+        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t"
+        rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
+        rf"|(?:where |until |till )?(?:it|the hall|the hallway|the corridor) (?:ends|stops|splits)",
     ),
     (
         "pi",
@@ -343,6 +342,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
     ),
 )
 
+_MOTION = re.compile(r"\b(?:down|along|past|further|farther)\b")
 _NEXT = re.compile(r"\b(?:next|another)\b")
 _ORDINAL = re.compile(r"\bo(\d+)\b")
 _IT = re.compile(r"(?:its|it|itll|youll see it|you will see it)\b")
@@ -402,7 +402,9 @@ def _cue(name: str, m: re.Match[str]) -> Cue:
     if kind is CueKind.GOAL:
         if name == "ga" and _HALL_WORD.search(text) and not _IT.match(text):
             return Cue(CueKind.PLACE, side, None, "int")  # "the hallway is on your right"
-        return Cue(kind, side or "F", None, flag if flag == "weak" else "")
+        if flag != "weak" and _MOTION.search(text):
+            flag = "move"  # "it's down the hall on the left": drive on to it
+        return Cue(kind, side or "F", None, flag if flag in {"weak", "move"} else "")
     if kind is CueKind.TURN and n is None and _NEXT.search(text):
         n = 1  # "take the next left": the first branch from here, so drive on to it
     return Cue(kind, side, n, flag)

@@ -1,0 +1,31 @@
+"""Normalisation: homophones, numbers, fillers, tags, intensifiers, self-corrections."""
+
+from __future__ import annotations
+
+import pytest
+
+from dialnav.dialogue.rules_normalize import normalize
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("Turn WRITE, then left.", "turn right | left"),
+        ("um so uh <pause .5> go [noise] straight", "go straight"),
+        ("take the lift up", "take the elevator up"),
+        ("take a lift at the end", "take a left at the end"),
+        ("pass to hallways", "pass n2 hallways"),
+        ("up to for", "up to n4"),
+        ("the 3rd door, the second door, room 210", "the o3 door | the o2 door | room n210"),
+        ("do a one eighty", "do a n180"),
+        ("it's right in front of you", "its in front of you"),
+        ("turn right at the end", "turn right at the end"),
+        ("go left, no sorry, right", "right"),
+        ("turn left not right", "turn left"),
+        ("you're gonna take the elevator", "take the elevator"),
+        ("the T-junction", "the t junction"),
+        ("🙂 \x00\x07 ", ""),
+    ],
+)
+def test_normalize(text: str, words: str) -> None:
+    assert normalize(text) == words

@@ -1,0 +1,170 @@
+"""RuleParser: the brief's and SPEC's examples as a table, follow-on context, and properties."""
+
+from __future__ import annotations
+
+import logging
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from dialnav.dialogue import RuleParser
+from dialnav.dialogue.check import check_parser
+from dialnav.plan import Category, Plan, follow_up
+
+PARSER = RuleParser()
+
+FIRST_TURN = [
+    # start directions
+    ("go straight", "[forward, ?]"),
+    ("head down the hall", "[forward, ?]"),
+    ("turn around", "[turn-around, ?]"),
+    ("make a u-turn", "[turn-around, ?]"),
+    ("go back the way you came", "[turn-around, ?]"),
+    ("turn left out of here", "[left, ?]"),
+    ("do a one eighty", "[turn-around, ?]"),
+    # intersections and turns
+    ("yeah go straight and then make a right", "[forward, int-R, right, ?]"),
+    ("turn right at the end of the hall", "[?, end, right, ?]"),
+    ("at the end of the hall turn right", "[?, end, right, ?]"),
+    ("go straight and at the end of the hall turn right", "[forward, end, right, ?]"),
+    ("take the second left", "[forward, int-L, forward, int-L, left, ?]"),
+    ("pass two hallways on your right", "[forward, int-R, forward, int-R, forward, ?]"),
+    ("go around the corner", "[forward, elbow, either, ?]"),
+    ("go down the hall, the hallway bends left", "[forward, elbow, left, ?]"),
+    ("go straight, at the T go left", "[forward, end, left, ?]"),
+    (
+        "go straight, skip the first right and take the second",
+        "[forward, int-R, forward, int-R, right, ?]",
+    ),
+    ("turn left at the second hallway", "[?, int-L, forward, int-L, left, ?]"),
+    # goals
+    ("go straight and it's the third door on your right", "[forward, goal-R]"),
+    ("it's the third door on your right", "[?, goal-R]"),
+    ("go straight, it's right in front of you", "[forward, goal-F]"),
+    ("go straight to the end of the hall", "[forward, goal-F]"),
+    ("turn left and it's at the end", "[left, goal-F]"),
+    ("turn right then stop", "[right, goal-F]"),
+    # elevators
+    ("take the elevator up to three", "[?, change-floor, ?]"),
+    (
+        "the elevator is down the hall on the left, take it to 2, then go right, "
+        "it's the third office on your left",
+        "[forward, goal-L, change-floor, right, goal-L]",
+    ),
+    ("go up the stairs and when you get off turn right", "[?, change-floor, right, ?]"),
+    # self-corrections, partial knowledge, nothing usable
+    ("turn left, no sorry, right, and it's on your left", "[right, goal-L]"),
+    ("take a right, no wait, a left", "[left, ?]"),
+    ("go straight, turn left at the end, after that I'm not sure", "[forward, end, left, ?]"),
+    ("go to the end of the hall and then I don't know", "[forward, ?]"),
+    ("I don't know", "[?]"),
+    ("the cafeteria has great tacos", "[?]"),
+    ("", "[?]"),
+    # homophones and speech-recogniser output
+    ("go straight and make a write at the end its on your lift", "[forward, end, right, goal-L]"),
+    ("turn rite then take the first lift", "[right, int-L, left, ?]"),
+    ("take the lift to the second floor", "[?, change-floor, ?]"),
+    ("pass to hallways on your left", "[forward, int-L, forward, int-L, forward, ?]"),
+    ("uh <pause .5> turn um left <disfl> at the end", "[?, end, left, ?]"),
+    ("GO STRAIGHT!!! TURN LEFT AT THE END", "[forward, end, left, ?]"),
+    # "right" as an intensifier, not a direction
+    ("it's right there at the end of the hall", "[?, goal-F]"),
+    ("go left and it's right at the end", "[left, goal-F]"),
+]
+
+
+@pytest.mark.parametrize(("text", "plan"), FIRST_TURN)
+def test_first_turn(text: str, plan: str) -> None:
+    assert str(PARSER.parse(Plan.unknown(), text).plan) == plan
+
+
+FOLLOW_ON = [
+    (
+        "[?, end, left, goal-R]",
+        "think you might have to turn around",
+        "[turn-around, end, left, goal-R]",
+    ),
+    ("[?, end, left, goal-R]", "just go straight", "[forward, end, left, goal-R]"),
+    ("[forward, end, right, ?]", "then it's on your left", "[forward, end, right, goal-L]"),
+    ("[forward, end, right, ?]", "take the first left", "[forward, end, right, int-L, left, ?]"),
+    (
+        "[?, change-floor, right, goal-L]",
+        "it's down the hall on the left",
+        "[forward, goal-L, change-floor, right, goal-L]",
+    ),
+    (
+        "[forward, goal-L, change-floor, ?]",
+        "when you get off go left, it's on the right",
+        "[forward, goal-L, change-floor, left, goal-R]",
+    ),
+    (
+        "[?, int-R, right, goal-L]",
+        "go straight and take the first right",
+        "[forward, int-R, right, goal-L]",
+    ),
+    ("[forward, end, left, ?]", "what?", "[forward, end, left, ?]"),
+    ("[forward, end, left, goal-F]", "turn around", "[forward, end, left, goal-F]"),
+]
+
+
+@pytest.mark.parametrize(("plan_in", "text", "plan"), FOLLOW_ON)
+def test_follow_on_fills_the_first_hole(plan_in: str, text: str, plan: str) -> None:
+    assert str(PARSER.parse(Plan.parse(plan_in), text).plan) == plan
+
+
+def test_result_carries_category_and_relevant_question() -> None:
+    result = PARSER.parse(Plan.unknown(), "go straight and turn left at the end")
+    assert result.category is Category.NEED_LAST
+    assert result.question == "What do I do after turning left at the end of the hallway?"
+    assert result.question == follow_up(result.plan)
+
+
+def test_long_text_is_truncated_with_a_warning(caplog: pytest.LogCaptureFixture) -> None:
+    text = "turn left " + "and keep going " * 100 + "and it's on your right"
+    with caplog.at_level(logging.WARNING, logger="dialnav.dialogue"):
+        plan = PARSER.parse(Plan.unknown(), text).plan
+    assert str(plan) == "[left, ?]"  # the goal lies past token 200
+    assert "200 tokens" in caplog.text
+
+
+def test_rule_parser_conforms() -> None:
+    check_parser(PARSER)
+
+
+_VOCABULARY = (
+    "go turn left right straight around the end of hall at take second first third door on your "
+    "it's elevator up to stairs no sorry not sure then and pass two hallways corner bends T lift "
+    "write for too u-turn back way came get off <pause> . , ! ? 🙂 \x00"
+)
+_WORDS = st.sampled_from(_VOCABULARY.split(" "))
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    words=st.lists(_WORDS, max_size=40),
+    plan_in=st.sampled_from(
+        [
+            "[?]",
+            "[?, end, left, goal-R]",
+            "[forward, ?]",
+            "[?, change-floor, ?]",
+            "[forward, goal-L, change-floor, ?]",
+            "[?, change-floor, right, goal-L]",
+        ]
+    ),
+)
+def test_route_word_salad_always_gives_a_valid_plan(words: list[str], plan_in: str) -> None:
+    current = Plan.parse(plan_in)
+    result = PARSER.parse(current, " ".join(words))
+    assert isinstance(result.plan, Plan)  # valid by construction: Plan validates itself
+    assert result.question == follow_up(result.plan)
+    if current.is_complete:
+        assert result.plan == current
+
+
+@settings(max_examples=200, deadline=None)
+@given(text=st.text(max_size=300))
+def test_arbitrary_text_never_crashes(text: str) -> None:
+    result = PARSER.parse(Plan.unknown(), text)
+    assert result.category == Category(result.category)
