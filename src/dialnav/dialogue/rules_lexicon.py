@@ -347,8 +347,11 @@ _NEXT = re.compile(r"\b(?:next|another)\b")
 _ORDINAL = re.compile(r"\bo(\d+)\b")
 _IT = re.compile(r"(?:its|it|itll|youll see it|you will see it)\b")
 _HALL_WORD = re.compile(r"\b(?:hallway|hall|corridor|intersection)\b")
+# Whole words only; the guards sit outside the alternation so mid-word positions fail at once.
 _SCANNER = re.compile(
-    "|".join(rf"(?<![a-z0-9])(?P<{name}>{pattern})(?![a-z0-9])" for name, _, _, pattern in _RULES)
+    "(?<![a-z0-9])(?:"
+    + "|".join(rf"(?P<{name}>{pattern})" for name, _, _, pattern in _RULES)
+    + ")(?![a-z0-9])"
 )
 _BY_NAME = {name: (kind, flag) for name, kind, flag, _ in _RULES}
 _FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
