@@ -21,7 +21,7 @@ from dialnav.dialogue.rules_normalize import normalize
         ("it's right in front of you", "its in front of you"),
         ("turn right at the end", "turn right at the end"),
         ("go left, no sorry, right", "right"),
-        ("turn left not right", "turn left"),
+        ("turn left not right", "turn left fix"),  # "fix" marks a correction
         ("you're gonna take the elevator", "take the elevator"),
         ("the T-junction", "the t junction"),
         ("🙂 \x00\x07 ", ""),

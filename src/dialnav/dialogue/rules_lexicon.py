@@ -56,7 +56,7 @@ _ON_SIDE = r"(?:on|to) (?:your |the )?(?:far |very )?"
 _HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
 _BRANCH = (
     r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch"
-    r"|turnoff|turn off|side hall|side hallway|side corridor)"
+    r"|turnoff|turn off|side hall|side hallway|side corridor|passage|passageway|walkway|aisle)"
 )
 _DOOR = (
     r"(?:doors?|doorway|room|office|entrance|opening|lab|classroom|suite|one|bathroom|restroom"
@@ -72,7 +72,10 @@ _MOVE_VERB = (
     r"|proceed|travel|navigate|roll|pull|come|follow|exit|leave|leaving|exiting|run|keep|cross"
     r"|pass|enter)"
 )
-_TURN_VERB = r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|head|keep|stay|stick|hug)"
+_TURN_VERB = (
+    r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|head|keep|stay|stick|hug|going|heading"
+    r"|turning|walking|walk|taking|hanging|making)"
+)
 _ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
 _STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"
 _FLOORISH = r"(?:o\d+|n\d+|top|ground|basement|lobby|next|main|upper|lower|other)"
@@ -89,7 +92,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"(?: where (?:the |it )?(?:\w+ )?(?:is|are))?|no (?:idea|clue)"
         r"|i (?:forget|forgot)|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
         r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
-        r"|beats me|who knows|no (?:\w+ )?idea",
+        r"|beats me|who knows|no (?:\w+ )?idea|somewhere(?: over)?(?: there| around| here)?",
     ),
     (
         "ng",
@@ -134,7 +137,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?:once|when|after|as soon as) you )?(?:get|getting|step|stepping|come|coming)"
         rf" off(?: (?:of )?(?:the )?{_ELEVATOR})?(?: (?:on|at) (?:n\d+|o\d+|the \w+ floor))?"
         rf"|(?:get|step|come) out of (?:the )?{_ELEVATOR}|(?:exit|leave|leaving|exiting)"
-        rf" (?:the )?{_ELEVATOR}|out of the {_ELEVATOR}",
+        rf" (?:the )?{_ELEVATOR}|out of the {_ELEVATOR}|off (?:of )?(?:the )?{_ELEVATOR}",
     ),
     ("ow", CueKind.OFF_ELEVATOR, "weak", r"(?:(?:once|when) you )?(?:get|step) out"),
     (
@@ -162,12 +165,12 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "bk",
         CueKind.BACK,
         "",
-        r"turn (?:back )?around|turn n180(?: degrees?)?"
+        r"turn (?:back )?a?round|turn n180(?: degrees?)?"
         r"|(?:do|make|pull|take|hang) an? (?:n180|u turn(?! around))|u turn(?! around)|about face"
         r"|(?:go|head|walk|come|drive|move|turn|go right|come right|head straight) back"
         r"(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
         r"|back the way you came|the way you came|behind you|(?:go )?backwards?|reverse"
-        r"|(?:spin|flip|turn yourself) around|opposite direction",
+        r"|(?:spin|flip|swing|whip|turn yourself) a?round|opposite direction|wrong way",
     ),
     (
         "sl",
@@ -181,7 +184,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.PASS,
         "",
         rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after)"
-        rf"(?: by)? (?:the |a |an |your )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
+        rf"(?: by)? (?:the |a |an |your )?(?:o1 )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
         rf"(?:(?P<ps_side>left|right) )?(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches)"
         rf"(?: (?:on|to) (?:your|the) (?P<ps_side2>left|right)(?: side)?)?",
     ),
@@ -233,7 +236,9 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?end"
         rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t"
         rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
-        rf"|(?:where |until |till )?(?:it|the hall|the hallway|the corridor) (?:ends|stops|splits)",
+        rf"|(?:where |until |till )?(?:it|the hall|the hallway|the corridor) (?:ends|stops|splits)"
+        rf"|(?P<pe_to2>run out of|hit the|as far as|cant go any|can not go any|all the way)"
+        rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down)?",
     ),
     (
         "pi",
@@ -246,7 +251,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?P<pi_to2>at|to|reach|get to|hit|until|till|into)? ?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
         rf"{_BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
-        rf"|(?:the |a |an )?{_BRANCH} (?:on|to) (?:your|the) (?P<pi_side6>left|right)(?: side)?",
+        rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?",
     ),
     (
         "lp",
@@ -264,6 +269,13 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?! u turn)"
         rf"(?: turn| hand turn)?"
         rf"(?: n90 degrees?)?",
+    ),
+    (
+        "th",
+        CueKind.TURN,
+        "verb",
+        rf"(?:take|turn into|go into|go down|head down) (?:the |that |this |a )?"
+        rf"(?:o(?P<th_n>\d+) |next )?{_BRANCH} {_ON_SIDE}(?P<th_side>left|right)(?: side)?",
     ),
     (
         "to",
@@ -306,7 +318,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gf",
         CueKind.GOAL,
         "F",
-        rf"{_COPULA}(?: \w+){{0,3}}?(?: right| just| directly| straight)?"
+        rf"{_COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
         r" (?:in front of you|in front"
         r"|ahead(?: of you)?|straight ahead|dead ahead|there|at the (?:very )?end(?: of \w+ \w+)?"
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
@@ -319,7 +331,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "tn",
         CueKind.TURN,
         "verb",
-        r"take (?:that|it|this|the next|the o(?P<tn_n>\d+))(?: one| n1)?|turn",
+        r"take (?:that|it|this|the next|the o(?P<tn_n>\d+))(?: one| n1)?"
+        r"(?! all the way| to| up| down| straight| around)|turn",
     ),
     ("tb", CueKind.TURN, "", r"(?P<tb_side>left|right)(?: turn)?"),
     (
@@ -330,7 +343,6 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
         rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
         rf" (?:the|a|an|that|this) (?!left|right)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
-        rf"|all the way(?: there)?"
         rf"|until you (?:reach|get to|see|hit|find|come to|arrive)",
     ),
     (

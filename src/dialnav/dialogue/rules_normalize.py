@@ -52,8 +52,9 @@ _WORD_MAP = {
     "hallways": "hallways", "hallwa": "hallway", "haul": "hall", "corrider": "corridor",
     "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
     "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
-    "gotta": "got to", "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your",
-    "youre": "you are", "yourre": "you are", "lifts": "elevators",
+    "gotta": "got to", "laughed": "left", "bright": "right", "goal": "go", "churn": "turn",
+    "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your", "youre": "you are",
+    "yourre": "you are", "lifts": "elevators",
 }  # fmt: skip
 _BIGRAM_MAP = {
     ("hall", "way"): "hallway", ("door", "way"): "doorway", ("dead", "end"): "deadend",
@@ -65,7 +66,7 @@ _BIGRAM_MAP = {
 # Words that carry no route information.
 _FILLERS = _wordset(
     "uh uhh um umm uhm uhmm er erm ah ahh hmm hm hmmm mm mhm mmm oh eh okay ok alright yeah yes "
-    "yep yup sure so well please basically just kinda sorta like literally "
+    "yep yup so well please basically just kinda sorta like literally "
     "probably maybe perhaps hey hi hello robot alrighty cool great"
 )
 _FILLER_BIGRAMS = frozenset(
@@ -89,6 +90,8 @@ _INTENSIFIED = _wordset(
     "in there here away next beside behind outside inside across by past after before when as "
     "around at into through on off near ahead opposite up down over"
 )
+_DISCOURSE_VERB = _wordset("take make go head hang so you ok okay well i youre just now")
+_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY}
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that)"
 )
@@ -97,6 +100,18 @@ _CORRECTION = re.compile(
     rf"(?:left|right|straight)(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+ "
     r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|hang|head) ){0,3}"
     r"(?:left|right|straight|turn around|around))"
+)
+# "I said left at the end, I meant right" → "right at the end".
+_SAID_MEANT = re.compile(
+    r"\bi said (?:it was |its )?(left|right)\b([^|]*?)(?: \|)?"
+    r" i meant (?:it was |its )?(left|right)\b"
+)
+_SAID = re.compile(r"\bi said (?:it was |its )?(?:left|right)(?: by mistake)?\b")
+_TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to your) elevator\b")
+# Phrases that only join steps: "after you do that", "once you're there", "next, …".
+_JOINER = re.compile(
+    r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
+    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest)\b"
 )
 _NOT_CORRECTION = re.compile(
     r"\b(left|right)(?: \|)? (?:and )?not (?:to )?(?:the |your )?(?:left|right)\b"
@@ -126,7 +141,11 @@ def normalize(text: str) -> str:
     s = _OTHER.sub(" ", s)
     words = _map_words(s.split())
     s = _WRAPPER.sub("", " ".join(words))
-    s = _NOT_CORRECTION.sub(r"\1", s)
+    s = _JOINER.sub("|", s)
+    s = _SAID_MEANT.sub(r"\3\2 fix", s)
+    s = _SAID.sub("fix", s)
+    s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
+    s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub("", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
     return s.strip(" |")
@@ -166,6 +185,8 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         prev in {"the", "this", "that", "next", "last", "first"} or prev[1:].isdigit()
     ):
         return ["one"]  # "the next one", "the third one": a pronoun, not a count
+    if w == "two" and nxt in {"the", "your", "a", "an"}:
+        return ["to"]  # ASR "go two the end"
     if w in _CARDINALS:
         return [f"n{_CARDINALS[w]}"]
     if w in _ORDINALS:
@@ -193,6 +214,8 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
 
 
 def _right(prev: str, nxt: str, after: str) -> list[str]:
+    if (prev == "" and nxt in _DISCOURSE_NEXT) or (prev == BOUNDARY and nxt in _DISCOURSE_VERB):
+        return []  # "right, take a left": a discourse marker
     if prev in _DIRECTION_LEAD:
         return ["right"]
     if nxt in _INTENSIFIED and not (nxt in {"at", "after", "past", "on"} and after in {"the"}):
