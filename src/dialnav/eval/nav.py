@@ -222,3 +222,128 @@ def score(
             "spurious_visits": timing["spurious"],
         },
     }
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Drive:
+    """One recorded, labelled drive of an evaluation building."""
+
+    name: str
+    group: str  # "suite" buildings or "real" maps: reported separately
+    kinds: tuple[str, ...]
+    recording: Recording
+
+
+def evaluate(
+    drives: Sequence[Drive], policies: dict[str, NavPolicy], cfg: EvalConfig | None = None
+) -> tuple[dict[str, Any], dict[str, list[Predictions]]]:
+    """Score every policy on every drive: metrics per policy, per group and per building."""
+    cfg = cfg or EvalConfig()
+    report: dict[str, Any] = {"config": {k: getattr(cfg, k) for k in cfg.__slots__}, "policies": {}}
+    all_preds: dict[str, list[Predictions]] = {}
+    for name, policy in policies.items():
+        preds = [predict_recording(policy, d.recording) for d in drives]
+        all_preds[name] = preds
+        groups: dict[str, Any] = {}
+        for group in sorted({d.group for d in drives}):
+            sel = [i for i, d in enumerate(drives) if d.group == group]
+            groups[group] = score(
+                [drives[i].recording for i in sel],
+                [preds[i] for i in sel],
+                [drives[i].kinds for i in sel],
+                cfg,
+            )
+        per_building = {
+            d.name: {
+                k: v
+                for k, v in score([d.recording], [p], [d.kinds], cfg).items()
+                if k
+                in (
+                    "frames",
+                    "status_accuracy",
+                    "decision_accuracy",
+                    "failure_recall_dead_ends",
+                    "goal_error_median_m_status_right",
+                )
+            }
+            for d, p in zip(drives, preds, strict=True)
+        }
+        report["policies"][name] = {"groups": groups, "buildings": per_building}
+    return report, all_preds
+
+
+def _fmt(value: Any, pct: bool = True) -> str:
+    if value is None:
+        return "–"
+    return f"{100 * value:.1f}%" if pct else f"{value:.2f}"
+
+
+def markdown(report: dict[str, Any]) -> str:
+    """The evaluation report as Markdown: a comparison table per group, then details."""
+    lines = ["# Navigation policy evaluation", ""]
+    meta = report.get("meta", {})
+    for key, value in meta.items():
+        lines.append(f"- {key}: {value}")
+    rows = [
+        ("status accuracy (all frames)", "status_accuracy", True),
+        ("status accuracy at decision points", "decision_accuracy", True),
+        ("… within near m of a junction", "intersection_accuracy", True),
+        ("… mid-hallway", "mid_hallway_accuracy", True),
+        ("failure recall at dead ends", "failure_recall_dead_ends", True),
+        ("failure recall (all)", "failure_recall", True),
+        ("median goal error, status right (m)", "goal_error_median_m_status_right", False),
+        ("p90 goal error, status right (m)", "goal_error_p90_m_status_right", False),
+        ("median goal error, all moving (m)", "goal_error_median_m", False),
+    ]
+    policies = list(report["policies"])
+    groups = sorted({g for p in report["policies"].values() for g in p["groups"]})
+    for group in groups:
+        lines += [
+            "",
+            f"## {group}",
+            "",
+            "| metric | " + " | ".join(policies) + " |",
+            "|---|" + "---|" * len(policies),
+        ]
+        for label, key, pct in rows:
+            cells = [_fmt(report["policies"][p]["groups"][group][key], pct) for p in policies]
+            lines.append(f"| {label} | " + " | ".join(cells) + " |")
+        for p in policies:
+            g = report["policies"][p]["groups"][group]
+            lines += [
+                "",
+                f"### {p} on {group}: {g['frames']} frames, {g['samples']} samples",
+                "",
+                "confusion (rows true, columns predicted: forward, transition, failure):",
+                "",
+            ]
+            lines += [
+                "    " + "  ".join(f"{n:7d}" for n in row) for row in g["confusion"]["counts"]
+            ]
+            lines += ["", "| command | accuracy | at decision points |", "|---|---|---|"]
+            for c, v in g["per_command"].items():
+                lines.append(f"| {c} | {_fmt(v['accuracy'])} | {_fmt(v['decision_accuracy'])} |")
+            t = g["transition_fire_m"]
+            lines += [
+                "",
+                "transition fires (metres driven relative to the junction centre; "
+                "negative = before; executor's 10-vote majority):",
+                "",
+            ]
+            for k in ("label_vs_centre", "policy_vs_centre", "policy_minus_label"):
+                s = t[k]
+                lines.append(
+                    f"- {k}: "
+                    + (
+                        f"median {s['median']:+.2f}, p10 {s['p10']:+.2f}, "
+                        f"p90 {s['p90']:+.2f} (n={s['n']})"
+                        if s
+                        else "–"
+                    )
+                )
+            lines.append(
+                f"- visits where the label fires but the policy never does: "
+                f"{t['missed_visits']}; policy fires but the label never does: "
+                f"{t['spurious_visits']}"
+            )
+    return "\n".join(lines) + "\n"

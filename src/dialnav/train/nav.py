@@ -18,6 +18,7 @@ import io
 import json
 import math
 import time
+import warnings
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
@@ -33,7 +34,16 @@ from dialnav.nav.cnn import model_metadata
 from dialnav.nav.crop import CropConfig
 from dialnav.plan.commands import COMMAND_NAMES
 
-__all__ = ["CHECKPOINT_FORMAT", "ModelArgs", "TrainConfig", "export_onnx", "train_nav"]
+__all__ = [
+    "CHECKPOINT_FORMAT",
+    "ModelArgs",
+    "TrainConfig",
+    "build_model",
+    "export_model",
+    "export_onnx",
+    "load_checkpoint",
+    "train_nav",
+]
 
 CHECKPOINT_FORMAT = "dialnav-nav-ckpt-v1"
 N_COMMANDS = len(COMMAND_NAMES)
@@ -353,7 +363,7 @@ def train_nav(
             sched.step()
             state["step"] += 1
             if reporter is not None:
-                reporter.step(float(loss))
+                reporter.step(loss.item())
         metrics = evaluate(torch, model, val, crop_out)
         state["epoch"] += 1
         state["train_seconds"] += time.perf_counter() - started
@@ -379,8 +389,6 @@ def train_nav(
 
 def export_onnx(checkpoint: str | Path, onnx_path: str | Path) -> Path:
     """Export a checkpoint to the ONNX artefact :class:`~dialnav.nav.cnn.CnnPolicy` loads."""
-    torch = _torch()
-    onnx = require("onnx", "train")
     state = load_checkpoint(checkpoint)
     raw = state["model_args"]
     args = ModelArgs(
@@ -388,12 +396,29 @@ def export_onnx(checkpoint: str | Path, onnx_path: str | Path) -> Path:
     )
     model = build_model(args)
     model.load_state_dict(state["model"])
+    extra = {
+        "model_args": state["model_args"],
+        "data_manifest_hash": state["data"]["manifest_hash"],
+        "train_buildings": len(state["data"]["train"]),
+        "val_buildings": state["data"]["val"],
+        "val_metrics": state["best"],
+        "epoch": state["epoch"],
+        "train_seconds": round(state["train_seconds"], 1),
+    }
+    return export_model(model, args, extra, onnx_path)
+
+
+def export_model(model: Any, args: ModelArgs, extra: dict[str, Any], onnx_path: str | Path) -> Path:
+    """Write ``model`` as an ONNX artefact with dialnav's metadata (crop, commands, ``extra``)."""
+    torch = _torch()
+    onnx = require("onnx", "train")
     model.eval()
     crop = torch.zeros(1, 3, args.crop, args.crop)
     onehot = torch.zeros(1, N_COMMANDS)
     buf = io.BytesIO()
-    with torch.no_grad():
-        torch.onnx.export(
+    with torch.no_grad(), warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # the TorchScript exporter needs no
+        torch.onnx.export(  # onnxscript, which the torch.export-based one does
             model,
             (crop, onehot),
             buf,
@@ -409,14 +434,6 @@ def export_onnx(checkpoint: str | Path, onnx_path: str | Path) -> Path:
             opset_version=17,
         )
     proto = onnx.load_from_string(buf.getvalue())
-    extra = {
-        "model_args": state["model_args"],
-        "data_manifest_hash": state["data"]["manifest_hash"],
-        "train_buildings": len(state["data"]["train"]),
-        "val_metrics": state["best"],
-        "epoch": state["epoch"],
-        "train_seconds": round(state["train_seconds"], 1),
-    }
     crop_cfg = CropConfig(size=args.crop, resolution=STORE_CROP.resolution)
     for key, value in model_metadata(crop_cfg, extra).items():
         entry = proto.metadata_props.add()

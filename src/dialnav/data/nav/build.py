@@ -26,9 +26,11 @@ from dialnav.data.nav.shards import (
     write_manifest,
     write_shard,
 )
+from dialnav.data.nav.worlds import suite_specs
 from dialnav.errors import ConfigError, DataError
 from dialnav.nav.output import STATUSES
 from dialnav.plan.commands import COMMAND_NAMES
+from dialnav.world.suites import SUITES as WORLD_SUITES
 
 __all__ = ["SCENE_SUITES", "NavDataConfig", "Reporter", "build_dataset", "scene_specs"]
 
@@ -45,6 +47,8 @@ def _drawn(n: int, seed: int) -> list[SceneSpec]:
 
 
 SCENE_SUITES["drawn-v0"] = _drawn
+for _suite in WORLD_SUITES:
+    SCENE_SUITES[_suite] = partial(suite_specs, _suite)
 
 
 @dataclass(frozen=True, slots=True)
@@ -54,7 +58,7 @@ class NavDataConfig:
     suite: str = "office-train-v0"  # buildings to drive (never a test suite)
     buildings: int = 12  # how many buildings of the suite
     seed: int = 0  # selects the buildings and seeds the source's noise
-    source: str = "true"  # map source: true map, or simulated LiDAR + SLAM when available
+    source: str = "slam"  # map source: "slam" (simulated LiDAR + online SLAM) or "true" map
     drive: DriveConfig = field(default_factory=DriveConfig)
     label: LabelConfig = field(default_factory=LabelConfig)
 
@@ -96,7 +100,7 @@ def build_dataset(
     factory = SOURCES.get(cfg.source)
     if factory is None:
         raise ConfigError(f"unknown map source {cfg.source!r}; known: {', '.join(sorted(SOURCES))}")
-    source = factory()
+    source = factory(cfg.seed)
     header = {
         "format": DATA_FORMAT,
         "config": cfg.to_dict(),

@@ -114,6 +114,9 @@ class TrueMapSource:
 
     name = "true"
 
+    def __init__(self, seed: int = 0) -> None:
+        del seed  # nothing random
+
     def frames(self, scene: DriveScene, cfg: DriveConfig) -> Iterator[Frame]:
         """Every frame shares the true map."""
         for i, (x, y, yaw) in enumerate(route_poses(scene.route, cfg)):
@@ -121,5 +124,11 @@ class TrueMapSource:
             yield Frame(i / cfg.rate, scene.grid, pose, pose)
 
 
-# Name → factory of map sources (``dialnav data nav --source NAME``).
-SOURCES: dict[str, Callable[[], MapSource]] = {"true": TrueMapSource}
+def _slam(seed: int) -> MapSource:
+    from dialnav.data.nav.slam import SlamSource  # imports the simulator and SLAM only if used
+
+    return SlamSource(seed)
+
+
+# Name → factory (taking a seed) of map sources (``dialnav data nav --source NAME``).
+SOURCES: dict[str, Callable[[int], MapSource]] = {"true": TrueMapSource, "slam": _slam}

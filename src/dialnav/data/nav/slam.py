@@ -7,15 +7,18 @@ paper's operator drove by sight.
 
 from __future__ import annotations
 
+import math
+import zlib
 from collections.abc import Iterator
 
 import numpy as np
 
-from dialnav.data.nav.drive import DriveConfig, Frame
+from dialnav.data.nav.drive import DriveConfig, Frame, route_poses
 from dialnav.data.nav.scene import DriveScene
+from dialnav.errors import RobotError
 from dialnav.mapping import Slam
 from dialnav.sim import Simulator, WaypointFollower
-from dialnav.types import Pose2D
+from dialnav.types import FloatArray, Pose2D
 
 __all__ = ["SlamSource"]
 
@@ -25,26 +28,52 @@ class SlamSource:
 
     name = "slam"
 
-    def __init__(self, seed: int = 0, control_dt: float = 0.05) -> None:
+    def __init__(self, seed: int = 0, control_dt: float = 0.05, stuck_after: float = 10.0) -> None:
         self.seed = seed
         self.control_dt = control_dt  # s between velocity commands
+        self.stuck_after = stuck_after  # s without getting nearer to the next waypoint
 
     def frames(self, scene: DriveScene, cfg: DriveConfig) -> Iterator[Frame]:
-        """One frame per LiDAR sweep until the route is driven (or 3× its ideal time)."""
-        route = scene.route
-        length = float(np.hypot(*np.diff(route, axis=0).T).sum())
-        sim = Simulator(scene.grid, scene.start, seed=self.seed)
+        """One frame per LiDAR sweep until the route is driven (or 3× its ideal time).
+
+        The drive starts at the first route pose where the robot fits; a waypoint the robot
+        gets no nearer to for ``stuck_after`` seconds (a wall in the way) is skipped.
+        """
+        poses = route_poses(scene.route, cfg)
+        seed = zlib.crc32(scene.name.encode()) ^ self.seed  # each building its own noise
+        sim, start = self._start(scene, poses, seed)
         slam = Slam()
+        route = scene.route
+        nearest = int(np.argmin(np.hypot(route[:, 0] - start.x, route[:, 1] - start.y)))
         follower = WaypointFollower(
-            [(float(x), float(y)) for x, y in route[1:]],
+            [(float(x), float(y)) for x, y in route[nearest + 1 :]],
             loop=False,
             speed=cfg.speed,
             turn_gain=2.0,
             tolerance=0.15,
         )
-        deadline = 3.0 * length / cfg.speed + 60.0
+        deadline = 3.0 * len(poses) / cfg.rate + 60.0
+        target, best, since = -1, math.inf, 0.0
         while not follower.done and sim.time < deadline:
             for scan in sim.step(follower.command(sim.true_pose), self.control_dt):
                 pose = slam.update(scan, sim.odometry())
                 truth = sim.true_pose
                 yield Frame(scan.stamp, slam.map(), pose, Pose2D(truth.x, truth.y, truth.yaw))
+            if follower.done:
+                break
+            gx, gy = follower.waypoints[follower.index]
+            dist = math.hypot(gx - sim.true_pose.x, gy - sim.true_pose.y)
+            if follower.index != target or dist < best - 0.1:
+                target, best, since = follower.index, dist, sim.time
+            elif sim.time - since > self.stuck_after:
+                follower.index += 1  # no progress towards this waypoint: go on to the next
+
+    @staticmethod
+    def _start(scene: DriveScene, poses: FloatArray, seed: int) -> tuple[Simulator, Pose2D]:
+        for x, y, yaw in poses[:: max(1, len(poses) // 200)]:
+            start = Pose2D(float(x), float(y), float(yaw))
+            try:
+                return Simulator(scene.grid, start, seed=seed), start
+            except RobotError:
+                continue
+        raise RobotError(f"the robot fits nowhere on the route of {scene.name}")

@@ -92,6 +92,10 @@ def suite_specs(suite: str, n: int, seed: int) -> list[tuple[str, dict[str, Any]
     size = SUITES[suite].size
     indices = np.random.default_rng(seed).choice(size, size=min(n, size), replace=False)
     return [
-        (f"{suite}-{int(i):04d}", {"suite": suite, "index": int(i)}, partial(_world_scene, suite, int(i)))
+        (
+            f"{suite}-{int(i):04d}",
+            {"suite": suite, "index": int(i)},
+            partial(_world_scene, suite, int(i)),
+        )
         for i in sorted(indices)
     ]

@@ -1,0 +1,227 @@
+"""``dialnav data nav``, ``dialnav train nav``, ``dialnav eval nav``: the navigation policy's
+data → training → evaluation chain (SPEC §6)."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from dialnav.cli.registry import Runner, command
+from dialnav.errors import ConfigError
+
+DATA_DESCRIPTION = """\
+Drive the simulated robot along the hallway centres of training buildings (every hallway), record
+the online SLAM map and pose at 10 Hz, label every map with every command as the paper does, and
+write versioned shards + manifest.json (with samples per command and status). Interrupt at any
+time; rerunning the same command resumes.
+
+examples:
+  dialnav data nav --out data/nav --buildings 24
+  dialnav data nav --out /tmp/tiny --suite drawn-v0 --source true
+"""
+
+TRAIN_DESCRIPTION = """\
+Train the navigation CNN on a `dialnav data nav` dataset; checkpoints every epoch in --out
+(resumes from them), then exports nav-cnn-v1.onnx and summary.json.
+
+examples:
+  dialnav train nav --data data/nav --out runs/nav --epochs 12
+  dialnav train nav --data /tmp/tiny --out /tmp/run --epochs 1 --max-steps 5
+"""
+
+EVAL_DESCRIPTION = """\
+Drive and label held-out buildings exactly as training data is made, run the policies on every
+frame × command, and write report.md, report.json and examples.png to --out.
+
+examples:
+  dialnav eval nav --out reports/nav
+  dialnav eval nav --policy geometric --buildings 3 --out /tmp/nav-eval
+  dialnav eval nav --buildings 0 --map ../shared/maps/willow_garage/willow.yaml --out /tmp/willow
+"""
+
+
+class _Bar:
+    """A rich progress bar as the reporter of data builds, training and evaluation drives."""
+
+    def __init__(self) -> None:
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+
+        self.progress = Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TimeElapsedColumn(),
+            TimeRemainingColumn(),
+        )
+        self.task: Any = None
+        self.losses: list[float] = []
+
+    def __enter__(self) -> _Bar:
+        self.progress.__enter__()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.progress.__exit__(None, None, None)
+
+    def _new(self, label: str, total: int) -> None:
+        if self.task is not None:
+            self.progress.update(self.task, visible=False)
+        self.task = self.progress.add_task(label, total=total)
+
+    def start(self, name: str, frames: int) -> None:
+        self._new(f"drive {name}", frames)
+
+    def advance(self) -> None:
+        self.progress.advance(self.task)
+
+    def epoch(self, epoch: int, steps: int) -> None:
+        self.losses = []
+        self._new(f"epoch {epoch}", steps)
+
+    def step(self, loss: float) -> None:
+        self.losses.append(loss)
+        self.progress.update(
+            self.task, advance=1, description=f"loss {np.mean(self.losses[-50:]):.3f}"
+        )
+
+    def validated(self, epoch: int, metrics: dict[str, float]) -> None:
+        text = ", ".join(f"{k} {v:.3f}" for k, v in metrics.items())
+        self.progress.console.print(f"epoch {epoch}: {text}")
+
+
+@command(
+    "data",
+    "nav",
+    help="record and auto-label navigation-policy training data",
+    description=DATA_DESCRIPTION,
+)
+def _data(parser: argparse.ArgumentParser) -> Runner:
+    parser.add_argument("--out", required=True, type=Path, help="dataset directory")
+    parser.add_argument("--suite", default="office-train-v0", help="training buildings")
+    parser.add_argument("--buildings", type=int, default=24, help="number of buildings")
+    parser.add_argument("--seed", type=int, default=0, help="selects buildings, seeds noise")
+    parser.add_argument("--source", default="slam", help="map source: slam (default) or true")
+
+    def run(args: argparse.Namespace) -> int:
+        from dialnav.data.nav import NavDataConfig, build_dataset
+
+        if args.buildings < 0:
+            raise ConfigError(f"--buildings must be ≥ 0, got {args.buildings}")
+        cfg = NavDataConfig(args.suite, args.buildings, args.seed, args.source)
+        started = time.perf_counter()
+        with _Bar() as bar:
+            doc = build_dataset(args.out, cfg, reporter=bar)
+        print(
+            f"{doc['frames']} frames from {len(doc['shards'])} buildings in {args.out} "
+            f"({time.perf_counter() - started:.0f} s)"
+        )
+        totals = {s: sum(c[s] for c in doc["stats"].values()) for s in doc["statuses"]}
+        print("samples per status: " + ", ".join(f"{k} {v}" for k, v in totals.items()))
+        return 0
+
+    return run
+
+
+@command(
+    "train",
+    "nav",
+    help="train the navigation CNN and export it to ONNX",
+    description=TRAIN_DESCRIPTION,
+)
+def _train(parser: argparse.ArgumentParser) -> Runner:
+    parser.add_argument("--data", required=True, type=Path, help="dataset directory")
+    parser.add_argument("--out", required=True, type=Path, help="run directory")
+    parser.add_argument("--epochs", type=int, default=12)
+    parser.add_argument("--batch", type=int, default=64, help="maps per batch (× 10 commands)")
+    parser.add_argument("--lr", type=float, default=2e-3)
+    parser.add_argument("--stride", type=int, default=1, help="use every n-th recorded frame")
+    parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
+    parser.add_argument("--max-steps", type=int, default=0, help="stop after n batches (smoke)")
+    parser.add_argument("--seed", type=int, default=0)
+
+    def run(args: argparse.Namespace) -> int:
+        from dialnav.train.nav import TrainConfig, train_nav
+
+        cfg = TrainConfig(
+            epochs=args.epochs,
+            batch_maps=args.batch,
+            lr=args.lr,
+            frame_stride=args.stride,
+            threads=args.threads,
+            max_steps=args.max_steps,
+            seed=args.seed,
+        )
+        with _Bar() as bar:
+            summary = train_nav(args.data, args.out, cfg, reporter=bar)
+        best = summary["best"]
+        print(
+            f"best epoch {best['epoch']}: status accuracy {best['status_accuracy']:.4f}, "
+            f"failure recall {best['failure_recall']:.4f}, median goal error "
+            f"{best['goal_median_m']:.3f} m; trained {summary['train_seconds']:.0f} s; "
+            f"model {args.out / 'nav-cnn-v1.onnx'}"
+        )
+        return 0
+
+    return run
+
+
+@command(
+    "eval",
+    "nav",
+    help="score navigation policies on held-out buildings and real maps",
+    description=EVAL_DESCRIPTION,
+)
+def _eval(parser: argparse.ArgumentParser) -> Runner:
+    parser.add_argument("--policy", default="all", help="cnn, geometric or all (default)")
+    parser.add_argument("--model", type=Path, default=None, help="ONNX model for --policy cnn")
+    parser.add_argument("--suite", default="office-test-v0", help="held-out buildings")
+    parser.add_argument("--buildings", type=int, default=6, help="buildings of --suite (0: none)")
+    parser.add_argument("--seed", type=int, default=0, help="selects buildings, seeds noise")
+    parser.add_argument(
+        "--map",
+        action="append",
+        default=[],
+        type=Path,
+        help="a map_server YAML to evaluate on too (repeatable)",
+    )
+    parser.add_argument("--source", default="slam", help="map source: slam (default) or true")
+    parser.add_argument("--out", type=Path, default=Path("nav-eval"), help="report directory")
+    parser.add_argument("--examples", type=int, default=24, help="crops in examples.png")
+
+    def run(args: argparse.Namespace) -> int:
+        from dialnav.eval.nav_run import run_eval
+
+        report = run_eval(
+            policy=args.policy,
+            model=args.model,
+            suite=args.suite,
+            buildings=args.buildings,
+            seed=args.seed,
+            maps=args.map,
+            source=args.source,
+            out=args.out,
+            examples=args.examples,
+            reporter_factory=_Bar,
+        )
+        for name, res in report["policies"].items():
+            for group, g in res["groups"].items():
+                print(
+                    f"{name:9s} {group:6s} decision-point accuracy {g['decision_accuracy']:.4f}"
+                    f"  dead-end failure recall {g['failure_recall_dead_ends'] or 0:.4f}"
+                    f"  median goal error {g['goal_error_median_m_status_right'] or 0:.3f} m"
+                )
+        print(f"report: {args.out / 'report.md'}")
+        return 0
+
+    return run

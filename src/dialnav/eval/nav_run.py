@@ -1,0 +1,153 @@
+"""The I/O edge of ``dialnav eval nav``: record the evaluation drives, run the policies, write
+``report.json``, ``report.md`` and ``examples.png``."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable, Sequence
+from contextlib import AbstractContextManager, nullcontext
+from functools import partial
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from dialnav.data.nav.drive import SOURCES, DriveConfig, route_poses
+from dialnav.data.nav.labels import LabelConfig
+from dialnav.data.nav.record import record_scene
+from dialnav.data.nav.scene import DriveScene
+from dialnav.data.nav.shards import atomic_write
+from dialnav.data.nav.worlds import map_scene, suite_specs
+from dialnav.errors import ConfigError, ModelError
+from dialnav.eval.nav import Drive, EvalConfig, Predictions, centre_crops, evaluate, markdown
+from dialnav.nav.output import STATUSES
+from dialnav.nav.policy import POLICIES, NavPolicy, make_policy
+from dialnav.plan.commands import COMMAND_NAMES
+
+__all__ = ["pick_examples", "record_drives", "run_eval"]
+
+
+def record_drives(
+    scenes: Sequence[tuple[str, str, Callable[[], DriveScene]]],
+    source: str,
+    seed: int,
+    reporter: Any = None,
+) -> list[Drive]:
+    """Drive and label each ``(name, group, make_scene)`` exactly as training data is made."""
+    factory = SOURCES.get(source)
+    if factory is None:
+        raise ConfigError(f"unknown map source {source!r}; known: {', '.join(sorted(SOURCES))}")
+    drives = []
+    for name, group, make in scenes:
+        scene = make()
+        if reporter is not None:
+            reporter.start(name, len(route_poses(scene.route, DriveConfig())))
+        rec = record_scene(
+            scene,
+            factory(seed),
+            label=LabelConfig(),
+            tick=reporter.advance if reporter is not None else None,
+        )
+        drives.append(Drive(name, group, scene.kinds, rec))
+    return drives
+
+
+def pick_examples(
+    drives: Sequence[Drive], preds: Sequence[Predictions], n: int, policy: NavPolicy, seed: int = 0
+) -> list[Any]:
+    """``n`` crops for the picture: half where the policy errs, half where it is right, spread
+    over statuses and decision points."""
+    from dialnav.viz.nav import CropExample
+
+    rng = np.random.default_rng(seed)
+    cands: dict[bool, list[tuple[int, int, int]]] = {True: [], False: []}
+    for d_i, (d, p) in enumerate(zip(drives, preds, strict=True)):
+        rec = d.recording
+        near = np.flatnonzero(rec.junction_dist <= 3.0)
+        for f in rng.choice(near, size=min(len(near), 200), replace=False) if len(near) else []:
+            for c in range(len(COMMAND_NAMES)):
+                cands[bool(p.status[f, c] != rec.status[f, c])].append((d_i, int(f), c))
+    out = []
+    for wrong, k in ((True, n // 2), (False, n - min(n // 2, len(cands[True])))):
+        pool = cands[wrong]
+        for j in rng.choice(len(pool), size=min(k, len(pool)), replace=False) if pool else []:
+            d_i, f, c = pool[int(j)]
+            rec, p = drives[d_i].recording, preds[d_i]
+            crop = centre_crops(rec.crops[f : f + 1], policy.crop_config)[0]
+            out.append(
+                CropExample(
+                    crop,
+                    COMMAND_NAMES[c],
+                    (float(rec.goals[f, c, 0]), float(rec.goals[f, c, 1])),
+                    str(STATUSES[rec.status[f, c]]),
+                    (float(p.goals[f, c, 0]), float(p.goals[f, c, 1])),
+                    str(STATUSES[p.status[f, c]]),
+                )
+            )
+    return out
+
+
+def _policies(name: str, model: Path | None) -> tuple[dict[str, NavPolicy], list[str]]:
+    names = sorted(POLICIES) if name == "all" else [name]
+    out: dict[str, NavPolicy] = {}
+    notes = []
+    for n in names:
+        kwargs = {"model": model} if n == "cnn" and model is not None else {}
+        try:
+            out[n] = make_policy(n, **kwargs)
+        except ModelError as err:
+            if name != "all":
+                raise
+            notes.append(f"{n} skipped: {err}")
+    return out, notes
+
+
+def run_eval(
+    *,
+    policy: str,
+    model: Path | None,
+    suite: str,
+    buildings: int,
+    seed: int,
+    maps: Sequence[Path],
+    source: str,
+    out: Path,
+    examples: int,
+    reporter_factory: Callable[[], AbstractContextManager[Any]] | None = None,
+) -> dict[str, Any]:
+    """Evaluate, write the report files into ``out``, return the report."""
+    if "train" in suite.split("-") and buildings:
+        raise ConfigError(f"{suite!r} is a training suite; evaluate on held-out buildings")
+    policies, notes = _policies(policy, model)
+    scenes: list[tuple[str, str, Callable[[], DriveScene]]] = [
+        (name, "suite", make)
+        for name, _, make in (suite_specs(suite, buildings, seed) if buildings else [])
+    ]
+    scenes += [(Path(m).stem, "real", partial(map_scene, m)) for m in maps]
+    if not scenes:
+        raise ConfigError("nothing to evaluate: give --buildings > 0 or --map")
+    with reporter_factory() if reporter_factory else nullcontext() as bar:
+        drives = record_drives(scenes, source, seed, bar)
+    report, preds = evaluate(drives, policies, EvalConfig())
+    report["meta"] = {
+        "suite": f"{suite} × {buildings}" if buildings else "none",
+        "maps": ", ".join(str(m) for m in maps) or "none",
+        "source": source,
+        "seed": seed,
+        "frames": sum(len(d.recording) for d in drives),
+        "policies": ", ".join(policies),
+        **({"notes": "; ".join(notes)} if notes else {}),
+        **({"model": str(model)} if model else {}),
+    }
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write(out / "report.json", (json.dumps(report, indent=1) + "\n").encode())
+    atomic_write(out / "report.md", markdown(report).encode())
+    if examples and policies:
+        from dialnav.viz.maps import save_png
+        from dialnav.viz.nav import render_examples
+
+        first = "cnn" if "cnn" in policies else next(iter(policies))
+        picked = pick_examples(drives, preds[first], examples, policies[first], seed)
+        if picked:
+            save_png(render_examples(picked, policies[first].crop_config), out / "examples.png")
+    return report

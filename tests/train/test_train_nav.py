@@ -1,0 +1,93 @@
+"""Training: augmentation geometry, a smoke run (few steps, tiny data), resume, ONNX export."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dialnav.cli.main import main
+from dialnav.data.nav import STORE_CROP, NavDataConfig, build_dataset, drawn_scene, encode_crops
+from dialnav.errors import ModelError
+from dialnav.nav import CnnPolicy, CropConfig, check_policy, crop_grid
+from dialnav.types import Pose2D
+
+torch = pytest.importorskip("torch")
+pytest.importorskip("onnx")
+pytest.importorskip("onnxruntime")
+
+from dialnav.train.nav import (  # noqa: E402 - after the skips
+    TrainConfig,
+    _cut,
+    _move_goals,
+    load_checkpoint,
+    train_nav,
+)
+
+
+@pytest.fixture(scope="module")
+def tiny_data(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("navdata")
+    build_dataset(out, NavDataConfig(suite="drawn-v0", buildings=2, source="true"))
+    return out
+
+
+@pytest.mark.parametrize(("rot_deg", "shift"), [(0.0, 0.0), (12.0, 0.0), (0.0, 0.35), (-10.0, -0.3)])
+def test_augmented_crop_is_the_crop_of_the_moved_robot(rot_deg: float, shift: float) -> None:
+    grid = drawn_scene("tee").grid
+    pose = Pose2D(12.0, 0.0, 0.2)
+    stored = encode_crops(crop_grid(grid, pose, STORE_CROP)[None])
+    from dialnav.data.nav import decode_crops
+
+    rot = math.radians(rot_deg)
+    cut = _cut(torch, torch.from_numpy(decode_crops(stored)), CropConfig(), torch.tensor([rot]), torch.tensor([shift]))
+    moved = pose.compose(Pose2D(0.0, shift, rot))
+    want = crop_grid(grid, moved, CropConfig())
+    assert np.abs(cut[0].numpy() - want).mean() < 0.03
+
+
+def test_goals_move_with_the_robot_and_failures_stay_put() -> None:
+    goals = torch.tensor([[[5.0, 0.0], [0.0, 0.0]]])
+    status = torch.tensor([[0, 2]])
+    moved = _move_goals(torch, goals, status, torch.tensor([math.pi / 2]), torch.tensor([1.0]))
+    # Robot 1 m to the left, turned left: the goal 5 m ahead is now 5 m to its right, 1 m on.
+    assert moved[0, 0].tolist() == pytest.approx([-1.0, -5.0], abs=1e-5)
+    assert moved[0, 1].tolist() == [0.0, 0.0]
+
+
+def test_smoke_training_checkpoints_exports_and_resumes(tiny_data: Path, tmp_path: Path) -> None:
+    cfg = TrainConfig(epochs=2, batch_maps=16, max_steps=3, threads=1)
+    summary = train_nav(tiny_data, tmp_path, cfg)
+    assert summary["step"] == 3
+    assert len(summary["history"]) == 1
+    state = load_checkpoint(tmp_path / "checkpoint.pt")
+    assert state["data"]["manifest_hash"] == summary["data"]["manifest_hash"]
+    assert state["model_args"]["channels"] == [16, 32, 48, 64] or state["model_args"]["channels"] == (16, 32, 48, 64)
+    assert 0.0 <= state["best"]["status_accuracy"] <= 1.0
+    policy = CnnPolicy.load(tmp_path / "nav-cnn-v1.onnx")
+    check_policy(policy)
+    assert policy.info["data_manifest_hash"] == summary["data"]["manifest_hash"]
+    assert (tmp_path / "nav-cnn-v1.onnx").stat().st_size < 5_000_000
+    # Resume: two more steps continue from step 3 in a second epoch.
+    more = train_nav(tiny_data, tmp_path, TrainConfig(epochs=2, batch_maps=16, max_steps=5, threads=1))
+    assert more["step"] == 5
+    assert [h["epoch"] for h in more["history"]] == [1, 2]
+
+
+def test_resuming_on_other_data_is_refused(tiny_data: Path, tmp_path: Path) -> None:
+    train_nav(tiny_data, tmp_path, TrainConfig(epochs=1, batch_maps=16, max_steps=1, threads=1))
+    other = tmp_path / "other"
+    build_dataset(other, NavDataConfig(suite="drawn-v0", buildings=1, source="true"))
+    with pytest.raises(ModelError, match="other data"):
+        train_nav(other, tmp_path, TrainConfig(epochs=1, batch_maps=16, max_steps=1, threads=1))
+
+
+def test_cli_trains(tiny_data: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    args = ["train", "nav", "--data", str(tiny_data), "--out", str(tmp_path), "--epochs", "1"]
+    assert main([*args, "--max-steps", "2", "--batch", "8", "--threads", "1"]) == 0
+    assert "best epoch 1" in capsys.readouterr().out
+    assert json.loads((tmp_path / "summary.json").read_text())["step"] == 2
+    assert main(["train", "nav", "--data", str(tmp_path / "none"), "--out", str(tmp_path)]) == 2
