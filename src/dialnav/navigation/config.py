@@ -34,8 +34,8 @@ def _require_positive(obj: object, *names: str) -> None:
 class Footprint:
     """A rectangular robot footprint centred on the base frame (Husky-like by default)."""
 
-    length: float = 1.0  # along +x (m)
-    width: float = 0.7  # along +y (m)
+    length: float = 0.99  # along +x (m)
+    width: float = 0.67  # along +y (m)
 
     def __post_init__(self) -> None:
         _require_positive(self, "length", "width")
@@ -60,7 +60,7 @@ class CostmapConfig:
     # Cells with occupancy >= this (percent) are obstacles (map_server's occupied_thresh 0.65).
     occupied_threshold: int = 65
     # Extra clearance added to the inscribed radius for the impassable (lethal) zone.
-    lethal_margin: float = 0.08
+    lethal_margin: float = 0.05
     # Obstacle cost beyond the lethal zone: weight * exp(-decay * (d - lethal radius)) ...
     inflation_weight: float = 12.0
     inflation_decay: float = 1.8  # 1/m

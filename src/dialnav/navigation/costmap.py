@@ -1,10 +1,12 @@
 """An inflated planning costmap of a SLAM occupancy grid (move_base's global costmap).
 
-The grid is cropped to what matters (known space plus the points the caller names), max-pooled to
-the planning resolution (an obstacle anywhere in a block blocks it: conservative), and every cell
-gets a cost: impassable (``inf``) on obstacles and within the robot's inscribed radius plus a margin
-of them, a decaying inflation cost beyond that (so paths keep to hallway centres), and a base cost
-that is higher for unknown space than for free space (paths may cross unknown space, at a premium).
+The grid is cropped to what matters (known space plus the points the caller names) and pooled to
+the planning resolution (a block with an obstacle cell is an obstacle block), clearance is measured
+from each block's centre to the near edge of the nearest obstacle block, and every cell gets a
+cost: impassable (``inf``) on obstacles and within the robot's inscribed radius
+plus a margin of them, a decaying inflation cost beyond that (so paths keep to hallway centres), and
+a base cost that is higher for unknown space than for free space (paths may cross unknown space, at
+a premium).
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -31,8 +34,9 @@ class Costmap:
     """Planning costs on a regular grid; row 0 is the smallest y, as in :class:`OccupancyGrid`.
 
     ``cost[r, c]`` is the cost per metre of crossing the cell (``inf``: impassable),
-    ``distance[r, c]`` the distance in metres from the cell centre to the nearest obstacle cell
-    (``inf`` when there is none), ``obstacle`` the cells that are obstacles themselves.
+    ``distance[r, c]`` the clearance in metres from the cell's centre to the nearest obstacle
+    block's edge (``inf`` when there is no obstacle; 0 on one),
+    ``obstacle`` the cells that hold an obstacle.
     """
 
     cost: FloatArray = field(repr=False)
@@ -113,12 +117,15 @@ def _extract(grid: OccupancyGrid, r0: int, r1: int, c0: int, c1: int) -> Int8Arr
     return out
 
 
-def _pool(mask: BoolArray, factor: int, how: str) -> BoolArray:
-    """Block-wise ``any`` or ``all`` of a mask whose sides are multiples of ``factor``."""
-    h, w = mask.shape[0] // factor, mask.shape[1] // factor
-    blocks = mask.reshape(h, factor, w, factor)
-    pooled = blocks.any(axis=(1, 3)) if how == "any" else blocks.all(axis=(1, 3))
-    return np.asarray(pooled, dtype=np.bool_)
+def _pool(values: npt.NDArray[Any], factor: int, reduce: np.ufunc) -> npt.NDArray[Any]:
+    """Block-wise ``reduce`` (``np.minimum``, ``np.logical_or``, …) over ``factor`` × ``factor``
+    blocks of an array whose sides are multiples of ``factor``."""
+    out = values[::factor, ::factor].copy()
+    for i in range(factor):
+        for j in range(factor):
+            if i or j:
+                reduce(out, values[i::factor, j::factor], out=out)
+    return out
 
 
 def build_costmap(
@@ -136,10 +143,13 @@ def build_costmap(
     r0, r1, c0, c1 = _window(grid, factor, margin, include)
     sub = _extract(grid, r0, r1, c0, c1)
     res = grid.resolution * factor
-    obstacle = _pool(sub >= config.occupied_threshold, factor, "any")
-    unknown = _pool(sub < 0, factor, "all")
+    obstacle = _pool(sub >= config.occupied_threshold, factor, np.logical_or)
+    unknown = _pool(sub < 0, factor, np.logical_and)
     if obstacle.any():
-        distance = np.asarray(ndimage.distance_transform_edt(~obstacle), dtype=np.float64) * res
+        # Centre-to-centre distance to the nearest obstacle block, less half a block: the
+        # clearance to the obstacle's near edge (conservative by at most a block's half-diagonal).
+        centres = np.asarray(ndimage.distance_transform_edt(~obstacle), dtype=np.float64)
+        distance = np.maximum(centres - 0.5, 0.0) * res
     else:
         distance = np.full(obstacle.shape, np.inf)
     lethal = footprint.inscribed_radius + config.lethal_margin
