@@ -12,6 +12,7 @@ The front door::
 Parts: an inflated costmap of the occupancy grid (:func:`build_costmap`), a global planner
 (:class:`MCPPlanner`, scikit-image's ``MCP_Geometric``), regulated pure pursuit with swept-footprint
 collision checks (:class:`PurePursuit`) and recovery behaviours (:data:`RECOVERIES`).
+:func:`drive` runs one goal in the simulator with SLAM in the loop.
 """
 
 from dialnav.navigation.collision import FootprintChecker, grid_points, scan_points
@@ -25,6 +26,7 @@ from dialnav.navigation.config import (
 )
 from dialnav.navigation.controller import Control, ControlStatus, PurePursuit
 from dialnav.navigation.costmap import Costmap, build_costmap
+from dialnav.navigation.drive import DriveReport, DriveStep, drive
 from dialnav.navigation.navigator import Navigator
 from dialnav.navigation.planner import MCPPlanner, Path, Planner, polyline_length
 from dialnav.navigation.recovery import RECOVERIES, Recovery
@@ -37,6 +39,8 @@ __all__ = [
     "ControllerConfig",
     "Costmap",
     "CostmapConfig",
+    "DriveReport",
+    "DriveStep",
     "Footprint",
     "FootprintChecker",
     "MCPPlanner",
@@ -53,6 +57,7 @@ __all__ = [
     "Recovery",
     "RecoveryConfig",
     "build_costmap",
+    "drive",
     "grid_points",
     "polyline_length",
     "scan_points",

@@ -1,7 +1,8 @@
 """Typed configuration of the navigator (the move_base role), with defaults that work.
 
 Every length is in metres, every time in seconds of simulated (or robot) time, every angle in
-radians. :class:`Footprint` is the one place the robot's size is written down for navigation.
+radians. :class:`Footprint` is the one place the robot's size reaches navigation; its defaults
+are the simulated robot's.
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ import math
 from dataclasses import dataclass, field
 
 from dialnav.errors import ConfigError
+from dialnav.sim.config import RobotConfig
 
 __all__ = [
     "ControllerConfig",
@@ -30,12 +32,16 @@ def _require_positive(obj: object, *names: str) -> None:
             )
 
 
+# The simulated robot's body is the one place the robot's size is written down.
+_ROBOT = RobotConfig()
+
+
 @dataclass(frozen=True, slots=True)
 class Footprint:
-    """A rectangular robot footprint centred on the base frame (Husky-like by default)."""
+    """A rectangular robot footprint centred on the base frame (the simulated Husky's)."""
 
-    length: float = 0.99  # along +x (m)
-    width: float = 0.67  # along +y (m)
+    length: float = _ROBOT.length  # along +x (m)
+    width: float = _ROBOT.width  # along +y (m)
 
     def __post_init__(self) -> None:
         _require_positive(self, "length", "width")
