@@ -10,13 +10,23 @@ right" to ``[?, int-R, right, goal-L]``) keeps those steps once.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from dialnav.dialogue.protocol import ParseResult, result_for, truncate
 from dialnav.dialogue.rules_builder import build_plan
 from dialnav.dialogue.rules_lexicon import scan
 from dialnav.dialogue.rules_normalize import normalize
-from dialnav.plan import CHANGE_FLOOR, UNKNOWN, Category, Plan, category, merge
+from dialnav.plan import (
+    CHANGE_FLOOR,
+    GOALS,
+    START_DIRECTIONS,
+    UNKNOWN,
+    Category,
+    Plan,
+    category,
+    merge,
+)
 
 __all__ = ["RuleParser", "RuleParserConfig"]
 
@@ -48,15 +58,24 @@ class RuleParser:
 
     def parse(self, plan_in: Plan, text: str) -> ParseResult:
         """The plan after ``text`` is said in reply to ``plan_in``'s follow-up question."""
-        if not isinstance(text, str):
-            text = ""
-        return result_for(fit(plan_in, self.read(text)), self.config.destination)
+        words = normalize(truncate(text if isinstance(text, str) else "", self.config.max_tokens))
+        plan = fit(plan_in, build_plan(scan(words)), words)
+        return result_for(plan, self.config.destination)
 
 
-def fit(current: Plan, answer: Plan) -> Plan:
-    """``answer`` (a reply's own plan) fitted into ``current``'s first ``?``."""
-    if current.tokens == (UNKNOWN,) or answer.tokens == (UNKNOWN,) or current.is_complete:
+def fit(current: Plan, answer: Plan, words: str = "") -> Plan:
+    """``answer`` (a reply's own plan, from normalised ``words``) fitted into ``current``.
+
+    A correction ("sorry, at the end go left, not right") changes the step it names; any other
+    answer fills the first ``?``.
+    """
+    if current.tokens == (UNKNOWN,) or answer.tokens == (UNKNOWN,):
         return merge(current, answer)
+    corrected = correct(current, answer, words)
+    if corrected is not None:
+        return corrected
+    if current.is_complete:
+        return current
     answer = _after_ride(current, answer)
     if category(current) is Category.NEED_FIRST:
         answer = _without_restated_steps(current, answer)
@@ -95,3 +114,35 @@ def _without_restated_steps(current: Plan, answer: Plan) -> Plan:
             head = known[:-k]
             return Plan((*head, UNKNOWN)) if head != (UNKNOWN,) else Plan.unknown()
     return answer
+
+
+_CORRECTION = re.compile(
+    r"\b(?:fix|mistake|wrong|correction|correct|meant|forgot|actually|sorry|oops|instead"
+    r"|make that|my bad)\b"
+)
+_FIRST = re.compile(r"\b(?:first|start|starting|begin|beginning|wrong way|facing)\b")
+
+
+def correct(current: Plan, answer: Plan, words: str) -> Plan | None:
+    """``current`` with the step a correction names replaced, or ``None`` if ``words`` is none.
+
+    Three corrections are understood: the start ("turn around first", "you start by going
+    left"), the direction at the end of a hallway ("at the end it's a right") and the goal's side
+    ("the room is on the left, not the right"). Each needs a correction word and a ``current``
+    plan that already has the part being corrected.
+    """
+    if not _CORRECTION.search(words):
+        return None
+    tokens, new = list(current.tokens), answer.tokens
+    if len(new) == 2 and new[1] == UNKNOWN and new[0] in START_DIRECTIONS and _FIRST.search(words):
+        if tokens[0] not in {UNKNOWN, new[0]}:
+            return Plan((new[0], *tokens[1:]))
+    if len(new) == 4 and new[0] == UNKNOWN and new[1] == "end" and new[3] == UNKNOWN:
+        ends = [i for i, t in enumerate(tokens[:-1]) if t == "end" and tokens[i + 1] != new[2]]
+        if ends:
+            tokens[ends[-1] + 1] = new[2]
+            return Plan(tuple(tokens))
+    if len(new) == 2 and new[0] == UNKNOWN and new[1] in GOALS:
+        if tokens[-1] in GOALS and tokens[-1] != new[1]:
+            return Plan((*tokens[:-1], new[1]))
+    return None

@@ -151,10 +151,10 @@ class _Reader:
                 seg.begin("forward")
                 seg.branches(side, cue.n or 1, take=False)
         elif kind is CueKind.ELBOW:
-            seg.begin("forward")
+            seg.begin(UNKNOWN)  # "the hallway bends left": where from is not said
             seg.add("elbow", cue.side or "either")
         elif kind is CueKind.PLACE and i not in self.bound:
-            self._place(cue)
+            self._place(i, cue)
         elif kind is CueKind.GOAL:
             if cue.flag == "move" or (cue.flag == "weak" and cue.side == "F"):
                 seg.begin("forward")  # "through the door", "until you reach …": driving on
@@ -240,14 +240,31 @@ class _Reader:
             seg.begin("forward")
             seg.branches(side, self._to_pass(side, n), take=True)
 
-    def _place(self, cue: Cue) -> None:
+    def _passes_at(self, i: int) -> bool:
+        """Whether the place at cue ``i`` is driven past: "… keep going straight", "ignore it"."""
+        clauses = 0
+        for cue in self.cues[i + 1 :]:
+            if cue.kind is CueKind.BOUNDARY:
+                clauses += 1
+                if clauses > 1:
+                    return False
+            elif cue.kind is CueKind.MOVE:
+                return cue.flag == "pass"
+            elif cue.kind is not CueKind.IGNORE:
+                return False
+        return False
+
+    def _place(self, i: int, cue: Cue) -> None:
         what, _, to = cue.flag.partition(":")
         seg = self.seg
         if what == "landmark":
             return  # "at the water cooler" with no turn there says nothing
         if what == "around":
-            seg.begin("forward")
+            seg.begin(UNKNOWN)
             seg.add("elbow", cue.side or "either")
+        elif what == "int" and cue.side is not None and self._passes_at(i):
+            seg.begin(UNKNOWN)  # "at the first hallway on your left keep going straight"
+            seg.branches(cue.side, 1, take=False)
         elif what == "int" and cue.side is not None and self.clause_moved == self.clause:
             self._take(cue.side, None, complement=True)  # "go down the hallway on the right"
         elif what in {"end", "elbow"} or to:

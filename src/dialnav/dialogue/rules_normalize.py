@@ -88,7 +88,7 @@ _DIRECTION_LEAD = _wordset(
 # Words after "right" that make it an intensifier ("right in front", "right at the end").
 _INTENSIFIED = _wordset(
     "in there here away next beside behind outside inside across by past after before when as "
-    "around at into through on off near ahead opposite up down over"
+    "around at into through on off near ahead opposite up down over now"
 )
 _DISCOURSE_VERB = _wordset("take make go head hang so you ok okay well i youre just now")
 _DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY}
