@@ -240,6 +240,16 @@ class _Reader:
             seg.begin("forward")
             seg.branches(side, self._to_pass(side, n), take=True)
 
+    def _right_after_step(self, i: int) -> bool:
+        """Whether the step-ish cue just before cue ``i`` made the last step (within a clause)."""
+        clauses = 0
+        for cue in reversed(self.cues[:i]):
+            if cue.kind is CueKind.BOUNDARY:
+                clauses += 1
+            elif cue.kind in _STEPISH or cue.kind is CueKind.PLACE:
+                return clauses <= 1
+        return False
+
     def _passes_at(self, i: int) -> bool:
         """Whether the place at cue ``i`` is driven past: "… keep going straight", "ignore it"."""
         clauses = 0
@@ -260,8 +270,9 @@ class _Reader:
         if what == "landmark":
             return  # "at the water cooler" with no turn there says nothing
         if what == "around":
-            seg.begin(UNKNOWN)
-            seg.add("elbow", cue.side or "either")
+            if not (seg.steps and seg.steps[-1][0] == "elbow" and self._right_after_step(i)):
+                seg.begin(UNKNOWN)  # (not "the hall bends left, follow it around": the same)
+                seg.add("elbow", cue.side or "either")
         elif what == "int" and cue.side is not None and self._passes_at(i):
             seg.begin(UNKNOWN)  # "at the first hallway on your left keep going straight"
             seg.branches(cue.side, 1, take=False)

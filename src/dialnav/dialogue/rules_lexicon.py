@@ -52,7 +52,7 @@ class Cue:
 
 
 # "on your left", "to the far right": the side of a door, a goal or a branch.
-_ON_SIDE = r"(?:on|to) (?:your |the )?(?:far |very )?"
+_ON_SIDE = r"(?:on|to) (?:your |you |the )?(?:far |very )?"
 _HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
 _BRANCH = (
     r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch"
@@ -74,7 +74,7 @@ _MOVE_VERB = (
 )
 _TURN_VERB = (
     r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|head|keep|stay|stick|hug|going|heading"
-    r"|turning|walking|walk|taking|hanging|making)"
+    r"|turning|walking|walk|taking|hanging|making|turned|branch off|peel off|turn off)"
 )
 _ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
 _STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"
@@ -93,6 +93,14 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|i (?:forget|forgot)|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
         r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
         r"|beats me|who knows|no (?:\w+ )?idea|somewhere(?: over)?(?: there| around| here)?",
+    ),
+    (
+        "pn",
+        CueKind.PASS,
+        "",
+        rf"(?:dont|do not|never) (?:turn|take|go)(?: at| down| into)? (?:the |a |your )?"
+        rf"(?:o1 |next )?(?:(?P<pn_side>left|right)(?: {_BRANCH}s?| turn)?"
+        rf"|{_BRANCH} {_ON_SIDE}(?P<pn_side2>left|right))",
     ),
     (
         "ip",
@@ -173,7 +181,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "bk",
         CueKind.BACK,
         "",
-        r"turn (?:back )?a?round|turn n180(?: degrees?)?"
+        r"turn(?:ed)? (?:back |all (?:the )?way )?a?round|turn n180(?: degrees?)?"
+        r"|(?:go|head|walk) (?:the )?other (?:direction|way)"
         r"|(?:do|make|pull|take|hang) an? (?:n180|u turn(?! around))|u turn(?! around)|about face"
         r"|(?:go|head|walk|come|drive|move|turn|go right|come right|head straight) back"
         r"(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
@@ -193,7 +202,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "",
         rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after)"
         rf"(?: by)? (?:the |a |an |your )?(?:o1 )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
-        rf"(?:(?P<ps_side>left|right) )?(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches)"
+        rf"(?:(?P<ps_side>left|right) )?(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?)"
         rf"(?: (?:on|to) (?:your|the) (?P<ps_side2>left|right)(?: side)?)?",
     ),
     (
@@ -209,7 +218,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "",
         rf"(?:the )?(?:{_HALL}|it|that|this)(?: {_HALL})? (?:kind of |sort of |will |then )?"
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes|bend|curve)(?: around)?"
-        rf"(?: to)?(?: the| your)? (?P<eh_side>left|right)",
+        rf"(?: to)?(?: the| your)? (?P<eh_side>left|right)"
+        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and)",
     ),
     (
         "ei",
@@ -224,9 +234,10 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "around",
         rf"(?:turn |take )?(?:around|round) (?:the |a |that )?(?:corner|bend|curve)"
         rf"(?: (?:to|on) (?:the|your) (?P<pa_side>left|right))?"
-        rf"|turn (?:the|that|a) (?:corner|bend)"
+        rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
         rf"(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
         rf"|(?:{_HALL}|it) (?:all the way )?around(?! (?:the |a )?(?:corner|bend|curve))"
+        rf"(?: (?:to )?(?:the |your )?(?P<pa_side3>left|right))?"
         rf"|(?:all the way |the way )around(?! (?:the |a )?(?:corner|bend|curve))"
         rf"|(?:as|where) (?:it|the hall|the hallway) (?:bends|curves)",
     ),
@@ -268,7 +279,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.PLACE,
         "landmark",
         r"(?:at|after|when you (?:reach|get to|see|come to)|once you (?:reach|pass|see|get to))"
-        r" (?:the|a|an|that|this) (?!end|corner)(?:\w+ ){0,2}?\w+",
+        r" (?:the|a|an|that|this) (?!end|corner|(?:o\d+ |next )?(?:left|right)\b)(?:\w+ ){0,2}?\w+",
     ),
     (
         "tv",
@@ -291,7 +302,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "to",
         CueKind.TURN,
         "",
-        r"(?:the |your |a |an )?(?:o(?P<to_n>\d+)|next|another|immediate)(?: hard| sharp)?"
+        r"(?:(?:at|to) )?(?:the |your |a |an )?(?:o(?P<to_n>\d+)|next|another|immediate)"
+        r"(?: hard| sharp)?"
         r" (?P<to_side>left|right)(?: turn)?",
     ),
     (
@@ -299,6 +311,13 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.GOAL,
         "",
         rf"{_COPULA}(?: \w+){{0,7}}? {_ON_SIDE}(?P<ga_side>left|right)(?: side)?",
+    ),
+    (
+        "gy",
+        CueKind.GOAL,
+        "",
+        r"(?:its|it is|itll be|it will be) (?:on )?(?:your|you|the) (?P<gy_side>left|right)"
+        r"(?! turn| hall| hallway)",
     ),
     (
         "gc",

@@ -52,7 +52,7 @@ _WORD_MAP = {
     "hallways": "hallways", "hallwa": "hallway", "haul": "hall", "corrider": "corridor",
     "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
     "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
-    "gotta": "got to", "laughed": "left", "bright": "right", "goal": "go", "churn": "turn",
+    "gotta": "got to", "passed": "past", "laughed": "left", "bright": "right", "goal": "go", "churn": "turn",
     "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your", "youre": "you are",
     "yourre": "you are", "lifts": "elevators",
 }  # fmt: skip
@@ -154,8 +154,8 @@ def normalize(text: str) -> str:
 def _map_words(raw: list[str]) -> list[str]:
     words: list[str] = []
     for w in raw:
-        mapped = _WORD_MAP.get(w, w)
-        words.extend(mapped.split())
+        if w not in _FILLERS:  # first, so "after uh that" is "after that"
+            words.extend(_WORD_MAP.get(w, w).split())
     out: list[str] = []
     i, n = 0, len(words)
     while i < n:
