@@ -134,15 +134,15 @@ def correct(current: Plan, answer: Plan, words: str) -> Plan | None:
     if not _CORRECTION.search(words):
         return None
     tokens, new = list(current.tokens), answer.tokens
-    if len(new) == 2 and new[1] == UNKNOWN and new[0] in START_DIRECTIONS and _FIRST.search(words):
-        if tokens[0] not in {UNKNOWN, new[0]}:
-            return Plan((new[0], *tokens[1:]))
+    start_only = len(new) == 2 and new[1] == UNKNOWN and new[0] in START_DIRECTIONS
+    if start_only and _FIRST.search(words) and tokens[0] not in {UNKNOWN, new[0]}:
+        return Plan((new[0], *tokens[1:]))
     if len(new) == 4 and new[0] == UNKNOWN and new[1] == "end" and new[3] == UNKNOWN:
         ends = [i for i, t in enumerate(tokens[:-1]) if t == "end" and tokens[i + 1] != new[2]]
         if ends:
             tokens[ends[-1] + 1] = new[2]
             return Plan(tuple(tokens))
-    if len(new) == 2 and new[0] == UNKNOWN and new[1] in GOALS:
-        if tokens[-1] in GOALS and tokens[-1] != new[1]:
-            return Plan((*tokens[:-1], new[1]))
+    goal_only = len(new) == 2 and new[0] == UNKNOWN and new[1] in GOALS
+    if goal_only and tokens[-1] in GOALS and tokens[-1] != new[1]:
+        return Plan((*tokens[:-1], new[1]))
     return None

@@ -139,7 +139,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?:go|walk|head|come|run|climb|take it|ride it|take them|take that|it) )?(?:up|down)"
         rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
         rf"|(?:up|down)stairs"
-        rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down) (?:to )?(?:the )?"
+        rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down)"
+        rf" (?:to )?(?:the )?"
         rf"(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
         rf"|(?:up|down) (?:to )?(?:the )?{_FLOORISH} (?:floor|level)"
         rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
@@ -271,8 +272,9 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
         rf"{_BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
         rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
-        rf"|(?:where|when|once) (?:a |the |another )?{_BRANCH}s? (?:goes off|opens(?: up)?|branches off"
-        rf"|comes in|appears|splits off|leads off|heads off)(?: {_ON_SIDE}| off)? ?(?P<pi_side7>left|right)",
+        rf"|(?:where|when|once) (?:a |the |another )?{_BRANCH}s? (?:goes off|opens(?: up)?"
+        rf"|branches off|comes in|appears|splits off|leads off|heads off)(?: {_ON_SIDE}| off)? ?"
+        rf"(?P<pi_side7>left|right)",
     ),
     (
         "lp",

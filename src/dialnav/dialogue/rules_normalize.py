@@ -52,7 +52,8 @@ _WORD_MAP = {
     "hallways": "hallways", "hallwa": "hallway", "haul": "hall", "corrider": "corridor",
     "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
     "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
-    "gotta": "got to", "passed": "past", "laughed": "left", "bright": "right", "goal": "go", "churn": "turn",
+    "gotta": "got to", "passed": "past", "laughed": "left", "bright": "right", "goal": "go",
+    "churn": "turn",
     "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your", "youre": "you are",
     "yourre": "you are", "lifts": "elevators",
 }  # fmt: skip
