@@ -322,8 +322,8 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
                 if kind in _STEPISH:
                     break
                 if kind is CueKind.PLACE:
-                    if j not in used:
-                        found = j
+                    if j not in used and not cues[j].flag.startswith("around"):
+                        found = j  # (an "around the corner" behind a turn is its own step)
                     break
         if found is not None:
             binds[i] = found

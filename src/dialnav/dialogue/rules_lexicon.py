@@ -233,7 +233,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pa",
         CueKind.PLACE,
         "around",
-        rf"(?:turn |take )?(?:around|round) (?:the |a |that )?(?:corner|bend|curve)"
+        rf"(?:turn |take |follow |following )?(?:around|round) (?:the |a |that )?(?:corner|bend|curve)"
+        rf"|follow(?:ing)? (?:the|that|this) (?:curve|bend)"
         rf"(?: (?:to|on) (?:the|your) (?P<pa_side>left|right))?"
         rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
         rf"(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
@@ -257,8 +258,10 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t"
         rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
         rf"|(?:where |until |till )?(?:it|the hall|the hallway|the corridor) (?:ends|stops|splits)"
-        rf"|(?P<pe_to2>run out of|hit the|as far as|cant go any|can not go any|all the way)"
-        rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down)?",
+        rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
+        rf"|cant go any|cant|can not go any|all the way)"
+        rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
+        rf"| any further| any farther| straight anymore| go straight anymore)?",
     ),
     (
         "pi",
@@ -356,7 +359,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|in front of you|dead ahead|directly ahead|straight in front"
         r"|stop|halt|wait|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
-        r"|you made it|youll find it|you will find it|youll see it|you will see it",
+        r"|you made it|(?:youll |you will )?(?:run|bump|walk)(?: right)? into it|youll find it|you will find it|youll see it|you will see it",
     ),
     (
         "tn",
@@ -374,7 +377,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
         rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
         rf" (?:the|a|an|that|this) (?!left|right)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
-        rf"|until you (?:reach|get to|see|hit|find|come to|arrive)",
+        rf"|(?:until|till) you (?:reach|get to|see|hit|find|come to|arrive)",
     ),
     (
         "mv",

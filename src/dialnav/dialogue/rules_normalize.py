@@ -79,7 +79,7 @@ _BOUNDARY_WORDS = frozenset({"and", "then", "but", "instead", "afterwards", "als
 # Nouns a count can precede: "two hallways", "to halls" (ASR), "for doors" (ASR).
 _COUNT_NOUNS = _wordset(
     "hallways halls doors doorways intersections lefts rights corridors turns openings blocks "
-    "floors flights rooms offices junctions branches hallway hall door floor"
+    "floors flights rooms offices junctions branches"
 )
 # Words before "right" that make it a direction ("turn right", "your right", "first right").
 _DIRECTION_LEAD = _wordset(
@@ -114,6 +114,14 @@ _JOINER = re.compile(
     r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
     r"|from there|next(?= \|)|then do (?:the )?rest|do the rest)\b"
 )
+# Hedges that say nothing about the route ("if I remember right" is not a turn).
+_HEDGE = re.compile(
+    r"\b(?:if i (?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
+    r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess)\b"
+)
+_ORDINAL_FIX = re.compile(
+    r"\bo\d+(?: \|)*(?: (?:no|sorry|wait|i mean|actually|rather|oops))+(?: \|)* (?:the )?(?=o\d+\b)"
+)
 _NOT_CORRECTION = re.compile(
     r"\b(left|right)(?: \|)? (?:and )?not (?:to )?(?:the |your )?(?:left|right)\b"
 )
@@ -142,7 +150,9 @@ def normalize(text: str) -> str:
     s = _OTHER.sub(" ", s)
     words = _map_words(s.split())
     s = _WRAPPER.sub("", " ".join(words))
+    s = _HEDGE.sub("", s)
     s = _JOINER.sub("|", s)
+    s = _ORDINAL_FIX.sub("", s)
     s = _SAID_MEANT.sub(r"\3\2 fix", s)
     s = _SAID.sub("fix", s)
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
@@ -154,8 +164,10 @@ def normalize(text: str) -> str:
 
 def _map_words(raw: list[str]) -> list[str]:
     words: list[str] = []
-    for w in raw:
-        if w not in _FILLERS:  # first, so "after uh that" is "after that"
+    for n, w in enumerate(raw):
+        if w == "alright" and n and raw[n - 1] in {"your", "the"}:
+            words.append("right")  # ASR "on your alright"
+        elif w not in _FILLERS:  # first, so "after uh that" is "after that"
             words.extend(_WORD_MAP.get(w, w).split())
     out: list[str] = []
     i, n = 0, len(words)
@@ -186,7 +198,7 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         prev in {"the", "this", "that", "next", "last", "first"} or prev[1:].isdigit()
     ):
         return ["one"]  # "the next one", "the third one": a pronoun, not a count
-    if w == "two" and nxt in {"the", "your", "a", "an"}:
+    if w == "two" and nxt in {"the", "your", "a", "an", "level", "floor"}:
         return ["to"]  # ASR "go two the end"
     if w in _CARDINALS:
         return [f"n{_CARDINALS[w]}"]
