@@ -56,7 +56,7 @@ _ON_SIDE = r"(?:on|to) (?:your |you |the )?(?:far |very )?"
 _HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
 _BRANCH = (
     r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch"
-    r"|turnoff|turn off|side hall|side hallway|side corridor|passage|passageway|walkway|aisle)"
+    r"|turnoff|side hall|side hallway|side corridor|passage|passageway|walkway|aisle)"
 )
 _DOOR = (
     r"(?:doors?|doorway|room|office|entrance|opening|lab|classroom|suite|one|bathroom|restroom"
@@ -74,7 +74,7 @@ _MOVE_VERB = (
 )
 _TURN_VERB = (
     r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|head|keep|stay|stick|hug|going|heading"
-    r"|turning|walking|walk|taking|hanging|making|turned|branch off|peel off|turn off)"
+    r"|turning|walking|walk|taking|hanging|making|turned|branch off|peel off|turn off|face)"
 )
 _ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
 _STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"
@@ -183,7 +183,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.BACK,
         "",
         r"turn(?:ed)? (?:back |all (?:the )?way )?a?round|turn n180(?: degrees?)?"
-        r"|(?:go|head|walk) (?:the )?other (?:direction|way)"
+        r"|(?:go|head|walk) (?:the )?other (?:direction|way)|double back"
         r"|(?:do|make|pull|take|hang) an? (?:n180|u turn(?! around))|u turn(?! around)|about face"
         r"|(?:go|head|walk|come|drive|move|turn|go right|come right|head straight) back"
         r"(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
@@ -201,10 +201,13 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ps",
         CueKind.PASS,
         "",
-        rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after)"
+        rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after"
+        rf"|count|counting)"
         rf"(?: by)? (?:the |a |an |your )?(?:o1 )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
         rf"(?:(?P<ps_side>left|right) )?(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?)"
-        rf"(?: (?:on|to) (?:your|the) (?P<ps_side2>left|right)(?: side)?)?",
+        rf"(?: (?:on|to) (?:your|the) (?P<ps_side2>left|right)(?: side)?)?"
+        rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{_BRANCH}s?) (?:go by|pass)"
+        rf"(?: {_ON_SIDE}(?P<ps_side3>left|right))?",
     ),
     (
         "pl",
@@ -217,8 +220,9 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "eh",
         CueKind.ELBOW,
         "",
-        rf"(?:the )?(?:{_HALL}|it|that|this)(?: {_HALL})? (?:kind of |sort of |will |then )?"
-        rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes|bend|curve)(?: around)?"
+        rf"(?:the )?(?:{_HALL}|it|itll|that|this)(?: {_HALL})? (?:kind of |sort of |will |then )?"
+        rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes|bend|curve|jog|veer|hook|swing)"
+        rf"(?: around)?"
         rf"(?: to)?(?: the| your)? (?P<eh_side>left|right)"
         rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and)",
     ),
@@ -234,8 +238,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.PLACE,
         "around",
         rf"(?:turn |take |follow |following )?(?:around|round) (?:the |a |that )?(?:corner|bend|curve)"
-        rf"|follow(?:ing)? (?:the|that|this) (?:curve|bend)"
         rf"(?: (?:to|on) (?:the|your) (?P<pa_side>left|right))?"
+        rf"|follow(?:ing)? (?:the|that|this) (?:curve|bend)"
         rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
         rf"(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
         rf"|(?:{_HALL}|it) (?:all the way )?around(?! (?:the |a )?(?:corner|bend|curve))"

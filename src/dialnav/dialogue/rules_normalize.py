@@ -112,7 +112,7 @@ _TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to y
 # Phrases that only join steps: "after you do that", "once you're there", "next, …".
 _JOINER = re.compile(
     r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
-    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest)\b"
+    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?= \| \w))\b"
 )
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
