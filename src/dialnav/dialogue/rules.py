@@ -120,7 +120,7 @@ _CORRECTION = re.compile(
     r"\b(?:fix|mistake|wrong|correction|correct|meant|forgot|actually|sorry|oops|instead"
     r"|make that|my bad)\b"
 )
-_FIRST = re.compile(r"\b(?:first|start|starting|begin|beginning|wrong way|facing)\b")
+_FIRST = re.compile(r"\b(?:o1|start|starting|begin|beginning|wrong way|facing)\b")
 
 
 def correct(current: Plan, answer: Plan, words: str) -> Plan | None:

@@ -279,8 +279,8 @@ class _Reader:
         elif what == "int" and cue.side is not None and self.clause_moved == self.clause:
             self._take(cue.side, None, complement=True)  # "go down the hallway on the right"
         elif what in {"end", "elbow"} or to:
-            if to:
-                seg.begin("forward")
+            # "to the end" drives there; "at the end, …" is a place said before any movement
+            seg.begin("forward" if to == "to" else UNKNOWN)
             seg.see_goal("F", strong=False)
 
     def _last_pass_side(self, i: int) -> str | None:

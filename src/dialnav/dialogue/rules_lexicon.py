@@ -52,7 +52,7 @@ class Cue:
 
 
 # "on your left", "to the far right": the side of a door, a goal or a branch.
-_ON_SIDE = r"(?:on|to) (?:your |you |the )?(?:far |very )?"
+_ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the )?(?:far |very )?"
 _HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
 _BRANCH = (
     r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch"
@@ -99,7 +99,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.PASS,
         "",
         rf"(?:dont|do not|never) (?:turn|take|go)(?: at| down| into)? (?:the |a |your )?"
-        rf"(?:o1 |next )?(?:(?P<pn_side>left|right)(?: {_BRANCH}s?| turn)?"
+        rf"(?:o1 |next )?(?:n(?P<pn_n>\d+) )?(?:(?P<pn_side>left|right)s?(?: {_BRANCH}s?| turn)?"
         rf"|{_BRANCH} {_ON_SIDE}(?P<pn_side2>left|right))",
     ),
     (
@@ -257,7 +257,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pe",
         CueKind.PLACE,
         "end",
-        rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|hit|toward|towards|all the way to"
+        rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|come to|hit|toward|towards|all the way to"
         rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?end"
         rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t"
         rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
@@ -393,6 +393,9 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
 )
 
 _MOTION = re.compile(r"\b(?:down|along|past|further|farther)\b")
+_DRIVE_TO = frozenset(
+    {"to", "toward", "towards", "all the way to", "all the way down to", "down to", "up to"}
+)
 _NEXT = re.compile(r"\b(?:next|another)\b")
 _ORDINAL = re.compile(r"\bo(\d+)\b")
 _IT = re.compile(r"(?:its|it|itll|youll see it|you will see it)\b")
@@ -450,7 +453,8 @@ def _cue(name: str, m: re.Match[str]) -> Cue:
         if flag == "elbow" and text.startswith(("to ", "reach ", "until ")):
             to = "to"
         if flag in {"int", "end", "elbow"} and to and to not in {"at", "into"}:
-            return Cue(kind, side, n, f"{flag}:to")
+            # "to the end" says to drive there; "when you get to the end" only says when
+            return Cue(kind, side, n, f"{flag}:{'to' if to in _DRIVE_TO else 'reach'}")
         return Cue(kind, side, n, flag)
     if kind is CueKind.GOAL:
         if name == "ga" and _HALL_WORD.search(text) and not _IT.match(text):

@@ -89,7 +89,7 @@ _DIRECTION_LEAD = _wordset(
 # Words after "right" that make it an intensifier ("right in front", "right at the end").
 _INTENSIFIED = _wordset(
     "in there here away next beside behind outside inside across by past after before when as "
-    "around at into through on off near ahead opposite up down over now"
+    "around at into through on off near ahead opposite up down over now from"
 )
 _DISCOURSE_VERB = _wordset("take make go head hang so you ok okay well i youre just now")
 _DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY}
@@ -123,7 +123,8 @@ _ORDINAL_FIX = re.compile(
     r"\bo\d+(?: \|)*(?: (?:no|sorry|wait|i mean|actually|rather|oops))+(?: \|)* (?:the )?(?=o\d+\b)"
 )
 _NOT_CORRECTION = re.compile(
-    r"\b(left|right)(?: \|)? (?:and )?not (?:to )?(?:the |your )?(?:left|right)\b"
+    r"\b(left|right)(?: side)?(?: \|)? (?:and )?not (?:to )?(?:the |your |on the |on your )?"
+    r"(?:left|right)\b"
 )
 # "you're going to take …", "you want to turn …": the intention wrapper says nothing.
 _WRAPPER = re.compile(
