@@ -237,7 +237,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pa",
         CueKind.PLACE,
         "around",
-        rf"(?:turn |take |follow |following )?(?:around|round) (?:the |a |that )?(?:corner|bend|curve)"
+        rf"(?:turn |take |follow |following )?(?:around|round) (?:the |a |that )?"
+        rf"(?:corner|bend|curve)"
         rf"(?: (?:to|on) (?:the|your) (?P<pa_side>left|right))?"
         rf"|follow(?:ing)? (?:the|that|this) (?:curve|bend)"
         rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
@@ -257,7 +258,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pe",
         CueKind.PLACE,
         "end",
-        rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|come to|hit|toward|towards|all the way to"
+        rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|come to|hit|toward|towards"
+        rf"|all the way to"
         rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?end"
         rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t"
         rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
@@ -363,7 +365,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|in front of you|dead ahead|directly ahead|straight in front"
         r"|stop|halt|wait|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
-        r"|you made it|(?:youll |you will )?(?:run|bump|walk)(?: right)? into it|youll find it|you will find it|youll see it|you will see it",
+        r"|you made it|(?:youll |you will )?(?:run|bump|walk)(?: right)? into it|youll find it"
+        r"|you will find it|youll see it|you will see it",
     ),
     (
         "tn",
