@@ -314,7 +314,9 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
             if kind is CueKind.BOUNDARY or kind is CueKind.MOVE or kind in _STEPISH:
                 break
             if kind is CueKind.PLACE and j not in used:
-                found = j
+                following = cues[j + 1] if j + 1 < len(cues) else None
+                if not (following and following.kind is CueKind.TURN and following.side):
+                    found = j  # (in "turn left at the end turn right" the end is the right's)
                 break
         if found is None:
             for j in range(i - 1, -1, -1):

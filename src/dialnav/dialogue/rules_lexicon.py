@@ -141,7 +141,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:up|down)stairs"
         rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down)"
         rf" (?:to )?(?:the )?"
-        rf"(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
+        rf"(?:floor |level )?(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
+        rf"|(?:go|get|head|come)(?: up| down)? to the o\d+(?= \||$)"
         rf"|(?:up|down) (?:to )?(?:the )?{_FLOORISH} (?:floor|level)"
         rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
         rf"|(?:to|on) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
@@ -306,7 +307,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "th",
         CueKind.TURN,
         "verb",
-        rf"(?:take|turn into|go into|go down|head down) (?:the |that |this |a )?"
+        rf"(?:take|turn into|go into|go down|head down|duck into|pop into|cut into|slip into)"
+        rf" (?:the |that |this |a )?"
         rf"(?:o(?P<th_n>\d+) |next )?{_BRANCH} {_ON_SIDE}(?P<th_side>left|right)(?: side)?",
     ),
     (

@@ -94,7 +94,8 @@ _INTENSIFIED = _wordset(
 _DISCOURSE_VERB = _wordset("take make go head hang so you ok okay well i youre just now")
 _DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY}
 _CORRECTION_MARKERS = (
-    r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that)"
+    r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
+    r"|the other way)"
 )
 _CORRECTION = re.compile(
     r"\b(?:(?:go|turn|take a|make a|head|keep|bear|hang a|take your|to the|to your) )?"
