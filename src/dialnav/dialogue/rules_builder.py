@@ -115,16 +115,16 @@ class _Reader:
         self.just_rode = False  # a floor change closed the last segment (the new one may be empty)
         self.clause = 0
         self.clause_moved = -1  # clause that had a MOVE
+        self.skip = False  # ignore the rest of the clause ("don't go into the library")
 
     def read(self) -> Plan:
-        skip = False
         for i, cue in enumerate(self.cues):
             if cue.kind is CueKind.BOUNDARY:
                 self.clause += 1
-                skip = False
+                self.skip = False
             elif cue.kind is CueKind.NEGATION:
-                skip = True
-            elif not skip:
+                self.skip = True
+            elif not self.skip:
                 self._cue(i, cue)
         if self.seg.elevator:
             self._ride()
@@ -161,6 +161,7 @@ class _Reader:
             seg.see_goal(cue.side or "F", strong=cue.flag != "weak")
         elif kind is CueKind.UNSURE:
             seg.unsure = not seg.empty
+            self.skip = True  # "I don't know how to get to the lab": nothing more in the clause
         elif kind is CueKind.ELEVATOR_AT:
             seg.elevator = True
             if cue.flag == "to":

@@ -69,8 +69,8 @@ _COPULA = (
 )
 _MOVE_VERB = (
     r"(?:go|goes|going|walk|walking|head|heading|drive|driving|move|moving|continue|continuing"
-    r"|proceed|travel|navigate|roll|pull|come|follow|exit|leave|leaving|exiting|run|keep|cross"
-    r"|pass|enter)"
+    r"|proceed|travel|navigate|roll|pull|come(?! from)|follow|(?<!the )(?<!emergency )exit|leave"
+    r"|leaving|exiting|run|keep|cross|pass|enter)"
 )
 _TURN_VERB = (
     r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|head|keep|stay|stick|hug|going|heading"
@@ -90,9 +90,11 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"(?:im|i am) not (?:\w+ )?(?:sure|certain|positive)|not (?:sure|certain)"
         r"|(?:i )?(?:dont|do not|didnt) (?:\w+ )?(?:know|remember|recall)"
         r"(?: where (?:the |it )?(?:\w+ )?(?:is|are))?|no (?:idea|clue)"
-        r"|i (?:forget|forgot)|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
+        r"|i (?:forget|forgot)(?= \||$| the rest| where| how| which| what| after| it)"
+        r"|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
         r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
-        r"|beats me|who knows|no (?:\w+ )?idea|somewhere(?: over)?(?: there| around| here)?",
+        r"|beats me|who knows|no (?:\w+ )?idea|not the (?:right|best) person"
+        r"|somewhere(?: over)?(?: there| around| here)?",
     ),
     (
         "pn",
@@ -382,7 +384,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gw",
         CueKind.GOAL,
         "weak",
-        rf"(?:through|into|in|enter|entering)(?: the| a| an| that| this| those)?(?: \w+)?"
+        rf"(?:through|into|go in|step in|walk in|head in|enter|entering)"
+        rf"(?: the| a| an| that| this| those)?(?: \w+)?"
         rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
         rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
         rf" (?:the|a|an|that|this) (?!left|right)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
