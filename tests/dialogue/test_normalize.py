@@ -20,7 +20,10 @@ from dialnav.dialogue.rules_normalize import normalize
         ("do a one eighty", "do a n180"),
         ("it's right in front of you", "its in front of you"),
         ("turn right at the end", "turn right at the end"),
-        ("go left, no sorry, right", "right"),
+        ("go left, no sorry, right", "go right"),
+        ("take a right, no wait, a left", "take a left"),
+        ("it's on the lift", "its on the left"),
+        ("get on the lift", "get on the elevator"),
         ("turn left not right", "turn left fix"),  # "fix" marks a correction
         ("you're gonna take the elevator", "take the elevator"),
         ("the T-junction", "the t junction"),

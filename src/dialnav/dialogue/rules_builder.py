@@ -271,7 +271,8 @@ class _Reader:
         if what == "landmark":
             return  # "at the water cooler" with no turn there says nothing
         if what == "around":
-            if not (seg.steps and seg.steps[-1][0] == "elbow" and self._right_after_step(i)):
+            same = to == "it" and seg.steps and seg.steps[-1][0] == "elbow"
+            if not (same and self._right_after_step(i)):
                 seg.begin(UNKNOWN)  # (not "the hall bends left, follow it around": the same)
                 seg.add("elbow", cue.side or "either")
         elif what == "int" and cue.side is not None and self._passes_at(i):

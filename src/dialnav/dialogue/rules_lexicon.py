@@ -70,7 +70,7 @@ _COPULA = (
 _MOVE_VERB = (
     r"(?:go|goes|going|walk|walking|head|heading|drive|driving|move|moving|continue|continuing"
     r"|proceed|travel|navigate|roll|pull|come(?! from)|follow|(?<!the )(?<!emergency )exit|leave"
-    r"|leaving|exiting|run|keep|cross|pass|enter)"
+    r"|leaving|exiting|run|keep|cross|pass|enter|carry on)"
 )
 _TURN_VERB = (
     r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|head|keep|stay|stick|hug|going|heading"
@@ -293,7 +293,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.PLACE,
         "landmark",
         r"(?:at|after|when you (?:reach|get to|see|come to)|once you (?:reach|pass|see|get to))"
-        r" (?:the|a|an|that|this) (?!end|corner|(?:o\d+ |next )?(?:left|right)\b)(?:\w+ ){0,2}?\w+",
+        r" (?:the|a|an|that|this)"
+        r" (?!end|corner|start|beginning|moment|(?:o\d+ |next )?(?:left|right)\b)(?:\w+ ){0,2}?\w+",
     ),
     (
         "tv",
@@ -404,6 +405,7 @@ _MOTION = re.compile(r"\b(?:down|along|past|further|farther)\b")
 _DRIVE_TO = frozenset(
     {"to", "toward", "towards", "all the way to", "all the way down to", "down to", "up to"}
 )
+_CORNER = re.compile(r"\b(?:corner|bend|curve)\b")
 _NEXT = re.compile(r"\b(?:next|another)\b")
 _ORDINAL = re.compile(r"\bo(\d+)\b")
 _IT = re.compile(r"(?:its|it|itll|youll see it|you will see it)\b")
@@ -455,6 +457,8 @@ def _cue(name: str, m: re.Match[str]) -> Cue:
         return Cue(kind, side, n or 1)
     if kind is CueKind.PLACE:
         to = fields["to"]
+        if flag == "around" and not _CORNER.search(text):
+            return Cue(kind, side, n, "around:it")  # "follow it around": maybe a bend just said
         if flag == "landmark":
             ordinal = _ORDINAL.search(text)
             n = int(ordinal.group(1)) if ordinal else None

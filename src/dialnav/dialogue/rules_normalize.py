@@ -92,17 +92,24 @@ _INTENSIFIED = _wordset(
     "around at into through on off near ahead opposite up down over now from"
 )
 _DISCOURSE_VERB = _wordset("take make go head hang so you ok okay well i youre just now")
-_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY}
+_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first"}
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way)"
 )
+# The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
-    r"\b(?:(?:go|turn|take a|make a|head|keep|bear|hang a|take your|to the|to your) )?"
-    rf"(?:left|right|straight)(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+ "
+    rf"\b(?:left|right|straight)(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+ (?:a |an |the )?"
     r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|hang|head) ){0,3}"
     r"(?:left|right|straight|turn around|around))"
 )
+# "it's on your right, sorry, I meant left" → "left".
+_MEANT = re.compile(
+    r"\b(?:left|right)\b(?: \|)*(?: (?:sorry|no|oops|wait))*(?: \|)* i meant (?:its |it was )?"
+    r"(left|right)\b"
+)
+# "| it straight ahead" (a dropped "'s" in speech) → "its straight ahead".
+_IT_IS = re.compile(r"(?:^|(?<=\| ))it (?=(?:straight|just|on|in|at|there|ahead|down|up|off)\b)")
 # "I said left at the end, I meant right" → "right at the end".
 _SAID_MEANT = re.compile(
     r"\bi said (?:it was |its )?(left|right)\b([^|]*?)(?: \|)?"
@@ -156,6 +163,8 @@ def normalize(text: str) -> str:
     s = _JOINER.sub("|", s)
     s = _ORDINAL_FIX.sub("", s)
     s = _SAID_MEANT.sub(r"\3\2 fix", s)
+    s = _MEANT.sub(r"\1 fix", s)
+    s = _IT_IS.sub("its ", s)
     s = _SAID.sub("fix", s)
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
@@ -187,7 +196,18 @@ def _map_words(raw: list[str]) -> list[str]:
             continue
         out.extend(_map_one(w, out[-1] if out else "", nxt, words[i + 2] if i + 2 < n else ""))
         i += 1
-    return _join_numbers(out)
+    return _join_numbers(_lift_after_the(out))
+
+
+def _lift_after_the(words: list[str]) -> list[str]:
+    """ "the lift" is an elevator unless it is "on the lift" (ASR for "on the left")."""
+    out = list(words)
+    for i, w in enumerate(out):
+        if w == "lift" and i and out[i - 1] in {"the", "your"}:
+            on_side = i >= 2 and out[i - 2] in {"on", "to"}
+            boarding = i >= 3 and out[i - 3] in {"get", "hop", "jump", "step"}
+            out[i] = "left" if on_side and not boarding else "elevator"
+    return out
 
 
 def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
@@ -216,8 +236,10 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["n4"]
     if w == "won" and nxt in _COUNT_NOUNS:
         return ["n1"]
+    if w == "lift" and prev in {"the", "your"}:
+        return ["lift"]  # decided with more context by _lift_after_the
     if w == "lift":
-        elevator = prev in {"the", "ride", "use", "in", "into", "elevator"} or nxt in {
+        elevator = prev in {"ride", "use", "in", "into", "elevator"} or nxt in {
             "up", "down", "to", "lobby", "is", "are", "doors",
         }  # fmt: skip
         return ["elevator" if elevator else "left"]
