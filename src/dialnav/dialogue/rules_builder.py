@@ -168,7 +168,9 @@ class _Reader:
                 seg.begin("forward")
                 seg.see_goal("F", strong=False)
         elif kind is CueKind.RIDE or (kind is CueKind.OFF_ELEVATOR and cue.flag == "strong"):
-            if not (self.just_rode and seg.empty):
+            if self.just_rode and not seg.steps and seg.goal is None:
+                self.seg = _Segment()  # "ride up, you'll go by …, off the elevator": one ride
+            else:
                 self._ride()
         elif kind is CueKind.OFF_ELEVATOR and not (self.just_rode and seg.empty):
             self._move()  # "get out of here" when no elevator was taken

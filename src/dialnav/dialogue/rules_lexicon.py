@@ -52,7 +52,7 @@ class Cue:
 
 
 # "on your left", "to the far right": the side of a door, a goal or a branch.
-_ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the )?(?:far |very )?"
+_ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the |that )?(?:far |very )?"
 _HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
 _BRANCH = (
     r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch"
@@ -148,7 +148,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:up|down) (?:to )?(?:the )?{_FLOORISH} (?:floor|level)"
         rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
         rf"|(?:to|on) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
-        rf"|(?:to|on) (?:floor|level) n\d+|o\d+ floor",
+        rf"|(?:(?:go|get|head|come) )?(?:to|on) (?:floor|level) n\d+|o\d+ floor",
     ),
     (
         "of",
@@ -164,7 +164,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ea",
         CueKind.ELEVATOR_AT,
         "to",
-        rf"(?:to|toward|towards|reach|get to|find) (?:the |an )?{_ELEVATOR}",
+        rf"(?:to|toward|towards|reach|get to) (?:the |an )?{_ELEVATOR}",
     ),
     (
         "eb",
@@ -207,8 +207,9 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after"
         rf"|count|counting)"
         rf"(?: by)? (?:the |a |an |your )?(?:o1 )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
-        rf"(?:(?P<ps_side>left|right) )?(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?)"
-        rf"(?: (?:on|to) (?:your|the) (?P<ps_side2>left|right)(?: side)?)?"
+        rf"(?:(?P<ps_side>left|right) )?"
+        rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
+        rf"(?: (?:on |to )?(?:your|the) (?P<ps_side2>left|right)(?: side)?)?"
         rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{_BRANCH}s?) (?:go by|pass)"
         rf"(?: {_ON_SIDE}(?P<ps_side3>left|right))?",
     ),
@@ -276,11 +277,11 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pi",
         CueKind.PLACE,
         "int",
-        rf"(?P<pi_to>at|to|reach|get to|hit|until|till|into)? ?(?:the |a |an |your )?"
+        rf"(?:(?P<pi_to>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n>\d+)|next) )?(?:(?P<pi_side>left|right) )?"
         rf"(?:intersection|junction|crossing|crossroads|cross hall|four way|n4 way|branch)"
         rf"(?: (?:on|to) (?:your|the) (?P<pi_side2>left|right))?"
-        rf"|(?P<pi_to2>at|to|reach|get to|hit|until|till|into)? ?(?:the |a |an |your )?"
+        rf"|(?:(?P<pi_to2>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
         rf"{_BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
         rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
@@ -301,7 +302,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.TURN,
         "verb",
         rf"{_TURN_VERB}(?: a| an| the| your| to the| to your| on the| off to the| over to the"
-        rf"| back to the| back to your| back)?(?: o(?P<tv_n>\d+)| next| another)?"
+        rf"| back to the| back to your| back| to)?(?: o(?P<tv_n>\d+)| next| another)?"
         rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?! u turn)"
         rf"(?: turn| hand turn)?"
         rf"(?: n90 degrees?)?",
@@ -312,7 +313,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "verb",
         rf"(?:take|turn into|go into|go down|head down|duck into|pop into|cut into|slip into)"
         rf" (?:the |that |this |a )?"
-        rf"(?:o(?P<th_n>\d+) |next )?{_BRANCH} {_ON_SIDE}(?P<th_side>left|right)(?: side)?",
+        rf"(?:o(?P<th_n>\d+) |next )?(?:{_BRANCH}|turn|turning|opening)"
+        rf" {_ON_SIDE}(?P<th_side>left|right)(?: side)?",
     ),
     (
         "to",
@@ -327,6 +329,14 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.GOAL,
         "",
         rf"{_COPULA}(?: \w+){{0,7}}? {_ON_SIDE}(?P<ga_side>left|right)(?: side)?",
+    ),
+    (
+        "lt",
+        CueKind.IGNORE,
+        "",
+        rf"(?:theres|there is|there are) (?:a |an |the |some )?"
+        rf"(?!{_BRANCH}|opening|elevator|it\b)(?:\w+ ){{0,3}}?{_ON_SIDE}(?:left|right)(?: side)?"
+        r"|(?:go|walk|pass|come|going) by (?:a |an |the |some )?\w+(?: \w+)?",
     ),
     (
         "gy",
@@ -370,7 +380,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|in front of you|dead ahead|directly ahead|straight in front"
         r"|stop|halt|wait|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
-        r"|you made it|(?:youll |you will )?(?:run|bump|walk)(?: right)? into it|youll find it"
+        r"|(?:see|find) it (?:ahead|in front)|you made it"
+        r"|(?:youll |you will )?(?:run|bump|walk)(?: right)? into it|youll find it"
         r"|you will find it|youll see it|you will see it",
     ),
     (
@@ -386,7 +397,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.GOAL,
         "weak",
         rf"(?:through|into|go in|step in|walk in|head in|enter|entering)"
-        rf"(?: the| a| an| that| this| those)?(?: \w+)?"
+        rf"(?: the| a| an| that| this| those)?(?: \w+){{0,2}}"
         rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
         rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
         rf" (?:the|a|an|that|this) (?!left|right)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"

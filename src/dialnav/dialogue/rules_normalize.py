@@ -91,7 +91,9 @@ _INTENSIFIED = _wordset(
     "in there here away next beside behind outside inside across by past after before when as "
     "around at into through on off near ahead opposite up down over now from"
 )
-_DISCOURSE_VERB = _wordset("take make go head hang so you ok okay well i youre just now")
+_DISCOURSE_VERB = _wordset(
+    "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
+)
 _DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first"}
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
@@ -176,7 +178,7 @@ def normalize(text: str) -> str:
 def _map_words(raw: list[str]) -> list[str]:
     words: list[str] = []
     for n, w in enumerate(raw):
-        if w == "alright" and n and raw[n - 1] in {"your", "the"}:
+        if w == "alright" and n and raw[n - 1] in {"your", "the", "a", "to", "turn", "make"}:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
             words.extend(_WORD_MAP.get(w, w).split())
@@ -255,8 +257,10 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
 def _right(prev: str, nxt: str, after: str) -> list[str]:
     if (prev == "" and nxt in _DISCOURSE_NEXT) or (prev == BOUNDARY and nxt in _DISCOURSE_VERB):
         return []  # "right, take a left": a discourse marker
-    if prev in _DIRECTION_LEAD:
-        return ["right"]
+    if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
+        return ["right"]  # ("scratch that, right after that": a direction)
+    if nxt == "next" and after != "to":
+        return ["right"]  # "skip the first right next …"; only "right next to" is emphasis
     if nxt in _INTENSIFIED and not (nxt in {"at", "after", "past", "on"} and after in {"the"}):
         return []  # "right in front of you", "right there"
     if nxt in {"at", "after", "past", "on"} and prev in {"is", "its", "be", "it", "thats"}:
