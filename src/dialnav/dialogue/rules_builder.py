@@ -161,6 +161,8 @@ class _Reader:
             seg.see_goal(cue.side or "F", strong=cue.flag != "weak")
         elif kind is CueKind.UNSURE:
             seg.unsure = not seg.empty
+            if seg.goal == "F":
+                seg.goal = None  # "it's around there somewhere": no goal after all
             self.skip = True  # "I don't know how to get to the lab": nothing more in the clause
         elif kind is CueKind.ELEVATOR_AT:
             seg.elevator = True
@@ -222,6 +224,9 @@ class _Reader:
             if side is None:
                 seg.begin(UNKNOWN)  # "turn to the next doorway": which way is not said
                 return
+        if cue.flag == "complement" and self._after(i, CueKind.ELEVATOR_AT):
+            seg.see_goal(cue.side, strong=False)  # "there's an elevator to your right"
+            return
         if cue.flag == "complement" and self.clause_moved != self.clause:
             return  # "a fireplace towards your right": no movement, so no turn
         self._take(side, cue.n, complement=cue.flag == "complement")
@@ -242,6 +247,10 @@ class _Reader:
         else:
             seg.begin("forward")
             seg.branches(side, self._to_pass(side, n), take=True)
+
+    def _after(self, i: int, kind: CueKind) -> bool:
+        """Whether the cue before ``i`` (in the same clause) is of ``kind``."""
+        return i > 0 and self.cues[i - 1].kind is kind
 
     def _right_after_step(self, i: int) -> bool:
         """Whether the step-ish cue just before cue ``i`` made the last step (within a clause)."""

@@ -65,7 +65,7 @@ _DOOR = (
 _COPULA = (
     r"(?:its|it is|itll be|it will be|it should be|it would be|it going to be|it is going to be"
     r"|youll (?:see|find) it|you will (?:see|find) it|youll see|you will see|should be|will be"
-    r"|would be|is|are|thats|which is|there is|theres)"
+    r"|would be|is|are|thats|which is)"
 )
 _MOVE_VERB = (
     r"(?:go|goes|going|walk|walking|head|heading|drive|driving|move|moving|continue|continuing"
@@ -94,7 +94,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
         r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
         r"|beats me|who knows|no (?:\w+ )?idea|not the (?:right|best) person"
-        r"|somewhere(?: over)?(?: there| around| here)?",
+        r"|somewhere(?: over)?(?: there| around| here)?|(?:thats|that is) (?:as far as|all)"
+        r" i (?:know|remember)|as far as i know",
     ),
     (
         "pn",
@@ -147,6 +148,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:go|get|head|come)(?: up| down)? to the o\d+(?= \||$)"
         rf"|(?:up|down) (?:to )?(?:the )?{_FLOORISH} (?:floor|level)"
         rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
+        rf"|(?:hop|get|step) (?:on|in)(?= \||$)"
+        rf"|press (?:the )?(?:button )?(?:for )?(?:floor |level )?(?:n\d+|o\d+)"
         rf"|(?:to|on) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
         rf"|(?:(?:go|get|head|come) )?(?:to|on) (?:floor|level) n\d+|o\d+ floor",
     ),
@@ -156,6 +159,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "strong",
         rf"(?:(?:once|when|after|as soon as) you )?(?:get|getting|step|stepping|come|coming)"
         rf" off(?: (?:of )?(?:the )?{_ELEVATOR})?(?: (?:on|at) (?:n\d+|o\d+|the \w+ floor))?"
+        rf"|(?:once|when) you (?:are|get) (?:up|down) there"
         rf"|(?:get|step|come) out of (?:the )?{_ELEVATOR}|(?:exit|leave|leaving|exiting)"
         rf" (?:the )?{_ELEVATOR}|out of the {_ELEVATOR}|off (?:of )?(?:the )?{_ELEVATOR}",
     ),
@@ -228,7 +232,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes|bend|curve|jog|veer|hook|swing)"
         rf"(?: around)?"
         rf"(?: to)?(?: the| your)? (?P<eh_side>left|right)"
-        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and)",
+        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go)",
     ),
     (
         "ei",
@@ -267,7 +271,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?end"
         rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t"
         rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
-        rf"|(?:where |until |till )?(?:it|the hall|the hallway|the corridor) (?:ends|stops|splits)"
+        rf"|(?:where |until |till )?(?:it|the hall|the hallway|the corridor)"
+        rf" (?:dead )?(?:ends|stops|splits)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
         rf"|cant go any|cant|can not go any|all the way)"
         rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
@@ -279,12 +284,14 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "int",
         rf"(?:(?P<pi_to>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n>\d+)|next) )?(?:(?P<pi_side>left|right) )?"
-        rf"(?:intersection|junction|crossing|crossroads|cross hall|four way|n4 way|branch)"
+        rf"(?:intersection|junction|crossing|crossroads|cross hall|four way|n4 way|branch(?! off))"
         rf"(?: (?:on|to) (?:your|the) (?P<pi_side2>left|right))?"
         rf"|(?:(?P<pi_to2>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
         rf"{_BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
         rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
+        rf"|where (?:the )?(?:halls|hallways|corridors|passages|walkways|aisles|paths)"
+        rf" (?:meet|cross|intersect|join)"
         rf"|(?:where|when|once) (?:a |the |another )?{_BRANCH}s? (?:goes off|opens(?: up)?"
         rf"|branches off|comes in|appears|splits off|leads off|heads off)(?: {_ON_SIDE}| off)? ?"
         rf"(?P<pi_side7>left|right)",
@@ -377,7 +384,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r" (?:in front of you|in front"
         r"|ahead(?: of you)?|straight ahead|dead ahead|there|at the (?:very )?end(?: of \w+ \w+)?"
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
-        r"|in front of you|dead ahead|directly ahead|straight in front"
+        r"|(?<!hallway )(?<!hall )(?<!corridor )in front of you|dead ahead|directly ahead"
+        r"|straight in front"
         r"|stop|halt|wait|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
         r"|(?:see|find) it (?:ahead|in front)|you made it"

@@ -59,6 +59,7 @@ _WORD_MAP = {
 }  # fmt: skip
 _BIGRAM_MAP = {
     ("hall", "way"): "hallway", ("door", "way"): "doorway", ("dead", "end"): "deadend",
+    ("dead", "ends"): "ends",
     ("in", "to"): "into", ("on", "to"): "onto", ("a", "couple"): "n2", ("a", "few"): "n3",
     ("left", "hand"): "left", ("right", "hand"): "right", ("one", "eighty"): "n180",
     ("all", "right"): "", ("thats", "right"): "", ("after", "that"): "|", ("after", "which"): "|",
@@ -68,7 +69,7 @@ _BIGRAM_MAP = {
 _FILLERS = _wordset(
     "uh uhh um umm uhm uhmm er erm ah ahh hmm hm hmmm mm mhm mmm oh eh okay ok alright yeah yes "
     "yep yup so well please basically just kinda sorta like literally "
-    "probably maybe perhaps hey hi hello robot alrighty cool great"
+    "probably maybe perhaps hey hi hello robot alrighty cool great id"
 )
 _FILLER_BIGRAMS = frozenset(
     {("you", "know"), ("i", "think"), ("i", "guess"), ("i", "believe"), ("kind", "of"),
