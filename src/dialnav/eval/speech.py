@@ -86,7 +86,8 @@ def _render_segment(tokens: list[str], rng: np.random.Generator) -> list[str]:
         run = 0
         while i + run < len(pairs) and pairs[i + run] == (side, "forward") and side in _TAKE:
             run += 1
-        if side in _TAKE and i + run < len(pairs) and pairs[i + run] == (side, _TAKE[side]):
+        counted = run < len(_ORDINALS) and i + run < len(pairs)
+        if side in _TAKE and counted and pairs[i + run] == (side, _TAKE[side]):
             clauses.append(f"take the {_ORDINALS[run]} {_TAKE[side]}")
             i += run + 1
         else:
@@ -151,6 +152,7 @@ class Cell:
     plans_right: int | None = None  # parsed transcript == gold plan (None: no parser given)
     seconds: float = 0.0  # recognition time, summed
     audio_seconds: float = 0.0
+    heard: list[str] = field(default_factory=list)  # the transcripts, in sentence order
 
     @property
     def wer(self) -> float:
@@ -288,6 +290,7 @@ def run_speech_eval(
                     start = time.perf_counter()
                     heard = asr.transcribe(audio).text
                     cell.seconds += time.perf_counter() - start
+                    cell.heard.append(heard)
                     cell.audio_seconds += audio.duration
                     edits, n_words = word_errors(text, heard)
                     cell.utterances += 1
