@@ -104,7 +104,7 @@ def test_run_speech_eval_scores_every_cell(tmp_path: Path) -> None:
         [ScriptASR(texts)],
         read_plan=read_plan,
         parser_name="lookup",
-        on_step=lambda: steps.append(1),
+        on_step=lambda _report: steps.append(1),
     )
     assert len(steps) == 6
     clean, noisy = report.cells

@@ -9,6 +9,8 @@ from rich.progress import Progress
 
 from dialnav.cli.common import print_json, read_text_arg
 from dialnav.cli.registry import Runner, command
+from dialnav.dialogue import PARSERS, make_parser
+from dialnav.plan import Plan
 from dialnav.speech import (
     ASR,
     ASR_ENGINES,
@@ -143,6 +145,18 @@ def _transcribe(parser: argparse.ArgumentParser) -> Runner:
     return run
 
 
+def _sentences(source: str, n: int, seed: int) -> list[tuple[str, Plan]]:
+    """``n`` directions with gold plans: from the plan-language generator or the corpus's."""
+    if source == "generated":
+        from dialnav.eval.speech import direction_sentences
+
+        return direction_sentences(n, seed)
+    from dialnav.data.dialogue import CorpusConfig, generate
+
+    config = CorpusConfig(samples=n, seed=seed, noise=False, mix={"generated": 1.0})
+    return [(s.text, s.plan_out) for s in generate(config)]
+
+
 @command(
     "eval", "speech", help="speech round trip: WER and plan accuracy", description=EVAL_DESCRIPTION
 )
@@ -150,38 +164,55 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("-n", "--sentences", type=int, default=200, help="directions to speak")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
-        "--voice",
-        action="append",
-        choices=sorted(TTS_ENGINES),
-        help="voices (repeatable; default all)",
+        "--source",
+        choices=["generated", "corpus"],
+        default="generated",
+        help="plan-language generator (short, exact) or the dialogue corpus's first turns",
     )
     parser.add_argument(
-        "--asr",
-        action="append",
-        choices=sorted(ASR_ENGINES),
-        help="recognisers (repeatable; default all)",
+        "--voice", action="append", choices=sorted(TTS_ENGINES), help="voices (default all)"
+    )
+    parser.add_argument(
+        "--asr", action="append", choices=sorted(ASR_ENGINES), help="recognisers (default all)"
     )
     parser.add_argument("--snr", type=float, action="append", help="noise SNR in dB (default 20)")
+    parser.add_argument("--parser", default="rule", choices=sorted(PARSERS), help="plan reader")
     parser.add_argument("--out", type=Path, required=True, help="folder for speech_eval.md/json")
     add_model_cache(parser)
 
     def run(args: argparse.Namespace) -> int:
-        from dialnav.eval.speech import direction_sentences, run_speech_eval
+        from dialnav.eval.speech import SpeechEvalReport, run_speech_eval
 
         if args.sentences < 1:
             parser.error(f"-n must be ≥ 1, got {args.sentences}")
-        sentences = direction_sentences(args.sentences, args.seed)
+        sentences = _sentences(args.source, args.sentences, args.seed)
         voices = [make_tts(v) for v in (args.voice or TTS_ENGINES)]
         asrs = [build_asr(a, args.model_cache) for a in (args.asr or ASR_ENGINES)]
+        plan_parser = make_parser(args.parser)
+
+        def read_plan(text: str) -> Plan:
+            return plan_parser.parse(Plan.unknown(), text).plan
+
         with Progress() as progress:
             task = progress.add_task("speaking and recognising", total=len(sentences) * len(voices))
+            done = [0]
+
+            def step(partial: SpeechEvalReport) -> None:
+                progress.advance(task)
+                done[0] += 1
+                if done[0] % 10 == 0:  # a checkpoint that an interrupted run leaves behind
+                    partial.write(args.out)
+
             report = run_speech_eval(
                 sentences,
                 voices,
                 asrs,
                 snrs=args.snr or [20.0],
+                read_plan=read_plan,
+                parser_name=args.parser,
+                source=args.source,
                 seed=args.seed,
-                on_step=lambda: progress.advance(task),
+                on_step=step,
             )
         js, md = report.write(args.out)
         print(report.to_markdown())

@@ -175,6 +175,7 @@ class SpeechEvalReport:
     clean_text_plans_right: int | None
     cells: list[Cell] = field(default_factory=list)
     examples: list[dict[str, str]] = field(default_factory=list)  # a few misrecognitions
+    source: str = "generated"  # where the directions came from
     version: str = SPEECH_EVAL_VERSION
 
     @property
@@ -199,6 +200,7 @@ class SpeechEvalReport:
             "version": self.version,
             "sentences": self.sentences,
             "seed": self.seed,
+            "source": self.source,
             "parser": self.parser,
             "clean_text_accuracy": self.clean_text_accuracy,
             "cells": cells,
@@ -211,15 +213,15 @@ class SpeechEvalReport:
         lines = [
             f"# Speech round trip ({self.version})",
             "",
-            f"{self.sentences} generated directions (seed {self.seed}), spoken by each voice, "
-            "clean and with white noise, recognised.",
+            f"{self.sentences} directions ({self.source}, seed {self.seed}), spoken by each "
+            "voice, clean and with white noise, recognised (a partial run counts fewer).",
             "",
         ]
         if clean is not None:
             lines += [f"Plan accuracy of `{self.parser}` on the clean text: {clean:.1%}.", ""]
         lines += [
-            "| ASR | voice | condition | WER | exact | plan acc. | vs clean text | RTF |",
-            "|---|---|---|---|---|---|---|---|",
+            "| ASR | voice | condition | utterances | WER | exact | plan acc. | vs clean | RTF |",
+            "|---|---|---|---|---|---|---|---|---|",
         ]
         for c in self.cells:
             acc = c.plan_accuracy
@@ -227,7 +229,7 @@ class SpeechEvalReport:
             ratio = "n/a" if acc is None or not clean else f"{acc / clean:.1%}"
             rtf = c.seconds / max(c.audio_seconds, 1e-9)
             lines.append(
-                f"| {c.asr} | {c.voice} | {c.condition} | {c.wer:.1%} | "
+                f"| {c.asr} | {c.voice} | {c.condition} | {c.utterances} | {c.wer:.1%} | "
                 f"{c.exact / max(c.utterances, 1):.1%} | {acc_s} | {ratio} | {rtf:.2f} |"
             )
         if self.examples:
@@ -267,26 +269,31 @@ def run_speech_eval(
     snrs: Sequence[float] = (20.0,),
     read_plan: PlanReader | None = None,
     parser_name: str | None = None,
+    source: str = "generated",
     seed: int = 0,
     max_examples: int = 12,
-    on_step: Callable[[], None] | None = None,
+    on_step: Callable[[SpeechEvalReport], None] | None = None,
 ) -> SpeechEvalReport:
     """Speak every sentence with every voice, add noise, recognise with every recogniser.
 
-    ``on_step`` is called after each sentence × voice (all its recognitions), for progress.
+    ``on_step(report)`` is called after each sentence × voice (all its recognitions) with the
+    report so far, for progress and checkpoints.
     """
     rng = np.random.default_rng(seed)
     clean_right = None
     if read_plan is not None:
         clean_right = sum(read_plan(text) == gold for text, gold in sentences)
-    report = SpeechEvalReport(len(sentences), seed, parser_name, clean_right)
+    report = SpeechEvalReport(len(sentences), seed, parser_name, clean_right, source=source)
     cells: dict[tuple[str, str, str], Cell] = {}
     for voice in voices:
         for text, gold in sentences:
             for condition, audio in _conditions(voice.synthesize(text), snrs, rng):
                 for asr in recognisers:
                     key = (asr.name, voice.name, condition)
-                    cell = cells.setdefault(key, Cell(*key))
+                    if key not in cells:
+                        cells[key] = Cell(*key)
+                        report.cells.append(cells[key])  # so a partial report shows it
+                    cell = cells[key]
                     start = time.perf_counter()
                     heard = asr.transcribe(audio).text
                     cell.seconds += time.perf_counter() - start
@@ -310,6 +317,5 @@ def run_speech_eval(
                             }
                         )
             if on_step is not None:
-                on_step()
-    report.cells = list(cells.values())
+                on_step(report)
     return report
