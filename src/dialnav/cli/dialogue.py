@@ -14,6 +14,7 @@ from typing import Any, TextIO
 
 from dialnav.cli.common import print_json, read_text_arg
 from dialnav.cli.registry import Runner, command
+from dialnav.cli.speech import add_talk_audio_args, talk_with_audio, wants_audio
 from dialnav.dialogue import PARSERS, DialogueConfig, DialogueManager, Parser, make_parser
 from dialnav.errors import DialnavError, PlanError
 from dialnav.plan import Plan, follow_up, plan_to_commands
@@ -42,6 +43,8 @@ An empty line, end of input (Ctrl-D) or --timeout seconds without an answer coun
 examples:
   dialnav talk --to "room 210"
   printf 'go straight\\nit is on your left\\n' | dialnav talk
+  dialnav talk --voice                                   # microphone and speaker
+  dialnav talk --audio-in turns/ --audio-out robot/      # one WAV per turn, in and out
 """
 
 
@@ -215,18 +218,22 @@ def _talk_setup(parser: argparse.ArgumentParser) -> Runner:
         "--timeout", type=float, default=5.0, help="seconds of silence before it asks again"
     )
     _parser_arg(parser)
+    add_talk_audio_args(parser)
 
     def run(args: argparse.Namespace) -> int:
         _warnings_to_stderr()
         manager = DialogueManager(
             make_parser(args.parser), args.to, DialogueConfig(silence_timeout_s=args.timeout)
         )
-        listener = _Listener(sys.stdin, manager.config.silence_timeout_s)
-        print(f"robot: {manager.opening()}", flush=True)
-        while not manager.done:
-            heard = listener.listen()
-            turn = manager.reply(heard)
-            print(f"robot: {turn.say}", flush=True)
+        if wants_audio(args):
+            talk_with_audio(manager, args, manager.config.silence_timeout_s)
+        else:
+            listener = _Listener(sys.stdin, manager.config.silence_timeout_s)
+            print(f"robot: {manager.opening()}", flush=True)
+            while not manager.done:
+                heard = listener.listen()
+                turn = manager.reply(heard)
+                print(f"robot: {turn.say}", flush=True)
         print(f"plan:     {manager.plan}")
         print(f"commands: {', '.join(c.name for c in manager.commands) or '(none)'}")
         return 0

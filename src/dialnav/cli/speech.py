@@ -1,4 +1,4 @@
-"""``dialnav say``, ``dialnav transcribe`` and ``dialnav eval speech``: offline speech."""
+"""``dialnav say``, ``transcribe``, ``eval speech`` and the speech side of ``dialnav talk``."""
 
 from __future__ import annotations
 
@@ -10,6 +10,7 @@ from rich.progress import Progress
 from dialnav.cli.common import print_json, read_text_arg
 from dialnav.cli.registry import Runner, command
 from dialnav.dialogue import PARSERS, make_parser
+from dialnav.errors import DialnavError
 from dialnav.plan import Plan
 from dialnav.speech import (
     ASR,
@@ -19,8 +20,15 @@ from dialnav.speech import (
     TTS_ENGINES,
     Microphone,
     Speaker,
+    SpokenDialogue,
+    StepDialogue,
+    TurnSink,
+    TurnSource,
     VadConfig,
+    WavDirSink,
+    WavDirSource,
     WhisperConfig,
+    audio_device,
     find_utterance,
     make_asr,
     make_tts,
@@ -59,7 +67,7 @@ examples:
 """
 
 
-def add_model_cache(parser: argparse.ArgumentParser) -> None:
+def add_model_cache(parser: argparse._ActionsContainer) -> None:
     """The ``--model-cache`` flag (where Whisper base is assembled on first use)."""
     parser.add_argument(
         "--model-cache",
@@ -74,6 +82,65 @@ def build_asr(name: str, model_cache: Path | None, beam_size: int = 1) -> ASR:
     if name == "whisper":
         return make_asr(name, WhisperConfig(cache_dir=model_cache, beam_size=beam_size))
     return make_asr(name)
+
+
+def add_talk_audio_args(parser: argparse.ArgumentParser) -> None:
+    """The speech flags of ``dialnav talk``: --voice, --audio-in, --audio-out, engines."""
+    group = parser.add_argument_group("speech (needs pip install 'dialnav[speech]')")
+    group.add_argument(
+        "--voice", action="store_true", help="talk out loud: microphone in, speaker out"
+    )
+    group.add_argument(
+        "--audio-in",
+        type=Path,
+        metavar="DIR",
+        help="your turns from DIR/turn_01.wav, turn_02.wav, … (missing or silent file = silence)",
+    )
+    group.add_argument(
+        "--audio-out", type=Path, metavar="DIR", help="write the robot's lines as DIR/robot_NN.wav"
+    )
+    group.add_argument("--asr", choices=sorted(ASR_ENGINES), default=DEFAULT_ASR)
+    group.add_argument("--tts", choices=sorted(TTS_ENGINES), default=DEFAULT_TTS)
+    add_model_cache(group)
+
+
+def wants_audio(args: argparse.Namespace) -> bool:
+    """Whether ``dialnav talk`` was asked to listen or speak."""
+    return bool(args.voice or args.audio_in is not None or args.audio_out is not None)
+
+
+def talk_with_audio(dialogue: StepDialogue, args: argparse.Namespace, timeout_s: float) -> None:
+    """Run ``dialogue`` with the turns and voice chosen by the talk flags; prints the lines."""
+    vad = VadConfig(silence_timeout_s=timeout_s)
+    source: TurnSource
+    if args.audio_in is not None:
+        source = WavDirSource(args.audio_in, vad)
+    elif args.voice:
+        audio_device("input")  # fail before the robot speaks, not after
+        source = Microphone(config=vad)
+    else:
+        raise DialnavError("--audio-out needs an audio input too: --voice or --audio-in DIR")
+    sink: TurnSink | None = None
+    if args.audio_out is not None:
+        sink = WavDirSink(args.audio_out)
+    elif args.voice:
+        audio_device("output")
+        sink = Speaker()
+
+    def show(who: str, text: str | None) -> None:
+        print(
+            f"{'robot' if who == 'robot' else 'you'}: {text if text is not None else '(silence)'}",
+            flush=True,
+        )
+
+    session = SpokenDialogue(
+        source,
+        build_asr(args.asr, args.model_cache),
+        tts=make_tts(args.tts) if sink is not None else None,
+        sink=sink,
+        on_line=show,
+    )
+    session.run(dialogue)
 
 
 @command(

@@ -28,6 +28,7 @@ from dialnav.speech.registry import (
     make_asr,
     make_tts,
 )
+from dialnav.speech.session import SpokenDialogue, StepDialogue
 from dialnav.speech.sphinx_asr import PocketsphinxASR, SphinxConfig
 from dialnav.speech.text import spoken_form, words
 from dialnav.speech.turns import (
@@ -61,6 +62,8 @@ __all__ = [
     "PocketsphinxASR",
     "Speaker",
     "SphinxConfig",
+    "SpokenDialogue",
+    "StepDialogue",
     "Transcript",
     "TurnSink",
     "TurnSource",

@@ -70,9 +70,9 @@ def turn_files(folder: Path) -> dict[int, Path]:
 class WavDirSource:
     """Turns read from ``folder``: turn N is the file numbered N (1, 2, …).
 
-    A missing number, an empty file or a file without speech in its first ``silence_timeout_s``
-    is a silent turn; after the last file every turn is silent and :attr:`exhausted` is True.
-    A corrupt file raises :class:`SpeechError` naming it.
+    A missing number, an empty file (0 bytes or 0 samples) or a file without speech in its first
+    ``silence_timeout_s`` is a silent turn; after the last file every turn is silent and
+    :attr:`exhausted` is True. A corrupt file raises :class:`SpeechError` naming it.
     """
 
     folder: Path
@@ -91,7 +91,7 @@ class WavDirSource:
         """The next turn's speech (cut out by voice-activity detection), or None for silence."""
         self.turn += 1
         path = self._files.get(self.turn)
-        if path is None:
+        if path is None or path.stat().st_size == 0:  # no file, or a recorder that wrote nothing
             return None
         return cut_utterance(read_wav(path), self.config, whole_turn=True)
 
