@@ -10,7 +10,15 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from dialnav.eval.speech import direction_sentences, run_speech_eval, word_errors
+from dialnav.errors import DataError
+from dialnav.eval.speech import (
+    SpeechEvalReport,
+    direction_sentences,
+    merge_reports,
+    rescore_plans,
+    run_speech_eval,
+    word_errors,
+)
 from dialnav.plan import Plan
 from dialnav.speech import Audio, Transcript
 
@@ -123,3 +131,24 @@ def test_run_speech_eval_scores_every_cell(tmp_path: Path) -> None:
         "speech_eval.json",
         "speech_eval.md",
     ]
+
+
+def test_reports_merge_and_rescore(tmp_path: Path) -> None:
+    sentences = direction_sentences(4, seed=3)
+    texts = [t for t, _ in sentences]
+    runs = []
+    for snr in (20.0, 10.0):
+        report = run_speech_eval(sentences, [ScriptTTS(texts)], [ScriptASR(texts)], snrs=[snr])
+        report.cells = [c for c in report.cells if c.condition != "clean" or snr == 20.0]
+        runs.append(SpeechEvalReport.from_json(json.loads(json.dumps(report.to_json()))))
+    merged = merge_reports(runs)
+    assert [c.condition for c in merged.cells] == ["clean", "snr20", "snr10"]
+    assert merged.cells[0].plans_right is None  # no parser in those runs
+    gold = dict(sentences)
+    rescore_plans(merged, sentences, lambda text: gold.get(text, Plan.unknown()))
+    assert [c.plans_right for c in merged.cells] == [4, 0, 0]
+    assert [c.vs_clean for c in merged.cells] == [1.0, 0.0, 0.0]
+    with pytest.raises(DataError, match="more than one run"):
+        merge_reports([runs[0], runs[0]])
+    with pytest.raises(DataError, match="not a speech evaluation report"):
+        SpeechEvalReport.from_json({"cells": []})

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 
 from rich.progress import Progress
@@ -64,6 +65,7 @@ after recognition vs on the clean text when a parser is available. Writes speech
 examples:
   dialnav eval speech --out runs/speech
   dialnav eval speech -n 20 --asr whisper --voice piper --out /tmp/speech
+  dialnav eval speech --merge runs/whisper runs/sphinx --out runs/speech   # one report
 """
 
 
@@ -245,6 +247,13 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--snr", type=float, action="append", help="noise SNR in dB (default 20)")
     parser.add_argument("--parser", default="rule", choices=sorted(PARSERS), help="plan reader")
     parser.add_argument("--out", type=Path, required=True, help="folder for speech_eval.md/json")
+    parser.add_argument(
+        "--merge",
+        type=Path,
+        nargs="+",
+        metavar="DIR",
+        help="instead of running: merge earlier runs' reports (plans re-read with --parser)",
+    )
     add_model_cache(parser)
 
     def run(args: argparse.Namespace) -> int:
@@ -252,6 +261,8 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
 
         if args.sentences < 1:
             parser.error(f"-n must be ≥ 1, got {args.sentences}")
+        if args.merge:
+            return _merge(args.merge, args.out, args.parser)
         sentences = _sentences(args.source, args.sentences, args.seed)
         voices = [make_tts(v) for v in (args.voice or TTS_ENGINES)]
         asrs = [build_asr(a, args.model_cache) for a in (args.asr or ASR_ENGINES)]
@@ -287,3 +298,27 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
         return 0
 
     return run
+
+
+def _merge(folders: list[Path], out: Path, parser_name: str) -> int:
+    from dialnav.eval.speech import SpeechEvalReport, merge_reports, rescore_plans
+
+    reports = []
+    for folder in folders:
+        path = folder / "speech_eval.json"
+        try:
+            reports.append(SpeechEvalReport.from_json(json.loads(path.read_text("utf-8"))))
+        except (OSError, json.JSONDecodeError) as err:
+            raise DialnavError(f"cannot read the report {path}: {err}") from err
+    merged = merge_reports(reports)
+    plan_parser = make_parser(parser_name)
+    merged.parser = parser_name
+    rescore_plans(
+        merged,
+        _sentences(merged.source, merged.sentences, merged.seed),
+        lambda text: plan_parser.parse(Plan.unknown(), text).plan,
+    )
+    js, md = merged.write(out)
+    print(merged.to_markdown())
+    print(f"wrote {md} and {js}")
+    return 0

@@ -11,11 +11,13 @@ from __future__ import annotations
 import json
 import time
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
+from dialnav.errors import DataError
 from dialnav.plan import Plan
 from dialnav.speech import ASR, TTS, Audio, add_white_noise, words
 
@@ -24,6 +26,8 @@ __all__ = [
     "Cell",
     "SpeechEvalReport",
     "direction_sentences",
+    "merge_reports",
+    "rescore_plans",
     "run_speech_eval",
     "word_errors",
 ]
@@ -150,6 +154,7 @@ class Cell:
     reference_words: int = 0
     exact: int = 0  # transcripts equal to the reference in spoken form
     plans_right: int | None = None  # parsed transcript == gold plan (None: no parser given)
+    clean_plans_right: int | None = None  # parsed original text == gold, same utterances
     seconds: float = 0.0  # recognition time, summed
     audio_seconds: float = 0.0
     heard: list[str] = field(default_factory=list)  # the transcripts, in sentence order
@@ -163,6 +168,19 @@ class Cell:
     def plan_accuracy(self) -> float | None:
         """Share of utterances whose recognised text parsed to the gold plan."""
         return None if self.plans_right is None else self.plans_right / max(self.utterances, 1)
+
+    @property
+    def vs_clean(self) -> float | None:
+        """Plan accuracy after recognition over the accuracy on the same sentences' clean text."""
+        if self.plans_right is None or not self.clean_plans_right:
+            return None
+        return self.plans_right / self.clean_plans_right
+
+    @classmethod
+    def from_json(cls, obj: dict[str, Any]) -> Cell:
+        """A cell from its :meth:`SpeechEvalReport.to_json` form (derived rates ignored)."""
+        names = {f.name for f in fields(cls)}
+        return cls(**{k: v for k, v in obj.items() if k in names})
 
 
 @dataclass
@@ -192,6 +210,7 @@ class SpeechEvalReport:
                 **asdict(c),
                 "wer": c.wer,
                 "plan_accuracy": c.plan_accuracy,
+                "vs_clean": c.vs_clean,
                 "real_time_factor": c.seconds / max(c.audio_seconds, 1e-9),
             }
             for c in self.cells
@@ -226,7 +245,7 @@ class SpeechEvalReport:
         for c in self.cells:
             acc = c.plan_accuracy
             acc_s = "n/a" if acc is None else f"{acc:.1%}"
-            ratio = "n/a" if acc is None or not clean else f"{acc / clean:.1%}"
+            ratio = "n/a" if c.vs_clean is None else f"{c.vs_clean:.1%}"
             rtf = c.seconds / max(c.audio_seconds, 1e-9)
             lines.append(
                 f"| {c.asr} | {c.voice} | {c.condition} | {c.utterances} | {c.wer:.1%} | "
@@ -239,6 +258,27 @@ class SpeechEvalReport:
                 for e in self.examples
             ]
         return "\n".join(lines) + "\n"
+
+    @classmethod
+    def from_json(cls, obj: dict[str, Any]) -> SpeechEvalReport:
+        """A report read back from :meth:`to_json` (e.g. to merge runs made separately)."""
+        try:
+            return cls(
+                sentences=int(obj["sentences"]),
+                seed=int(obj["seed"]),
+                parser=obj["parser"],
+                clean_text_plans_right=(
+                    None
+                    if obj["clean_text_accuracy"] is None
+                    else round(obj["clean_text_accuracy"] * int(obj["sentences"]))
+                ),
+                cells=[Cell.from_json(c) for c in obj["cells"]],
+                examples=list(obj["examples"]),
+                source=str(obj["source"]),
+                version=str(obj["version"]),
+            )
+        except (KeyError, TypeError, ValueError) as err:
+            raise DataError(f"not a speech evaluation report: {err!r}") from err
 
     def write(self, folder: Path) -> tuple[Path, Path]:
         """Write ``speech_eval.json`` and ``speech_eval.md`` into ``folder`` (atomically)."""
@@ -280,13 +320,12 @@ def run_speech_eval(
     report so far, for progress and checkpoints.
     """
     rng = np.random.default_rng(seed)
-    clean_right = None
-    if read_plan is not None:
-        clean_right = sum(read_plan(text) == gold for text, gold in sentences)
+    clean_ok = [read_plan(text) == gold for text, gold in sentences] if read_plan else []
+    clean_right = sum(clean_ok) if read_plan else None
     report = SpeechEvalReport(len(sentences), seed, parser_name, clean_right, source=source)
     cells: dict[tuple[str, str, str], Cell] = {}
     for voice in voices:
-        for text, gold in sentences:
+        for index, (text, gold) in enumerate(sentences):
             for condition, audio in _conditions(voice.synthesize(text), snrs, rng):
                 for asr in recognisers:
                     key = (asr.name, voice.name, condition)
@@ -306,6 +345,7 @@ def run_speech_eval(
                     cell.exact += edits == 0
                     if read_plan is not None:
                         cell.plans_right = (cell.plans_right or 0) + (read_plan(heard) == gold)
+                        cell.clean_plans_right = (cell.clean_plans_right or 0) + clean_ok[index]
                     if edits and len(report.examples) < max_examples:
                         report.examples.append(
                             {
@@ -319,3 +359,49 @@ def run_speech_eval(
             if on_step is not None:
                 on_step(report)
     return report
+
+
+def merge_reports(reports: Sequence[SpeechEvalReport]) -> SpeechEvalReport:
+    """One report from runs over the same directions (e.g. one run per recogniser)."""
+    if not reports:
+        raise DataError("no speech evaluation reports to merge")
+    first = reports[0]
+    same = ("sentences", "seed", "source", "parser", "version")
+    for other in reports[1:]:
+        for name in same:
+            if getattr(other, name) != getattr(first, name):
+                raise DataError(
+                    f"cannot merge runs with different {name}: "
+                    f"{getattr(first, name)!r} vs {getattr(other, name)!r}"
+                )
+    merged = SpeechEvalReport(
+        first.sentences,
+        first.seed,
+        first.parser,
+        first.clean_text_plans_right,
+        source=first.source,
+    )
+    seen: set[tuple[str, str, str]] = set()
+    for report in reports:
+        for cell in report.cells:
+            key = (cell.asr, cell.voice, cell.condition)
+            if key in seen:
+                raise DataError(f"cell {'/'.join(key)} is in more than one run")
+            seen.add(key)
+            merged.cells.append(cell)
+        merged.examples += report.examples
+    return merged
+
+
+def rescore_plans(
+    report: SpeechEvalReport, sentences: Sequence[tuple[str, Plan]], read_plan: PlanReader
+) -> None:
+    """Recompute every plan count of ``report`` from its stored transcripts with ``read_plan``."""
+    clean_ok = [read_plan(text) == gold for text, gold in sentences]
+    report.clean_text_plans_right = sum(clean_ok)
+    for cell in report.cells:
+        if len(cell.heard) > len(sentences):
+            raise DataError(f"cell {cell.asr}/{cell.voice} has more transcripts than sentences")
+        golds = [gold for _, gold in sentences[: len(cell.heard)]]
+        cell.plans_right = sum(read_plan(h) == g for h, g in zip(cell.heard, golds, strict=True))
+        cell.clean_plans_right = sum(clean_ok[: len(cell.heard)])
