@@ -28,7 +28,10 @@ SCENES = {
     # at the centre of a branch on the left of a straight hallway
     "branch-left": ([Hall(0, 0, 30, 0, 2.0), Hall(15, 0, 15, 10, 2.0)], Pose2D(15.0, 0.0, 0.0)),
     # the same seen driving the other way: the branch is on the right
-    "branch-right": ([Hall(0, 0, 30, 0, 2.0), Hall(15, 0, 15, 10, 2.0)], Pose2D(15.0, 0.0, math.pi)),
+    "branch-right": (
+        [Hall(0, 0, 30, 0, 2.0), Hall(15, 0, 15, 10, 2.0)],
+        Pose2D(15.0, 0.0, math.pi),
+    ),
 }
 
 

@@ -35,7 +35,9 @@ def tiny_data(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return out
 
 
-@pytest.mark.parametrize(("rot_deg", "shift"), [(0.0, 0.0), (12.0, 0.0), (0.0, 0.35), (-10.0, -0.3)])
+@pytest.mark.parametrize(
+    ("rot_deg", "shift"), [(0.0, 0.0), (12.0, 0.0), (0.0, 0.35), (-10.0, -0.3)]
+)
 def test_augmented_crop_is_the_crop_of_the_moved_robot(rot_deg: float, shift: float) -> None:
     grid = drawn_scene("tee").grid
     pose = Pose2D(12.0, 0.0, 0.2)
@@ -43,7 +45,13 @@ def test_augmented_crop_is_the_crop_of_the_moved_robot(rot_deg: float, shift: fl
     from dialnav.data.nav import decode_crops
 
     rot = math.radians(rot_deg)
-    cut = _cut(torch, torch.from_numpy(decode_crops(stored)), CropConfig(), torch.tensor([rot]), torch.tensor([shift]))
+    cut = _cut(
+        torch,
+        torch.from_numpy(decode_crops(stored)),
+        CropConfig(),
+        torch.tensor([rot]),
+        torch.tensor([shift]),
+    )
     moved = pose.compose(Pose2D(0.0, shift, rot))
     want = crop_grid(grid, moved, CropConfig())
     assert np.abs(cut[0].numpy() - want).mean() < 0.03
@@ -65,14 +73,18 @@ def test_smoke_training_checkpoints_exports_and_resumes(tiny_data: Path, tmp_pat
     assert len(summary["history"]) == 1
     state = load_checkpoint(tmp_path / "checkpoint.pt")
     assert state["data"]["manifest_hash"] == summary["data"]["manifest_hash"]
-    assert state["model_args"]["channels"] == [16, 32, 48, 64] or state["model_args"]["channels"] == (16, 32, 48, 64)
+    assert state["model_args"]["channels"] == [16, 32, 48, 64] or state["model_args"][
+        "channels"
+    ] == (16, 32, 48, 64)
     assert 0.0 <= state["best"]["status_accuracy"] <= 1.0
     policy = CnnPolicy.load(tmp_path / "nav-cnn-v1.onnx")
     check_policy(policy)
     assert policy.info["data_manifest_hash"] == summary["data"]["manifest_hash"]
     assert (tmp_path / "nav-cnn-v1.onnx").stat().st_size < 5_000_000
     # Resume: two more steps continue from step 3 in a second epoch.
-    more = train_nav(tiny_data, tmp_path, TrainConfig(epochs=2, batch_maps=16, max_steps=5, threads=1))
+    more = train_nav(
+        tiny_data, tmp_path, TrainConfig(epochs=2, batch_maps=16, max_steps=5, threads=1)
+    )
     assert more["step"] == 5
     assert [h["epoch"] for h in more["history"]] == [1, 2]
 

@@ -36,7 +36,9 @@ def test_rerun_resumes_and_keeps_finished_shards(tmp_path: Path) -> None:
     with pytest.raises(DataError, match="another configuration"):
         build_dataset(tmp_path, TINY)
     specs = scene_specs(TINY)
-    doc = build_dataset(tmp_path, NavDataConfig(suite="drawn-v0", buildings=1, source="true"), specs)
+    doc = build_dataset(
+        tmp_path, NavDataConfig(suite="drawn-v0", buildings=1, source="true"), specs
+    )
     assert len(doc["shards"]) == 2
     assert (tmp_path / "drawn-tee.npz").stat().st_mtime_ns == first
 
@@ -50,7 +52,7 @@ def test_corrupt_shard_and_manifest_are_typed_errors(tmp_path: Path) -> None:
     (tmp_path / "manifest.json").write_text("{not json")
     with pytest.raises(DataError, match="not a readable manifest"):
         load_manifest(tmp_path)
-    with pytest.raises(DataError, match="no manifest.json"):
+    with pytest.raises(DataError, match=r"no manifest\.json"):
         load_manifest(tmp_path / "nothing")
 
 

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from dialnav.data.nav.worlds import coverage_route, map_scene, scene_from_world
+from dialnav.data.nav.worlds import map_scene, route_of, scene_from_world
 from dialnav.world import make_world
 from dialnav.world.topology import extract_topology
 
@@ -19,18 +20,21 @@ def _covered(route: np.ndarray, polyline: np.ndarray, tol: float = 0.3) -> bool:
     return bool((d.min(axis=1) < tol).all())
 
 
-def test_coverage_route_drives_every_hallway_and_starts_at_a_dead_end() -> None:
+def test_route_drives_every_hallway_and_starts_at_a_dead_end() -> None:
     world = make_world("office-train-v0", 1)
     graph = extract_topology(world)
-    route = coverage_route(graph)
+    route = route_of(graph)
     dense = np.concatenate(
-        [np.linspace(a, b, max(2, int(np.hypot(*(b - a)) / 0.1))) for a, b in zip(route[:-1], route[1:], strict=True)]
+        [
+            np.linspace(a, b, max(2, int(np.hypot(*(b - a)) / 0.1)))
+            for a, b in itertools.pairwise(route)
+        ]
     )
     assert all(_covered(dense, e.polyline) for e in graph.edges)
     first = min(graph.nodes, key=lambda n: np.hypot(n.x - route[0, 0], n.y - route[0, 1]))
     assert first.kind == "dead-end"
     length = np.hypot(*np.diff(route, axis=0).T).sum()
-    assert length == pytest.approx(2 * graph.total_length, rel=0.05)  # each hallway out and back
+    assert graph.total_length <= length <= 2.5 * graph.total_length
 
 
 def test_scene_from_world_carries_junctions() -> None:

@@ -11,51 +11,38 @@ from typing import Any
 import numpy as np
 
 from dialnav.data.nav.scene import DriveScene
-from dialnav.types import FloatArray
-from dialnav.world import HallwayGraph, World, load_map, make_world
+from dialnav.errors import ConfigError
+from dialnav.types import FloatArray, Pose2D
+from dialnav.world import HallwayGraph, World, coverage_route, load_map, make_world
 from dialnav.world.suites import SUITES
 from dialnav.world.topology import extract_topology
 
-__all__ = ["coverage_route", "map_scene", "scene_from_world", "suite_specs"]
+__all__ = ["map_scene", "route_of", "scene_from_world", "suite_specs"]
 
 
-def coverage_route(graph: HallwayGraph, start: int | None = None) -> FloatArray:
-    """A route ``(K, 2)`` along the hallway centres that drives every hallway.
-
-    Depth-first from ``start`` (a dead end by default): each hallway is driven out and back, so
-    the robot turns in junction centres and at the ends of dead ends, like the paper's operator.
-    """
+def route_of(graph: HallwayGraph) -> FloatArray:
+    """Waypoints ``(K, 2)`` of the world's coverage drive, from a dead end when there is one
+    (the largest connected part of the graph when it has several)."""
     if not graph.edges:
-        return np.asarray([[n.x, n.y] for n in graph.nodes[:1]] * 2, dtype=np.float64)
-    dead = [n.id for n in graph.nodes if n.kind == "dead-end"]
-    first = start if start is not None else (dead[0] if dead else graph.nodes[0].id)
-    by_id = {n.id: n for n in graph.nodes}
-    edges = {e.id: e for e in graph.edges}
-    used: set[int] = set()
-    seen = {first}
-    legs: list[FloatArray] = []
+        raise ConfigError("the map's hallway graph has no hallways to drive")
+    starts = [n for n in graph.nodes if n.kind == "dead-end" and n.edges] or [
+        n for n in graph.nodes if n.edges
+    ]
+    best: FloatArray | None = None
+    for node in starts[:8]:  # a few candidates: the route covers the start's connected part
+        e = graph.edges[node.edges[0]]
+        heading = node.heading_of(e.id)
+        poses = coverage_route(graph, Pose2D(node.x, node.y, heading))
+        pts = np.asarray([(p.x, p.y) for p in poses], dtype=np.float64)
+        if best is None or _length(pts) > _length(best):
+            best = pts
+    assert best is not None
+    keep = np.concatenate([[True], np.hypot(*np.diff(best, axis=0).T) > 1e-6])
+    return np.asarray(best[keep], dtype=np.float64)
 
-    def leg(edge_id: int, frm: int) -> FloatArray:
-        e = edges[edge_id]
-        return e.polyline if e.a == frm else e.polyline[::-1]
 
-    def visit(node: int) -> None:
-        for edge_id in by_id[node].edges:
-            if edge_id in used:
-                continue
-            used.add(edge_id)
-            out = leg(edge_id, node)
-            legs.append(out)
-            other = edges[edge_id].other(node)
-            if other not in seen:
-                seen.add(other)
-                visit(other)
-            legs.append(out[::-1])
-
-    visit(first)
-    pts = np.concatenate(legs)
-    keep = np.concatenate([[True], np.hypot(*np.diff(pts, axis=0).T) > 1e-6])
-    return np.asarray(pts[keep], dtype=np.float64)
+def _length(pts: FloatArray) -> float:
+    return float(np.hypot(*np.diff(pts, axis=0).T).sum())
 
 
 def scene_from_world(world: World, graph: HallwayGraph | None = None) -> DriveScene:
@@ -65,7 +52,7 @@ def scene_from_world(world: World, graph: HallwayGraph | None = None) -> DriveSc
     return DriveScene(
         world.name,
         world.grid,
-        coverage_route(graph),
+        route_of(graph),
         np.asarray([[n.x, n.y] for n in nodes], dtype=np.float64).reshape(-1, 2),
         tuple(n.kind for n in nodes),
         {"world": world.name, **{k: v for k, v in world.meta.items() if _plain(v)}},
