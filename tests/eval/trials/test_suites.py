@@ -1,0 +1,100 @@
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+import pytest
+from tests.eval.trials.conftest import Building
+
+from dialnav.errors import ConfigError
+from dialnav.eval.trials.person import HELD_OUT_SPEAKERS
+from dialnav.eval.trials.suites import (
+    TRIAL_SUITES,
+    PlacementConfig,
+    WorldRef,
+    make_trials,
+    place_trials,
+    trial_suite_ids,
+)
+from dialnav.plan import Plan
+from dialnav.world import execute_plan, extract_topology, make_world
+
+MAPS = Path(__file__).resolve().parents[3] / "../shared/maps"
+
+
+def place(b: Building, seed: str, **kw: object):
+    config = PlacementConfig(**kw)  # type: ignore[arg-type]
+    return place_trials(b.world, b.graph, WorldRef("tiny"), random.Random(seed), config)
+
+
+def test_placement_is_deterministic(plus: Building):
+    a, b = place(plus, "x", trials=6), place(plus, "x", trials=6)
+    assert [t.to_json() for t in a] == [t.to_json() for t in b]
+    c = place(plus, "y", trials=6)
+    assert [t.to_json() for t in a] != [t.to_json() for t in c]
+
+
+def test_placed_trials_are_consistent(plus: Building):
+    trials = place(plus, "seed", trials=8, turns=(1, 1), mistakes=2)
+    assert len(trials) == 8
+    assert len({t.id for t in trials}) == 8
+    assert sum(t.person.mistake is not None for t in trials) <= 2
+    for t in trials:
+        assert t.turns == 1
+        assert t.person.speaker in HELD_OUT_SPEAKERS
+        assert plus.world.is_free(t.start.x, t.start.y)
+        assert plus.world.is_free(*t.goal)
+        # The true plan leads into the goal hallway, entered where the last turn is made.
+        outcome = execute_plan(plus.graph, t.start, t.true_plan)
+        assert outcome.ok
+        assert outcome.edge == t.goal_edge == plus.graph.project(*t.goal).edge
+        assert outcome.entry == pytest.approx(t.goal_entry)
+        assert Plan.parse(str(t.true_plan)).is_complete
+
+
+def test_turn_counts_cycle_through_the_range(plus: Building):
+    # A plus only has 1-turn routes: trials asking for more fall back to what exists.
+    trials = place(plus, "z", trials=4, turns=(1, 4), attempts=60)
+    assert {t.turns for t in trials} == {1}
+
+
+def test_registry():
+    assert trial_suite_ids() == ("trials-office-test-v0", "trials-real-v0")
+    office = TRIAL_SUITES["trials-office-test-v0"]
+    refs = office.worlds(Path("unused"))
+    assert [r.to_json() for r in refs] == [
+        {"suite": "office-test-v0", "index": i, "map_path": None} for i in range(3)
+    ]
+    assert office.placement.trials == 13
+    with pytest.raises(ConfigError, match="trials-office-test-v0"):
+        make_trials("trials-nowhere-v0")
+
+
+def test_real_suite_is_empty_without_maps(tmp_path: Path):
+    assert make_trials("trials-real-v0", tmp_path) == ()
+
+
+def test_real_suite_finds_the_shared_maps():
+    if not (MAPS / "willow_garage/willow.yaml").is_file():
+        pytest.skip(f"real maps not present under {MAPS}")
+    refs = TRIAL_SUITES["trials-real-v0"].worlds(MAPS)
+    assert [Path(r.map_path or "").name for r in refs] == ["willow.yaml", "gdc2.yaml"]
+
+
+@pytest.mark.parametrize("kwargs", [{"turns": (3, 1)}, {"trials": 0}, {"knows": (0.5, 0.5, 0.5)}])
+def test_bad_placement_config(kwargs: dict[str, object]):
+    with pytest.raises(ConfigError):
+        PlacementConfig(**kwargs)  # type: ignore[arg-type]
+
+
+def test_an_office_test_building_gets_13_trials_with_1_to_4_turns():
+    world = make_world("office-test-v0", 0)
+    graph = extract_topology(world)
+    rng = random.Random(f"trials-office-test-v0/{world.name}")
+    ref = WorldRef("office-test-v0", 0)
+    trials = place_trials(world, graph, ref, rng, PlacementConfig(), prefix="trials-office-test-v0")
+    assert len(trials) == 13
+    assert {t.turns for t in trials} == {1, 2, 3, 4}
+    assert sum(t.person.mistake is not None for t in trials) == 1
+    assert {t.person.knows for t in trials} == {"all", "no-start", "stops-early"}
+    assert trials[0].id == "trials-office-test-v0/office-test-v0-0000/00"
