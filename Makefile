@@ -16,10 +16,13 @@ $(VENV)/.runtime: pyproject.toml | $(VENV)/bin/python
 	$(PIP) install -e '.[sim,infer,ros]'
 	touch $@
 
-# Development install: runtime + training + test tooling.
+# Development install: runtime + training + speech + test tooling. espeak-ng (a Debian
+# package) is one of the two TTS voices; without root or apt its tests skip with a message.
 $(VENV)/.dev: pyproject.toml $(VENV)/.runtime
 	$(PIP) install $(TORCH)
-	$(PIP) install -e '.[sim,infer,ros,train,eval,dev]'
+	$(PIP) install -e '.[sim,infer,ros,train,eval,speech,dev]'
+	command -v espeak-ng >/dev/null || { apt-get update -qq && apt-get install -y -qq espeak-ng >/dev/null; } \
+		|| echo "espeak-ng could not be installed: the espeak voice's tests will skip"
 	touch $@
 
 demo: $(VENV)/.runtime

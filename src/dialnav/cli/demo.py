@@ -1,32 +1,54 @@
-"""``dialnav demo``: the main job on a built-in example (grows with the pipeline)."""
+"""``dialnav demo``: the main job on a built-in test-family building and dialogue.
+
+The robot asks the way to room 210, gets partial directions, asks a follow-up question, then drives
+through a building of the held-out test family on its own SLAM map; the dialogue and outcome are
+printed and the drive is written as an animated replay.
+"""
 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
+from dialnav.agent import Agent, DriveTick, ScriptedPerson
+from dialnav.cli.common import write_json_atomic
 from dialnav.cli.registry import Runner, command
-from dialnav.plan import Plan, category, follow_up, merge, plan_to_commands
+from dialnav.cli.trial import print_outcome, trial_record
+from dialnav.types import Pose2D
+from dialnav.world import make_world
 
-# A two-turn dialogue as plans: the robot's understanding after each reply.
-DIALOGUE = (
-    ("go straight and turn right at the end of the hall", "[forward, end, right, ?]"),
-    ("then take the first left, it's the second door on your right", "[?, int-L, left, goal-R]"),
+# The built-in trial: a test-family building, a start in a hallway, a door beyond a corner.
+SUITE, INDEX = "office-test-v0", 0
+START = Pose2D(24.99, 46.94, 1.88)
+GOAL = (37.62, 51.81)
+REPLIES = (
+    "go down this hallway and turn right at the end",
+    "then follow the hall around the corner to the right, and it's the door on your left",
 )
 
 
-@command("demo", help="run the main job on a built-in example and print the result")
+@command("demo", help="run the main job on a built-in building and dialogue")
 def _setup(parser: argparse.ArgumentParser) -> Runner:
-    parser.add_argument("--to", default="room 210", help="destination the robot asks about")
+    parser.add_argument("--out", type=Path, default=Path("out/demo"), help="output folder")
+    parser.add_argument("--policy", default="geometric", help="navigation policy (geometric, cnn)")
+    parser.add_argument("--parser", default="rule", help="parser name (rule, neural)")
 
     def run(args: argparse.Namespace) -> int:
-        plan = Plan.unknown()
-        print(f"robot:  {follow_up(plan, args.to)}")
-        for text, answer in DIALOGUE:
-            plan = merge(plan, Plan.parse(answer))
-            print(f"person: {text}")
-            print(f"        plan {plan} ({category(plan)})")
-            print(f"robot:  {follow_up(plan, args.to)}")
-        print(f"commands: {', '.join(c.name for c in plan_to_commands(plan))}")
+        world = make_world(SUITE, INDEX)
+        print(f"building: {world.name} (held-out test family), start {START}, goal {GOAL}")
+        agent = Agent.default(parser=args.parser, policy=args.policy)
+        ticks: list[DriveTick] = []
+        result = agent.run(
+            world.grid, START, ScriptedPerson(REPLIES), "room 210", on_tick=ticks.append
+        )
+        record = trial_record(world, START, GOAL, result)
+        print_outcome(record)
+        write_json_atomic(args.out / "trial.json", record)
+        from dialnav.viz.replay import render_replay, save_gif
+
+        gif = save_gif(render_replay(world.grid, ticks, result.transcript), args.out / "replay.gif")
+        print(f"record: {args.out / 'trial.json'}")
+        print(f"replay: {gif}")
         return 0
 
     return run
