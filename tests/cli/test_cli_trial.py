@@ -8,9 +8,9 @@ import sys
 from pathlib import Path
 
 import pytest
+from tests.executor.conftest import t_world
 
 from dialnav.world import World, save_map
-from tests.executor.conftest import t_world
 
 
 @pytest.fixture(scope="module")
