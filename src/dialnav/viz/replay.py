@@ -111,7 +111,7 @@ def render_replay(
         draw = pil_draw.Draw(canvas)
         if len(trail) > 1:
             draw.line(trail, fill=st.path, width=2)
-        _draw_scan(draw, tick, px, st)
+        _draw_scan(draw, tick, px, st, height)
         if tick.goal is not None:
             gx0, gy0 = px(tick.goal.x, tick.goal.y)
             draw.ellipse((gx0 - 5, gy0 - 5, gx0 + 5, gy0 + 5), outline=st.goal, width=3)
@@ -126,7 +126,7 @@ def render_replay(
     return frames
 
 
-def _draw_scan(draw: Any, tick: DriveTick, px: Any, st: ReplayStyle) -> None:
+def _draw_scan(draw: Any, tick: DriveTick, px: Any, st: ReplayStyle, height: int) -> None:
     scan = tick.scan
     if scan is None:
         return
@@ -138,7 +138,8 @@ def _draw_scan(draw: Any, tick: DriveTick, px: Any, st: ReplayStyle) -> None:
     for a, d in zip(angles, r, strict=True):
         x, y = pose.to_parent(d * math.cos(a), d * math.sin(a))
         u, v = px(x, y)
-        draw.rectangle((u - 1, v - 1, u + 1, v + 1), fill=st.lidar)
+        if 1 <= v < height - 1:  # keep off the text panel below the map
+            draw.rectangle((u - 1, v - 1, u + 1, v + 1), fill=st.lidar)
 
 
 def _draw_robot(draw: Any, pose: Pose2D, px: Any, mpp: float, st: ReplayStyle) -> None:
