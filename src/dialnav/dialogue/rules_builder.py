@@ -225,7 +225,7 @@ class _Reader:
                 seg.begin(UNKNOWN)  # "turn to the next doorway": which way is not said
                 return
         if cue.flag == "complement" and self._after(i, CueKind.ELEVATOR_AT):
-            seg.see_goal(cue.side, strong=False)  # "there's an elevator to your right"
+            seg.see_goal(side, strong=False)  # "there's an elevator to your right"
             return
         if cue.flag == "complement" and self.clause_moved != self.clause:
             return  # "a fireplace towards your right": no movement, so no turn
