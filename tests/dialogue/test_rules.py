@@ -68,9 +68,28 @@ FIRST_TURN = [
     ("pass to hallways on your left", "[forward, int-L, forward, int-L, forward, ?]"),
     ("uh <pause .5> turn um left <disfl> at the end", "[?, end, left, ?]"),
     ("GO STRAIGHT!!! TURN LEFT AT THE END", "[forward, end, left, ?]"),
-    # "right" as an intensifier, not a direction
+    # "right" as an intensifier or a discourse marker, not a direction
     ("it's right there at the end of the hall", "[?, goal-F]"),
     ("go left and it's right at the end", "[left, goal-F]"),
+    ("right, so take a left", "[left, ?]"),
+    ("go straight, if I remember right it's on the left", "[forward, goal-L]"),
+    # passing a branch at a place, landmarks, the end said many ways
+    ("at the first hallway on your left keep going straight", "[?, int-L, forward, ?]"),
+    (
+        "go straight, don't turn at the first right, it's on your left",
+        "[forward, int-R, forward, goal-L]",
+    ),
+    ("go straight, there's a fountain on your left, then turn right", "[forward, int-R, right, ?]"),
+    ("walk until you hit the wall and go left", "[forward, end, left, ?]"),
+    ("go as far as you can, then right", "[forward, end, right, ?]"),
+    ("the hallway swings left, follow it around", "[?, elbow, left, ?]"),
+    ("I don't know how to get to the lab", "[?]"),
+    # one ride, however it is said
+    (
+        "go up to level 3, you'll go by a bench, off the elevator head left",
+        "[?, change-floor, left, ?]",
+    ),
+    ("the teacher laughed at an old guitar", "[?]"),
 ]
 
 
@@ -105,6 +124,32 @@ FOLLOW_ON = [
     ),
     ("[forward, end, left, ?]", "what?", "[forward, end, left, ?]"),
     ("[forward, end, left, goal-F]", "turn around", "[forward, end, left, goal-F]"),
+    # corrections change the step they name, with or without a hole left
+    (
+        "[forward, end, left, goal-F]",
+        "sorry, turn around first",
+        "[turn-around, end, left, goal-F]",
+    ),
+    (
+        "[forward, end, right, goal-R]",
+        "my mistake, at the end it's a left",
+        "[forward, end, left, goal-R]",
+    ),
+    (
+        "[forward, end, right, goal-R]",
+        "actually it's on the left, not the right",
+        "[forward, end, right, goal-L]",
+    ),
+    (
+        "[forward, end, left, ?]",
+        "I said left at the end, I meant right",
+        "[forward, end, right, ?]",
+    ),
+    (
+        "[right, int-L, left, goal-L]",
+        "wait, go left first, not right",
+        "[left, int-L, left, goal-L]",
+    ),
 ]
 
 

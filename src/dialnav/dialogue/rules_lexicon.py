@@ -386,7 +386,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
         r"|(?<!hallway )(?<!hall )(?<!corridor )in front of you|dead ahead|directly ahead"
         r"|straight in front"
-        r"|stop|halt|wait|park|you are there|youll be there|you will be there|youve arrived"
+        r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
         r"|(?:see|find) it (?:ahead|in front)|you made it"
         r"|(?:youll |you will )?(?:run|bump|walk)(?: right)? into it|youll find it"

@@ -134,7 +134,8 @@ _ORDINAL_FIX = re.compile(
     r"\bo\d+(?: \|)*(?: (?:no|sorry|wait|i mean|actually|rather|oops))+(?: \|)* (?:the )?(?=o\d+\b)"
 )
 _NOT_CORRECTION = re.compile(
-    r"\b(left|right)(?: side)?(?: \|)? (?:and )?not (?:to )?(?:the |your |on the |on your )?"
+    r"\b((?:left|right)(?: o1)?)(?: side)?(?: \|)? (?:and )?not (?:to )?"
+    r"(?:the |your |on the |on your )?"
     r"(?:left|right)\b"
 )
 # "you're going to take …", "you want to turn …": the intention wrapper says nothing.
