@@ -218,8 +218,8 @@ class _Reader:
             return
         side = cue.side
         if side is None:
-            if self._next_turn_side(i, adjacent=True) is not None:
-                return  # "turn … turn left": a restart
+            if self._next_turn_side(i, adjacent=True) is not None or self._before_back(i):
+                return  # "turn … turn left", "turn, face the other way": a restart
             side = self._last_pass_side(i)  # "pass the first left and take the next one"
             if side is None:
                 seg.begin(UNKNOWN)  # "turn to the next doorway": which way is not said
@@ -303,6 +303,10 @@ class _Reader:
             if cue.kind in _STEPISH:
                 return None
         return None
+
+    def _before_back(self, i: int) -> bool:
+        following = [c for c in self.cues[i + 1 : i + 3] if c.kind is not CueKind.BOUNDARY]
+        return bool(following) and following[0].kind is CueKind.BACK
 
     def _next_turn_side(self, i: int, *, adjacent: bool = False) -> str | None:
         """Side of the next turn after cue ``i`` (only the very next cue when ``adjacent``)."""

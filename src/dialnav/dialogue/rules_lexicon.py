@@ -55,7 +55,7 @@ class Cue:
 _ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the |that )?(?:far |very )?"
 _HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
 _BRANCH = (
-    r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch"
+    r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch(?! off)"
     r"|turnoff|side hall|side hallway|side corridor|passage|passageway|walkway|aisle)"
 )
 _DOOR = (
@@ -141,7 +141,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "",
         rf"(?:(?:go|walk|head|come|run|climb|take it|ride it|take them|take that|it) )?(?:up|down)"
         rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
-        rf"|(?:up|down)stairs"
+        rf"|(?:(?:go|head|walk|come|run) )?(?:up|down)stairs"
         rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down)"
         rf" (?:to )?(?:the )?"
         rf"(?:floor |level )?(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
@@ -195,7 +195,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|(?:go|head|walk|come|drive|move|turn|go right|come right|head straight) back"
         r"(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
         r"|back the way you came|the way you came|behind you|(?:go )?backwards?|reverse"
-        r"|(?:spin|flip|swing|whip|turn yourself) a?round|opposite direction|wrong way",
+        r"|(?:spin|flip|swing|whip|turn yourself) a?round|opposite direction|wrong way"
+        r"|(?:face|facing) the other way",
     ),
     (
         "sl",
@@ -228,9 +229,9 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "eh",
         CueKind.ELBOW,
         "",
-        rf"(?:the )?(?:{_HALL}|it|itll|that|this)(?: {_HALL})? (?:kind of |sort of |will |then )?"
-        rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes|bend|curve|jog|veer|hook|swing)"
-        rf"(?: around)?"
+        rf"(?:the )?(?:{_HALL}|it|that|this)(?: {_HALL})? (?:kind of |sort of |then )?"
+        rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
+        rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
         rf"(?: to)?(?: the| your)? (?P<eh_side>left|right)"
         rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go)",
     ),
@@ -249,10 +250,11 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:corner|bend|curve)"
         rf"(?: (?:to|on) (?:the|your) (?P<pa_side>left|right))?"
         rf"|follow(?:ing)? (?:the|that|this) (?:curve|bend)"
+        rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side4>left|right))?"
         rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
         rf"(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
         rf"|(?:{_HALL}|it) (?:all the way )?around(?! (?:the |a )?(?:corner|bend|curve))"
-        rf"(?: (?:to )?(?:the |your )?(?P<pa_side3>left|right))?"
+        rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side3>left|right))?"
         rf"|(?:all the way |the way )around(?! (?:the |a )?(?:corner|bend|curve))"
         rf"|(?:as|where) (?:it|the hall|the hallway) (?:bends|curves)",
     ),
@@ -271,7 +273,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?end"
         rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t"
         rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
-        rf"|(?:where |until |till )?(?:it|the hall|the hallway|the corridor)"
+        rf"|(?:where |until |till )?(?:it|the {_HALL})"
         rf" (?:dead )?(?:ends|stops|splits)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
         rf"|cant go any|cant|can not go any|all the way)"
@@ -408,7 +410,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: the| a| an| that| this| those)?(?: \w+){{0,2}}"
         rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
         rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
-        rf" (?:the|a|an|that|this) (?!left|right)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
+        rf" (?:the|a|an|that|this) (?!left|right|elevator)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
         rf"|(?:until|till) you (?:reach|get to|see|hit|find|come to|arrive)",
     ),
     (

@@ -52,8 +52,8 @@ _WORD_MAP = {
     "hallways": "hallways", "hallwa": "hallway", "haul": "hall", "corrider": "corridor",
     "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
     "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
-    "gotta": "got to", "passed": "past", "bright": "right", "goal": "go",
-    "churn": "turn",
+    "gotta": "got to", "passed": "past", "weigh": "way", "taken": "take", "bright": "right",
+    "goal": "go", "churn": "turn",
     "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your", "youre": "you are",
     "yourre": "you are", "lifts": "elevators",
 }  # fmt: skip
@@ -120,10 +120,11 @@ _SAID_MEANT = re.compile(
 )
 _SAID = re.compile(r"\bi said (?:it was |its )?(?:left|right)(?: by mistake)?\b")
 _TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to your) elevator\b")
+_WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)")
 # Phrases that only join steps: "after you do that", "once you're there", "next, …".
 _JOINER = re.compile(
     r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
-    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?= \| \w))\b"
+    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?= \| \w)|^ahead(?= \|))\b"
 )
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
@@ -144,7 +145,8 @@ _WRAPPER = re.compile(
     r"(?:going to|want to|need to|have to|got to|will want to|will need to|should|can|could"
     r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
-    r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive)\b)"
+    r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
+    r"|face|stroll|a|make|u)\b)"
 )
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
@@ -171,6 +173,7 @@ def normalize(text: str) -> str:
     s = _IT_IS.sub("its ", s)
     s = _SAID.sub("fix", s)
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
+    s = _WHOLE.sub("hall ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub("", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
@@ -198,7 +201,8 @@ def _map_words(raw: list[str]) -> list[str]:
         if (w, nxt) in _FILLER_BIGRAMS:
             i += 2
             continue
-        out.extend(_map_one(w, out[-1] if out else "", nxt, words[i + 2] if i + 2 < n else ""))
+        prev = out[-1] if any(o != BOUNDARY for o in out[-3:]) else ""  # "" = the start
+        out.extend(_map_one(w, prev, nxt, words[i + 2] if i + 2 < n else ""))
         i += 1
     return _join_numbers(_lift_after_the(out))
 
