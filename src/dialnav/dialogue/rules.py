@@ -93,14 +93,21 @@ def _after_ride(current: Plan, answer: Plan) -> Plan:
 
 
 def _without_restated_steps(current: Plan, answer: Plan) -> Plan:
-    """For an unknown start: cut the answer's steps that repeat the current plan's first steps.
+    """For an unknown start: an answer that restates the whole known route keeps only its start.
 
-    ``[?, int-R, right, goal-L]`` + ``[forward, int-R, right, goal-L]`` → the answer's start
-    only, so merging does not list ``int-R, right`` twice.
+    ``[?, int-R, right, goal-L]`` + "go straight, take the first right and it's on the left"
+    (``[forward, int-R, right, goal-L]``) → ``[forward, ?]``, so merging does not list
+    ``int-R, right`` twice. An answer that only *begins* like the known steps ("head right and take
+    the next left") may add a step, so it is merged as it is (:func:`dialnav.plan.merge`).
     """
     first = current.segments[0]
-    if first.is_unknown or len(answer.segments) > 1:
+    if first.is_unknown or len(answer.segments) > 1 or len(current.segments) > 1:
         return answer
+    rest = current.tokens[1:]  # the known steps and the goal
+    if len(answer.tokens) > len(rest) and answer.tokens[-len(rest) :] == rest:
+        head = answer.tokens[: -len(rest)]
+        return Plan((*head, UNKNOWN)) if head != (UNKNOWN,) else Plan.unknown()
+    return answer
     known = answer.tokens[:-1]  # start and steps; the tail is the current plan's business
     after = current.tokens[1 : len(first.tokens) - 1]  # the current plan's known steps
     for k in range(min(len(known) - 1, len(after)), 0, -1):
