@@ -119,8 +119,13 @@ FOLLOW_ON = [
     ),
     (
         "[?, int-R, right, goal-L]",
-        "go straight and take the first right",
+        "go straight, take the first right and it's on the left",  # restates the route
         "[forward, int-R, right, goal-L]",
+    ),
+    (
+        "[?, int-L, left, goal-F]",
+        "head right and take the next left",  # may add a step: merged as it is
+        "[right, int-L, left, int-L, left, goal-F]",
     ),
     ("[forward, end, left, ?]", "what?", "[forward, end, left, ?]"),
     ("[forward, end, left, goal-F]", "turn around", "[forward, end, left, goal-F]"),
