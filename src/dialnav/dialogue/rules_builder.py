@@ -264,6 +264,9 @@ class _Reader:
 
     def _passes_at(self, i: int) -> bool:
         """Whether the place at cue ``i`` is driven past: "… keep going straight", "ignore it"."""
+        before = self.cues[i - 1] if i else None
+        if before is not None and before.kind is CueKind.MOVE and before.flag == "pass":
+            return True  # "stay straight when a corridor opens on your left"
         clauses = 0
         for cue in self.cues[i + 1 :]:
             if cue.kind is CueKind.BOUNDARY:

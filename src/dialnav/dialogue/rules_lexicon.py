@@ -214,7 +214,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: by)? (?:the |a |an |your )?(?:o1 )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
         rf"(?:(?P<ps_side>left|right) )?"
         rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
-        rf"(?: (?:on |to )?(?:your|the) (?P<ps_side2>left|right)(?: side)?)?"
+        rf"(?: (?:on |to )?(?:your |the )?(?P<ps_side2>left|right)(?: side)?)?"
         rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{_BRANCH}s?) (?:go by|pass)"
         rf"(?: {_ON_SIDE}(?P<ps_side3>left|right))?",
     ),
@@ -253,7 +253,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side4>left|right))?"
         rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
         rf"(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
-        rf"|(?:{_HALL}|it) (?:all the way )?around(?! (?:the |a )?(?:corner|bend|curve))"
+        rf"|(?:{_HALL}|it) (?:all the way )?a?round(?! (?:the |a )?(?:corner|bend|curve))"
         rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side3>left|right))?"
         rf"|(?:all the way |the way )around(?! (?:the |a )?(?:corner|bend|curve))"
         rf"|(?:as|where) (?:it|the hall|the hallway) (?:bends|curves)",
@@ -392,7 +392,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
         r"|(?:see|find) it (?:ahead|in front)|you made it"
         r"|(?:youll |you will )?(?:run|bump|walk)(?: right)? into it|youll find it"
-        r"|you will find it|youll see it|you will see it",
+        r"|you will find it|youll see it|you will see it|(?:youll |you will )?be facing it",
     ),
     (
         "tn",

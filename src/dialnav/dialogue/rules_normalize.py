@@ -84,7 +84,7 @@ _COUNT_NOUNS = _wordset(
 )
 # Words before "right" that make it a direction ("turn right", "your right", "first right").
 _DIRECTION_LEAD = _wordset(
-    "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first "
+    "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first that "
     "next another hard sharp quick immediate immediately slight slightly back"
 )
 # Words after "right" that make it an intensifier ("right in front", "right at the end").
@@ -95,7 +95,7 @@ _INTENSIFIED = _wordset(
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
 )
-_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first"}
+_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they"}
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way)"
@@ -129,7 +129,8 @@ _JOINER = re.compile(
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
     r"\b(?:if i (?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
-    r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess)\b"
+    r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
+    r"|o1 of all|to start with|to begin with|for starters)\b"
 )
 _ORDINAL_FIX = re.compile(
     r"\bo\d+(?: \|)*(?: (?:no|sorry|wait|i mean|actually|rather|oops))+(?: \|)* (?:the )?(?=o\d+\b)"
