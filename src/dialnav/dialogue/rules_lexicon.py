@@ -304,7 +304,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "landmark",
         r"(?:at|after|when you (?:reach|get to|see|come to)|once you (?:reach|pass|see|get to))"
         r" (?:the|a|an|that|this)"
-        r" (?!end|corner|start|beginning|moment|(?:o\d+ |next )?(?:left|right)\b)(?:\w+ ){0,2}?\w+",
+        r" (?!end|corner|start|beginning|moment|(?:o\d+ |next )?(?:left|right)\b)"
+        rf"(?!(?:\w+ )?{_BRANCH}\b)(?:\w+ ){{0,2}}?\w+",
     ),
     (
         "tv",
