@@ -218,14 +218,14 @@ class _Reader:
             return
         side = cue.side
         if side is None:
-            if self._next_turn_side(i, adjacent=True) is not None:
-                return  # "turn … turn left": a restart
+            if self._next_turn_side(i, adjacent=True) is not None or self._before_back(i):
+                return  # "turn … turn left", "turn, face the other way": a restart
             side = self._last_pass_side(i)  # "pass the first left and take the next one"
             if side is None:
                 seg.begin(UNKNOWN)  # "turn to the next doorway": which way is not said
                 return
         if cue.flag == "complement" and self._after(i, CueKind.ELEVATOR_AT):
-            seg.see_goal(cue.side, strong=False)  # "there's an elevator to your right"
+            seg.see_goal(side, strong=False)  # "there's an elevator to your right"
             return
         if cue.flag == "complement" and self.clause_moved != self.clause:
             return  # "a fireplace towards your right": no movement, so no turn
@@ -264,6 +264,9 @@ class _Reader:
 
     def _passes_at(self, i: int) -> bool:
         """Whether the place at cue ``i`` is driven past: "… keep going straight", "ignore it"."""
+        before = self.cues[i - 1] if i else None
+        if before is not None and before.kind is CueKind.MOVE and before.flag == "pass":
+            return True  # "stay straight when a corridor opens on your left"
         clauses = 0
         for cue in self.cues[i + 1 :]:
             if cue.kind is CueKind.BOUNDARY:
@@ -303,6 +306,10 @@ class _Reader:
             if cue.kind in _STEPISH:
                 return None
         return None
+
+    def _before_back(self, i: int) -> bool:
+        following = [c for c in self.cues[i + 1 : i + 3] if c.kind is not CueKind.BOUNDARY]
+        return bool(following) and following[0].kind is CueKind.BACK
 
     def _next_turn_side(self, i: int, *, adjacent: bool = False) -> str | None:
         """Side of the next turn after cue ``i`` (only the very next cue when ``adjacent``)."""
