@@ -87,6 +87,7 @@ def test_run_eval_on_a_map_file_writes_the_report(tmp_path: Path) -> None:
         source="true",
         out=out,
         examples=6,
+        cache=(cache := tmp_path / "cache"),
     )
     assert set(report["policies"]) == {"geometric"}
     assert "real" in report["policies"]["geometric"]["groups"]
@@ -94,6 +95,20 @@ def test_run_eval_on_a_map_file_writes_the_report(tmp_path: Path) -> None:
     assert doc["meta"]["source"] == "true"
     assert (out / "report.md").read_text().startswith("# Navigation policy evaluation")
     assert (out / "examples.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (cache / "loop-true-0.npz").is_file()
+    again = run_eval(
+        policy="geometric",
+        model=None,
+        suite="office-test-v0",
+        buildings=0,
+        seed=0,
+        maps=[yaml_path],
+        source="true",
+        out=tmp_path / "again",
+        examples=0,
+        cache=cache,
+    )
+    assert again["policies"] == report["policies"]  # the cached drive scores the same
 
 
 def test_cli_refuses_training_buildings_and_reports_missing_models(tmp_path: Path) -> None:

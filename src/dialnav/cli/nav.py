@@ -66,6 +66,9 @@ class _Bar:
         )
         self.task: Any = None
         self.losses: list[float] = []
+        self.started = time.perf_counter()
+        # Without a terminal (a log file) the bar cannot redraw: print a line now and then.
+        self.lines = not self.progress.console.is_terminal
 
     def __enter__(self) -> _Bar:
         self.progress.__enter__()
@@ -81,6 +84,8 @@ class _Bar:
 
     def start(self, name: str, frames: int) -> None:
         self._new(f"drive {name}", frames)
+        if self.lines:
+            print(f"drive {name}: {frames} frames ({time.perf_counter() - self.started:.0f} s)")
 
     def advance(self) -> None:
         self.progress.advance(self.task)
@@ -91,9 +96,11 @@ class _Bar:
 
     def step(self, loss: float) -> None:
         self.losses.append(loss)
-        self.progress.update(
-            self.task, advance=1, description=f"loss {np.mean(self.losses[-50:]):.3f}"
-        )
+        text = f"loss {np.mean(self.losses[-50:]):.3f}"
+        self.progress.update(self.task, advance=1, description=text)
+        if self.lines and len(self.losses) % 50 == 0:
+            elapsed = time.perf_counter() - self.started
+            print(f"step {len(self.losses)} {text} ({elapsed:.0f} s)", flush=True)
 
     def validated(self, epoch: int, metrics: dict[str, float]) -> None:
         text = ", ".join(f"{k} {v:.3f}" for k, v in metrics.items())
@@ -198,6 +205,12 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--source", default="slam", help="map source: slam (default) or true")
     parser.add_argument("--out", type=Path, default=Path("nav-eval"), help="report directory")
     parser.add_argument("--examples", type=int, default=24, help="crops in examples.png")
+    parser.add_argument(
+        "--cache",
+        type=Path,
+        default=None,
+        help="keep recorded drives here and reuse them (other policies, reruns)",
+    )
 
     def run(args: argparse.Namespace) -> int:
         from dialnav.eval.nav_run import run_eval

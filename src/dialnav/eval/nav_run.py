@@ -14,9 +14,9 @@ import numpy as np
 
 from dialnav.data.nav.drive import SOURCES, DriveConfig, route_poses
 from dialnav.data.nav.labels import LabelConfig
-from dialnav.data.nav.record import record_scene
+from dialnav.data.nav.record import Recording, record_scene
 from dialnav.data.nav.scene import DriveScene
-from dialnav.data.nav.shards import atomic_write
+from dialnav.data.nav.shards import atomic_write, load_shard, write_shard
 from dialnav.data.nav.worlds import map_scene, suite_specs
 from dialnav.errors import ConfigError, ModelError
 from dialnav.eval.nav import Drive, EvalConfig, Predictions, centre_crops, evaluate, markdown
@@ -32,13 +32,24 @@ def record_drives(
     source: str,
     seed: int,
     reporter: Any = None,
+    cache: Path | None = None,
 ) -> list[Drive]:
-    """Drive and label each ``(name, group, make_scene)`` exactly as training data is made."""
+    """Drive and label each ``(name, group, make_scene)`` exactly as training data is made.
+
+    With ``cache``, each drive is kept there as a shard (keyed by name, source and seed) and
+    reused by later evaluations of other policies.
+    """
     factory = SOURCES.get(source)
     if factory is None:
         raise ConfigError(f"unknown map source {source!r}; known: {', '.join(sorted(SOURCES))}")
     drives = []
     for name, group, make in scenes:
+        key = f"{name}-{source}-{seed}"
+        if cache is not None and (cache / f"{key}.json").is_file():
+            entry = json.loads((cache / f"{key}.json").read_text(encoding="utf-8"))
+            rec = Recording(**load_shard(cache, entry))
+            drives.append(Drive(name, group, tuple(entry["kinds"]), rec))
+            continue
         scene = make()
         if reporter is not None:
             reporter.start(name, len(route_poses(scene.route, DriveConfig())))
@@ -49,6 +60,9 @@ def record_drives(
             tick=reporter.advance if reporter is not None else None,
         )
         drives.append(Drive(name, group, scene.kinds, rec))
+        if cache is not None:
+            entry = write_shard(cache, key, rec, {"kinds": list(scene.kinds)})
+            atomic_write(cache / f"{key}.json", json.dumps(entry).encode())
     return drives
 
 
@@ -113,6 +127,7 @@ def run_eval(
     source: str,
     out: Path,
     examples: int,
+    cache: Path | None = None,
     reporter_factory: Callable[[], AbstractContextManager[Any]] | None = None,
 ) -> dict[str, Any]:
     """Evaluate, write the report files into ``out``, return the report."""
@@ -127,7 +142,7 @@ def run_eval(
     if not scenes:
         raise ConfigError("nothing to evaluate: give --buildings > 0 or --map")
     with reporter_factory() if reporter_factory else nullcontext() as bar:
-        drives = record_drives(scenes, source, seed, bar)
+        drives = record_drives(scenes, source, seed, bar, cache)
     report, preds = evaluate(drives, policies, EvalConfig())
     report["meta"] = {
         "suite": f"{suite} × {buildings}" if buildings else "none",
