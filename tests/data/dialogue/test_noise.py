@@ -47,3 +47,14 @@ def test_homophones_appear_under_noise() -> None:
     rng = random.Random(2)
     outs = {CHANNEL.apply("turn right", rng, 30.0) for _ in range(400)}
     assert any("write" in o or "rite" in o or "bright" in o for o in outs)
+
+
+def test_shipped_channel_is_fitted_to_real_pairs() -> None:
+    meta = CHANNEL.meta
+    assert "tts-asr" in str(meta["source"])
+    assert meta["utterances"] >= 200
+    assert 0.0 < meta["wer"] < 0.5
+    assert 0.0 <= CHANNEL.sub < 0.3
+    assert 0.0 <= CHANNEL.dele < 0.3
+    assert 0.0 <= CHANNEL.ins < 0.3
+    assert len(CHANNEL.words) >= 50

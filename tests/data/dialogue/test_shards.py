@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from dialnav.data.dialogue import CorpusConfig
-from dialnav.data.dialogue.corpus import build_corpus
+from dialnav.data.dialogue.corpus import build_corpus, tts_asr_samples
 from dialnav.data.dialogue.sample import Sample
 from dialnav.data.dialogue.shards import MANIFEST, iter_corpus, load_corpus
 from dialnav.errors import DataError
@@ -120,3 +120,25 @@ def test_bad_line_is_rejected(tmp_path: Path) -> None:
         Sample.from_json({**good, "plan_out": ["forward"]})
     with pytest.raises(DataError, match="fields"):
         Sample.from_json({"id": "x"})
+
+
+def test_real_tts_asr_samples_are_a_shard_of_their_own(corpus_dir: Path) -> None:
+    real = tts_asr_samples()
+    assert len(real) >= 200
+    assert {s.source for s in real} == {"tts-asr"}
+    manifest = json.loads((corpus_dir / MANIFEST).read_text())
+    entry = next(e for e in manifest["shards"] if e["file"] == "tts-asr.jsonl")
+    assert entry["lines"] == len(real) == manifest["counts"]["tts-asr"]
+    assert len(load_corpus(corpus_dir, sources=["tts-asr"])) == len(real)
+    only_ada = tts_asr_samples({"ada"})
+    assert only_ada
+    assert {s.speaker for s in only_ada} == {"ada"}
+
+
+def test_force_replaces_the_old_corpus_and_keeps_other_files(corpus_dir: Path) -> None:
+    (corpus_dir / "notes.txt").write_text("mine")
+    (corpus_dir / "dialogue-v1-00042.jsonl").write_text("stale")
+    build_corpus(CorpusConfig(samples=50, seed=1), corpus_dir, force=True)
+    assert (corpus_dir / "notes.txt").read_text() == "mine"
+    assert not (corpus_dir / "dialogue-v1-00042.jsonl").exists()
+    assert len([s for s in load_corpus(corpus_dir) if s.source != "tts-asr"]) == 50

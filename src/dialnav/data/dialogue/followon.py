@@ -24,6 +24,7 @@ __all__ = ["LATER_TURN"]
 
 _FLIP = {"left": "right", "right": "left", "goal-L": "goal-R", "goal-R": "goal-L"}
 _SIDE = {"goal-L": "left", "goal-R": "right"}
+_SAME = ("the rest is the same", "everything else is right", "the rest stays", "it's as I said")
 
 
 def _lead(talk: Talk, slot: str) -> str:
@@ -96,36 +97,6 @@ def _finish(talk: Talk, plan_in: list[Leg], answer: tuple[Leg, ...], text: str) 
     return current.tokens, text, updated.tokens, "follow-on"
 
 
-_FIXES: dict[str, tuple[str, ...]] = {
-    "goal": (
-        "it's on the {new}, not the {old}",
-        "I meant it's on your {new}",
-        "the room is on the {new} side, not the {old}",
-        "it's on your {new}, I said {old} by mistake",
-        "make that on the {new}",
-    ),
-    "end": (
-        "at the end of the {hall} you go {new}, not {old}",
-        "at the end it's a {new}",
-        "I said {old} at the end, I meant {new}",
-        "at the end turn {new} instead",
-        "when you get to the end, go {new}, not {old}",
-    ),
-    "start": (
-        "you start by going {new}, not {old}",
-        "first go {new}, not {old}",
-        "go {new} first, not {old}",
-        "at the very start it's {new}, not {old}",
-    ),
-    "around": (
-        "you need to turn around first",
-        "I forgot, turn around first",
-        "you're facing the wrong way, turn around first",
-        "first turn around, then do the rest",
-    ),
-}
-
-
 def correction(talk: Talk) -> Turn:
     """A plan the robot already has, and a reply that corrects one side of it."""
     rng = talk.rng
@@ -150,8 +121,9 @@ def correction(talk: Talk) -> Turn:
     new = "turn-around" if kind == "around" else _FLIP[old]
     fixed = [*tokens]
     fixed[at] = new
-    template = rng.choice(_FIXES[kind])
-    said = talk.fill(template, old=_SIDE.get(old, old), new=_SIDE.get(new, new))
+    said = talk.say(f"fix-{kind}", old=_SIDE.get(old, old), new=_SIDE.get(new, new))
+    if rng.random() < 0.3:
+        said = f"{said}, {talk.say('then-answer')} {rng.choice(_SAME)}"
     text = compose(talk, [said], lead=talk.say("fix-lead"), closer=False)
     return tuple(tokens), text, Plan(tuple(fixed)).tokens, "correction"
 

@@ -36,6 +36,8 @@ __all__ = [
 ]
 
 MANIFEST = "manifest.json"
+# Files a corpus build writes (removed from a folder it overwrites, so none is left stale).
+OWN_FILES = ("dialogue-v*-*.jsonl", "tts-asr.jsonl", "stats.md", "stats.json", ".*.tmp")
 
 
 def prepare_dir(out: Path, *, force: bool) -> None:
@@ -54,6 +56,9 @@ def prepare_dir(out: Path, *, force: bool) -> None:
         if not force:
             raise DataError(f"output folder {out} is not empty; pass --force to overwrite it")
         (out / MANIFEST).unlink(missing_ok=True)  # the old corpus stops being readable first
+        for pattern in OWN_FILES:
+            for stale in out.glob(pattern):
+                stale.unlink()
 
 
 def write_atomic(path: Path, data: bytes) -> None:

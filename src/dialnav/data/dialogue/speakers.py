@@ -158,7 +158,7 @@ def make_speaker(index: int) -> Speaker:
         modal=rng.uniform(0.0, 0.5),
         dest=rng.uniform(0.05, 0.5),
         spoken=rng.uniform(0.35, 0.85),
-        noise=rng.uniform(0.5, 3.0),
+        noise=rng.uniform(0.4, 2.2),
     )
 
 
