@@ -47,7 +47,7 @@ def say_route(talk: Talk, legs: tuple[Leg, ...], *, lead: str = "", tail_p: floa
             if i == 0:
                 clauses.append(_ride(talk, "ride-blind"))
             continue
-        said = talk.leg(leg, elevator=not last)
+        said = talk.leg(leg, elevator=not last, first_leg=i == 0)
         if i and said:
             said[0] = f"{talk.say('off-elevator')}, {said[0]}"
         clauses.extend(said)

@@ -5,15 +5,27 @@ Nothing added here says a route step (see :mod:`talk_phrases`), so the plan is u
 
 from __future__ import annotations
 
+import random
 import re
 
 from dialnav.data.dialogue.realize import Talk
 
-__all__ = ["compose", "style"]
+__all__ = ["compose", "digitise", "repeat_word", "style"]
 
 _SENTENCE = re.compile(r"(^|[.!?]\s+)([a-z])")
 _PUNCT = re.compile(r"[^\w'\s-]+|(?<!\w)-|-(?!\w)")
 _SPACES = re.compile(r"\s+")
+_DIGITS = {
+    "second": "2nd",
+    "third": "3rd",
+    "fourth": "4th",
+    "fifth": "5th",
+    "two": "2",
+    "three": "3",
+    "four": "4",
+    "five": "5",
+}
+_NUMBER_WORD = re.compile(r"\b(" + "|".join(_DIGITS) + r")\b")
 
 
 def compose(
@@ -55,3 +67,18 @@ def style(text: str, speaker_style: str) -> str:
     if speaker_style == "lower":
         return text.lower()
     return _SPACES.sub(" ", _PUNCT.sub(" ", text.lower())).strip()
+
+
+def digitise(text: str) -> str:
+    """Counts and ordinals typed as digits: "the second left" → "the 2nd left"."""
+    return _NUMBER_WORD.sub(lambda m: _DIGITS[m.group(1)], text)
+
+
+def repeat_word(text: str, rng: random.Random) -> str:
+    """A spoken stumble: one early word said twice ("go go straight", "the the end")."""
+    words = text.split(" ")
+    if len(words) < 3:
+        return text
+    i = rng.randrange(len(words) // 2 + 1)
+    word = words[i].strip(",.")
+    return " ".join([*words[:i], word, *words[i:]]) if word else text

@@ -15,7 +15,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from dialnav.data.dialogue.augment import FIRST_TURN, Turn
-from dialnav.data.dialogue.compose import style
+from dialnav.data.dialogue.compose import digitise, repeat_word, style
 from dialnav.data.dialogue.followon import LATER_TURN
 from dialnav.data.dialogue.names import destination
 from dialnav.data.dialogue.noise import AsrChannel, normalize
@@ -125,7 +125,10 @@ def _surface(
 ) -> tuple[str, str]:
     """The transcript as it reaches the parser (ASR output or the speaker's typing), normalised."""
     if channel is not None and rng.random() < spk.spoken:
-        heard = channel.apply(turn[1], rng, spk.noise)
+        said = repeat_word(turn[1], rng) if rng.random() < spk.filler else turn[1]
+        heard = channel.apply(said, rng, spk.noise)
         return heard, heard  # ASR output is already normalised
     typed = style(turn[1], spk.text_style)
+    if spk.digits and rng.random() < spk.digits:
+        typed = digitise(typed)
     return typed, normalize(typed)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import random
 from typing import Final
 
-__all__ = ["COUNTS", "ORDINALS", "destination", "floor_name", "room_number"]
+__all__ = ["COUNTS", "ORDINALS", "destination", "distance", "floor_name", "room_number"]
 
 COUNTS: Final = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine")
 ORDINALS: Final = (
@@ -76,3 +76,12 @@ def floor_name(style: str, n: int) -> str:
     if n == 0:
         return "the basement" if "{o}" in style else "the ground floor"
     return style.format(n=COUNTS[n], o=ORDINALS[n])
+
+
+_DIST_N: Final = ("ten", "fifteen", "twenty", "thirty", "forty", "fifty", "sixty", "a hundred")
+_DIST_UNIT: Final = ("feet", "feet", "meters", "yards", "steps")
+
+
+def distance(rng: random.Random) -> str:
+    """A walking distance as people say it ("fifty feet", "ten meters")."""
+    return f"{rng.choice(_DIST_N)} {rng.choice(_DIST_UNIT)}"

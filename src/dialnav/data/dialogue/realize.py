@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import random
 
-from dialnav.data.dialogue.names import COUNTS, ORDINALS, room_number
+from dialnav.data.dialogue.names import COUNTS, ORDINALS, distance, room_number
 from dialnav.data.dialogue.plans import Leg, Step
 from dialnav.data.dialogue.speakers import Speaker
 from dialnav.data.dialogue.talk_phrases import LANDMARKS
@@ -61,6 +61,8 @@ class Talk:
             values["room"] = room_number(rng)
         if "{side}" in t:
             values["side"] = rng.choice(("left", "right"))
+        if "{dist}" in t:
+            values["dist"] = distance(rng)
         return t.format_map(values)
 
     def say(self, slot: str, **kw: str) -> str:
@@ -87,7 +89,10 @@ class Talk:
     def start(self, start: str) -> str:
         """The clause for a leg's start direction."""
         if start == "forward":
-            return self.say("start-forward")
+            clause = self.say("start-forward")
+            if self.rng.random() < 0.25 * self.spk.talk + 0.03:
+                clause = f"{clause} {self.say('dist-tail')}"
+            return clause
         if start == "turn-around":
             return self.say("start-around")
         return self.sided("start-side", start)
@@ -158,6 +163,14 @@ class Talk:
             i += 1
         return out
 
+    def with_distances(self, clauses: list[str], *, skip_first: bool) -> list[str]:
+        """Some clauses led by how far to go first ("after about fifty feet, …")."""
+        p = 0.15 * self.spk.talk + 0.02
+        return [
+            f"{self.say('dist-lead')} {c}" if (n or not skip_first) and self.rng.random() < p else c
+            for n, c in enumerate(clauses)
+        ]
+
     def _ordinal(self, nth: int, side: str) -> str:
         ordinal = ORDINALS[nth]
         if self.rng.random() < self.spk.fix * 0.5:
@@ -165,23 +178,18 @@ class Talk:
             ordinal = f"{wrong}, no, the {ordinal}"
         return self.sided("int-ordinal", side, ord=ordinal)
 
-    def leg(self, leg: Leg, *, elevator: bool, allow_implicit_start: bool = True) -> list[str]:
+    def leg(self, leg: Leg, *, elevator: bool, first_leg: bool = True) -> list[str]:
         """Clauses for one leg; ``elevator``: the leg ends at the elevator, not the destination."""
         rng = self.rng
         out: list[str] = []
         if leg.start == UNKNOWN:
-            out.extend(self.steps(leg.steps, located=True))
-            if out and rng.random() < 0.25:
+            out.extend(self.with_distances(self.steps(leg.steps, located=True), skip_first=True))
+            if out and first_leg and rng.random() < 0.25:
                 out[0] = f"{self.say('blind-start')} {out[0]}"
         else:
-            steps = self.steps(leg.steps)
+            steps = self.with_distances(self.steps(leg.steps), skip_first=False)
             # "take the second left" on its own sets off forward (SPEC §2's example).
-            implicit = (
-                allow_implicit_start
-                and leg.start == "forward"
-                and self.first_ordinal
-                and rng.random() < 0.35
-            )
+            implicit = leg.start == "forward" and self.first_ordinal and rng.random() < 0.35
             if not implicit:
                 out.append(self.start(leg.start))
             out.extend(steps)

@@ -104,6 +104,7 @@ class Speaker:
     filler: float
     modal: float
     dest: float  # names the destination
+    digits: float  # typed numbers as digits ("the 2nd left", "up to 3")
     spoken: float  # share of utterances that went through speech recognition
     noise: float  # multiplier of the fitted ASR error rates for this speaker's audio
 
@@ -157,8 +158,9 @@ def make_speaker(index: int) -> Speaker:
         filler=rng.uniform(0.0, 0.3) * (0.3 + talk),
         modal=rng.uniform(0.0, 0.5),
         dest=rng.uniform(0.05, 0.5),
+        digits=rng.choice((0.0, 0.0, 0.3, 0.8)),
         spoken=rng.uniform(0.35, 0.85),
-        noise=rng.uniform(0.4, 2.2),
+        noise=rng.uniform(0.3, 1.6),
     )
 
 
