@@ -1,0 +1,227 @@
+"""Planner benchmark: replanning cost, and driving to random goals in the simulator with SLAM.
+
+1. Replanning cost on a fully known 60 × 60 m test building (costmap + MCP search per replan) at
+   the default planning resolution, against the baseline of planning on the full-resolution
+   (0.05 m) costmap in the same process.
+2. Driving: random reachable goals in ``office-test-v0`` buildings (one per building) and in the
+   two real maps from ``../shared/maps`` (skipped when absent), each driven by the navigator on the
+   robot's own SLAM map. Prints the success rate, collisions, mean simulated and wall time per
+   goal, and the driven distance against the baseline of the shortest path on the true map
+   (planned in the same process). A goal is *reachable* when a path joins it to the start through
+   free cells at least ``CLEARANCE`` m from any wall or unknown cell (passages >= 1.0 m wide for
+   a 0.67 m wide robot), and the goal itself has that clearance.
+3. Unreachable goals (free cells cut off from the start even for a path that grazes the walls,
+   i.e. through no gap as wide as the robot): the share reported ``blocked``.
+
+``python -m benchmarks planner`` runs a reduced count; ``python -m benchmarks.bench_planner
+--goals 200`` runs the full measurement (``--sets`` picks office / willow / gdc).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy import ndimage
+
+from benchmarks.common import report_ratio
+from dialnav.navigation import (
+    CostmapConfig,
+    MCPPlanner,
+    NavigatorConfig,
+    NavStatus,
+    build_costmap,
+    drive,
+)
+from dialnav.types import OccupancyGrid, Pose2D
+from dialnav.world import load_map, make_world
+
+MAPS = Path(__file__).resolve().parents[1] / "../shared/maps"
+REAL = {
+    "willow": MAPS / "willow_garage/willow.yaml",
+    "gdc": MAPS / "ut_gdc_floor2/gdc2.yaml",
+}
+CLEARANCE = 0.5  # m, free space around a reachable path and goal
+START_CLEARANCE = 0.6  # m, so the whole footprint starts in free space at any yaw
+# An unreachable goal is cut off even for paths this close to walls: narrower than the robot.
+CUT_OFF = 0.5 * NavigatorConfig().footprint.width
+MIN_DISTANCE = 5.0  # m between start and goal
+TIMEOUT = 600.0  # s of simulated time per goal
+
+
+@dataclass(frozen=True)
+class Trial:
+    """One start/goal pair in one truth grid."""
+
+    name: str
+    grid: OccupancyGrid
+    start: Pose2D
+    goal: Pose2D
+
+
+def _clearance(grid: OccupancyGrid) -> np.ndarray:
+    """Metres from each free cell's centre to the nearest edge of a wall or unknown cell."""
+    free = grid.data == OccupancyGrid.FREE
+    return np.maximum(ndimage.distance_transform_edt(free) - 0.5, 0.0) * grid.resolution
+
+
+def sample_trials(
+    name: str, grid: OccupancyGrid, rng: np.random.Generator, count: int, *, reachable: bool
+) -> list[Trial]:
+    """``count`` start/goal pairs, goals reachable from the start or (``reachable=False``) not."""
+    clear = _clearance(grid)
+    passable = clear >= (CLEARANCE if reachable else CUT_OFF)
+    labels, _ = ndimage.label(passable, structure=np.ones((3, 3)))
+    starts = np.argwhere(clear >= START_CLEARANCE)
+    goals = np.argwhere(clear >= CLEARANCE)
+    trials: list[Trial] = []
+    for _ in range(200_000):
+        if len(trials) == count or not starts.size:
+            break
+        a, b = starts[rng.integers(len(starts))], goals[rng.integers(len(goals))]
+        same = labels[a[0], a[1]] == labels[b[0], b[1]]
+        if same != reachable:
+            continue
+        sx, sy = grid.cell_to_world(int(a[0]), int(a[1]))
+        gx, gy = grid.cell_to_world(int(b[0]), int(b[1]))
+        if math.hypot(gx - sx, gy - sy) < MIN_DISTANCE:
+            continue
+        start = Pose2D(sx, sy, float(rng.uniform(-math.pi, math.pi)))
+        trials.append(Trial(name, grid, start, Pose2D(gx, gy)))
+    return trials
+
+
+def _sets(names: list[str], count: int, seed: int, *, reachable: bool) -> dict[str, list[Trial]]:
+    rng = np.random.default_rng(seed)
+    out: dict[str, list[Trial]] = {}
+    if "office" in names:
+        out["office-test-v0"] = [
+            t
+            for i in range(count)
+            for t in sample_trials(
+                f"office-test-v0-{i}",
+                make_world("office-test-v0", i).grid,
+                rng,
+                1,
+                reachable=reachable,
+            )
+        ]
+    for key, path in REAL.items():
+        if key in names and path.is_file():
+            grid = load_map(path).grid
+            out[key] = sample_trials(key, grid, rng, count, reachable=reachable)
+    return out
+
+
+def _shortest(trial: Trial) -> float:
+    """Length (m) of the planner's path on the true map: the baseline for the driven distance."""
+    cfg = NavigatorConfig()
+    points = ((trial.start.x, trial.start.y), (trial.goal.x, trial.goal.y))
+    costmap = build_costmap(trial.grid, cfg.footprint, cfg.costmap, include=points)
+    path = MCPPlanner().plan(costmap, *points)
+    return path.length if path is not None else math.nan
+
+
+def bench_replanning(seed: int) -> None:
+    """Mean ms per replan on a fully known building: default resolution vs full resolution."""
+    grid = make_world("office-test-v0", 5).grid
+    rng = np.random.default_rng(seed)
+    pairs = [(t.start, t.goal) for t in sample_trials("b5", grid, rng, 15, reachable=True)]
+    cfg = NavigatorConfig()
+    print(
+        f"replanning on a fully known {grid.width * grid.resolution:.0f} x "
+        f"{grid.height * grid.resolution:.0f} m floor at {grid.resolution} m, {len(pairs)} plans:"
+    )
+    times = {}
+    for res in (cfg.costmap.resolution, grid.resolution):
+        costmap_cfg = CostmapConfig(resolution=res)
+        began = time.perf_counter()
+        for s, g in pairs:
+            points = ((s.x, s.y), (g.x, g.y))
+            cm = build_costmap(grid, cfg.footprint, costmap_cfg, include=points)
+            MCPPlanner().plan(cm, *points)
+        times[res] = (time.perf_counter() - began) / len(pairs) * 1e3
+    fast, full = times[cfg.costmap.resolution], times[grid.resolution]
+    report_ratio(
+        f"replan at {cfg.costmap.resolution} m vs baseline at {grid.resolution} m "
+        "(ms, lower is better)",
+        fast,
+        full,
+        "ms",
+    )
+    print(f"  -> {1e3 / fast:.0f} replans/s possible at {cfg.costmap.resolution} m")
+
+
+def bench_driving(sets: dict[str, list[Trial]], *, reachable: bool, verbose: bool) -> None:
+    """Drive every trial; print per-set outcome counts, collisions, times and distance ratio."""
+    for name, trials in sets.items():
+        counts: dict[NavStatus, int] = dict.fromkeys(NavStatus, 0)
+        collisions, sim, wall, driven, shortest = 0, 0.0, 0.0, 0.0, 0.0
+        for i, trial in enumerate(trials):
+            began = time.perf_counter()
+            report = drive(trial.grid, trial.start, trial.goal, seed=i, timeout=TIMEOUT)
+            spent = time.perf_counter() - began
+            status = report.result.status
+            counts[status] += 1
+            collisions += report.collisions
+            sim += report.sim_time
+            wall += spent
+            if reachable and status is NavStatus.REACHED:
+                driven += report.true_distance
+                shortest += _shortest(trial)
+            if verbose or (reachable and status is not NavStatus.REACHED) or report.collisions:
+                print(
+                    f"  {trial.name} {trial.start.as_tuple()} -> ({trial.goal.x:.2f}, "
+                    f"{trial.goal.y:.2f}): {status} ({report.result.reason}), "
+                    f"{report.collisions} collisions, {report.sim_time:.0f} s sim, {spent:.1f} s",
+                    flush=True,
+                )
+        n = max(len(trials), 1)
+        want = NavStatus.REACHED if reachable else NavStatus.BLOCKED
+        kind = "reachable" if reachable else "unreachable"
+        outcome = ", ".join(f"{s} {c}" for s, c in counts.items() if c)
+        print(
+            f"{name}: {len(trials)} {kind} goals: {want} {counts[want]}/{len(trials)} "
+            f"({100.0 * counts[want] / n:.1f}%) [{outcome}], collisions {collisions}, "
+            f"mean {sim / n:.1f} s sim and {wall / n:.2f} s wall per goal "
+            f"({sim / max(wall, 1e-9):.1f}x real time)"
+        )
+        if reachable and shortest > 0:
+            report_ratio(
+                f"  {name} distance driven to reached goals vs baseline shortest path on the "
+                "true map (m, lower is better)",
+                driven,
+                shortest,
+                "m",
+            )
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Replanning cost, then reachable and unreachable goals per map set."""
+    parser = argparse.ArgumentParser(prog="bench_planner")
+    parser.add_argument("--goals", type=int, default=5, help="reachable goals per map set")
+    parser.add_argument("--unreachable", type=int, default=2, help="unreachable goals per set")
+    parser.add_argument("--sets", default="office,willow,gdc", help="map sets to drive in")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--verbose", action="store_true", help="print every goal")
+    args = parser.parse_args(argv or [])
+    names = args.sets.split(",")
+    bench_replanning(args.seed)
+    bench_driving(
+        _sets(names, args.goals, args.seed, reachable=True), reachable=True, verbose=args.verbose
+    )
+    if args.unreachable:
+        bench_driving(
+            _sets(names, args.unreachable, args.seed + 1, reachable=False),
+            reachable=False,
+            verbose=args.verbose,
+        )
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
