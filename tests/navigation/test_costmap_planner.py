@@ -138,3 +138,13 @@ def test_footprint_radii():
     fp = Footprint(1.0, 0.7)
     assert fp.inscribed_radius == pytest.approx(0.35)
     assert fp.circumscribed_radius == pytest.approx(math.hypot(0.5, 0.35))
+
+
+def test_goal_in_the_inflation_where_the_robot_fits_is_reached_exactly():
+    cm = build_costmap(hallway(3.0), Footprint(), CostmapConfig())
+    goal = (8.0, 0.1 + Footprint().inscribed_radius + 0.03)  # 3 cm more than half the width
+    assert math.isinf(cm.cost[cm.world_to_cell(*goal)])
+    path = MCPPlanner().plan(cm, (1.0, 1.6), goal)
+    assert path is not None
+    assert path.exact_goal
+    assert np.allclose(path.points[-1], goal)

@@ -46,6 +46,7 @@ class Costmap:
     origin_x: float
     origin_y: float
     lethal_radius: float
+    inscribed_radius: float  # the robot's: a centre nearer an obstacle than this is a collision
     # Cost given to impassable inflation cells around the start, so a robot that stands too close
     # to a wall can still plan its way out (never to obstacle cells themselves).
     escape_cost: float
@@ -167,5 +168,6 @@ def build_costmap(
         origin_x=grid.origin.x + c0 * grid.resolution,
         origin_y=grid.origin.y + r0 * grid.resolution,
         lethal_radius=lethal,
+        inscribed_radius=footprint.inscribed_radius,
         escape_cost=config.unknown_cost + 2.0 * config.inflation_weight,
     )

@@ -57,6 +57,7 @@ class _Run:
     last_twist: Twist = _STOP
     remaining: float = math.inf
     failure: str = ""
+    inexact_plans: int = 0  # consecutive plans that end short of an impassable goal
 
 
 def _check_on_map(goal: Pose2D, grid: OccupancyGrid) -> None:
@@ -221,11 +222,15 @@ class Navigator:
         assert run.path is not None
         run.remaining = self._controller.remaining(pose, run.path.points)
         if not run.path.exact_goal and run.remaining <= ctl.xy_tolerance:
-            return self._finish(
-                NavStatus.BLOCKED,
-                f"the goal is inside or too close to an obstacle; stopped {gap:.2f} m from it",
-                pose,
-            )
+            # As close as the map allows: give the next maps a few plans to open the goal up.
+            if run.inexact_plans >= rec.max_plan_failures:
+                return self._finish(
+                    NavStatus.BLOCKED,
+                    f"the goal is inside or too close to an obstacle; stopped {gap:.2f} m from it",
+                    pose,
+                )
+            run.phase = NavPhase.WAITING
+            return Twist()
         control = self._controller.compute(
             pose, run.path.points, obstacles, current=run.last_twist, goal_gap=run.remaining, dt=dt
         )
@@ -271,6 +276,7 @@ class Navigator:
         if run.path is None and run.first_path_length == 0.0:
             run.first_path_length = path.length
         run.plan_failures = 0
+        run.inexact_plans = 0 if path.exact_goal else run.inexact_plans + 1
         run.path = path
         self._controller.reset()
         return True

@@ -81,20 +81,38 @@ class MCPPlanner:
             )
         return row, col
 
-    def _escape_costs(self, costmap: Costmap, start: tuple[int, int]) -> FloatArray:
-        """Costs with the impassable inflation around the start made passable (if needed)."""
+    @staticmethod
+    def _relax(
+        cost: FloatArray, costmap: Costmap, centre: tuple[int, int], radius: float, clear: float
+    ) -> None:
+        """Give the impassable inflation cells within ``radius`` (m) of ``centre`` that are at
+        least ``clear`` m from obstacles the escape cost, in place; obstacles stay impassable."""
+        reach = math.ceil(radius / costmap.resolution)
+        r0, c0 = max(0, centre[0] - reach), max(0, centre[1] - reach)
+        rows = slice(r0, centre[0] + reach + 1)
+        cols = slice(c0, centre[1] + reach + 1)
+        window = cost[rows, cols]
+        rr, cc = np.mgrid[0 : window.shape[0], 0 : window.shape[1]]
+        near = np.hypot(rr + r0 - centre[0], cc + c0 - centre[1]) <= reach
+        near &= ~costmap.obstacle[rows, cols] & (costmap.distance[rows, cols] >= clear)
+        window[near & ~np.isfinite(window)] = costmap.escape_cost
+
+    def _relaxed_costs(
+        self, costmap: Costmap, start: tuple[int, int], goal: tuple[int, int]
+    ) -> FloatArray:
+        """Costs that let a robot standing too close to a wall leave it, and let the path reach
+        a goal that is inside the inflation but where the robot still fits (if needed)."""
         cost = costmap.cost
-        if math.isfinite(cost[start]):
+        start_ok, goal_ok = math.isfinite(cost[start]), math.isfinite(cost[goal])
+        if start_ok and goal_ok:
             return cost
         cost = cost.copy()
-        reach = math.ceil(costmap.lethal_radius / costmap.resolution) + 1
-        r0, c0 = max(0, start[0] - reach), max(0, start[1] - reach)
-        window = cost[r0 : start[0] + reach + 1, c0 : start[1] + reach + 1]
-        rows, cols = np.mgrid[0 : window.shape[0], 0 : window.shape[1]]
-        near = np.hypot(rows + r0 - start[0], cols + c0 - start[1]) <= reach
-        obstacle = costmap.obstacle[r0 : start[0] + reach + 1, c0 : start[1] + reach + 1]
-        window[near & ~obstacle & ~np.isfinite(window)] = costmap.escape_cost
-        cost[start] = costmap.escape_cost
+        if not start_ok:
+            self._relax(cost, costmap, start, costmap.lethal_radius + costmap.resolution, 0.0)
+            cost[start] = costmap.escape_cost
+        if not goal_ok and costmap.distance[goal] >= costmap.inscribed_radius:
+            radius = max(self.config.goal_search_radius, costmap.resolution)
+            self._relax(cost, costmap, goal, radius, costmap.inscribed_radius)
         return cost
 
     def _goal_cells(
@@ -117,7 +135,7 @@ class MCPPlanner:
         graph = require("skimage.graph", "sim")
         start_cell = self._cell(costmap, start, "start")
         goal_cell = self._cell(costmap, goal, "goal")
-        cost = self._escape_costs(costmap, start_cell)
+        cost = self._relaxed_costs(costmap, start_cell, goal_cell)
         ends = self._goal_cells(costmap, cost, goal_cell)
         if not ends:
             return None
