@@ -200,3 +200,13 @@ def test_any_plan_can_be_told(start, steps, goal, knows, seed):
         follow_up(Plan(("?", *plan.tokens[1:])), "the room"),
     ):
         assert person.reply(question)
+
+
+def test_the_person_knows_the_true_route_of_the_building(tee):
+    import math
+
+    from dialnav.types import Pose2D
+
+    start = Pose2D(15.0, 6.0, math.pi / 2)
+    person = SimulatedPerson.for_route(tee.graph, start, (6.0, 15.6), PersonSpec("eli", 0))
+    assert person.plan == Plan.parse("[forward, end, left, goal-R]")

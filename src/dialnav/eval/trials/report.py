@@ -14,7 +14,7 @@ from typing import Any
 from dialnav.eval.trials.runner import TrialResult
 from dialnav.eval.trials.scoring import Outcome
 
-__all__ = ["REPORT_VERSION", "summarise", "to_markdown", "write_report"]
+__all__ = ["REPORT_VERSION", "report_json", "summarise", "to_markdown", "write_report"]
 
 REPORT_VERSION = "trials-report-v1"
 

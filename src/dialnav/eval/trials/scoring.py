@@ -36,6 +36,7 @@ __all__ = [
     "in_hallway",
     "intended_outcome",
     "score_run",
+    "usable_plan",
 ]
 
 # How far outside a hallway's half width a stop still counts as in the hallway, metres.

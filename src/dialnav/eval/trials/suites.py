@@ -40,11 +40,13 @@ from dialnav.world import (
 
 __all__ = [
     "DEFAULT_MAPS_DIR",
+    "REAL_MAPS",
     "TRIAL_SUITES",
     "PlacementConfig",
     "TrialSpec",
     "TrialSuite",
     "WorldRef",
+    "get_suite",
     "make_trials",
     "place_trials",
     "trial_suite_ids",
@@ -154,6 +156,7 @@ def _office_test(_maps: Path) -> tuple[WorldRef, ...]:
     return tuple(WorldRef("office-test-v0", i) for i in range(3))
 
 
+# The shared real maps, relative to the maps folder (those present make up trials-real-v0).
 REAL_MAPS = ("willow_garage/willow.yaml", "ut_gdc_floor2/gdc2.yaml")
 
 
