@@ -125,7 +125,7 @@ class _Scripted:
     def __init__(self, plan: str) -> None:
         self.plan = Plan.parse(plan)
 
-    def parse(self, plan_in: Plan, text: str) -> ParseResult:  # noqa: ARG002 (the protocol's)
+    def parse(self, plan_in: Plan, text: str) -> ParseResult:
         return result_for(self.plan)
 
 
