@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from tests.sim.worlds import hallway_loop, room
 
 from dialnav.errors import DataError
-from dialnav.mapping import absolute_trajectory_error, map_agreement
+from dialnav.mapping import absolute_trajectory_error, align_se2, map_agreement
 from dialnav.types import OccupancyGrid, Pose2D
 
 
@@ -37,6 +37,21 @@ def test_ate_measures_noise_after_alignment() -> None:
     noisy = [Pose2D(p.x + rng.normal(0, 0.1), p.y + rng.normal(0, 0.1), p.yaw) for p in truth]
     # RMSE of 2D Gaussian noise with std 0.1 per axis is 0.1 * sqrt(2).
     assert absolute_trajectory_error(noisy, truth) == pytest.approx(0.1 * math.sqrt(2), rel=0.05)
+
+
+def test_alignment_recovers_the_transform_and_aligns_maps() -> None:
+    truth = _path()
+    frame = Pose2D(0.4, -0.3, 0.05)
+    estimate = [frame.inverse().compose(p) for p in truth]  # truth seen from a shifted frame
+    found = align_se2(estimate, truth)
+    assert found.as_tuple() == pytest.approx(frame.as_tuple(), abs=1e-9)
+    world = room(6.0, 4.0)
+    # The same walls drawn in a frame shifted by 0.3 m.
+    shifted = OccupancyGrid(world.data, 0.05, Pose2D(world.origin.x + 0.3, world.origin.y, 0.0))
+    assert map_agreement(shifted, world).recall < 0.8
+    fixed = map_agreement(shifted, world, estimate_to_truth=Pose2D(-0.3, 0.0, 0.0))
+    assert fixed.precision == 1.0
+    assert fixed.recall == 1.0
 
 
 def test_ate_needs_paired_trajectories() -> None:

@@ -10,7 +10,13 @@ import pytest
 from tests.sim.worlds import LOOP_ROUTE, LOOP_START, hallway_loop
 
 from dialnav.errors import ConfigError, RobotError
-from dialnav.mapping import Slam, SlamConfig, absolute_trajectory_error, map_agreement
+from dialnav.mapping import (
+    Slam,
+    SlamConfig,
+    absolute_trajectory_error,
+    align_se2,
+    map_agreement,
+)
 from dialnav.mapping.grid import GrowingGrid
 from dialnav.sim import Simulator, WaypointFollower
 from dialnav.types import LaserScan, OccupancyGrid, Pose2D
@@ -46,8 +52,12 @@ def loop_drive() -> Drive:
 
 def test_slam_keeps_pose_error_small_and_beats_odometry(loop_drive: Drive) -> None:
     d = loop_drive
-    errors = [e.distance_to(t) for e, t in zip(d.estimate, d.truth, strict=True)]
-    assert max(errors) < 0.1
+    # The map frame is where SLAM believed it started: align it, as evo does, then compare.
+    frame = align_se2(d.estimate, d.truth)
+    assert frame.distance_to(Pose2D(0, 0, 0)) < 0.1
+    assert abs(frame.yaw) < math.radians(0.5)
+    errors = [frame.compose(e).distance_to(t) for e, t in zip(d.estimate, d.truth, strict=True)]
+    assert max(errors) < 0.08
     assert absolute_trajectory_error(d.estimate, d.truth) < 0.05
     assert absolute_trajectory_error(d.odometry, d.truth) > 2 * absolute_trajectory_error(
         d.estimate, d.truth
@@ -61,7 +71,8 @@ def test_slam_keeps_pose_error_small_and_beats_odometry(loop_drive: Drive) -> No
 
 def test_map_matches_the_true_walls(loop_drive: Drive) -> None:
     grid = loop_drive.slam.map()
-    agreement = map_agreement(grid, loop_drive.sim.truth)
+    frame = align_se2(loop_drive.estimate, loop_drive.truth)
+    agreement = map_agreement(grid, loop_drive.sim.truth, estimate_to_truth=frame)
     assert agreement.precision > 0.97
     assert agreement.recall > 0.7  # short drive: some walls only seen at grazing angles
     assert agreement.seen_wall_cells > 1000

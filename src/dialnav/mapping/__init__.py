@@ -11,7 +11,12 @@ The front door::
 
 from dialnav.mapping.config import SlamConfig
 from dialnav.mapping.matcher import Match, ScanMatcher, Window
-from dialnav.mapping.metrics import MapAgreement, absolute_trajectory_error, map_agreement
+from dialnav.mapping.metrics import (
+    MapAgreement,
+    absolute_trajectory_error,
+    align_se2,
+    map_agreement,
+)
 from dialnav.mapping.slam import Slam, scan_points
 
 __all__ = [
@@ -22,6 +27,7 @@ __all__ = [
     "SlamConfig",
     "Window",
     "absolute_trajectory_error",
+    "align_se2",
     "map_agreement",
     "scan_points",
 ]

@@ -46,7 +46,7 @@ def integrate_scan(  # noqa: PLR0917 - a numba kernel takes its arguments positi
     hit_count: npt.NDArray[np.int32],
     params: FloatArray,
 ) -> int:
-    """Insert one scan; returns how many cells changed.
+    """Insert one scan; returns how many cells it visited.
 
     ``(sx, sy)`` is the sensor and ``(ex, ey)`` the beam ends, in cell units (col, row).
     ``hit_sum[row, col]`` sums the hits' offsets within their cell (cell units, shape
@@ -86,6 +86,8 @@ def integrate_scan(  # noqa: PLR0917 - a numba kernel takes its arguments positi
     def update(r: int, c: int, delta: float) -> None:
         old = logodds[r, c]
         new = min(max(old + delta, lo), hi)
+        if new == old and grid[r, c] >= 0:
+            return  # saturated: nothing changes (most free cells, most of the time)
         logodds[r, c] = new
         grid[r, c] = np.int8(round(100.0 / (1.0 + math.exp(-new))))
         was, now = old > occ, new > occ

@@ -3,9 +3,11 @@
 The field holds, for each cell, how likely a LiDAR return is there (1 on a wall, falling off as
 a Gaussian). A pose is scored by the mean field value under the scan's points; the best pose in
 a window around the prediction is found by exhaustive search on a coarse lattice, again on a fine
-lattice around the coarse winner, and finally polished by Gauss-Newton on the bilinearly
+lattice around the coarse winner, and finally polished by Gauss-Newton on the bicubically
 interpolated field (as Hector SLAM does), with a weak pull towards the prediction so that
-featureless directions (a long hallway) keep the odometry's answer.
+featureless directions (a long hallway) keep the odometry's answer: the lattice score is
+penalised by the squared distance from the prediction, and the refinement is tied to the
+lattice winner.
 """
 
 from __future__ import annotations
@@ -21,8 +23,8 @@ from dialnav.types import FloatArray, Pose2D
 
 __all__ = ["Match", "ScanMatcher", "Window"]
 
-_PRIOR_LINEAR = 1e-5  # per point, per cell²: pull towards the prediction in Gauss-Newton
-_PRIOR_ANGULAR = 1e-3  # per point, per rad²
+_LEVER = 20.0  # cells: a rotation costs as much as the shift it makes 1 m from the robot
+_SEARCH_PENALTY = 2e-4  # score lost per cell² away from the prediction (featureless hallways)
 
 
 @dataclass(frozen=True, slots=True)
@@ -63,14 +65,13 @@ def _search(  # noqa: PLR0917 - a numba kernel takes its arguments positionally
 ) -> FloatArray:
     """Best ``[x, y, yaw, score]`` (cells, cells, rad) on a lattice around ``(cx, cy, cyaw)``.
 
-    Ties (flat score along a hallway) go to the lattice pose nearest ``centre_*``.
+    The score is the mean field value minus a small penalty for distance from ``centre_*``.
     """
     rows, cols = field.shape
     n = px.shape[0]
     u = np.empty(n, dtype=np.int64)
     v = np.empty(n, dtype=np.int64)
-    best = np.array([cx, cy, cyaw, -1.0])
-    best_cost = math.inf
+    best = np.array([cx, cy, cyaw, -math.inf])
     for j in range(-ang_half, ang_half + 1):
         yaw = cyaw + j * ang_step
         c, s = math.cos(yaw), math.sin(yaw)
@@ -86,14 +87,12 @@ def _search(  # noqa: PLR0917 - a numba kernel takes its arguments positionally
                     r, q = v[i] + oy, u[i] + ox
                     if 0 <= r < rows and 0 <= q < cols:
                         total += field[r, q]
-                score = total / n
                 x, y = cx + ox, cy + oy
-                dist = ((x - centre_x) ** 2 + (y - centre_y) ** 2) * 1e-6 + (
-                    yaw - centre_yaw
-                ) ** 2 * 1e-4
-                if score > best[3] + 1e-6 or (abs(score - best[3]) <= 1e-6 and dist < best_cost):
+                dist2 = (x - centre_x) ** 2 + (y - centre_y) ** 2
+                dist2 += ((yaw - centre_yaw) * _LEVER) ** 2
+                score = total / n - _SEARCH_PENALTY * dist2
+                if score > best[3]:
                     best[0], best[1], best[2], best[3] = x, y, yaw, score
-                    best_cost = dist
     return best
 
 
@@ -110,21 +109,45 @@ def _refine(  # noqa: PLR0917 - a numba kernel takes its arguments positionally
     prior_x: float,
     prior_y: float,
     prior_yaw: float,
+    prior_weight: float,
+    prior_weight_yaw: float,
 ) -> FloatArray:
-    """Gauss-Newton on ``sum (1 - M(T p))²`` with bilinear ``M``.
+    """Damped Newton ascent of ``sum M(T p)`` less a prior at ``prior_*``, bicubic ``M``.
 
-    Returns the best ``[x, y, yaw, score]`` seen over the iterations (the start included).
+    The score itself is maximised with its exact gradient and Hessian, not ``sum (1 - M)²``
+    as in Hector SLAM: the squares let a few returns off the map outweigh many on it and drag
+    the pose away from the best fit, and Gauss-Newton's curvature vanishes on the peaks where
+    the answer lies. A step is only taken if it raises the objective, so the result is never
+    worse than the start. Returns ``[x, y, yaw, score]`` (cells, cells, rad, mean ``M``).
     """
     rows, cols = field.shape
     n = px.shape[0]
-    x, y, yaw = x0, y0, yaw0
-    w_lin = _PRIOR_LINEAR * n
-    w_ang = _PRIOR_ANGULAR * n
-    best = np.array([x0, y0, yaw0, -1.0])
-    for it in range(iterations + 1):
+    w_lin = prior_weight * n
+    w_ang = prior_weight_yaw * n
+    wu, gu, hu = np.empty(4), np.empty(4), np.empty(4)
+    wv, gv, hv = np.empty(4), np.empty(4), np.empty(4)
+
+    def weights(t: float, w: FloatArray, g: FloatArray, c: FloatArray) -> None:
+        # Catmull-Rom bicubic and its first and second derivatives: unlike bilinear it has no
+        # flat top between two equal samples either side of a wall.
+        t2, t3 = t * t, t * t * t
+        w[0], w[1] = (-t3 + 2 * t2 - t) / 2, (3 * t3 - 5 * t2 + 2) / 2
+        w[2], w[3] = (-3 * t3 + 4 * t2 + t) / 2, (t3 - t2) / 2
+        g[0], g[1] = (-3 * t2 + 4 * t - 1) / 2, (9 * t2 - 10 * t) / 2
+        g[2], g[3] = (-9 * t2 + 8 * t + 1) / 2, (3 * t2 - 2 * t) / 2
+        c[0], c[1], c[2], c[3] = (
+            (-6 * t + 4) / 2,
+            (18 * t - 10) / 2,
+            (-18 * t + 8) / 2,
+            (6 * t - 2) / 2,
+        )
+
+    def evaluate(x: float, y: float, yaw: float, a: FloatArray, b: FloatArray) -> FloatArray:
+        """Objective at (x, y, yaw): ``a`` = minus its Hessian, ``b`` = its gradient;
+        returns ``[objective, mean M]``."""
         c, s = math.cos(yaw), math.sin(yaw)
-        h = np.zeros((3, 3))
-        b = np.zeros(3)
+        a[:, :] = 0.0
+        b[:] = 0.0
         total = 0.0
         for i in range(n):
             lx = (c * px[i] - s * py[i]) * inv_res
@@ -132,48 +155,73 @@ def _refine(  # noqa: PLR0917 - a numba kernel takes its arguments positionally
             fu = x + lx - 0.5  # cell centres sit at +0.5
             fv = y + ly - 0.5
             i0, j0 = math.floor(fu), math.floor(fv)
-            if i0 < 0 or j0 < 0 or i0 + 1 >= cols or j0 + 1 >= rows:
+            if i0 < 1 or j0 < 1 or i0 + 2 >= cols or j0 + 2 >= rows:
                 continue
-            au, av = fu - i0, fv - j0
-            f00, f10 = field[j0, i0], field[j0, i0 + 1]
-            f01, f11 = field[j0 + 1, i0], field[j0 + 1, i0 + 1]
-            m = (1 - av) * ((1 - au) * f00 + au * f10) + av * ((1 - au) * f01 + au * f11)
+            weights(fu - i0, wu, gu, hu)
+            weights(fv - j0, wv, gv, hv)
+            m = mu = mv = muu = mvv = muv = 0.0
+            for q in range(4):
+                for p in range(4):
+                    f = field[j0 - 1 + q, i0 - 1 + p]
+                    m += wv[q] * wu[p] * f
+                    mu += wv[q] * gu[p] * f
+                    mv += gv[q] * wu[p] * f
+                    muu += wv[q] * hu[p] * f
+                    mvv += hv[q] * wu[p] * f
+                    muv += gv[q] * gu[p] * f
             total += m
-            du = (1 - av) * (f10 - f00) + av * (f11 - f01)
-            dv = (1 - au) * (f01 - f00) + au * (f11 - f10)
-            jx, jy, jt = du, dv, du * (-ly) + dv * lx
-            r = 1.0 - m
-            h[0, 0] += jx * jx
-            h[0, 1] += jx * jy
-            h[0, 2] += jx * jt
-            h[1, 1] += jy * jy
-            h[1, 2] += jy * jt
-            h[2, 2] += jt * jt
-            b[0] += jx * r
-            b[1] += jy * r
-            b[2] += jt * r
-        score = total / n
-        if score > best[3]:
-            best[0], best[1], best[2], best[3] = x, y, yaw, score
-        if it == iterations:
-            break
-        h[1, 0], h[2, 0], h[2, 1] = h[0, 1], h[0, 2], h[1, 2]
-        h[0, 0] += w_lin
-        h[1, 1] += w_lin
-        h[2, 2] += w_ang
-        b[0] -= w_lin * (x - prior_x)
-        b[1] -= w_lin * (y - prior_y)
-        b[2] -= w_ang * (yaw - prior_yaw)
-        delta = np.linalg.solve(h, b)
+            b[0] += mu
+            b[1] += mv
+            b[2] += -ly * mu + lx * mv
+            a[0, 0] -= muu
+            a[0, 1] -= muv
+            a[1, 1] -= mvv
+            a[0, 2] -= -ly * muu + lx * muv
+            a[1, 2] -= -ly * muv + lx * mvv
+            a[2, 2] -= ly * ly * muu - 2 * lx * ly * muv + lx * lx * mvv - lx * mu - ly * mv
+        a[1, 0], a[2, 0], a[2, 1] = a[0, 1], a[0, 2], a[1, 2]
+        dx, dy, dt = x - prior_x, y - prior_y, yaw - prior_yaw
+        a[0, 0] += 2 * w_lin
+        a[1, 1] += 2 * w_lin
+        a[2, 2] += 2 * w_ang
+        b[0] -= 2 * w_lin * dx
+        b[1] -= 2 * w_lin * dy
+        b[2] -= 2 * w_ang * dt
+        value = total - w_lin * (dx * dx + dy * dy) - w_ang * dt * dt
+        return np.array([value, total / n])
+
+    a, b = np.zeros((3, 3)), np.zeros(3)
+    ac, bc = np.zeros((3, 3)), np.zeros(3)
+    x, y, yaw = x0, y0, yaw0
+    now = evaluate(x, y, yaw, a, b)
+    damping = 1e-3
+    for _ in range(iterations):
+        damped = a.copy()
+        for k in range(3):
+            damped[k, k] += damping * (abs(a[k, k]) + 1e-6)
+        delta = np.linalg.solve(damped, b)
         step = math.hypot(delta[0], delta[1])
         if step > 1.0:  # never jump more than a cell per iteration
             delta /= step
-        x += delta[0]
-        y += delta[1]
-        yaw += delta[2]
-        if step < 1e-3 and abs(delta[2]) < 1e-5:
-            break
-    return best
+        if b[0] * delta[0] + b[1] * delta[1] + b[2] * delta[2] <= 0.0:
+            damping *= 10.0  # not uphill: the Hessian is indefinite here, lean on the gradient
+            if damping > 1e8:
+                break
+            continue
+        cand = evaluate(x + delta[0], y + delta[1], yaw + delta[2], ac, bc)
+        if cand[0] > now[0]:
+            x, y, yaw = x + delta[0], y + delta[1], yaw + delta[2]
+            now = cand
+            a[:, :] = ac
+            b[:] = bc
+            damping *= 0.3
+            if step < 1e-3 and abs(delta[2]) < 1e-5:
+                break
+        else:
+            damping *= 10.0
+            if damping > 1e8:
+                break
+    return np.array([x, y, yaw, now[1]])
 
 
 class ScanMatcher:
@@ -192,11 +240,16 @@ class ScanMatcher:
         prediction: Pose2D,
         *,
         window: Window | None = None,
+        prior_weight: float = 0.0,
+        prior_weight_yaw: float = 0.0,
     ) -> Match:
         """The pose near ``prediction`` (map frame) under which ``points`` fit ``field`` best.
 
         ``points`` has shape ``(N, 2)``; ``field[row, col]`` covers cell ``(row, col)`` of a grid
-        whose cell ``(0, 0)`` has its corner at ``origin_xy``.
+        whose cell ``(0, 0)`` has its corner at ``origin_xy``. ``prior_weight`` (per point and
+        cell²) and ``prior_weight_yaw`` (per point and rad², see
+        :class:`~dialnav.mapping.SlamConfig`) tie the result to ``prediction``; 0 lets the scan
+        alone decide within the window.
         """
         win = window if window is not None else self.window
         inv = 1.0 / resolution
@@ -239,7 +292,7 @@ class ScanMatcher:
         )
         best = _refine(
             field, px, py, fine[0], fine[1], fine[2], inv, self.refine_iterations, cx, cy,
-            prediction.yaw,
+            prediction.yaw, prior_weight, prior_weight_yaw,
         )  # fmt: skip
         pose = Pose2D(
             float(best[0]) * resolution + origin_xy[0],

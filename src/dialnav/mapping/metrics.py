@@ -12,7 +12,7 @@ import numpy.typing as npt
 from dialnav.errors import DataError
 from dialnav.types import FloatArray, OccupancyGrid, Pose2D
 
-__all__ = ["MapAgreement", "absolute_trajectory_error", "map_agreement"]
+__all__ = ["MapAgreement", "absolute_trajectory_error", "align_se2", "map_agreement"]
 
 OCCUPIED_PERCENT = 65  # map_server's default occupied threshold
 FREE_PERCENT = 25  # map_server's default free threshold
@@ -22,26 +22,47 @@ def _xy(poses: Sequence[Pose2D]) -> FloatArray:
     return np.array([[p.x, p.y] for p in poses], dtype=np.float64).reshape(-1, 2)
 
 
+def align_se2(estimate: Sequence[Pose2D], truth: Sequence[Pose2D]) -> Pose2D:
+    """The rigid transform ``T`` that best maps the estimate's positions onto the truth's.
+
+    Least squares over poses paired by index (Kabsch/Umeyama without scale, as
+    ``evo_ape --align`` in 3D): ``T.compose(e)`` is the estimate ``e`` in the truth's frame.
+    A SLAM map's frame is wherever the robot believed it started, so comparing with ground
+    truth first removes that freedom.
+    """
+    if len(estimate) != len(truth) or len(truth) == 0:
+        raise DataError(
+            f"alignment needs equally long, non-empty trajectories, got {len(estimate)} and "
+            f"{len(truth)}"
+        )
+    est, ref = _xy(estimate), _xy(truth)
+    if len(truth) < 2:
+        d = ref[0] - est[0]
+        return Pose2D(float(d[0]), float(d[1]), 0.0)
+    me, mr = est.mean(axis=0), ref.mean(axis=0)
+    u, _, vt = np.linalg.svd((est - me).T @ (ref - mr))
+    d = np.sign(np.linalg.det(vt.T @ u.T))
+    rot = vt.T @ np.diag([1.0, d]) @ u.T
+    t = mr - rot @ me
+    return Pose2D(float(t[0]), float(t[1]), math.atan2(rot[1, 0], rot[0, 0]))
+
+
 def absolute_trajectory_error(
     estimate: Sequence[Pose2D], truth: Sequence[Pose2D], *, align: bool = True
 ) -> float:
     """ATE RMSE of positions, metres, over poses paired by index.
 
-    With ``align`` the estimate is first moved by the rigid SE(2) transform that best fits it to
-    the truth (Kabsch/Umeyama without scale), as ``evo_ape --align`` does in 3D.
+    With ``align`` the estimate is first moved by :func:`align_se2`.
     """
     if len(estimate) != len(truth) or len(truth) == 0:
         raise DataError(
             f"ATE needs equally long, non-empty trajectories, got {len(estimate)} and {len(truth)}"
         )
-    est, ref = _xy(estimate), _xy(truth)
-    if align and len(truth) >= 2:
-        me, mr = est.mean(axis=0), ref.mean(axis=0)
-        u, _, vt = np.linalg.svd((est - me).T @ (ref - mr))
-        d = np.sign(np.linalg.det(vt.T @ u.T))
-        rot = vt.T @ np.diag([1.0, d]) @ u.T
-        est = (est - me) @ rot.T + mr
-    return float(math.sqrt(np.mean(np.sum((est - ref) ** 2, axis=1))))
+    if align:
+        t = align_se2(estimate, truth)
+        estimate = [t.compose(p) for p in estimate]
+    err = _xy(estimate) - _xy(truth)
+    return float(math.sqrt(np.mean(np.sum(err**2, axis=1))))
 
 
 @dataclass(frozen=True, slots=True)
@@ -70,29 +91,41 @@ def _dilate(mask: npt.NDArray[np.bool_], radius: int) -> npt.NDArray[np.bool_]:
     return out
 
 
-def _resample(grid: OccupancyGrid, onto: OccupancyGrid) -> npt.NDArray[np.int8]:
-    """``grid``'s value at each cell centre of ``onto`` (-1 outside ``grid``)."""
+def _resample(
+    grid: OccupancyGrid, onto: OccupancyGrid, grid_to_onto: Pose2D
+) -> npt.NDArray[np.int8]:
+    """``grid``'s value at each cell centre of ``onto`` (-1 outside ``grid``).
+
+    ``grid_to_onto`` is the pose of ``grid``'s frame in ``onto``'s frame.
+    """
     xs = onto.origin.x + (np.arange(onto.width) + 0.5) * onto.resolution
     ys = onto.origin.y + (np.arange(onto.height) + 0.5) * onto.resolution
-    cols = np.floor((xs - grid.origin.x) / grid.resolution).astype(np.intp)
-    rows = np.floor((ys - grid.origin.y) / grid.resolution).astype(np.intp)
-    ok_c = (cols >= 0) & (cols < grid.width)
-    ok_r = (rows >= 0) & (rows < grid.height)
+    gx, gy = np.meshgrid(xs - grid_to_onto.x, ys - grid_to_onto.y)
+    c, s = math.cos(grid_to_onto.yaw), math.sin(grid_to_onto.yaw)
+    lx, ly = c * gx + s * gy, -s * gx + c * gy  # into grid's frame
+    cols = np.floor((lx - grid.origin.x) / grid.resolution).astype(np.intp)
+    rows = np.floor((ly - grid.origin.y) / grid.resolution).astype(np.intp)
+    inside = (cols >= 0) & (cols < grid.width) & (rows >= 0) & (rows < grid.height)
     out = np.full((onto.height, onto.width), OccupancyGrid.UNKNOWN, dtype=np.int8)
-    sub = grid.data[np.ix_(rows[ok_r], cols[ok_c])]
-    out[np.ix_(np.flatnonzero(ok_r), np.flatnonzero(ok_c))] = sub
+    out[inside] = grid.data[rows[inside], cols[inside]]
     return out
 
 
 def map_agreement(
-    estimate: OccupancyGrid, truth: OccupancyGrid, tolerance: int = 1
+    estimate: OccupancyGrid,
+    truth: OccupancyGrid,
+    tolerance: int = 1,
+    estimate_to_truth: Pose2D | None = None,
 ) -> MapAgreement:
-    """Compare a SLAM map with the truth world (both in the same frame); see :class:`MapAgreement`.
+    """Compare a SLAM map with the truth world; see :class:`MapAgreement`.
 
-    A cell of ``estimate`` is occupied at >= 65 % and known free at <= 25 % (map_server's
-    thresholds); every truth cell that is not free is wall.
+    ``estimate_to_truth`` is the pose of the map's frame in the truth's (e.g. from
+    :func:`align_se2` on the trajectories); by default the frames coincide. A cell of
+    ``estimate`` is occupied at >= 65 % and known free at <= 25 % (map_server's thresholds);
+    every truth cell that is not free is wall.
     """
-    est = _resample(estimate, truth)
+    frame = estimate_to_truth if estimate_to_truth is not None else Pose2D(0.0, 0.0, 0.0)
+    est = _resample(estimate, truth, frame)
     wall = truth.data != OccupancyGrid.FREE
     occupied = est >= OCCUPIED_PERCENT
     known_free = (est >= 0) & (est <= FREE_PERCENT)

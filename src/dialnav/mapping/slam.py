@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import numpy.typing as npt
 
 from dialnav.errors import RobotError
 from dialnav.mapping.config import SlamConfig
@@ -69,6 +70,7 @@ class Slam:
         self._scans = 0
         self._occupied = 0  # cells hit at least once (a cheap "is there a map yet" count)
         self._stamp = 0.0
+        self._inserted: tuple[Pose2D, float] | None = None  # pose and time of the last insert
         self.last_match: Match | None = None  # the latest accepted match (None: odometry used)
 
     @property
@@ -93,17 +95,20 @@ class Slam:
         else:
             predicted = self._pose.compose(self._last_odom.inverse().compose(odom))
             pose = self._correct(points, predicted)
-        self._insert(pose, points, open_angles)
+        if self._due(pose, scan.stamp):
+            self._insert(pose, points, open_angles)
+            self._inserted = (pose, scan.stamp)
         self._pose, self._last_odom, self._stamp = pose, odom, scan.stamp
         return pose
 
     def match(self, scan: LaserScan, guess: Pose2D, window: Window | None = None) -> Match:
-        """Match ``scan`` against the current map around ``guess`` (nothing is inserted)."""
-        points, _ = scan_points(scan)
-        store = self._store
-        return self.matcher.match(
-            store.field, store.resolution, store.origin_xy, points, guess, window=window
-        )
+        """Match ``scan`` against the current map around ``guess`` (nothing is inserted).
+
+        The scan alone decides (no pull towards ``guess``) within ``window`` (default: the
+        configured search window). A scan with too few returns on mapped cells scores 0.
+        """
+        found = self._match(scan_points(scan)[0], guess, window, 0.0, 0.0)
+        return found if found is not None else Match(guess, 0.0)
 
     def map(self) -> OccupancyGrid:
         """The map so far (-1 unknown, 0..100 occupancy percent), a fresh copy."""
@@ -113,16 +118,69 @@ class Slam:
         self.last_match = None
         if not self.config.scan_matching or self._occupied < self.config.min_map_cells:
             return predicted
-        if points.shape[0] < 10:
-            return predicted
-        store = self._store
-        found = self.matcher.match(
-            store.field, store.resolution, store.origin_xy, points, predicted
-        )
-        if found.score < self.config.min_score:
+        cfg = self.config
+        found = self._match(points, predicted, None, cfg.odometry_weight, cfg.odometry_yaw_weight)
+        if found is None or found.score < self.config.min_score:
             return predicted
         self.last_match = found
         return found.pose
+
+    def _match(
+        self,
+        points: FloatArray,
+        guess: Pose2D,
+        window: Window | None,
+        prior: float,
+        prior_yaw: float,
+    ) -> Match | None:
+        near = np.einsum("ij,ij->i", points, points) <= self.config.match_range**2
+        points = points[near]
+        points = points[self._known(points, guess)]
+        if points.shape[0] < 10:
+            return None
+        stride = math.ceil(points.shape[0] / self.config.match_points)
+        store = self._store
+        return self.matcher.match(
+            store.field,
+            store.resolution,
+            store.origin_xy,
+            points[::stride],
+            guess,
+            window=window,
+            prior_weight=prior,
+            prior_weight_yaw=prior_yaw,
+        )
+
+    def _known(self, points: FloatArray, pose: Pose2D) -> npt.NDArray[np.bool_]:
+        """Which points land, seen from ``pose``, on cells the map has observed.
+
+        Returns beyond the map's frontier (a wall first seen at the edge of the LiDAR's reach)
+        are left out of matching: against the field they would pull the pose back towards
+        what is mapped, a bias that builds up along every hallway the robot explores.
+        """
+        store = self._store
+        ox, oy = store.origin_xy
+        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+        inv = 1.0 / store.resolution
+        cols = np.floor((pose.x + c * points[:, 0] - s * points[:, 1] - ox) * inv).astype(np.intp)
+        rows = np.floor((pose.y + s * points[:, 0] + c * points[:, 1] - oy) * inv).astype(np.intp)
+        h, w = store.grid.shape
+        inside = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
+        known = np.zeros(points.shape[0], dtype=np.bool_)
+        known[inside] = store.grid[rows[inside], cols[inside]] != OccupancyGrid.UNKNOWN
+        return known
+
+    def _due(self, pose: Pose2D, stamp: float) -> bool:
+        """The motion filter: whether this scan should be written into the map."""
+        if self._inserted is None:
+            return True
+        last, when = self._inserted
+        cfg = self.config
+        return (
+            pose.distance_to(last) >= cfg.insert_distance
+            or abs(math.remainder(pose.yaw - last.yaw, math.tau)) >= cfg.insert_angle
+            or stamp - when >= cfg.insert_interval
+        )
 
     def _insert(self, pose: Pose2D, points: FloatArray, open_angles: FloatArray) -> None:
         cfg = self.config
