@@ -70,10 +70,7 @@ def build_corpus(
         shards += write_shards(out, real, prefix=TTS_ASR_SHARD, shard_size=0)
         samples.extend(real)
     stats = corpus_stats(samples)
-    stats["generation"] = {
-        "remade_for_repeated_wording": log.remade,
-        "kept_repeats": log.kept_repeats,
-    }
+    stats["generation"] = {"remade": log.remade, "kept": log.kept_repeats}
     write_atomic(out / "stats.json", (json.dumps(stats, indent=2) + "\n").encode())
     write_atomic(out / "stats.md", stats_markdown(stats).encode())
     manifest = {

@@ -115,6 +115,16 @@ def stats_markdown(stats: dict[str, Any], title: str = "Dialogue corpus") -> str
             ),
         ],
     )
+    if "generation" in stats:
+        gen = stats["generation"]
+        lines += ["## Generation", ""]
+        lines += _table(
+            ("what", "count"),
+            [
+                ("transcripts remade because another fold had the same wording", gen["remade"]),
+                ("repeats kept after the retries (same fold, or out of retries)", gen["kept"]),
+            ],
+        )
     lines += ["## Speakers", ""]
     lines += _table(("speaker", "samples"), list(stats["speakers"].items()))
     return "\n".join(lines)

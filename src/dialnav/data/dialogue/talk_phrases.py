@@ -161,6 +161,11 @@ TALK: Final[dict[str, Pool]] = {
             "you'll pass {lm} on the {side} side",
             "somewhere around {lm}",
             "by room {room}",
+            "you'll go through a set of double doors",
+            "there's a glass door you go through",
+            "it's carpeted there",
+            "the lights are kind of dim there",
+            "you'll hear the printers",
         ),
     ),
     "hedge": Pool(
