@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from dialnav.data.dialogue.sample import Sample
-from dialnav.data.dialogue.stats import corpus_stats, stats_markdown
+from dialnav.data.dialogue.speakers import make_speakers
+from dialnav.data.dialogue.stats import corpus_stats, speaker_stats, stats_markdown
 from dialnav.plan import Plan
 
 
@@ -42,3 +43,11 @@ def test_counts_and_diversity() -> None:
     md = stats_markdown(st)
     assert "| need-last | 2 | 2 | 40.0% |" in md
     assert "| distinct transcripts / samples | 0.8000 |" in md
+
+
+def test_speaker_styles_differ_more_across_folds() -> None:
+    sp = speaker_stats(make_speakers())
+    assert sp["speakers"] == sp["distinct_inventories"] == 50
+    assert len(sp["archetypes"]) == 8
+    assert sp["mean_overlap_other_fold"] < sp["mean_overlap_same_fold"] < 1.0
+    assert sp["max_overlap"] < 0.8

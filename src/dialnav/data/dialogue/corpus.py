@@ -15,7 +15,7 @@ from dialnav.data.dialogue.noise import AsrChannel
 from dialnav.data.dialogue.sample import Sample
 from dialnav.data.dialogue.shards import MANIFEST, prepare_dir, write_atomic, write_shards
 from dialnav.data.dialogue.speakers import make_speakers
-from dialnav.data.dialogue.stats import corpus_stats, stats_markdown
+from dialnav.data.dialogue.stats import corpus_stats, speaker_stats, stats_markdown
 from dialnav.errors import DataError
 
 __all__ = ["SHARD_SIZE", "TTS_ASR_SHARD", "build_corpus", "tts_asr_samples"]
@@ -71,6 +71,7 @@ def build_corpus(
         samples.extend(real)
     stats = corpus_stats(samples)
     stats["generation"] = {"remade": log.remade, "kept": log.kept_repeats}
+    stats["speaker_styles"] = speaker_stats(speakers)
     write_atomic(out / "stats.json", (json.dumps(stats, indent=2) + "\n").encode())
     write_atomic(out / "stats.md", stats_markdown(stats).encode())
     manifest = {

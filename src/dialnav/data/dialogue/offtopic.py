@@ -19,12 +19,15 @@ _SUBJECTS: Final = (
     "the new student", "a stranger", "the band", "the farmer", "my roommate", "the doctor",
     "the bus driver", "a squirrel", "the artist", "the committee", "her uncle", "the baker",
     "everyone at the party", "the kids", "a parrot", "the librarian", "my boss", "the author",
+    "the plumber", "a young gardener", "my cousin", "the astronaut", "the mail carrier",
+    "a nervous actor", "the coach", "my neighbor", "a tired nurse", "the zookeeper",
 )  # fmt: skip
 _VERBS: Final = (
     "painted", "forgot", "bought", "cooked", "found", "wanted", "broke", "borrowed", "sold",
     "cleaned", "fixed", "hid", "counted", "wrote about", "dreamed about", "laughed at",
     "carried", "lost", "ordered", "dropped", "washed", "planted", "ate", "sang about",
     "complained about", "photographed", "returned", "invented", "measured", "ignored",
+    "polished", "wrapped", "juggled", "knitted", "repaired", "sketched", "delivered", "tasted",
 )  # fmt: skip
 _OBJECTS: Final = (
     "a purple umbrella", "the birthday cake", "three bananas", "an old guitar", "the fence",
@@ -32,12 +35,15 @@ _OBJECTS: Final = (
     "the morning paper", "a jar of pickles", "the red kite", "a broken clock", "the winter coat",
     "a stack of letters", "the kitchen sink", "a basket of apples", "the soccer ball", "a hat",
     "the last cookie", "a blue notebook", "the piano", "some sunflowers", "a paper airplane",
+    "a bowl of soup", "the silver teapot", "an enormous pumpkin", "the muddy boots", "a violin",
+    "the spare tire", "a bag of marbles", "the lemon pie", "a wooden spoon", "the chess set",
 )  # fmt: skip
 _WHEN: Final = (
     "before the storm", "on Tuesday", "after lunch", "during the game", "last summer",
     "in the rain", "at midnight", "every morning", "without asking", "for no reason",
     "at the beach", "on the weekend", "after school", "in the kitchen", "at the market",
     "yesterday", "with great care", "by accident", "twice", "in a hurry",
+    "during the parade", "on a sunny afternoon", "under the bridge", "before breakfast",
 )  # fmt: skip
 _WHERE: Final = (
     " where {dest} is",

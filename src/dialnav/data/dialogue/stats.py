@@ -13,9 +13,10 @@ from typing import Any
 
 from dialnav.data.dialogue.noise import normalize
 from dialnav.data.dialogue.sample import Sample
+from dialnav.data.dialogue.speakers import Speaker
 from dialnav.plan import Category
 
-__all__ = ["corpus_stats", "stats_markdown"]
+__all__ = ["corpus_stats", "speaker_stats", "stats_markdown"]
 
 _CATEGORIES = [str(c) for c in Category]
 
@@ -64,6 +65,32 @@ def corpus_stats(samples: Sequence[Sample]) -> dict[str, Any]:
         "distinct_trigrams": len(trigrams),
         "cross_fold_wording_share": leak,
         "cross_fold_wording_max": max(leak.values(), default=0.0),
+    }
+
+
+def speaker_stats(speakers: Sequence[Speaker]) -> dict[str, Any]:
+    """How different the speakers' phrase inventories are (Jaccard overlap of their variants)."""
+    inventories = [
+        {(slot, v) for slot, s in spk.slots.items() for v in s.variants} for spk in speakers
+    ]
+    same_fold: list[float] = []
+    other_fold: list[float] = []
+    for i, a in enumerate(inventories):
+        for j in range(i + 1, len(inventories)):
+            b = inventories[j]
+            overlap = len(a & b) / len(a | b)
+            (same_fold if speakers[i].fold == speakers[j].fold else other_fold).append(overlap)
+
+    def mean(xs: list[float]) -> float:
+        return sum(xs) / len(xs) if xs else 0.0
+
+    return {
+        "speakers": len(speakers),
+        "distinct_inventories": len({frozenset(x) for x in inventories}),
+        "archetypes": dict(sorted(Counter(s.archetype for s in speakers).items())),
+        "mean_overlap_same_fold": mean(same_fold),
+        "mean_overlap_other_fold": mean(other_fold),
+        "max_overlap": max(same_fold + other_fold, default=0.0),
     }
 
 
@@ -123,6 +150,25 @@ def stats_markdown(stats: dict[str, Any], title: str = "Dialogue corpus") -> str
             [
                 ("transcripts remade because another fold had the same wording", gen["remade"]),
                 ("repeats kept after the retries (same fold, or out of retries)", gen["kept"]),
+            ],
+        )
+    if "speaker_styles" in stats:
+        sp = stats["speaker_styles"]
+        lines += ["## Speaker styles", ""]
+        lines += _table(
+            ("measure", "value"),
+            [
+                (
+                    "speakers / distinct phrase inventories",
+                    f"{sp['speakers']} / {sp['distinct_inventories']}",
+                ),
+                ("archetypes", ", ".join(f"{k} {v}" for k, v in sp["archetypes"].items())),
+                (
+                    "mean inventory overlap, same fold (Jaccard)",
+                    f"{sp['mean_overlap_same_fold']:.3f}",
+                ),
+                ("mean inventory overlap, other folds", f"{sp['mean_overlap_other_fold']:.3f}"),
+                ("largest overlap of two speakers", f"{sp['max_overlap']:.3f}"),
             ],
         )
     lines += ["## Speakers", ""]
