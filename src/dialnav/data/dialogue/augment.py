@@ -80,6 +80,8 @@ def generated(talk: Talk) -> Turn:
         return EMPTY_IN, empty_utterance(talk)[0], EMPTY_IN, "generated"
     if len(legs) > 1 and rng.random() < 0.55:
         legs[0] = UNKNOWN_LEG
+    elif legs[0].steps and legs[0].steps[0] != ("turn-around",) and rng.random() < 0.04:
+        legs[0] = replace(legs[0], start=UNKNOWN)  # the speaker can't tell which way to set off
     if rng.random() < spk.partial:
         if len(legs) > 1 and rng.random() < 0.4:
             legs[-1] = UNKNOWN_LEG
