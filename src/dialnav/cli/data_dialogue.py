@@ -12,7 +12,8 @@ from dialnav.cli.registry import Runner, command
 from dialnav.data.dialogue.corpus import build_corpus
 from dialnav.data.dialogue.generate import CorpusConfig
 from dialnav.data.dialogue.sample import Sample
-from dialnav.data.dialogue.speakers import SPEAKER_NAMES
+from dialnav.data.dialogue.shards import prepare_dir
+from dialnav.data.dialogue.speakers import SPEAKER_NAMES, make_speakers
 from dialnav.errors import ConfigError
 
 DESCRIPTION = f"""\
@@ -49,6 +50,8 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
             speakers=tuple(args.speakers) if args.speakers else None,
             noise=not args.no_noise,
         )
+        make_speakers(list(config.speakers) if config.speakers else None)  # fail before the bar
+        prepare_dir(args.out, force=args.force)
         console = Console(stderr=True)
         columns = (
             TextColumn("[bold]dialogue corpus"),

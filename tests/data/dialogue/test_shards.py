@@ -142,3 +142,15 @@ def test_force_replaces_the_old_corpus_and_keeps_other_files(corpus_dir: Path) -
     assert (corpus_dir / "notes.txt").read_text() == "mine"
     assert not (corpus_dir / "dialogue-v1-00042.jsonl").exists()
     assert len([s for s in load_corpus(corpus_dir) if s.source != "tts-asr"]) == 50
+
+
+def test_unwritable_folder_is_a_data_error(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    # root may write anywhere, so a refused write is simulated where the shard file is made
+    def refuse(*args: object, **kwargs: object) -> tuple[int, str]:
+        raise PermissionError(13, "Permission denied")
+
+    monkeypatch.setattr("dialnav.data.dialogue.shards.tempfile.mkstemp", refuse)
+    with pytest.raises(DataError, match=r"cannot write in .*Permission denied"):
+        build_corpus(CorpusConfig(samples=20, seed=1), tmp_path / "c")
+    with pytest.raises(DataError, match="manifest"):
+        load_corpus(tmp_path / "c")

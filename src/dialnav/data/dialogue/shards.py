@@ -63,7 +63,10 @@ def prepare_dir(out: Path, *, force: bool) -> None:
 
 def write_atomic(path: Path, data: bytes) -> None:
     """Write ``data`` to ``path`` through a temporary file and an atomic rename."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    except OSError as err:
+        raise DataError(f"cannot write in {path.parent}: {err.strerror}") from err
     try:
         os.fchmod(fd, 0o644)  # mkstemp makes 0600; a corpus is meant to be shared
         with os.fdopen(fd, "wb") as fh:
@@ -71,6 +74,9 @@ def write_atomic(path: Path, data: bytes) -> None:
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)
+    except OSError as err:
+        Path(tmp).unlink(missing_ok=True)
+        raise DataError(f"cannot write {path}: {err.strerror}") from err
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
