@@ -1,0 +1,155 @@
+"""``RuleParser``: the deterministic, weight-free baseline parser (SPEC §4, STYLE "baselines").
+
+normalise (:mod:`rules_normalize`) → scan phrases into cues (:mod:`rules_lexicon`) → read the cues
+into the reply's own plan (:mod:`rules_builder`) → fit that answer into the current plan: the reply
+fills the plan's first ``?`` (:func:`dialnav.plan.merge`), after two repairs a person's answer
+needs — "when you get off the elevator …" after a ride is already in the plan drops the ride it
+implies, and an answer about the start that restates known steps ("go straight and take the first
+right" to ``[?, int-R, right, goal-L]``) keeps those steps once.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from dialnav.dialogue.protocol import ParseResult, result_for, truncate
+from dialnav.dialogue.rules_builder import build_plan
+from dialnav.dialogue.rules_lexicon import scan
+from dialnav.dialogue.rules_normalize import normalize
+from dialnav.plan import (
+    CHANGE_FLOOR,
+    GOALS,
+    START_DIRECTIONS,
+    UNKNOWN,
+    Category,
+    Plan,
+    category,
+    merge,
+)
+
+__all__ = ["RuleParser", "RuleParserConfig"]
+
+
+@dataclass(frozen=True, slots=True)
+class RuleParserConfig:
+    """Settings of the rule parser."""
+
+    max_tokens: int = 200  # transcript tokens read (SPEC §4); the rest is dropped with a warning
+    destination: str = "the destination"  # named in the follow-up question
+
+
+class RuleParser:
+    """Keyword-and-pattern grammar for route directions; homophone-tolerant, no weights.
+
+    ``RuleParser().parse(Plan.unknown(), "go straight and turn left at the end")`` →
+    ``[forward, end, left, ?]``, category need-last, "What do I do after turning left at the end
+    of the hallway?". About a millisecond per turn (``python -m benchmarks parser``).
+    """
+
+    name = "rule"
+
+    def __init__(self, config: RuleParserConfig | None = None) -> None:
+        self.config = config or RuleParserConfig()
+
+    def read(self, text: str) -> Plan:
+        """The plan ``text`` describes on its own (as a first turn, from ``[?]``)."""
+        return build_plan(scan(normalize(truncate(text, self.config.max_tokens))))
+
+    def parse(self, plan_in: Plan, text: str) -> ParseResult:
+        """The plan after ``text`` is said in reply to ``plan_in``'s follow-up question."""
+        words = normalize(truncate(text if isinstance(text, str) else "", self.config.max_tokens))
+        plan = fit(plan_in, build_plan(scan(words)), words)
+        return result_for(plan, self.config.destination)
+
+
+def fit(current: Plan, answer: Plan, words: str = "") -> Plan:
+    """``answer`` (a reply's own plan, from normalised ``words``) fitted into ``current``.
+
+    A correction ("sorry, at the end go left, not right") changes the step it names; any other
+    answer fills the first ``?``.
+    """
+    if current.tokens == (UNKNOWN,) or answer.tokens == (UNKNOWN,):
+        return merge(current, answer)
+    corrected = correct(current, answer, words)
+    if corrected is not None:
+        return corrected
+    if current.is_complete:
+        return current
+    answer = _after_ride(current, answer)
+    if category(current) is Category.NEED_FIRST:
+        answer = _without_restated_steps(current, answer)
+    return merge(current, answer)
+
+
+def _after_ride(current: Plan, answer: Plan) -> Plan:
+    """Drop an answer's leading ``[?, change-floor]`` when the hole is already past a ride."""
+    hole = current.first_unknown()
+    tokens = answer.tokens
+    rode = hole is not None and hole > 0 and current.tokens[hole - 1] == CHANGE_FLOOR
+    if rode and tokens[:2] == (UNKNOWN, CHANGE_FLOOR):
+        return Plan(tokens[2:])
+    return answer
+
+
+def _without_restated_steps(current: Plan, answer: Plan) -> Plan:
+    """For an unknown start: an answer that restates the whole known route keeps only its start.
+
+    ``[?, int-R, right, goal-L]`` + "go straight, take the first right and it's on the left"
+    (``[forward, int-R, right, goal-L]``) → ``[forward, ?]``, so merging does not list
+    ``int-R, right`` twice. An answer that only *begins* like the known steps ("head right and take
+    the next left") may add a step, so it is merged as it is (:func:`dialnav.plan.merge`).
+    """
+    first = current.segments[0]
+    if first.is_unknown or len(answer.segments) > 1 or len(current.segments) > 1:
+        return answer
+    rest = current.tokens[1:]  # the known steps and the goal
+    if len(answer.tokens) > len(rest) and answer.tokens[-len(rest) :] == rest:
+        head = answer.tokens[: -len(rest)]
+        return Plan((*head, UNKNOWN)) if head != (UNKNOWN,) else Plan.unknown()
+    return answer
+    known = answer.tokens[:-1]  # start and steps; the tail is the current plan's business
+    after = current.tokens[1 : len(first.tokens) - 1]  # the current plan's known steps
+    for k in range(min(len(known) - 1, len(after)), 0, -1):
+        if known[-k:] == after[:k] and known[-k] in {
+            "int-L",
+            "int-R",
+            "end",
+            "elbow",
+            "turn-around",
+        }:
+            head = known[:-k]
+            return Plan((*head, UNKNOWN)) if head != (UNKNOWN,) else Plan.unknown()
+    return answer
+
+
+_CORRECTION = re.compile(
+    r"\b(?:fix|mistake|wrong|correction|correct|meant|forgot|actually|sorry|oops|instead"
+    r"|make that|my bad)\b"
+)
+_FIRST = re.compile(r"\b(?:o1|start|starting|begin|beginning|wrong way|facing)\b")
+
+
+def correct(current: Plan, answer: Plan, words: str) -> Plan | None:
+    """``current`` with the step a correction names replaced, or ``None`` if ``words`` is none.
+
+    Three corrections are understood: the start ("turn around first", "you start by going
+    left"), the direction at the end of a hallway ("at the end it's a right") and the goal's side
+    ("the room is on the left, not the right"). Each needs a correction word and a ``current``
+    plan that already has the part being corrected.
+    """
+    if not _CORRECTION.search(words):
+        return None
+    tokens, new = list(current.tokens), answer.tokens
+    start_only = len(new) == 2 and new[1] == UNKNOWN and new[0] in START_DIRECTIONS
+    if start_only and _FIRST.search(words) and tokens[0] not in {UNKNOWN, new[0]}:
+        return Plan((new[0], *tokens[1:]))
+    if len(new) == 4 and new[0] == UNKNOWN and new[1] == "end" and new[3] == UNKNOWN:
+        ends = [i for i, t in enumerate(tokens[:-1]) if t == "end" and tokens[i + 1] != new[2]]
+        if ends:
+            tokens[ends[-1] + 1] = new[2]
+            return Plan(tuple(tokens))
+    goal_only = len(new) == 2 and new[0] == UNKNOWN and new[1] in GOALS
+    if goal_only and tokens[-1] in GOALS and tokens[-1] != new[1]:
+        return Plan((*tokens[:-1], new[1]))
+    return None
