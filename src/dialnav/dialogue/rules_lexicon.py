@@ -95,7 +95,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
         r"|beats me|who knows|no (?:\w+ )?idea|not the (?:right|best) person"
         r"|somewhere(?: over)?(?: there| around| here)?|(?:thats|that is) (?:as far as|all)"
-        r" i (?:know|remember)|as far as i know",
+        r" i (?:know|remember)",
     ),
     (
         "pn",
@@ -111,7 +111,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pass",
         r"(?:dont|do not) (?:turn|take it|take that)|ignore (?:it|that|this|them)"
         r"|(?:stay|keep|go|continue|head|keep going|keep walking) straight|go with it"
-        r"|(?:walk|go|drive) (?:past|by) it|pass it|keep going",
+        r"|(?:walk|go|drive) (?:past|by) it|pass it|keep going|keep(?= \||$)",
     ),
     (
         "ng",
@@ -270,11 +270,11 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "end",
         rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|come to|hit|toward|towards"
         rf"|all the way to"
-        rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?end"
+        rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?ends?"
         rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t"
         rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
         rf"|(?:where |until |till )?(?:it|the {_HALL})"
-        rf" (?:dead )?(?:ends|stops|splits)"
+        rf" (?:dead )?(?:ends|stops|splits)|where (?:dead )?(?:ends|stops)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
         rf"|cant go any|cant|can not go any|all the way)"
         rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
@@ -294,6 +294,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
         rf"|where (?:the )?(?:halls|hallways|corridors|passages|walkways|aisles|paths)"
         rf" (?:meet|cross|intersect|join)"
+        rf"|(?:at |to )?(?:the |a |an |your )?(?:(?:o(?P<pi_n3>\d+)|next) )?"
+        rf"(?P<pi_side8>left|right) opening"
         rf"|(?:where|when|once) (?:a |the |another )?{_BRANCH}s? (?:goes off|opens(?: up)?"
         rf"|branches off|comes in|appears|splits off|leads off|heads off)(?: {_ON_SIDE}| off)? ?"
         rf"(?P<pi_side7>left|right)",
@@ -371,13 +373,15 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gb",
         CueKind.GOAL,
         "",
-        rf"{_DOOR}(?: \w+){{0,3}}? {_ON_SIDE}(?P<gb_side>left|right)(?: side)?",
+        rf"{_DOOR}(?: \w+){{0,3}}? {_ON_SIDE}(?P<gb_side>left|right)(?: side)?"
+        rf"|{_DOOR} (?:the|your) (?P<gb_side2>left|right)\b",
     ),
     (
         "gd",
         CueKind.GOAL,
         "weak",
-        r"on (?:your |the )?(?:far |very )?(?P<gd_side>left|right)(?! wall| side of)(?: side)?",
+        r"on (?:your |the )?(?:far |very )?(?P<gd_side>left|right)(?! wall| side of)(?: side)?"
+        r"|(?:your|the) (?P<gd_side2>left|right) side(?! of)",
     ),
     (
         "gf",
@@ -410,7 +414,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:through|into|go in|step in|walk in|head in|enter|entering)"
         rf"(?: the| a| an| that| this| those)?(?: \w+){{0,2}}"
         rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
-        rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
+        rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to)"
         rf" (?:the|a|an|that|this) (?!left|right|elevator)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
         rf"|(?:until|till) you (?:reach|get to|see|hit|find|come to|arrive)",
     ),

@@ -130,7 +130,8 @@ _JOINER = re.compile(
 _HEDGE = re.compile(
     r"\b(?:if i (?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
     r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
-    r"|o1 of all|to start with|to begin with|for starters)\b"
+    r"|o1 of all|to start with|to begin with|for starters"
+    r"|(?<!thats )(?<!that is )as far as i know)\b"
 )
 _ORDINAL_FIX = re.compile(
     r"\bo\d+(?: \|)*(?: (?:no|sorry|wait|i mean|actually|rather|oops))+(?: \|)* (?:the )?(?=o\d+\b)"
@@ -264,6 +265,8 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
 def _right(prev: str, nxt: str, after: str) -> list[str]:
     if (prev == "" and nxt in _DISCOURSE_NEXT) or (prev == BOUNDARY and nxt in _DISCOURSE_VERB):
         return []  # "right, take a left": a discourse marker
+    if prev == "" and nxt == "at":
+        return []  # "right, at the corner go right"
     if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
         return ["right"]  # ("scratch that, right after that": a direction)
     if nxt == "next" and after != "to":
