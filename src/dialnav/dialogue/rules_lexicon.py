@@ -215,6 +215,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?P<ps_side>left|right) )?"
         rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
         rf"(?: (?:on |to )?(?:your |the )?(?P<ps_side2>left|right)(?: side)?)?"
+        rf"|(?:go |walk )?past the {_ON_SIDE}(?P<ps_side4>left|right)"
         rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{_BRANCH}s?) (?:go by|pass)"
         rf"(?: {_ON_SIDE}(?P<ps_side3>left|right))?",
     ),
@@ -223,7 +224,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.MOVE,
         "",
         r"(?:pass|past|passing|go by|walk by|going by) (?:the |a |an |some )?(?:\w+ ){0,3}?"
-        r"(?:on|to) (?:your|the) (?:left|right)(?: side)?",
+        rf"{_ON_SIDE}(?:left|right)(?: side)?",
     ),
     (
         "eh",
@@ -233,7 +234,9 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
         rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
         rf"(?: to)?(?: the| your)? (?P<eh_side>left|right)"
-        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go)",
+        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go| stay)"
+        rf"|(?:the )?{_HALL} (?P<eh_side2>left|right)"
+        rf"(?= (?:youll |you will |just )?(?:stay|follow))",
     ),
     (
         "ei",
@@ -271,12 +274,12 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|come to|hit|toward|towards"
         rf"|all the way to"
         rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?ends?"
-        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t"
+        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t|(?<=at )t"
         rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
         rf"|(?:where |until |till )?(?:it|the {_HALL})"
         rf" (?:dead )?(?:ends|stops|splits)|where (?:dead )?(?:ends|stops)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
-        rf"|cant go any|cant|can not go any|all the way)"
+        rf"|cant go any|cant|can not go any|all the way|all the (?:\w+ )?(?=down))"
         rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
         rf"| any further| any farther| straight anymore| go straight anymore)?",
     ),
@@ -355,7 +358,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.GOAL,
         "",
         r"(?:its|it is|itll be|it will be) (?:on )?(?:your|you|the) (?P<gy_side>left|right)"
-        r"(?! turn| hall| hallway)",
+        r"(?! turn| hall| hallway)|look (?:to |at )?(?:your|the) (?P<gy_side2>left|right)",
     ),
     (
         "gc",
