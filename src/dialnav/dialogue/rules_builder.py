@@ -170,7 +170,7 @@ class _Reader:
                 seg.begin("forward")
                 seg.see_goal("F", strong=False)
         elif kind is CueKind.RIDE or (kind is CueKind.OFF_ELEVATOR and cue.flag == "strong"):
-            if self.just_rode and not seg.steps and seg.goal is None:
+            if self.just_rode and not seg.steps and not seg.goal_strong:
                 self.seg = _Segment()  # "ride up, you'll go by …, off the elevator": one ride
             else:
                 self._ride()

@@ -142,6 +142,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?:go|walk|head|come|run|climb|take it|ride it|take them|take that|it) )?(?:up|down)"
         rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
         rf"|(?:(?:go|head|walk|come|run) )?(?:up|down)stairs"
+        rf"(?: to (?:the )?(?:o\d+|n\d+)(?: floor| level)?)?"
+        rf"|get (?:to )?(?:the )?(?:floor |level )?(?:o\d+|n\d+)(?! {_DOOR}| {_HALL})"
         rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down)"
         rf" (?:to )?(?:the )?"
         rf"(?:floor |level )?(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
@@ -159,7 +161,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "strong",
         rf"(?:(?:once|when|after|as soon as) you )?(?:get|getting|step|stepping|come|coming)"
         rf" off(?: (?:of )?(?:the )?{_ELEVATOR})?(?: (?:on|at) (?:n\d+|o\d+|the \w+ floor))?"
-        rf"|(?:once|when) you (?:are|get) (?:up|down) there"
+        rf"|(?:once|when) you (?:are|get) (?:up|down) there|when the doors open"
+        rf"|(?:come|coming|step|stepping|get|getting) out (?:of )?(?:the )?{_ELEVATOR}"
         rf"|(?:get|step|come) out of (?:the )?{_ELEVATOR}|(?:exit|leave|leaving|exiting)"
         rf" (?:the )?{_ELEVATOR}|out of the {_ELEVATOR}|off (?:of )?(?:the )?{_ELEVATOR}",
     ),
@@ -317,7 +320,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.TURN,
         "verb",
         rf"{_TURN_VERB}(?: a| an| the| your| to the| to your| on the| off to the| over to the"
-        rf"| back to the| back to your| back| to)?(?: o(?P<tv_n>\d+)| next| another)?"
+        rf"| back to the| back to your| back| to| on your)?(?: o(?P<tv_n>\d+)| next| another)?"
         rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?! u turn)"
         rf"(?: turn| hand turn)?"
         rf"(?: n90 degrees?)?",
