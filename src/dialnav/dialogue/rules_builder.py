@@ -308,8 +308,9 @@ class _Reader:
         return None
 
     def _before_back(self, i: int) -> bool:
+        """Whether a bare "turn" is followed by turning around or driving on ("turn, go on")."""
         following = [c for c in self.cues[i + 1 : i + 3] if c.kind is not CueKind.BOUNDARY]
-        return bool(following) and following[0].kind is CueKind.BACK
+        return bool(following) and following[0].kind in {CueKind.BACK, CueKind.MOVE}
 
     def _next_turn_side(self, i: int, *, adjacent: bool = False) -> str | None:
         """Side of the next turn after cue ``i`` (only the very next cue when ``adjacent``)."""

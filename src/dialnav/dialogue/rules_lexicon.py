@@ -67,6 +67,8 @@ _COPULA = (
     r"|youll (?:see|find) it|you will (?:see|find) it|youll see|you will see|should be|will be"
     r"|would be|is|are|thats|which is)"
 )
+# Verbs that start a new instruction: a goal phrase ("it's … on your left") never spans one.
+_ACTION = r"(?:go|turn|take|walk|head|keep|ignore|skip|make|hang|follow)"
 _MOVE_VERB = (
     r"(?:go|goes|going|walk|walking|head|heading|drive|driving|move|moving|continue|continuing"
     r"|proceed|travel|navigate|roll|pull|come(?! from)|follow|(?<!the )(?<!emergency )exit|leave"
@@ -268,7 +270,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pc",
         CueKind.PLACE,
         "elbow",
-        r"(?:at |to |reach |until )?(?:the |a |your )?(?:o\d+ |next )?(?:corner|bend|curve)",
+        r"(?:at |to |reach |until )?(?:the |a |your )?(?:o\d+ |next )?(?:corner|bend|curve)s?",
     ),
     (
         "pe",
@@ -277,8 +279,9 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|come to|hit|toward|towards"
         rf"|all the way to"
         rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?ends?"
-        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t|(?<=at )t"
-        rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
+        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend"
+        rf"|(?:a |the |(?<=at ))t(?: junction| intersection)?|t (?:junction|intersection)"
+        rf"|(?:the |a )?fork)"
         rf"|(?:where |until |till )?(?:it|the {_HALL})"
         rf" (?:dead )?(?:ends|stops|splits)|where (?:dead )?(?:ends|stops)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
@@ -346,7 +349,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ga",
         CueKind.GOAL,
         "",
-        rf"{_COPULA}(?: \w+){{0,7}}? {_ON_SIDE}(?P<ga_side>left|right)(?: side)?",
+        rf"{_COPULA}(?: (?!{_ACTION}\b)\w+){{0,7}}? {_ON_SIDE}(?P<ga_side>left|right)(?: side)?",
     ),
     (
         "lt",

@@ -53,7 +53,7 @@ _WORD_MAP = {
     "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
     "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
     "gotta": "got to", "passed": "past", "weigh": "way", "taken": "take", "bright": "right",
-    "goal": "go", "churn": "turn",
+    "goal": "go", "churn": "turn", "wear": "where",
     "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your", "youre": "you are",
     "yourre": "you are", "lifts": "elevators",
 }  # fmt: skip
@@ -92,6 +92,7 @@ _INTENSIFIED = _wordset(
     "in there here away next beside behind outside inside across by past after before when as "
     "around at into through on off near ahead opposite up down over now from"
 )
+_CORRECTING = _wordset("mean meant no sorry actually rather")
 _ALRIGHT_BEFORE = _wordset("your the a to turn make take swing go head hang hook bear veer")
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
@@ -121,7 +122,7 @@ _SAID_MEANT = re.compile(
 )
 _SAID = re.compile(r"\bi said (?:it was |its )?(?:left|right)(?: by mistake)?\b")
 _TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to your) elevator\b")
-_WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)")
+_WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=down the )whole\b")
 # Phrases that only join steps: "after you do that", "once you're there", "next, …".
 _JOINER = re.compile(
     r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
@@ -149,7 +150,7 @@ _WRAPPER = re.compile(
     r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
     r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
-    r"|face|stroll|a|make|u)\b)"
+    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass)\b)"
 )
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
@@ -207,7 +208,12 @@ def _map_words(raw: list[str]) -> list[str]:
         prev = out[-1] if any(o != BOUNDARY for o in out[-3:]) else ""  # "" = the start
         out.extend(_map_one(w, prev, nxt, words[i + 2] if i + 2 < n else ""))
         i += 1
-    return _join_numbers(_lift_after_the(out))
+    return _join_numbers(_lift_after_the(_no_repeats(out)))
+
+
+def _no_repeats(words: list[str]) -> list[str]:
+    """Drop a word said twice in a row ("the the end"): speech recognisers keep stutters."""
+    return [w for i, w in enumerate(words) if i == 0 or w != words[i - 1] or w == BOUNDARY]
 
 
 def _lift_after_the(words: list[str]) -> list[str]:
@@ -268,6 +274,8 @@ def _right(prev: str, nxt: str, after: str) -> list[str]:
         return []  # "right, take a left": a discourse marker
     if prev == "" and nxt == "at":
         return []  # "right, at the corner go right"
+    if prev in _CORRECTING:
+        return ["right"]  # "on the left, I mean right there": the corrected direction
     if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
         return ["right"]  # ("scratch that, right after that": a direction)
     if nxt == "next" and after != "to":
