@@ -285,7 +285,7 @@ class _Reader:
         if what == "landmark":
             return  # "at the water cooler" with no turn there says nothing
         if what == "around":
-            same = to == "it" and seg.steps and seg.steps[-1][0] == "elbow"
+            same = to == "it" and cue.side is None and seg.steps and seg.steps[-1][0] == "elbow"
             if not (same and self._right_after_step(i)):
                 seg.begin(UNKNOWN)  # (not "the hall bends left, follow it around": the same)
                 seg.add("elbow", cue.side or "either")
@@ -336,8 +336,10 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
                 break
             if kind is CueKind.PLACE and j not in used:
                 following = cues[j + 1] if j + 1 < len(cues) else None
-                if not (following and following.kind is CueKind.TURN and following.side):
-                    found = j  # (in "turn left at the end turn right" the end is the right's)
+                later_turn = following and following.kind is CueKind.TURN and following.side
+                own_bend = cues[j].flag.startswith("around") and cues[j].side is not None
+                if not (later_turn or own_bend):
+                    found = j  # (not "… at the end turn right", "… follow the bend to the right")
                 break
         if found is None:
             for j in range(i - 1, -1, -1):

@@ -256,7 +256,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "around",
         rf"(?:turn |take |follow |following )?(?:around|round) (?:the |a |that )?"
         rf"(?:corner|bend|curve)"
-        rf"(?: (?:to|on) (?:the|your) (?P<pa_side>left|right))?"
+        rf"(?: (?:to |on )?(?:the|your) (?P<pa_side>left|right))?"
         rf"|follow(?:ing)? (?:the|that|this) (?:curve|bend)"
         rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side4>left|right))?"
         rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
@@ -285,7 +285,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:where |until |till )?(?:it|the {_HALL})"
         rf" (?:dead )?(?:ends|stops|splits)|where (?:dead )?(?:ends|stops)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
-        rf"|cant go any|cant|can not go any|all the way|all the (?:\w+ )?(?=down))"
+        rf"|cant go any|cant (?=any)|can not go any|all the way|all the (?:\w+ )?(?=down))"
         rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
         rf"| any further| any farther| straight anymore| go straight anymore)?",
     ),
@@ -396,7 +396,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gf",
         CueKind.GOAL,
         "F",
-        rf"{_COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
+        rf"(?!are\b){_COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
         r" (?:in front of you|in front"
         r"|ahead(?: of you)?|straight ahead|dead ahead|there|at the (?:very )?end(?: of \w+ \w+)?"
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"

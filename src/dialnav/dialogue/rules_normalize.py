@@ -122,6 +122,7 @@ _SAID_MEANT = re.compile(
 )
 _SAID = re.compile(r"\bi said (?:it was |its )?(?:left|right)(?: by mistake)?\b")
 _TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to your) elevator\b")
+_YOU_ARE_SIDE = re.compile(r"(?<=on )you are (?=(?:left|right)\b)")
 _WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=down the )whole\b")
 # Phrases that only join steps: "after you do that", "once you're there", "next, …".
 _JOINER = re.compile(
@@ -178,6 +179,7 @@ def normalize(text: str) -> str:
     s = _SAID.sub("fix", s)
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
     s = _WHOLE.sub("hall ", s)
+    s = _YOU_ARE_SIDE.sub("your ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub("", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
