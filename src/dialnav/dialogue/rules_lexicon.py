@@ -235,10 +235,10 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "eh",
         CueKind.ELBOW,
         "",
-        rf"(?:the )?(?:{_HALL}|it|that|this)(?: {_HALL})? (?:kind of |sort of |then )?"
+        rf"(?:the )?(?:{_HALL}|it|that|this)(?: {_HALL})? (?:kind of |sort of |then |up )?"
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
         rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
-        rf"(?: to)?(?: the| your)? (?P<eh_side>left|right)"
+        rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
         rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go| stay)"
         rf"|(?:the )?{_HALL} (?P<eh_side2>left|right)"
         rf"(?= (?:youll |you will |just )?(?:stay|follow))",
@@ -398,7 +398,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "F",
         rf"(?!are\b){_COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
         r" (?:in front of you|in front"
-        r"|ahead(?: of you)?|straight ahead|dead ahead|there|at the (?:very )?end(?: of \w+ \w+)?"
+        r"|ahead(?: of you)?|straight ahead|straight on|dead ahead|there"
+        r"|at the (?:very )?end(?: of \w+ \w+)?"
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
         r"|(?<!hallway )(?<!hall )(?<!corridor )in front of you|dead ahead|directly ahead"
         r"|straight in front"

@@ -92,12 +92,13 @@ _INTENSIFIED = _wordset(
     "in there here away next beside behind outside inside across by past after before when as "
     "around at into through on off near ahead opposite up down over now from"
 )
+_RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
 _CORRECTING = _wordset("mean meant no sorry actually rather")
 _ALRIGHT_BEFORE = _wordset("your the a to turn make take swing go head hang hook bear veer")
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
 )
-_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they"}
+_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they", "sorry"}
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way)"
@@ -264,6 +265,8 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["elevator" if elevator else "left"]
     if w == "right":
         return _right(prev, nxt, after)
+    if w == "ride" and prev in _DIRECTION_LEAD and nxt not in _RIDE_NEXT:
+        return ["right"]  # ASR "go ride from here"; "ride it up" stays
     if w == "laughed" and prev in _DIRECTION_LEAD:
         return ["left"]  # ASR "take a laughed"; "the teacher laughed" stays
     if w == "hand" and prev in {"left", "right"}:
