@@ -1,11 +1,13 @@
 """``RuleParser``: the deterministic, weight-free baseline parser (SPEC §4, STYLE "baselines").
 
-normalise (:mod:`rules_normalize`) → scan phrases into cues (:mod:`rules_lexicon`) → read the cues
-into the reply's own plan (:mod:`rules_builder`) → fit that answer into the current plan: the reply
-fills the plan's first ``?`` (:func:`dialnav.plan.merge`), after two repairs a person's answer
-needs — "when you get off the elevator …" after a ride is already in the plan drops the ride it
-implies, and an answer about the start that restates known steps ("go straight and take the first
-right" to ``[?, int-R, right, goal-L]``) keeps those steps once.
+normalise (:mod:`rules_normalize`) → scan phrases into cues (:mod:`rules_scan`, with the table of
+:mod:`rules_lexicon`) → read the cues into the reply's own plan (:mod:`rules_builder`) → fit that
+answer into the current plan. The answer fills the plan's first ``?`` (:func:`dialnav.plan.merge`)
+after two repairs a person's answer needs — "when you get off the elevator …" after a ride already
+in the plan drops the ride it implies, and an answer about the start that restates the whole known
+route ("go straight, take the first right and it's on the left" to ``[?, int-R, right, goal-L]``)
+keeps those steps once — unless it is a correction ("sorry, turn around first", "at the end it's
+a left", "it's on the left, not the right"), which changes the step it names.
 """
 
 from __future__ import annotations
@@ -15,8 +17,8 @@ from dataclasses import dataclass
 
 from dialnav.dialogue.protocol import ParseResult, result_for, truncate
 from dialnav.dialogue.rules_builder import build_plan
-from dialnav.dialogue.rules_lexicon import scan
 from dialnav.dialogue.rules_normalize import normalize
+from dialnav.dialogue.rules_scan import scan
 from dialnav.plan import (
     CHANGE_FLOOR,
     GOALS,

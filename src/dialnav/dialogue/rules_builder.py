@@ -1,6 +1,6 @@
 """From route cues to a plan: the rule parser's grammar (SPEC §2 and the labelling conventions).
 
-The cues of one utterance (:func:`rules_lexicon.scan`) are read in order into segments:
+The cues of one utterance (:func:`rules_scan.scan`) are read in order into segments:
 
 - the first movement sets a segment's start: "go straight" → ``forward``, "turn left" →
   ``left``, "turn around" → ``turn-around``; a turn *at* a place with no earlier movement leaves
@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from dialnav.dialogue.rules_lexicon import Cue, CueKind
+from dialnav.dialogue.rules_cues import Cue, CueKind
 from dialnav.errors import PlanError
 from dialnav.plan import CHANGE_FLOOR, UNKNOWN, Plan
 

@@ -1,57 +1,20 @@
-"""The rule parser's phrase table: normalised words → a sequence of route cues.
+"""The rule parser's phrase table: normalised words → route cues (see :mod:`rules_scan`).
 
 Each rule is a regular expression over the canonical words of :mod:`rules_normalize`; all rules are
 compiled into one alternation, tried left to right at each position, earlier rules first, so the
 table order is the priority ("turn around" before "turn", "to the left" before "to the …"). A rule
 names the :class:`CueKind` it yields and may capture ``side`` (left/right) and ``n`` (a count or
-ordinal) in groups named ``<rule>_side`` / ``<rule>_n``.
+ordinal) in groups named ``<rule>_side`` / ``<rule>_n`` (``<rule>_side2``, … when several).
 """
 
 from __future__ import annotations
 
-import enum
-import re
-from dataclasses import dataclass
 from typing import Final
 
-__all__ = ["Cue", "CueKind", "scan"]
+from dialnav.dialogue.rules_cues import CueKind
 
+__all__ = ["RULES"]
 
-class CueKind(enum.Enum):
-    """What a matched phrase says about the route."""
-
-    BOUNDARY = "boundary"  # clause break
-    UNSURE = "unsure"  # "I'm not sure", "I don't know"
-    NEGATION = "negation"  # "don't go into the library": the rest of the clause is ignored
-    IGNORE = "ignore"  # landmarks passed ("past the kitchen on the right")
-    RIDE = "ride"  # take the elevator / stairs: a floor change
-    ELEVATOR_AT = "elevator-at"  # "the elevator is …": the next goal is the elevator's side
-    OFF_ELEVATOR = "off-elevator"  # "when you get off": what follows is on the new floor
-    BACK = "back"  # turn around
-    ELBOW = "elbow"  # the hallway bends (side or either)
-    PLACE = "place"  # an intersection a turn can happen at: end, elbow, int (side, ordinal)
-    PASS = "pass"  # pass n branches (side)
-    TURN = "turn"  # take a direction (side or None, ordinal)
-    GOAL = "goal"  # where the destination is (side, or F)
-    MOVE = "move"  # drive on (go, walk, straight, down the hall)
-
-
-@dataclass(frozen=True, slots=True)
-class Cue:
-    """One matched phrase: its kind and details.
-
-    ``side`` is ``left``/``right``/``None`` (``F`` for a goal ahead); ``n`` a count or ordinal;
-    ``flag`` a rule-specific detail (e.g. ``to`` for a place one drives *to*, ``weak`` for a goal
-    inferred from "through the door", ``verb`` for a turn said with a verb).
-    """
-
-    kind: CueKind
-    side: str | None = None
-    n: int | None = None
-    flag: str = ""
-
-
-# "on your left", "to the far right": the side of a door, a goal or a branch.
 _ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the |that )?(?:far |very )?"
 _HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
 _BRANCH = (
@@ -83,7 +46,7 @@ _STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"
 _FLOORISH = r"(?:o\d+|n\d+|top|ground|basement|lobby|next|main|upper|lower|other)"
 
 # (rule name, cue kind, flag, pattern). Order is priority at a given position.
-_RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
+RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
     ("bd", CueKind.BOUNDARY, "", r"\|"),
     (
         "un",
@@ -436,80 +399,3 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|down there|down a bit|down it|until|till",
     ),
 )
-
-_MOTION = re.compile(r"\b(?:down|along|past|further|farther)\b")
-_DRIVE_TO = frozenset(
-    {"to", "toward", "towards", "all the way to", "all the way down to", "down to", "up to"}
-)
-_CORNER = re.compile(r"\b(?:corner|bend|curve)\b")
-_NEXT = re.compile(r"\b(?:next|another)\b")
-_ORDINAL = re.compile(r"\bo(\d+)\b")
-_IT = re.compile(r"(?:its|it|itll|youll see it|you will see it)\b")
-_HALL_WORD = re.compile(r"\b(?:hallway|hall|corridor|intersection)\b")
-# Whole words only; the guards sit outside the alternation so mid-word positions fail at once.
-_SCANNER = re.compile(
-    "(?<![a-z0-9])(?:"
-    + "|".join(rf"(?P<{name}>{pattern})" for name, _, _, pattern in _RULES)
-    + ")(?![a-z0-9])"
-)
-_BY_NAME = {name: (kind, flag) for name, kind, flag, _ in _RULES}
-_FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
-    name: {
-        field: tuple(
-            g
-            for g in _SCANNER.groupindex
-            if g.startswith(f"{name}_") and g[len(name) + 1 :].rstrip("0123456789") == field
-        )
-        for field in ("side", "n", "to", "noun")
-    }
-    for name, *_ in _RULES
-}
-
-
-def scan(words: str) -> list[Cue]:
-    """The cues of normalised ``words``, in order of appearance."""
-    cues: list[Cue] = []
-    for m in _SCANNER.finditer(words):
-        name = m.lastgroup
-        if name is None:  # pragma: no cover - every alternative is a named group
-            continue
-        cues.append(_cue(name, m))
-    return cues
-
-
-def _cue(name: str, m: re.Match[str]) -> Cue:
-    """The cue of one match; some details depend on the matched words rather than on groups."""
-    kind, flag = _BY_NAME[name]
-    fields = {
-        field: next((m.group(g) for g in names if m.group(g)), None)
-        for field, names in _FIELDS[name].items()
-    }
-    n = int(fields["n"]) if fields["n"] else None
-    side, text = fields["side"], m.group(name)
-    if kind is CueKind.PASS:
-        noun = fields["noun"] or ""
-        if side is None and noun.startswith(("left", "right")):
-            side = "left" if noun.startswith("left") else "right"
-        return Cue(kind, side, n or 1)
-    if kind is CueKind.PLACE:
-        to = fields["to"]
-        if flag == "around" and not _CORNER.search(text):
-            return Cue(kind, side, n, "around:it")  # "follow it around": maybe a bend just said
-        if flag == "landmark":
-            ordinal = _ORDINAL.search(text)
-            n = int(ordinal.group(1)) if ordinal else None
-        if flag == "elbow" and text.startswith(("to ", "reach ", "until ")):
-            to = "to"
-        if flag in {"int", "end", "elbow"} and to and to not in {"at", "into"}:
-            # "to the end" says to drive there; "when you get to the end" only says when
-            return Cue(kind, side, n, f"{flag}:{'to' if to in _DRIVE_TO else 'reach'}")
-        return Cue(kind, side, n, flag)
-    if kind is CueKind.GOAL:
-        if name == "ga" and _HALL_WORD.search(text) and not _IT.match(text):
-            return Cue(CueKind.PLACE, side, None, "int")  # "the hallway is on your right"
-        if flag != "weak" and _MOTION.search(text):
-            flag = "move"  # "it's down the hall on the left": drive on to it
-        return Cue(kind, side or "F", None, flag if flag in {"weak", "move"} else "")
-    if kind is CueKind.TURN and n is None and _NEXT.search(text):
-        n = 1  # "take the next left": the first branch from here, so drive on to it
-    return Cue(kind, side, n, flag)

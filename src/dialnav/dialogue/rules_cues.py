@@ -1,0 +1,45 @@
+"""The rule parser's cue types: what one matched phrase says about the route."""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+
+__all__ = ["Cue", "CueKind"]
+
+
+class CueKind(enum.Enum):
+    """What a matched phrase says about the route."""
+
+    BOUNDARY = "boundary"  # clause break
+    UNSURE = "unsure"  # "I'm not sure", "I don't know"
+    NEGATION = "negation"  # "don't go into the library": the rest of the clause is ignored
+    IGNORE = "ignore"  # landmarks passed ("past the kitchen on the right")
+    RIDE = "ride"  # take the elevator / stairs: a floor change
+    ELEVATOR_AT = "elevator-at"  # "the elevator is …": the next goal is the elevator's side
+    OFF_ELEVATOR = "off-elevator"  # "when you get off": what follows is on the new floor
+    BACK = "back"  # turn around
+    ELBOW = "elbow"  # the hallway bends (side or either)
+    PLACE = "place"  # an intersection a turn can happen at: end, elbow, int (side, ordinal)
+    PASS = "pass"  # pass n branches (side)
+    TURN = "turn"  # take a direction (side or None, ordinal)
+    GOAL = "goal"  # where the destination is (side, or F)
+    MOVE = "move"  # drive on (go, walk, straight, down the hall)
+
+
+@dataclass(frozen=True, slots=True)
+class Cue:
+    """One matched phrase: its kind and details.
+
+    ``side`` is ``left``/``right``/``None`` (``F`` for a goal ahead); ``n`` a count or ordinal;
+    ``flag`` a rule-specific detail (e.g. ``to`` for a place one drives *to*, ``weak`` for a goal
+    inferred from "through the door", ``verb`` for a turn said with a verb).
+    """
+
+    kind: CueKind
+    side: str | None = None
+    n: int | None = None
+    flag: str = ""
+
+
+# "on your left", "to the far right": the side of a door, a goal or a branch.
