@@ -183,7 +183,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?P<ps_side>left|right) )?"
         rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
         rf"(?: (?:on |to )?(?:your |the )?(?P<ps_side2>left|right)(?: side)?)?"
-        rf"|(?:go |walk )?past the {_ON_SIDE}(?P<ps_side4>left|right)"
+        rf"|(?:go |walk )?past the (?:o1 |next )?{_ON_SIDE}(?P<ps_side4>left|right)"
         rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{_BRANCH}s?) (?:go by|pass)"
         rf"(?: {_ON_SIDE}(?P<ps_side3>left|right))?",
     ),
@@ -198,7 +198,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "eh",
         CueKind.ELBOW,
         "",
-        rf"(?:the )?(?:{_HALL}|it|that|this)(?: {_HALL})? (?:kind of |sort of |then |up )?"
+        rf"(?:the )?(?:{_HALL}|it|itll|that|this)(?: {_HALL})? (?:kind of |sort of |then |up )?"
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
         rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
         rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
