@@ -1,6 +1,6 @@
 """From route cues to a plan: the rule parser's grammar (SPEC §2 and the labelling conventions).
 
-The cues of one utterance (:func:`rules_lexicon.scan`) are read in order into segments:
+The cues of one utterance (:func:`rules_scan.scan`) are read in order into segments:
 
 - the first movement sets a segment's start: "go straight" → ``forward``, "turn left" →
   ``left``, "turn around" → ``turn-around``; a turn *at* a place with no earlier movement leaves
@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from dialnav.dialogue.rules_lexicon import Cue, CueKind
+from dialnav.dialogue.rules_cues import Cue, CueKind
 from dialnav.errors import PlanError
 from dialnav.plan import CHANGE_FLOOR, UNKNOWN, Plan
 
@@ -170,7 +170,7 @@ class _Reader:
                 seg.begin("forward")
                 seg.see_goal("F", strong=False)
         elif kind is CueKind.RIDE or (kind is CueKind.OFF_ELEVATOR and cue.flag == "strong"):
-            if self.just_rode and not seg.steps and seg.goal is None:
+            if self.just_rode and not seg.steps and not seg.goal_strong:
                 self.seg = _Segment()  # "ride up, you'll go by …, off the elevator": one ride
             else:
                 self._ride()
@@ -285,7 +285,7 @@ class _Reader:
         if what == "landmark":
             return  # "at the water cooler" with no turn there says nothing
         if what == "around":
-            same = to == "it" and seg.steps and seg.steps[-1][0] == "elbow"
+            same = to == "it" and cue.side is None and seg.steps and seg.steps[-1][0] == "elbow"
             if not (same and self._right_after_step(i)):
                 seg.begin(UNKNOWN)  # (not "the hall bends left, follow it around": the same)
                 seg.add("elbow", cue.side or "either")
@@ -308,8 +308,9 @@ class _Reader:
         return None
 
     def _before_back(self, i: int) -> bool:
+        """Whether a bare "turn" is followed by turning around or driving on ("turn, go on")."""
         following = [c for c in self.cues[i + 1 : i + 3] if c.kind is not CueKind.BOUNDARY]
-        return bool(following) and following[0].kind is CueKind.BACK
+        return bool(following) and following[0].kind in {CueKind.BACK, CueKind.MOVE}
 
     def _next_turn_side(self, i: int, *, adjacent: bool = False) -> str | None:
         """Side of the next turn after cue ``i`` (only the very next cue when ``adjacent``)."""
@@ -335,8 +336,10 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
                 break
             if kind is CueKind.PLACE and j not in used:
                 following = cues[j + 1] if j + 1 < len(cues) else None
-                if not (following and following.kind is CueKind.TURN and following.side):
-                    found = j  # (in "turn left at the end turn right" the end is the right's)
+                later_turn = following and following.kind is CueKind.TURN and following.side
+                own_bend = cues[j].flag.startswith("around") and cues[j].side is not None
+                if not (later_turn or own_bend):
+                    found = j  # (not "… at the end turn right", "… follow the bend to the right")
                 break
         if found is None:
             for j in range(i - 1, -1, -1):

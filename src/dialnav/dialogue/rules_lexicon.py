@@ -1,57 +1,20 @@
-"""The rule parser's phrase table: normalised words → a sequence of route cues.
+"""The rule parser's phrase table: normalised words → route cues (see :mod:`rules_scan`).
 
 Each rule is a regular expression over the canonical words of :mod:`rules_normalize`; all rules are
 compiled into one alternation, tried left to right at each position, earlier rules first, so the
 table order is the priority ("turn around" before "turn", "to the left" before "to the …"). A rule
 names the :class:`CueKind` it yields and may capture ``side`` (left/right) and ``n`` (a count or
-ordinal) in groups named ``<rule>_side`` / ``<rule>_n``.
+ordinal) in groups named ``<rule>_side`` / ``<rule>_n`` (``<rule>_side2``, … when several).
 """
 
 from __future__ import annotations
 
-import enum
-import re
-from dataclasses import dataclass
 from typing import Final
 
-__all__ = ["Cue", "CueKind", "scan"]
+from dialnav.dialogue.rules_cues import CueKind
 
+__all__ = ["RULES"]
 
-class CueKind(enum.Enum):
-    """What a matched phrase says about the route."""
-
-    BOUNDARY = "boundary"  # clause break
-    UNSURE = "unsure"  # "I'm not sure", "I don't know"
-    NEGATION = "negation"  # "don't go into the library": the rest of the clause is ignored
-    IGNORE = "ignore"  # landmarks passed ("past the kitchen on the right")
-    RIDE = "ride"  # take the elevator / stairs: a floor change
-    ELEVATOR_AT = "elevator-at"  # "the elevator is …": the next goal is the elevator's side
-    OFF_ELEVATOR = "off-elevator"  # "when you get off": what follows is on the new floor
-    BACK = "back"  # turn around
-    ELBOW = "elbow"  # the hallway bends (side or either)
-    PLACE = "place"  # an intersection a turn can happen at: end, elbow, int (side, ordinal)
-    PASS = "pass"  # pass n branches (side)
-    TURN = "turn"  # take a direction (side or None, ordinal)
-    GOAL = "goal"  # where the destination is (side, or F)
-    MOVE = "move"  # drive on (go, walk, straight, down the hall)
-
-
-@dataclass(frozen=True, slots=True)
-class Cue:
-    """One matched phrase: its kind and details.
-
-    ``side`` is ``left``/``right``/``None`` (``F`` for a goal ahead); ``n`` a count or ordinal;
-    ``flag`` a rule-specific detail (e.g. ``to`` for a place one drives *to*, ``weak`` for a goal
-    inferred from "through the door", ``verb`` for a turn said with a verb).
-    """
-
-    kind: CueKind
-    side: str | None = None
-    n: int | None = None
-    flag: str = ""
-
-
-# "on your left", "to the far right": the side of a door, a goal or a branch.
 _ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the |that )?(?:far |very )?"
 _HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
 _BRANCH = (
@@ -67,6 +30,8 @@ _COPULA = (
     r"|youll (?:see|find) it|you will (?:see|find) it|youll see|you will see|should be|will be"
     r"|would be|is|are|thats|which is)"
 )
+# Verbs that start a new instruction: a goal phrase ("it's … on your left") never spans one.
+_ACTION = r"(?:go|turn|take|walk|head|keep|ignore|skip|make|hang|follow)"
 _MOVE_VERB = (
     r"(?:go|goes|going|walk|walking|head|heading|drive|driving|move|moving|continue|continuing"
     r"|proceed|travel|navigate|roll|pull|come(?! from)|follow|(?<!the )(?<!emergency )exit|leave"
@@ -81,7 +46,7 @@ _STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"
 _FLOORISH = r"(?:o\d+|n\d+|top|ground|basement|lobby|next|main|upper|lower|other)"
 
 # (rule name, cue kind, flag, pattern). Order is priority at a given position.
-_RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
+RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
     ("bd", CueKind.BOUNDARY, "", r"\|"),
     (
         "un",
@@ -95,7 +60,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
         r"|beats me|who knows|no (?:\w+ )?idea|not the (?:right|best) person"
         r"|somewhere(?: over)?(?: there| around| here)?|(?:thats|that is) (?:as far as|all)"
-        r" i (?:know|remember)|as far as i know",
+        r" i (?:know|remember)",
     ),
     (
         "pn",
@@ -111,7 +76,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pass",
         r"(?:dont|do not) (?:turn|take it|take that)|ignore (?:it|that|this|them)"
         r"|(?:stay|keep|go|continue|head|keep going|keep walking) straight|go with it"
-        r"|(?:walk|go|drive) (?:past|by) it|pass it|keep going",
+        r"|(?:walk|go|drive) (?:past|by) it|pass it|keep going|keep(?= \||$)",
     ),
     (
         "ng",
@@ -142,6 +107,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?:go|walk|head|come|run|climb|take it|ride it|take them|take that|it) )?(?:up|down)"
         rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
         rf"|(?:(?:go|head|walk|come|run) )?(?:up|down)stairs"
+        rf"(?: to (?:the )?(?:o\d+|n\d+)(?: floor| level)?)?"
+        rf"|get (?:to )?(?:the )?(?:floor |level )?(?:o\d+|n\d+)(?! {_DOOR}| {_HALL})"
         rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down)"
         rf" (?:to )?(?:the )?"
         rf"(?:floor |level )?(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
@@ -159,7 +126,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "strong",
         rf"(?:(?:once|when|after|as soon as) you )?(?:get|getting|step|stepping|come|coming)"
         rf" off(?: (?:of )?(?:the )?{_ELEVATOR})?(?: (?:on|at) (?:n\d+|o\d+|the \w+ floor))?"
-        rf"|(?:once|when) you (?:are|get) (?:up|down) there"
+        rf"|(?:once|when) you (?:are|get) (?:up|down) there|when the doors open"
+        rf"|(?:come|coming|step|stepping|get|getting) out (?:of )?(?:the )?{_ELEVATOR}"
         rf"|(?:get|step|come) out of (?:the )?{_ELEVATOR}|(?:exit|leave|leaving|exiting)"
         rf" (?:the )?{_ELEVATOR}|out of the {_ELEVATOR}|off (?:of )?(?:the )?{_ELEVATOR}",
     ),
@@ -215,6 +183,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?P<ps_side>left|right) )?"
         rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
         rf"(?: (?:on |to )?(?:your |the )?(?P<ps_side2>left|right)(?: side)?)?"
+        rf"|(?:go |walk )?past the (?:o1 |next )?{_ON_SIDE}(?P<ps_side4>left|right)"
         rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{_BRANCH}s?) (?:go by|pass)"
         rf"(?: {_ON_SIDE}(?P<ps_side3>left|right))?",
     ),
@@ -223,17 +192,19 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.MOVE,
         "",
         r"(?:pass|past|passing|go by|walk by|going by) (?:the |a |an |some )?(?:\w+ ){0,3}?"
-        r"(?:on|to) (?:your|the) (?:left|right)(?: side)?",
+        rf"{_ON_SIDE}(?:left|right)(?: side)?",
     ),
     (
         "eh",
         CueKind.ELBOW,
         "",
-        rf"(?:the )?(?:{_HALL}|it|that|this)(?: {_HALL})? (?:kind of |sort of |then )?"
+        rf"(?:the )?(?:{_HALL}|it|itll|that|this)(?: {_HALL})? (?:kind of |sort of |then |up )?"
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
         rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
-        rf"(?: to)?(?: the| your)? (?P<eh_side>left|right)"
-        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go)",
+        rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
+        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go| stay)"
+        rf"|(?:the )?{_HALL} (?P<eh_side2>left|right)"
+        rf"(?= (?:youll |you will |just )?(?:stay|follow))",
     ),
     (
         "ei",
@@ -248,7 +219,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "around",
         rf"(?:turn |take |follow |following )?(?:around|round) (?:the |a |that )?"
         rf"(?:corner|bend|curve)"
-        rf"(?: (?:to|on) (?:the|your) (?P<pa_side>left|right))?"
+        rf"(?: (?:to |on )?(?:the|your) (?P<pa_side>left|right))?"
         rf"|follow(?:ing)? (?:the|that|this) (?:curve|bend)"
         rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side4>left|right))?"
         rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
@@ -262,7 +233,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pc",
         CueKind.PLACE,
         "elbow",
-        r"(?:at |to |reach |until )?(?:the |a |your )?(?:o\d+ |next )?(?:corner|bend|curve)",
+        r"(?:at |to |reach |until )?(?:the |a |your )?(?:o\d+ |next )?(?:corner|bend|curve)s?",
     ),
     (
         "pe",
@@ -270,13 +241,14 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "end",
         rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|come to|hit|toward|towards"
         rf"|all the way to"
-        rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?end"
-        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t"
-        rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
+        rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?ends?"
+        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend"
+        rf"|(?:a |the |(?<=at ))t(?: junction| intersection)?|t (?:junction|intersection)"
+        rf"|(?:the |a )?fork)"
         rf"|(?:where |until |till )?(?:it|the {_HALL})"
-        rf" (?:dead )?(?:ends|stops|splits)"
+        rf" (?:dead )?(?:ends|stops|splits)|where (?:dead )?(?:ends|stops)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
-        rf"|cant go any|cant|can not go any|all the way)"
+        rf"|cant go any|cant (?=any)|can not go any|all the way|all the (?:\w+ )?(?=down))"
         rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
         rf"| any further| any farther| straight anymore| go straight anymore)?",
     ),
@@ -294,6 +266,8 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
         rf"|where (?:the )?(?:halls|hallways|corridors|passages|walkways|aisles|paths)"
         rf" (?:meet|cross|intersect|join)"
+        rf"|(?:at |to )?(?:the |a |an |your )?(?:(?:o(?P<pi_n3>\d+)|next) )?"
+        rf"(?P<pi_side8>left|right) opening"
         rf"|(?:where|when|once) (?:a |the |another )?{_BRANCH}s? (?:goes off|opens(?: up)?"
         rf"|branches off|comes in|appears|splits off|leads off|heads off)(?: {_ON_SIDE}| off)? ?"
         rf"(?P<pi_side7>left|right)",
@@ -312,7 +286,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.TURN,
         "verb",
         rf"{_TURN_VERB}(?: a| an| the| your| to the| to your| on the| off to the| over to the"
-        rf"| back to the| back to your| back| to)?(?: o(?P<tv_n>\d+)| next| another)?"
+        rf"| back to the| back to your| back| to| on your)?(?: o(?P<tv_n>\d+)| next| another)?"
         rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?! u turn)"
         rf"(?: turn| hand turn)?"
         rf"(?: n90 degrees?)?",
@@ -338,7 +312,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ga",
         CueKind.GOAL,
         "",
-        rf"{_COPULA}(?: \w+){{0,7}}? {_ON_SIDE}(?P<ga_side>left|right)(?: side)?",
+        rf"{_COPULA}(?: (?!{_ACTION}\b)\w+){{0,7}}? {_ON_SIDE}(?P<ga_side>left|right)(?: side)?",
     ),
     (
         "lt",
@@ -353,7 +327,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.GOAL,
         "",
         r"(?:its|it is|itll be|it will be) (?:on )?(?:your|you|the) (?P<gy_side>left|right)"
-        r"(?! turn| hall| hallway)",
+        r"(?! turn| hall| hallway)|look (?:to |at )?(?:your|the) (?P<gy_side2>left|right)",
     ),
     (
         "gc",
@@ -371,21 +345,24 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gb",
         CueKind.GOAL,
         "",
-        rf"{_DOOR}(?: \w+){{0,3}}? {_ON_SIDE}(?P<gb_side>left|right)(?: side)?",
+        rf"{_DOOR}(?: \w+){{0,3}}? {_ON_SIDE}(?P<gb_side>left|right)(?: side)?"
+        rf"|{_DOOR} (?:the|your) (?P<gb_side2>left|right)\b",
     ),
     (
         "gd",
         CueKind.GOAL,
         "weak",
-        r"on (?:your |the )?(?:far |very )?(?P<gd_side>left|right)(?! wall| side of)(?: side)?",
+        r"on (?:your |the )?(?:far |very )?(?P<gd_side>left|right)(?! wall| side of)(?: side)?"
+        r"|(?:your|the) (?P<gd_side2>left|right) side(?! of)",
     ),
     (
         "gf",
         CueKind.GOAL,
         "F",
-        rf"{_COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
+        rf"(?!are\b){_COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
         r" (?:in front of you|in front"
-        r"|ahead(?: of you)?|straight ahead|dead ahead|there|at the (?:very )?end(?: of \w+ \w+)?"
+        r"|ahead(?: of you)?|straight ahead|straight on|dead ahead|there"
+        r"|at the (?:very )?end(?: of \w+ \w+)?"
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
         r"|(?<!hallway )(?<!hall )(?<!corridor )in front of you|dead ahead|directly ahead"
         r"|straight in front"
@@ -410,7 +387,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:through|into|go in|step in|walk in|head in|enter|entering)"
         rf"(?: the| a| an| that| this| those)?(?: \w+){{0,2}}"
         rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
-        rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
+        rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to)"
         rf" (?:the|a|an|that|this) (?!left|right|elevator)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
         rf"|(?:until|till) you (?:reach|get to|see|hit|find|come to|arrive)",
     ),
@@ -422,80 +399,3 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|down there|down a bit|down it|until|till",
     ),
 )
-
-_MOTION = re.compile(r"\b(?:down|along|past|further|farther)\b")
-_DRIVE_TO = frozenset(
-    {"to", "toward", "towards", "all the way to", "all the way down to", "down to", "up to"}
-)
-_CORNER = re.compile(r"\b(?:corner|bend|curve)\b")
-_NEXT = re.compile(r"\b(?:next|another)\b")
-_ORDINAL = re.compile(r"\bo(\d+)\b")
-_IT = re.compile(r"(?:its|it|itll|youll see it|you will see it)\b")
-_HALL_WORD = re.compile(r"\b(?:hallway|hall|corridor|intersection)\b")
-# Whole words only; the guards sit outside the alternation so mid-word positions fail at once.
-_SCANNER = re.compile(
-    "(?<![a-z0-9])(?:"
-    + "|".join(rf"(?P<{name}>{pattern})" for name, _, _, pattern in _RULES)
-    + ")(?![a-z0-9])"
-)
-_BY_NAME = {name: (kind, flag) for name, kind, flag, _ in _RULES}
-_FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
-    name: {
-        field: tuple(
-            g
-            for g in _SCANNER.groupindex
-            if g.startswith(f"{name}_") and g[len(name) + 1 :].rstrip("0123456789") == field
-        )
-        for field in ("side", "n", "to", "noun")
-    }
-    for name, *_ in _RULES
-}
-
-
-def scan(words: str) -> list[Cue]:
-    """The cues of normalised ``words``, in order of appearance."""
-    cues: list[Cue] = []
-    for m in _SCANNER.finditer(words):
-        name = m.lastgroup
-        if name is None:  # pragma: no cover - every alternative is a named group
-            continue
-        cues.append(_cue(name, m))
-    return cues
-
-
-def _cue(name: str, m: re.Match[str]) -> Cue:
-    """The cue of one match; some details depend on the matched words rather than on groups."""
-    kind, flag = _BY_NAME[name]
-    fields = {
-        field: next((m.group(g) for g in names if m.group(g)), None)
-        for field, names in _FIELDS[name].items()
-    }
-    n = int(fields["n"]) if fields["n"] else None
-    side, text = fields["side"], m.group(name)
-    if kind is CueKind.PASS:
-        noun = fields["noun"] or ""
-        if side is None and noun.startswith(("left", "right")):
-            side = "left" if noun.startswith("left") else "right"
-        return Cue(kind, side, n or 1)
-    if kind is CueKind.PLACE:
-        to = fields["to"]
-        if flag == "around" and not _CORNER.search(text):
-            return Cue(kind, side, n, "around:it")  # "follow it around": maybe a bend just said
-        if flag == "landmark":
-            ordinal = _ORDINAL.search(text)
-            n = int(ordinal.group(1)) if ordinal else None
-        if flag == "elbow" and text.startswith(("to ", "reach ", "until ")):
-            to = "to"
-        if flag in {"int", "end", "elbow"} and to and to not in {"at", "into"}:
-            # "to the end" says to drive there; "when you get to the end" only says when
-            return Cue(kind, side, n, f"{flag}:{'to' if to in _DRIVE_TO else 'reach'}")
-        return Cue(kind, side, n, flag)
-    if kind is CueKind.GOAL:
-        if name == "ga" and _HALL_WORD.search(text) and not _IT.match(text):
-            return Cue(CueKind.PLACE, side, None, "int")  # "the hallway is on your right"
-        if flag != "weak" and _MOTION.search(text):
-            flag = "move"  # "it's down the hall on the left": drive on to it
-        return Cue(kind, side or "F", None, flag if flag in {"weak", "move"} else "")
-    if kind is CueKind.TURN and n is None and _NEXT.search(text):
-        n = 1  # "take the next left": the first branch from here, so drive on to it
-    return Cue(kind, side, n, flag)

@@ -53,7 +53,7 @@ _WORD_MAP = {
     "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
     "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
     "gotta": "got to", "passed": "past", "weigh": "way", "taken": "take", "bright": "right",
-    "goal": "go", "churn": "turn",
+    "goal": "go", "churn": "turn", "wear": "where",
     "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your", "youre": "you are",
     "yourre": "you are", "lifts": "elevators",
 }  # fmt: skip
@@ -92,10 +92,13 @@ _INTENSIFIED = _wordset(
     "in there here away next beside behind outside inside across by past after before when as "
     "around at into through on off near ahead opposite up down over now from"
 )
+_RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
+_CORRECTING = _wordset("mean meant no sorry actually rather")
+_ALRIGHT_BEFORE = _wordset("your the a to turn make take swing go head hang hook bear veer")
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
 )
-_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they"}
+_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they", "sorry"}
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way)"
@@ -120,7 +123,8 @@ _SAID_MEANT = re.compile(
 )
 _SAID = re.compile(r"\bi said (?:it was |its )?(?:left|right)(?: by mistake)?\b")
 _TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to your) elevator\b")
-_WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)")
+_YOU_ARE_SIDE = re.compile(r"(?<=on )you are (?=(?:left|right)\b)")
+_WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=down the )whole\b")
 # Phrases that only join steps: "after you do that", "once you're there", "next, …".
 _JOINER = re.compile(
     r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
@@ -130,7 +134,8 @@ _JOINER = re.compile(
 _HEDGE = re.compile(
     r"\b(?:if i (?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
     r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
-    r"|o1 of all|to start with|to begin with|for starters)\b"
+    r"|o1 of all|to start with|to begin with|for starters"
+    r"|(?<!thats )(?<!that is )as far as i know)\b"
 )
 _ORDINAL_FIX = re.compile(
     r"\bo\d+(?: \|)*(?: (?:no|sorry|wait|i mean|actually|rather|oops))+(?: \|)* (?:the )?(?=o\d+\b)"
@@ -147,7 +152,7 @@ _WRAPPER = re.compile(
     r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
     r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
-    r"|face|stroll|a|make|u)\b)"
+    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass)\b)"
 )
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
@@ -175,6 +180,7 @@ def normalize(text: str) -> str:
     s = _SAID.sub("fix", s)
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
     s = _WHOLE.sub("hall ", s)
+    s = _YOU_ARE_SIDE.sub("your ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub("", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
@@ -184,7 +190,7 @@ def normalize(text: str) -> str:
 def _map_words(raw: list[str]) -> list[str]:
     words: list[str] = []
     for n, w in enumerate(raw):
-        if w == "alright" and n and raw[n - 1] in {"your", "the", "a", "to", "turn", "make"}:
+        if w == "alright" and n and raw[n - 1] in _ALRIGHT_BEFORE:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
             words.extend(_WORD_MAP.get(w, w).split())
@@ -205,7 +211,12 @@ def _map_words(raw: list[str]) -> list[str]:
         prev = out[-1] if any(o != BOUNDARY for o in out[-3:]) else ""  # "" = the start
         out.extend(_map_one(w, prev, nxt, words[i + 2] if i + 2 < n else ""))
         i += 1
-    return _join_numbers(_lift_after_the(out))
+    return _join_numbers(_lift_after_the(_no_repeats(out)))
+
+
+def _no_repeats(words: list[str]) -> list[str]:
+    """Drop a word said twice in a row ("the the end"): speech recognisers keep stutters."""
+    return [w for i, w in enumerate(words) if i == 0 or w != words[i - 1] or w == BOUNDARY]
 
 
 def _lift_after_the(words: list[str]) -> list[str]:
@@ -254,6 +265,8 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["elevator" if elevator else "left"]
     if w == "right":
         return _right(prev, nxt, after)
+    if w == "ride" and prev in _DIRECTION_LEAD and nxt not in _RIDE_NEXT:
+        return ["right"]  # ASR "go ride from here"; "ride it up" stays
     if w == "laughed" and prev in _DIRECTION_LEAD:
         return ["left"]  # ASR "take a laughed"; "the teacher laughed" stays
     if w == "hand" and prev in {"left", "right"}:
@@ -264,6 +277,10 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
 def _right(prev: str, nxt: str, after: str) -> list[str]:
     if (prev == "" and nxt in _DISCOURSE_NEXT) or (prev == BOUNDARY and nxt in _DISCOURSE_VERB):
         return []  # "right, take a left": a discourse marker
+    if prev == "" and nxt == "at":
+        return []  # "right, at the corner go right"
+    if prev in _CORRECTING:
+        return ["right"]  # "on the left, I mean right there": the corrected direction
     if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
         return ["right"]  # ("scratch that, right after that": a direction)
     if nxt == "next" and after != "to":
