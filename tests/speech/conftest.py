@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from dialnav.speech import ASR, TTS, WhisperConfig, make_asr, make_tts
+from dialnav.speech import ASR, TTS, PiperConfig, WhisperConfig, make_asr, make_tts
 
 
 def _have(*modules: str) -> bool:
@@ -34,9 +34,10 @@ def model_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 @pytest.fixture(scope="session")
 def piper() -> TTS:
+    """The piper voice made deterministic, so exact-word assertions cannot flake."""
     if not HAVE_PIPER:
         pytest.skip("speech extra (piper) not installed")
-    return make_tts("piper")
+    return make_tts("piper", PiperConfig(noise_scale=0.0, noise_w_scale=0.0))
 
 
 @pytest.fixture(scope="session")

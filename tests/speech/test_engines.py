@@ -130,3 +130,8 @@ def test_whisper_model_is_assembled_once_and_repaired(model_cache: Path) -> None
         fh.truncate(1000)
     assert whisper_base_dir(model_cache).joinpath("model.bin").stat().st_size == size
     assert [p.name for p in model_cache.iterdir()] == [folder.name]  # no temp folders left
+
+
+def test_piper_is_deterministic_without_noise(piper: TTS) -> None:
+    first, second = piper.synthesize("go left"), piper.synthesize("go left")
+    assert np.array_equal(first.samples, second.samples)

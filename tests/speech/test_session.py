@@ -13,6 +13,7 @@ from dialnav.speech import (
     ASR,
     TTS,
     Audio,
+    SpeechChannel,
     SpokenDialogue,
     Transcript,
     WavDirSink,
@@ -121,3 +122,25 @@ def test_talk_cli_audio_errors(tmp_path: Path, capsys: pytest.CaptureFixture[str
     assert "needs an audio input too" in capsys.readouterr().err
     assert main(["talk", "--audio-in", str(tmp_path / "none")]) == 2
     assert "no such folder" in capsys.readouterr().err
+
+
+def test_speech_channel_speaks_and_recognises() -> None:
+    heard: list[int] = []
+
+    class LengthASR:
+        name = "length"
+
+        def transcribe(self, audio: Audio) -> Transcript:
+            heard.append(len(audio))
+            return Transcript("go straight", 0.9)
+
+    channel = SpeechChannel(BeepTTS(), LengthASR(), snr_db=20.0)
+    assert channel("go straight") == "go straight"
+    assert heard == [len("go straight") * 10]
+    assert channel(None) is None
+    assert channel("   ") is None
+    assert len(heard) == 1  # silence is never spoken nor recognised
+
+
+def test_speech_channel_with_real_engines(piper: TTS, whisper: ASR) -> None:
+    assert SpeechChannel(piper, whisper)("It's on your left.") == "it's on your left"

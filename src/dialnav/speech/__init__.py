@@ -16,6 +16,7 @@ from dialnav.speech.audio import (
     resample,
     write_wav,
 )
+from dialnav.speech.channel import SpeechChannel
 from dialnav.speech.devices import Microphone, Speaker, audio_device
 from dialnav.speech.espeak_tts import EspeakConfig, EspeakTTS
 from dialnav.speech.piper_tts import PiperConfig, PiperTTS
@@ -61,6 +62,7 @@ __all__ = [
     "PiperTTS",
     "PocketsphinxASR",
     "Speaker",
+    "SpeechChannel",
     "SphinxConfig",
     "SpokenDialogue",
     "StepDialogue",

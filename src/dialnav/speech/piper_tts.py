@@ -27,6 +27,10 @@ class PiperConfig:
     model: Path | None = None
     length_scale: float = 1.0  # > 1 speaks slower, < 1 faster
     volume: float = 1.0  # multiplier on the normalised samples
+    # The voice samples its sound (noise_scale) and timing (noise_w_scale) at random, so each
+    # call differs; None keeps the voice's own values, 0 makes the voice deterministic.
+    noise_scale: float | None = None
+    noise_w_scale: float | None = None
 
 
 class PiperTTS:
@@ -48,7 +52,10 @@ class PiperTTS:
             except Exception as err:  # onnxruntime raises its own exception types
                 raise SpeechError(f"cannot load piper voice {model}: {err}") from err
             self._syn_config = piper.SynthesisConfig(
-                length_scale=self.config.length_scale, volume=self.config.volume
+                length_scale=self.config.length_scale,
+                volume=self.config.volume,
+                noise_scale=self.config.noise_scale,
+                noise_w_scale=self.config.noise_w_scale,
             )
         return self._voice
 
