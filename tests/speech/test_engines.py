@@ -18,8 +18,10 @@ from dialnav.speech import (
     Audio,
     EspeakConfig,
     PiperConfig,
+    SphinxConfig,
     WhisperConfig,
     add_white_noise,
+    build_language_model,
     make_asr,
     make_tts,
     read_wav,
@@ -135,3 +137,33 @@ def test_whisper_model_is_assembled_once_and_repaired(model_cache: Path) -> None
 def test_piper_is_deterministic_without_noise(piper: TTS) -> None:
     first, second = piper.synthesize("go left"), piper.synthesize("go left")
     assert np.array_equal(first.samples, second.samples)
+
+
+@needs_sphinx
+def test_directions_language_model_helps_pocketsphinx(piper: TTS, tmp_path: Path) -> None:
+    lm = tmp_path / "nav.arpa"
+    lm.write_text(
+        build_language_model(
+            [
+                "go straight and take the second left",
+                "turn right at the end of the hallway",
+                "it's on your left",
+                "follow the hall around the corner",
+                "Take the 3rd right.",
+            ]
+        )
+    )
+    assert "\\data\\" in lm.read_text()
+    asr = make_asr("pocketsphinx", SphinxConfig(language_model=lm))
+    assert asr.name == "pocketsphinx+lm"
+    heard = asr.transcribe(piper.synthesize("turn right at the end of the hallway"))
+    assert heard.text == "turn right at the end of the hallway"
+
+
+@needs_sphinx
+def test_language_model_errors(tmp_path: Path) -> None:
+    with pytest.raises(SpeechError, match="no sentences"):
+        build_language_model(["", "!!"])
+    missing = make_asr("pocketsphinx", SphinxConfig(language_model=tmp_path / "none.arpa"))
+    with pytest.raises(SpeechError, match=r"none\.arpa does not exist"):
+        missing.transcribe(Audio.silence(0.2))

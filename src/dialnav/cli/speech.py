@@ -21,6 +21,7 @@ from dialnav.speech import (
     TTS_ENGINES,
     Microphone,
     Speaker,
+    SphinxConfig,
     SpokenDialogue,
     StepDialogue,
     TurnSink,
@@ -30,6 +31,7 @@ from dialnav.speech import (
     WavDirSource,
     WhisperConfig,
     audio_device,
+    build_language_model,
     find_utterance,
     make_asr,
     make_tts,
@@ -79,10 +81,25 @@ def add_model_cache(parser: argparse._ActionsContainer) -> None:
     )
 
 
-def build_asr(name: str, model_cache: Path | None, beam_size: int = 1) -> ASR:
+def add_sphinx_lm(parser: argparse._ActionsContainer) -> None:
+    """The ``--sphinx-lm`` flag (a directions language model for pocketsphinx)."""
+    parser.add_argument(
+        "--sphinx-lm",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="pocketsphinx language model (from dialnav speech-lm; default: general English)",
+    )
+
+
+def build_asr(
+    name: str, model_cache: Path | None, beam_size: int = 1, sphinx_lm: Path | None = None
+) -> ASR:
     """The recogniser ``name`` configured from the CLI flags."""
     if name == "whisper":
         return make_asr(name, WhisperConfig(cache_dir=model_cache, beam_size=beam_size))
+    if name == "pocketsphinx":
+        return make_asr(name, SphinxConfig(language_model=sphinx_lm))
     return make_asr(name)
 
 
@@ -104,6 +121,7 @@ def add_talk_audio_args(parser: argparse.ArgumentParser) -> None:
     group.add_argument("--asr", choices=sorted(ASR_ENGINES), default=DEFAULT_ASR)
     group.add_argument("--tts", choices=sorted(TTS_ENGINES), default=DEFAULT_TTS)
     add_model_cache(group)
+    add_sphinx_lm(group)
 
 
 def wants_audio(args: argparse.Namespace) -> bool:
@@ -137,7 +155,7 @@ def talk_with_audio(dialogue: StepDialogue, args: argparse.Namespace, timeout_s:
 
     session = SpokenDialogue(
         source,
-        build_asr(args.asr, args.model_cache),
+        build_asr(args.asr, args.model_cache, sphinx_lm=args.sphinx_lm),
         tts=make_tts(args.tts) if sink is not None else None,
         sink=sink,
         on_line=show,
@@ -174,6 +192,7 @@ def _transcribe(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--no-vad", action="store_true", help="recognise the whole file")
     parser.add_argument("--json", action="store_true", help="print one line of JSON")
     add_model_cache(parser)
+    add_sphinx_lm(parser)
 
     def run(args: argparse.Namespace) -> int:
         if (args.wav is None) == (not args.mic):
@@ -194,7 +213,8 @@ def _transcribe(parser: argparse.ArgumentParser) -> Runner:
         if speech is None:
             info: dict[str, object] = {"silence": True, "text": None}
         else:
-            heard = build_asr(args.engine, args.model_cache, args.beam_size).transcribe(speech)
+            asr = build_asr(args.engine, args.model_cache, args.beam_size, args.sphinx_lm)
+            heard = asr.transcribe(speech)
             info = {
                 "silence": False,
                 "text": heard.text,
@@ -209,6 +229,44 @@ def _transcribe(parser: argparse.ArgumentParser) -> Runner:
             print("(silence: no speech within the first 5 s)")
         else:
             print(f"{info['text']}    (confidence {info['confidence']})")
+        return 0
+
+    return run
+
+
+LM_DESCRIPTION = """\
+Build a pocketsphinx language model of spoken directions from the dialogue corpus generator
+(clean, typed-style turns of every kind: first turns, answers to follow-ups, corrections).
+Pass it to pocketsphinx with --sphinx-lm FILE (transcribe, talk, eval speech).
+
+examples:
+  dialnav speech-lm --out directions.arpa
+  dialnav transcribe turn.wav --engine pocketsphinx --sphinx-lm directions.arpa
+"""
+
+
+@command(
+    "speech-lm",
+    help="build a directions language model for pocketsphinx",
+    description=LM_DESCRIPTION,
+)
+def _speech_lm(parser: argparse.ArgumentParser) -> Runner:
+    parser.add_argument("--out", type=Path, required=True, help="ARPA file to write")
+    parser.add_argument("-n", "--samples", type=int, default=5000, help="corpus turns to use")
+    parser.add_argument("--seed", type=int, default=11, help="corpus seed (not an eval seed)")
+
+    def run(args: argparse.Namespace) -> int:
+        from dialnav.data.dialogue import CorpusConfig, generate
+
+        if args.samples < 1:
+            parser.error(f"-n must be ≥ 1, got {args.samples}")
+        config = CorpusConfig(samples=args.samples, seed=args.seed, noise=False)
+        arpa = build_language_model(s.text for s in generate(config))
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = args.out.with_name(f".{args.out.name}.tmp")
+        tmp.write_text(arpa, encoding="utf-8")
+        tmp.replace(args.out)
+        print(f"wrote {args.out} ({len(arpa) // 1024} KiB, from {args.samples} corpus turns)")
         return 0
 
     return run
@@ -255,6 +313,7 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
         help="instead of running: merge earlier runs' reports (plans re-read with --parser)",
     )
     add_model_cache(parser)
+    add_sphinx_lm(parser)
 
     def run(args: argparse.Namespace) -> int:
         from dialnav.eval.speech import SpeechEvalReport, run_speech_eval
@@ -265,7 +324,10 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
             return _merge(args.merge, args.out, args.parser)
         sentences = _sentences(args.source, args.sentences, args.seed)
         voices = [make_tts(v) for v in (args.voice or TTS_ENGINES)]
-        asrs = [build_asr(a, args.model_cache) for a in (args.asr or ASR_ENGINES)]
+        asrs = [
+            build_asr(a, args.model_cache, sphinx_lm=args.sphinx_lm)
+            for a in (args.asr or ASR_ENGINES)
+        ]
         plan_parser = make_parser(args.parser)
 
         def read_plan(text: str) -> Plan:

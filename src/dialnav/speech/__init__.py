@@ -30,7 +30,7 @@ from dialnav.speech.registry import (
     make_tts,
 )
 from dialnav.speech.session import SpokenDialogue, StepDialogue
-from dialnav.speech.sphinx_asr import PocketsphinxASR, SphinxConfig
+from dialnav.speech.sphinx_asr import PocketsphinxASR, SphinxConfig, build_language_model
 from dialnav.speech.text import spoken_form, words
 from dialnav.speech.turns import (
     TurnSink,
@@ -77,6 +77,7 @@ __all__ = [
     "WhisperConfig",
     "add_white_noise",
     "audio_device",
+    "build_language_model",
     "cut_utterance",
     "default_cache_dir",
     "find_utterance",

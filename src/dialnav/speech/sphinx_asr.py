@@ -6,9 +6,12 @@ it is the second opinion and the fallback.
 
 from __future__ import annotations
 
+import io
 import math
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from dialnav._optional import require
@@ -17,15 +20,21 @@ from dialnav.speech.audio import ASR_SAMPLE_RATE, Audio, resample
 from dialnav.speech.protocols import Transcript
 from dialnav.speech.text import spoken_form
 
-__all__ = ["PocketsphinxASR", "SphinxConfig"]
+__all__ = ["PocketsphinxASR", "SphinxConfig", "build_language_model"]
 
 _NOT_A_WORD = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+)$")  # <s>, <sil>, [NOISE], ++UH++
 
 
 @dataclass(frozen=True, slots=True)
 class SphinxConfig:
-    """Settings of the pocketsphinx recogniser (model: the package's bundled en-us)."""
+    """Settings of the pocketsphinx recogniser (acoustic model: the package's bundled en-us).
 
+    ``language_model`` is an ARPA (or pocketsphinx binary) n-gram file; None means the bundled
+    general English model. A model of spoken directions (:func:`build_language_model`, or
+    ``dialnav speech-lm``) cuts pocketsphinx's errors on directions several times over.
+    """
+
+    language_model: Path | None = None
     # Language-model weight (pocketsphinx -lw); higher trusts word statistics over the sound.
     language_weight: float = 6.5
 
@@ -33,19 +42,27 @@ class SphinxConfig:
 class PocketsphinxASR:
     """Recognises an utterance with pocketsphinx; the decoder is built on the first call."""
 
-    name = "pocketsphinx"
-
     def __init__(self, config: SphinxConfig | None = None) -> None:
         self.config = config or SphinxConfig()
+        # Reports tell the two language models apart by name.
+        self.name = "pocketsphinx" if self.config.language_model is None else "pocketsphinx+lm"
         self._decoder: Any = None
 
     def _load(self) -> Any:
         if self._decoder is None:
             ps = require("pocketsphinx", "speech")
+            options: dict[str, Any] = {"loglevel": "FATAL", "lw": self.config.language_weight}
+            lm = self.config.language_model
+            if lm is not None:
+                if not lm.is_file():
+                    raise SpeechError(f"pocketsphinx language model {lm} does not exist")
+                options["lm"] = str(lm)
             try:
-                decoder = ps.Decoder(loglevel="FATAL", lw=self.config.language_weight)
+                decoder = ps.Decoder(**options)
             except (RuntimeError, ValueError) as err:
-                raise SpeechError(f"cannot set up pocketsphinx: {err}") from err
+                raise SpeechError(
+                    f"cannot set up pocketsphinx (language model {lm}): {err}"
+                ) from err
             self._decoder = decoder
         return self._decoder
 
@@ -68,3 +85,19 @@ class PocketsphinxASR:
         # Geometric mean of the word posteriors: one doubtful word lowers the whole.
         confidence = math.exp(sum(math.log(max(p, 1e-6)) for p in posteriors) / len(posteriors))
         return Transcript(spoken_form(raw), min(1.0, max(0.0, confidence)), raw)
+
+
+def build_language_model(sentences: Iterable[str]) -> str:
+    """An ARPA trigram model (text) of ``sentences`` in spoken form, for :class:`SphinxConfig`.
+
+    Pure: text in, text out (pocketsphinx's own ``ArpaBoLM``, absolute discounting 0.5).
+    """
+    lm_module = require("pocketsphinx.lm", "speech")
+    corpus = "\n".join(filter(None, (spoken_form(s) for s in sentences)))
+    if not corpus:
+        raise SpeechError("no sentences to build a language model from")
+    model = lm_module.ArpaBoLM(text=corpus + "\n", add_start=True)
+    model.compute()
+    out = io.StringIO()
+    model.write(out)
+    return out.getvalue()
