@@ -19,6 +19,7 @@ from dialnav.speech import (
     EspeakConfig,
     PiperConfig,
     SphinxConfig,
+    WhisperASR,
     WhisperConfig,
     add_white_noise,
     build_language_model,
@@ -167,3 +168,9 @@ def test_language_model_errors(tmp_path: Path) -> None:
     missing = make_asr("pocketsphinx", SphinxConfig(language_model=tmp_path / "none.arpa"))
     with pytest.raises(SpeechError, match=r"none\.arpa does not exist"):
         missing.transcribe(Audio.silence(0.2))
+
+
+def test_whisper_model_is_loaded_once_per_process(whisper: ASR, model_cache: Path) -> None:
+    assert isinstance(whisper, WhisperASR)
+    other = WhisperASR(WhisperConfig(cache_dir=model_cache, cpu_threads=2, beam_size=5))
+    assert other.load() is whisper.load()  # beam width is a decoding option, not a new model
