@@ -153,7 +153,7 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--batch", type=int, default=64, help="maps per batch (× 10 commands)")
     parser.add_argument("--lr", type=float, default=2e-3)
     parser.add_argument("--stride", type=int, default=1, help="use every n-th recorded frame")
-    parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
+    parser.add_argument("--threads", type=int, default=1, help="torch CPU threads")
     parser.add_argument("--max-steps", type=int, default=0, help="stop after n batches (smoke)")
     parser.add_argument("--seed", type=int, default=0)
 
@@ -225,6 +225,7 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
             source=args.source,
             out=args.out,
             examples=args.examples,
+            cache=args.cache,
             reporter_factory=_Bar,
         )
         for name, res in report["policies"].items():

@@ -71,7 +71,7 @@ class TrainConfig:
     max_shift_m: float = 0.35  # augmentation: sideways offset from the hallway centre
     val_every: int = 6  # every n-th building (by shard order) is held out for validation
     frame_stride: int = 1  # use every n-th recorded frame (10 Hz frames are near-duplicates)
-    threads: int = 2  # torch intra-op threads
+    threads: int = 1  # torch intra-op threads (more spin-wait badly on a busy machine)
     seed: int = 0
     max_steps: int = 0  # stop after this many batches in all (0: no limit; smoke runs)
 
