@@ -33,6 +33,7 @@ def summarise(results: Sequence[TrialResult]) -> dict[str, Any]:
     n = len(results)
     scores = [r.score for r in results]
     errors = [s.nav_error_m for s in scores if s.nav_error_m is not None]
+    ok_errors = [s.nav_error_m for s in scores if s.nav_error_m is not None and s.complete_success]
     correct = [r for r in results if r.spec.person.mistake is None]
     table = {str(o): sum(1 for s in scores if s.outcome is o) for o in Outcome}
     return {
@@ -48,6 +49,7 @@ def summarise(results: Sequence[TrialResult]) -> dict[str, Any]:
         "nav_error_mean_m": _mean(errors),
         "nav_error_median_m": sorted(errors)[len(errors) // 2] if errors else None,
         "nav_error_measured": len(errors),
+        "nav_error_mean_complete_success_m": _mean(ok_errors),
         "collisions": sum(s.collisions for s in scores),
         "trials_with_collisions": sum(1 for s in scores if s.collisions > 0),
         "timeouts": sum(1 for s in scores if s.robot_report == "timeout"),
@@ -119,6 +121,8 @@ def to_markdown(report: dict[str, Any]) -> str:
         "",
         f"Dialogue success on the {s['trials'] - s['trials_with_wrong_directions']} trials whose "
         f"person gave correct directions: {_pct(s['dialogue_success_correct_directions'])}. "
+        f"Mean navigation error over the complete successes "
+        f"{_m(s['nav_error_mean_complete_success_m'])}. "
         f"Timeouts {s['timeouts']}, crashes {s['crashes']}, simulated time per trial "
         f"{_s(s['sim_time_per_trial_s'])}.",
         "",
