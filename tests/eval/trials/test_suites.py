@@ -28,9 +28,9 @@ def place(b: Building, seed: str, **kw: object):
 
 
 def test_placement_is_deterministic(plus: Building):
-    a, b = place(plus, "x", trials=6), place(plus, "x", trials=6)
+    a, b = place(plus, "x", trials=6, turns=(1, 1)), place(plus, "x", trials=6, turns=(1, 1))
     assert [t.to_json() for t in a] == [t.to_json() for t in b]
-    c = place(plus, "y", trials=6)
+    c = place(plus, "y", trials=6, turns=(1, 1))
     assert [t.to_json() for t in a] != [t.to_json() for t in c]
 
 

@@ -235,8 +235,9 @@ def place_trials(
 ) -> list[TrialSpec]:
     """``config.trials`` trials in ``world``; turn counts cycle through ``config.turns``.
 
-    A trial whose turn count cannot be met in ``config.attempts`` draws takes any route with
-    1–4 turns found on the way; one for which none is found is left out.
+    A trial whose turn count cannot be met in ``config.attempts`` draws takes any route within
+    ``config.turns`` found on the way; one for which none is found is left out. A building with
+    no hallway long enough to start in raises :class:`~dialnav.errors.NavigationError`.
     """
     clearance = _clearance(world)
     need = config.robot_clearance_m
