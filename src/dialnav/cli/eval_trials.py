@@ -64,13 +64,14 @@ def _run(args: argparse.Namespace) -> int:
     if args.limit is not None and args.limit < 1:
         raise ConfigError(f"--limit must be >= 1, got {args.limit}")
     out: Path = args.out or Path("runs") / f"{args.suite}-{args.parser}-{args.policy}"
+    agent = AgentSpec(args.parser, args.policy, args.deadline)
+    agent.build()  # a missing model or unknown name fails here, before any trial is placed
     with console.status(f"placing the trials of {args.suite} …"):
         specs = make_trials(args.suite, args.maps)
     if not specs:
         console.print(f"{args.suite}: no trials (no maps found under {args.maps}); skipped")
         return 0
     specs = specs[: args.limit] if args.limit else specs
-    agent = AgentSpec(args.parser, args.policy, args.deadline)
     image_dir = None if args.no_images else out / "paths"
     if image_dir is not None:
         image_dir.mkdir(parents=True, exist_ok=True)

@@ -29,3 +29,8 @@ def test_bad_arguments_are_one_line_errors(
     err = capsys.readouterr().err
     assert message in err
     assert "Traceback" not in err
+
+
+def test_unknown_parser_fails_before_placing_trials(capsys: pytest.CaptureFixture[str]):
+    assert main(["eval", "trials", "--parser", "no-such-parser"]) == 2
+    assert "no-such-parser" in capsys.readouterr().err
