@@ -52,12 +52,14 @@ _WORD_MAP = {
     "hallways": "hallways", "hallwa": "hallway", "haul": "hall", "corrider": "corridor",
     "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
     "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
-    "gotta": "got to", "laughed": "left", "bright": "right", "goal": "go", "churn": "turn",
+    "gotta": "got to", "passed": "past", "weigh": "way", "taken": "take", "bright": "right",
+    "goal": "go", "churn": "turn",
     "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your", "youre": "you are",
     "yourre": "you are", "lifts": "elevators",
 }  # fmt: skip
 _BIGRAM_MAP = {
     ("hall", "way"): "hallway", ("door", "way"): "doorway", ("dead", "end"): "deadend",
+    ("dead", "ends"): "ends",
     ("in", "to"): "into", ("on", "to"): "onto", ("a", "couple"): "n2", ("a", "few"): "n3",
     ("left", "hand"): "left", ("right", "hand"): "right", ("one", "eighty"): "n180",
     ("all", "right"): "", ("thats", "right"): "", ("after", "that"): "|", ("after", "which"): "|",
@@ -67,7 +69,7 @@ _BIGRAM_MAP = {
 _FILLERS = _wordset(
     "uh uhh um umm uhm uhmm er erm ah ahh hmm hm hmmm mm mhm mmm oh eh okay ok alright yeah yes "
     "yep yup so well please basically just kinda sorta like literally "
-    "probably maybe perhaps hey hi hello robot alrighty cool great"
+    "probably maybe perhaps hey hi hello robot alrighty cool great id"
 )
 _FILLER_BIGRAMS = frozenset(
     {("you", "know"), ("i", "think"), ("i", "guess"), ("i", "believe"), ("kind", "of"),
@@ -78,29 +80,39 @@ _BOUNDARY_WORDS = frozenset({"and", "then", "but", "instead", "afterwards", "als
 # Nouns a count can precede: "two hallways", "to halls" (ASR), "for doors" (ASR).
 _COUNT_NOUNS = _wordset(
     "hallways halls doors doorways intersections lefts rights corridors turns openings blocks "
-    "floors flights rooms offices junctions branches hallway hall door floor"
+    "floors flights rooms offices junctions branches"
 )
 # Words before "right" that make it a direction ("turn right", "your right", "first right").
 _DIRECTION_LEAD = _wordset(
-    "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first "
+    "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first that "
     "next another hard sharp quick immediate immediately slight slightly back"
 )
 # Words after "right" that make it an intensifier ("right in front", "right at the end").
 _INTENSIFIED = _wordset(
     "in there here away next beside behind outside inside across by past after before when as "
-    "around at into through on off near ahead opposite up down over"
+    "around at into through on off near ahead opposite up down over now from"
 )
-_DISCOURSE_VERB = _wordset("take make go head hang so you ok okay well i youre just now")
-_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY}
+_DISCOURSE_VERB = _wordset(
+    "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
+)
+_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they"}
 _CORRECTION_MARKERS = (
-    r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that)"
+    r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
+    r"|the other way)"
 )
+# The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
-    r"\b(?:(?:go|turn|take a|make a|head|keep|bear|hang a|take your|to the|to your) )?"
-    rf"(?:left|right|straight)(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+ "
+    rf"\b(?:left|right|straight)(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+ (?:a |an |the )?"
     r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|hang|head) ){0,3}"
     r"(?:left|right|straight|turn around|around))"
 )
+# "it's on your right, sorry, I meant left" → "left".
+_MEANT = re.compile(
+    r"\b(?:left|right)\b(?: \|)*(?: (?:sorry|no|oops|wait))*(?: \|)* i meant (?:its |it was )?"
+    r"(left|right)\b"
+)
+# "| it straight ahead" (a dropped "'s" in speech) → "its straight ahead".
+_IT_IS = re.compile(r"(?:^|(?<=\| ))it (?=(?:straight|just|on|in|at|there|ahead|down|up|off)\b)")
 # "I said left at the end, I meant right" → "right at the end".
 _SAID_MEANT = re.compile(
     r"\bi said (?:it was |its )?(left|right)\b([^|]*?)(?: \|)?"
@@ -108,13 +120,25 @@ _SAID_MEANT = re.compile(
 )
 _SAID = re.compile(r"\bi said (?:it was |its )?(?:left|right)(?: by mistake)?\b")
 _TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to your) elevator\b")
+_WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)")
 # Phrases that only join steps: "after you do that", "once you're there", "next, …".
 _JOINER = re.compile(
     r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
-    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest)\b"
+    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?= \| \w)|^ahead(?= \|))\b"
+)
+# Hedges that say nothing about the route ("if I remember right" is not a turn).
+_HEDGE = re.compile(
+    r"\b(?:if i (?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
+    r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
+    r"|o1 of all|to start with|to begin with|for starters)\b"
+)
+_ORDINAL_FIX = re.compile(
+    r"\bo\d+(?: \|)*(?: (?:no|sorry|wait|i mean|actually|rather|oops))+(?: \|)* (?:the )?(?=o\d+\b)"
 )
 _NOT_CORRECTION = re.compile(
-    r"\b(left|right)(?: \|)? (?:and )?not (?:to )?(?:the |your )?(?:left|right)\b"
+    r"\b((?:left|right)(?: o1)?)(?: side)?(?: \|)? (?:and )?not (?:to )?"
+    r"(?:the |your |on the |on your )?"
+    r"(?:left|right)\b"
 )
 # "you're going to take …", "you want to turn …": the intention wrapper says nothing.
 _WRAPPER = re.compile(
@@ -122,7 +146,8 @@ _WRAPPER = re.compile(
     r"(?:going to|want to|need to|have to|got to|will want to|will need to|should|can|could"
     r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
-    r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive)\b)"
+    r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
+    r"|face|stroll|a|make|u)\b)"
 )
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
@@ -141,10 +166,15 @@ def normalize(text: str) -> str:
     s = _OTHER.sub(" ", s)
     words = _map_words(s.split())
     s = _WRAPPER.sub("", " ".join(words))
+    s = _HEDGE.sub("", s)
     s = _JOINER.sub("|", s)
+    s = _ORDINAL_FIX.sub("", s)
     s = _SAID_MEANT.sub(r"\3\2 fix", s)
+    s = _MEANT.sub(r"\1 fix", s)
+    s = _IT_IS.sub("its ", s)
     s = _SAID.sub("fix", s)
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
+    s = _WHOLE.sub("hall ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub("", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
@@ -153,9 +183,11 @@ def normalize(text: str) -> str:
 
 def _map_words(raw: list[str]) -> list[str]:
     words: list[str] = []
-    for w in raw:
-        mapped = _WORD_MAP.get(w, w)
-        words.extend(mapped.split())
+    for n, w in enumerate(raw):
+        if w == "alright" and n and raw[n - 1] in {"your", "the", "a", "to", "turn", "make"}:
+            words.append("right")  # ASR "on your alright"
+        elif w not in _FILLERS:  # first, so "after uh that" is "after that"
+            words.extend(_WORD_MAP.get(w, w).split())
     out: list[str] = []
     i, n = 0, len(words)
     while i < n:
@@ -170,9 +202,21 @@ def _map_words(raw: list[str]) -> list[str]:
         if (w, nxt) in _FILLER_BIGRAMS:
             i += 2
             continue
-        out.extend(_map_one(w, out[-1] if out else "", nxt, words[i + 2] if i + 2 < n else ""))
+        prev = out[-1] if any(o != BOUNDARY for o in out[-3:]) else ""  # "" = the start
+        out.extend(_map_one(w, prev, nxt, words[i + 2] if i + 2 < n else ""))
         i += 1
-    return _join_numbers(out)
+    return _join_numbers(_lift_after_the(out))
+
+
+def _lift_after_the(words: list[str]) -> list[str]:
+    """ "the lift" is an elevator unless it is "on the lift" (ASR for "on the left")."""
+    out = list(words)
+    for i, w in enumerate(out):
+        if w == "lift" and i and out[i - 1] in {"the", "your"}:
+            on_side = i >= 2 and out[i - 2] in {"on", "to"}
+            boarding = i >= 3 and out[i - 3] in {"get", "hop", "jump", "step"}
+            out[i] = "left" if on_side and not boarding else "elevator"
+    return out
 
 
 def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
@@ -185,7 +229,7 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         prev in {"the", "this", "that", "next", "last", "first"} or prev[1:].isdigit()
     ):
         return ["one"]  # "the next one", "the third one": a pronoun, not a count
-    if w == "two" and nxt in {"the", "your", "a", "an"}:
+    if w == "two" and nxt in {"the", "your", "a", "an", "level", "floor"}:
         return ["to"]  # ASR "go two the end"
     if w in _CARDINALS:
         return [f"n{_CARDINALS[w]}"]
@@ -201,13 +245,17 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["n4"]
     if w == "won" and nxt in _COUNT_NOUNS:
         return ["n1"]
+    if w == "lift" and prev in {"the", "your"}:
+        return ["lift"]  # decided with more context by _lift_after_the
     if w == "lift":
-        elevator = prev in {"the", "ride", "use", "in", "into", "elevator"} or nxt in {
+        elevator = prev in {"ride", "use", "in", "into", "elevator"} or nxt in {
             "up", "down", "to", "lobby", "is", "are", "doors",
         }  # fmt: skip
         return ["elevator" if elevator else "left"]
     if w == "right":
         return _right(prev, nxt, after)
+    if w == "laughed" and prev in _DIRECTION_LEAD:
+        return ["left"]  # ASR "take a laughed"; "the teacher laughed" stays
     if w == "hand" and prev in {"left", "right"}:
         return []
     return [w]
@@ -216,8 +264,10 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
 def _right(prev: str, nxt: str, after: str) -> list[str]:
     if (prev == "" and nxt in _DISCOURSE_NEXT) or (prev == BOUNDARY and nxt in _DISCOURSE_VERB):
         return []  # "right, take a left": a discourse marker
-    if prev in _DIRECTION_LEAD:
-        return ["right"]
+    if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
+        return ["right"]  # ("scratch that, right after that": a direction)
+    if nxt == "next" and after != "to":
+        return ["right"]  # "skip the first right next …"; only "right next to" is emphasis
     if nxt in _INTENSIFIED and not (nxt in {"at", "after", "past", "on"} and after in {"the"}):
         return []  # "right in front of you", "right there"
     if nxt in {"at", "after", "past", "on"} and prev in {"is", "its", "be", "it", "thats"}:
