@@ -10,7 +10,7 @@ import pytest
 from dialnav.data.dialogue import CorpusConfig
 from dialnav.data.dialogue.corpus import build_corpus, tts_asr_samples
 from dialnav.data.dialogue.sample import Sample
-from dialnav.data.dialogue.shards import MANIFEST, iter_corpus, load_corpus
+from dialnav.data.dialogue.shards import MANIFEST, iter_corpus, load_corpus, write_corpus
 from dialnav.errors import DataError
 
 SMALL = CorpusConfig(samples=600, seed=5)
@@ -154,3 +154,18 @@ def test_unwritable_folder_is_a_data_error(tmp_path: Path, monkeypatch: pytest.M
         build_corpus(CorpusConfig(samples=20, seed=1), tmp_path / "c")
     with pytest.raises(DataError, match="manifest"):
         load_corpus(tmp_path / "c")
+
+
+def test_write_corpus_of_hand_made_samples(tmp_path: Path) -> None:
+    from dialnav.plan import Plan
+
+    rows = [
+        Sample.make(
+            f"h{i}", "ada", 0, Plan.unknown(), "turn around", Plan.parse("[turn-around, ?]"), "hand"
+        )
+        for i in range(3)
+    ]
+    manifest = write_corpus(tmp_path / "hand", rows, shard_size=2, meta={"note": "test"})
+    assert manifest["note"] == "test"
+    assert [e["lines"] for e in manifest["shards"]] == [2, 1]
+    assert load_corpus(tmp_path / "hand") == rows

@@ -10,7 +10,7 @@ from dialnav.data.dialogue.generate import (
 )
 from dialnav.data.dialogue.noise import AsrChannel, normalize
 from dialnav.data.dialogue.sample import Sample
-from dialnav.data.dialogue.shards import iter_corpus, load_corpus, read_manifest
+from dialnav.data.dialogue.shards import iter_corpus, load_corpus, read_manifest, write_corpus
 from dialnav.data.dialogue.speakers import SPEAKER_NAMES, Speaker, make_speakers
 
 __all__ = [
@@ -30,4 +30,5 @@ __all__ = [
     "normalize",
     "read_manifest",
     "tts_asr_samples",
+    "write_corpus",
 ]

@@ -32,12 +32,20 @@ __all__ = [
     "prepare_dir",
     "read_manifest",
     "write_atomic",
+    "write_corpus",
     "write_shards",
 ]
 
 MANIFEST = "manifest.json"
 # Files a corpus build writes (removed from a folder it overwrites, so none is left stale).
-OWN_FILES = ("dialogue-v*-*.jsonl", "tts-asr.jsonl", "stats.md", "stats.json", ".*.tmp")
+OWN_FILES = (
+    "dialogue-v*-*.jsonl",
+    "samples-*.jsonl",
+    "tts-asr.jsonl",
+    "stats.md",
+    "stats.json",
+    ".*.tmp",
+)
 
 
 def prepare_dir(out: Path, *, force: bool) -> None:
@@ -116,6 +124,34 @@ def write_shards(
     if lines:
         flush()
     return entries
+
+
+def write_corpus(
+    out: Path | str,
+    samples: Iterable[Sample],
+    *,
+    force: bool = False,
+    shard_size: int = 10_000,
+    meta: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Write any samples as a corpus folder the reader accepts (shards, then the manifest).
+
+    For hand-made or filtered sample sets (tests, evaluation sets); ``meta`` goes into the
+    manifest. Returns the manifest.
+    """
+    out = Path(out)
+    prepare_dir(out, force=force)
+    rows = list(samples)
+    shards = write_shards(out, rows, prefix="samples", shard_size=shard_size)
+    manifest = {
+        **(meta or {}),
+        "generator": (meta or {}).get("generator", "custom"),
+        "counts": {"samples": len(rows)},
+        "speakers": sorted({s.speaker for s in rows}),
+        "shards": shards,
+    }
+    write_atomic(out / MANIFEST, (json.dumps(manifest, indent=2) + "\n").encode())
+    return manifest
 
 
 def read_manifest(folder: Path | str) -> dict[str, Any]:
