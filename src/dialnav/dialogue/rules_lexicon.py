@@ -97,7 +97,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.RIDE,
         "",
         rf"(?:take|ride|use|get in|get on|get into|hop in|hop on|catch|board|jump in|climb)"
-        rf"(?: the| an| one of the| that| those)? (?:{_ELEVATOR}|{_STAIRS})"
+        rf"(?: the| an| a| one of the| that| those)? (?:{_ELEVATOR}|{_STAIRS})"
         rf"(?: (?:up|down))?(?: (?:to )?(?:the )?{_FLOORISH}(?: floor| level)?)?",
     ),
     (
@@ -108,7 +108,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
         rf"|(?:(?:go|head|walk|come|run) )?(?:up|down)stairs"
         rf"(?: to (?:the )?(?:o\d+|n\d+)(?: floor| level)?)?"
-        rf"|get (?:to )?(?:the )?(?:floor |level )?(?:o\d+|n\d+)(?! {_DOOR}| {_HALL})"
+        rf"|get (?:yourself )?(?:to )?(?:the )?(?:floor |level )?(?:o\d+|n\d+)(?! {_DOOR}| {_HALL})"
         rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down)"
         rf" (?:to )?(?:the )?"
         rf"(?:floor |level )?(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
@@ -117,7 +117,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
         rf"|(?:hop|get|step) (?:on|in)(?= \||$)"
         rf"|press (?:the )?(?:button )?(?:for )?(?:floor |level )?(?:n\d+|o\d+)"
-        rf"|(?:to|on) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
+        rf"|(?:to|on|onto) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
         rf"|(?:(?:go|get|head|come) )?(?:to|on) (?:floor|level) n\d+|o\d+ floor",
     ),
     (
@@ -127,6 +127,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?:once|when|after|as soon as) you )?(?:get|getting|step|stepping|come|coming)"
         rf" off(?: (?:of )?(?:the )?{_ELEVATOR})?(?: (?:on|at) (?:n\d+|o\d+|the \w+ floor))?"
         rf"|(?:once|when) you (?:are|get) (?:up|down) there|when the doors open"
+        rf"|(?:once|when) you are (?:off |out of )?the {_ELEVATOR}"
         rf"|(?:come|coming|step|stepping|get|getting) out (?:of )?(?:the )?{_ELEVATOR}"
         rf"|(?:get|step|come) out of (?:the )?{_ELEVATOR}|(?:exit|leave|leaving|exiting)"
         rf" (?:the )?{_ELEVATOR}|out of the {_ELEVATOR}|off (?:of )?(?:the )?{_ELEVATOR}",
@@ -248,7 +249,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:where |until |till )?(?:it|the {_HALL})"
         rf" (?:dead )?(?:ends|stops|splits)|where (?:dead )?(?:ends|stops)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
-        rf"|cant go any|cant (?=any)|can not go any|all the way|all the (?:\w+ )?(?=down))"
+        rf"|cant go any|cant (?=any)|can not go any|cant go straight|all the way"
+        rf"|all the (?:\w+ )?(?=down))"
         rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
         rf"| any further| any farther| straight anymore| go straight anymore)?",
     ),
@@ -364,7 +366,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|ahead(?: of you)?|straight ahead|straight on|dead ahead|there"
         r"|at the (?:very )?end(?: of \w+ \w+)?"
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
-        r"|(?<!hallway )(?<!hall )(?<!corridor )in front of you|dead ahead|directly ahead"
+        r"|(?<!hallway )(?<!hall )(?<!corridor )(?<!passage )(?<!walkway )(?<!aisle )(?<!path )"
+        r"in front of you|dead ahead|directly ahead"
         r"|straight in front"
         r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
