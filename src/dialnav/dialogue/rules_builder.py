@@ -144,7 +144,7 @@ class _Reader:
         elif kind is CueKind.TURN:
             self._turn(i, cue)
         elif kind is CueKind.BACK:
-            self._back()
+            self._back(i)
         elif kind is CueKind.PASS:
             side = cue.side or self._next_turn_side(i)
             if side is not None:
@@ -188,14 +188,14 @@ class _Reader:
         self.seg = _Segment()
         self.just_rode = True
 
-    def _back(self) -> None:
+    def _back(self, i: int) -> None:
         seg = self.seg
         if seg.start is None:
             seg.start = "turn-around"
         elif (seg.steps[-1:] or [(seg.start,)])[-1] == ("turn-around",):
             return  # said twice
-        elif not seg.steps and seg.start == "forward" and seg.start_clause == self.clause:
-            seg.start = "turn-around"  # "go back": the MOVE and the turn are one act
+        elif not seg.steps and seg.start == "forward" and self._lone_move_before(i):
+            seg.start = "turn-around"  # "go … turn around" (a corrected "go straight"): one act
         else:
             seg.add("turn-around")
 
@@ -247,6 +247,10 @@ class _Reader:
         else:
             seg.begin("forward")
             seg.branches(side, self._to_pass(side, n), take=True)
+
+    def _lone_move_before(self, i: int) -> bool:
+        """Whether cue ``i`` follows a single MOVE word that started the utterance."""
+        return i == 1 and self.cues[0].kind is CueKind.MOVE
 
     def _after(self, i: int, kind: CueKind) -> bool:
         """Whether the cue before ``i`` (in the same clause) is of ``kind``."""
