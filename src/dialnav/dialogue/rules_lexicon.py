@@ -33,7 +33,7 @@ _COPULA = (
 # Verbs that start a new instruction: a goal phrase ("it's … on your left") never spans one.
 _ACTION = r"(?:go|turn|take|walk|head|keep|ignore|skip|make|hang|follow)"
 _MOVE_VERB = (
-    r"(?:go|goes|going|walk|walking|head|heading|drive|driving|move|moving|continue|continuing"
+    r"(?:go|goes|going|walk|walking|walked|head|heading|drive|driving|move|moving|continue|continuing"
     r"|proceed|travel|navigate|roll|pull|come(?! from)|follow|(?<!the )(?<!emergency )exit|leave"
     r"|leaving|exiting|run|keep|cross|pass|enter|carry on)"
 )

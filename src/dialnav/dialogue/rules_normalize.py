@@ -265,7 +265,9 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["elevator" if elevator else "left"]
     if w == "right":
         return _right(prev, nxt, after)
-    if w == "ride" and prev in _DIRECTION_LEAD and nxt not in _RIDE_NEXT:
+    if w in {"rear", "ghost"} and nxt in {"left", "right", "straight", "ahead", "down"}:
+        return ["veer" if w == "rear" else "go"]  # ASR "rear right", "ghost straight"
+    if w == "ride" and (prev in _DIRECTION_LEAD or prev in _CORRECTING) and nxt not in _RIDE_NEXT:
         return ["right"]  # ASR "go ride from here"; "ride it up" stays
     if w == "laughed" and prev in _DIRECTION_LEAD:
         return ["left"]  # ASR "take a laughed"; "the teacher laughed" stays
@@ -304,6 +306,12 @@ def _join_numbers(words: list[str]) -> list[str]:
                 x, y = int(a), int(b)
                 if x == 1 and y in {80, 90}:
                     out[-1] = f"n{100 + y}"
+                    continue
+                if x < 10 and y == 100:  # "one hundred"
+                    out[-1] = f"n{100 * x}"
+                    continue
+                if x % 100 == 0 and 0 < y < 100:  # "a hundred eighty"
+                    out[-1] = f"n{x + y}"
                     continue
                 if x >= 20 and x % 10 == 0 and y < 10:
                     out[-1] = f"n{x + y}"
