@@ -97,6 +97,7 @@ _CORRECTING = _wordset("mean meant no sorry actually rather")
 _ALRIGHT_BEFORE = _wordset("your the a to turn make take swing go head hang hook bear veer")
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
+    " walked proceed"
 )
 _DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they", "sorry"}
 _CORRECTION_MARKERS = (
@@ -265,6 +266,8 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["elevator" if elevator else "left"]
     if w == "right":
         return _right(prev, nxt, after)
+    if w == "mom" and nxt in {"the", "your", "you"}:
+        return ["on"]  # ASR "the room mom the right"
     if w in {"rear", "ghost"} and nxt in {"left", "right", "straight", "ahead", "down"}:
         return ["veer" if w == "rear" else "go"]  # ASR "rear right", "ghost straight"
     if w == "ride" and (prev in _DIRECTION_LEAD or prev in _CORRECTING) and nxt not in _RIDE_NEXT:
