@@ -87,6 +87,27 @@ def test_cross_validation_holds_the_test_fold_out(tmp_path: Path) -> None:
     assert cv["relevance"]["correct"] == 15  # a wrong plan of the right category still asks well
 
 
+def test_generated_corpus_with_manifest_is_read_and_scored(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "corpus"
+    try:
+        code = main(["data", "dialogue", "--out", str(out), "--samples", "40", "--seed", "5"])
+    except SystemExit:  # no "data dialogue" command in this checkout
+        code = 2
+    if code != 0:
+        pytest.skip("the corpus generator is not available")
+    capsys.readouterr()
+    items = load_corpus_items(out)
+    assert len(items) >= 40
+    assert {it.fold for it in items} == {0, 1, 2, 3, 4}
+    report = evaluate(["rule"], dev=None, handwritten=None, corpus=out)
+    cv = report["corpus"]["results"]["rule"]
+    assert cv["per_category"]["total"] == len(items)
+    assert cv["tts_asr"]["total"] == sum(it.source == "tts-asr" for it in items)
+    assert 0.0 <= cv["mean_fold_accuracy"] <= 1.0
+
+
 def test_report_json_and_markdown(tmp_path: Path) -> None:
     path = _labelled(tmp_path)
     report = evaluate(["rule"], dev=path, handwritten=None, corpus=_corpus(tmp_path))

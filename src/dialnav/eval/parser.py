@@ -145,12 +145,14 @@ def score_labelled(parser: Parser, items: Iterable[LabelledItem]) -> tuple[Score
 def load_corpus_items(folder: Path) -> list[CorpusItem]:
     """All samples of a generated corpus folder.
 
-    Uses ``dialnav.data.dialogue``'s reader (manifest and hashes checked) when it is installed;
-    otherwise reads every ``*.jsonl`` shard under ``folder`` with the same sample fields.
+    A folder with a ``manifest.json`` is read by ``dialnav.data.dialogue``'s reader (shard hashes
+    checked); a bare folder of ``*.jsonl`` shards with the same sample fields is read as it is.
     """
-    try:  # the corpus engineer's reader, when that branch is installed (checked at run time)
+    try:
         load_corpus = importlib.import_module("dialnav.data.dialogue.shards").load_corpus
     except (ImportError, AttributeError):
+        load_corpus = None
+    if load_corpus is None or not (folder / "manifest.json").is_file():
         rows: list[Any] = []
         shards = sorted(folder.rglob("*.jsonl"))
         if not shards:
