@@ -69,7 +69,7 @@ def test_complete_person_round_trip_through_the_rule_parser():
         plan = Plan.parse(text)
         hits += talk(SimulatedPerson(plan, PersonSpec(speaker, seed))).plan == plan
         total += 1
-    assert hits / total >= 0.6, f"{hits}/{total}"
+    assert hits / total >= 0.8, f"{hits}/{total}"
 
 
 @pytest.mark.parametrize("knows", ["no-start", "stops-early"])
@@ -83,7 +83,7 @@ def test_partial_person_answers_the_follow_up_until_the_plan_is_true(knows: str)
         hits += manager.plan == plan
         total += 1
     assert asked / total >= 0.6  # the robot had to ask
-    assert hits / total >= 0.5, f"{hits}/{total}"
+    assert hits / total >= 0.7, f"{hits}/{total}"
 
 
 @pytest.mark.parametrize(

@@ -24,7 +24,7 @@ import re
 from dataclasses import dataclass
 
 from dialnav.data.dialogue.augment import say_route
-from dialnav.data.dialogue.compose import style
+from dialnav.data.dialogue.compose import compose, style
 from dialnav.data.dialogue.noise import AsrChannel
 from dialnav.data.dialogue.plans import Leg
 from dialnav.data.dialogue.realize import Talk
@@ -211,7 +211,7 @@ class SimulatedPerson:
             said_from,
         )
         answer = Leg(route.start, route.steps[:k], UNKNOWN)
-        return say_route(talk, (answer,), lead=_lead(talk, "first-answer"), tail_p=0.0)
+        return _answer(talk, answer, _lead(talk, "first-answer"))
 
     def _rest_answer(self, talk: Talk, question: str) -> str:
         """Everything after the last step the robot says it understood."""
@@ -238,7 +238,7 @@ class SimulatedPerson:
             answer = Leg("turn-around", rest[1:], route.goal)
         else:
             answer = Leg(UNKNOWN if not rest or rng.random() < 0.6 else "forward", rest, route.goal)
-        return say_route(talk, (answer,), lead=_lead(talk, "then-answer"))
+        return _answer(talk, answer, _lead(talk, "then-answer"))
 
 
 def _after_turns(steps: tuple[tuple[str, ...], ...], turns: int) -> int:
@@ -258,6 +258,16 @@ def _after_turns(steps: tuple[tuple[str, ...], ...], turns: int) -> int:
 
 def _flat(steps: tuple[tuple[str, ...], ...]) -> tuple[str, ...]:
     return tuple(tok for step in steps for tok in step)
+
+
+def _answer(talk: Talk, leg: Leg, lead: str) -> str:
+    """A follow-up answer saying just ``leg`` (no "I don't know which way you're facing": the
+    robot asked about this part, so the person talks from where the robot will be)."""
+    clauses = [] if leg.start == UNKNOWN else [talk.start(leg.start)]
+    clauses += talk.steps(leg.steps, located=leg.start == UNKNOWN)
+    if leg.goal != UNKNOWN:
+        clauses.append(talk.goal(leg.goal))
+    return compose(talk, clauses, lead=lead, closer=leg.goal != UNKNOWN)
 
 
 def _lead(talk: Talk, slot: str) -> str:

@@ -150,7 +150,8 @@ def _trial_md(t: dict[str, Any]) -> list[str]:
     out = [
         f"### {spec['id']}: {score['outcome']}",
         "",
-        f"- to {spec['destination']} ({spec['turns']} turns), person `{person['speaker']}` "
+        f"- to {spec['destination']} ({spec['turns']} turn{'s' if spec['turns'] != 1 else ''}), "
+        f"person `{person['speaker']}` "
         f"({knows})",
         f"- true plan `[{', '.join(spec['true_plan'])}]`, final plan `{plan}`",
         f"- robot report `{t['robot_report']}`, nav error {_m(score['nav_error_m'])}, "
