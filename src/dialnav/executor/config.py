@@ -18,7 +18,9 @@ class ExecutorConfig:
     regoal_distance: float = 0.75  # m; a forward goal that moved this far replaces the active one
     regoal_period: float = 1.0  # s; the forward goal is refreshed at least this often
     turn_timeout: float = 60.0  # s allowed to drive to a transition goal
-    finish_distance: float = 1.0  # m driven on along the goal hallway after the last command
+    final_reach: float = 2.5  # m; the last turn ends at most this far from where it was decided,
+    # so the robot stops near the start of the goal hallway rather than deep inside it
+    finish_distance: float = 0.0  # m driven on along the goal hallway after the last command
     finish_timeout: float = 30.0  # s allowed for that last stretch
     stuck_goals: int = 5  # forward goals in a row the navigator cannot reach before giving up
     deadline: float = 900.0  # s of simulated time for the whole plan
@@ -30,5 +32,5 @@ class ExecutorConfig:
         for name in ("regoal_period", "turn_timeout", "finish_timeout", "deadline"):
             if not getattr(self, name) > 0:
                 raise ConfigError(f"executor {name} must be > 0 s, got {getattr(self, name)!r}")
-        if self.regoal_distance < 0 or self.finish_distance < 0:
+        if self.regoal_distance < 0 or self.finish_distance < 0 or not self.final_reach > 0:
             raise ConfigError("executor distances must be ≥ 0 m")

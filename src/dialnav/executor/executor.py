@@ -9,7 +9,8 @@ current command; the last ``window`` outputs are voted on:
   ``transition`` → drive to the mean of their transition goals and advance to the next command,
   ``failure`` → stop: the plan cannot be executed here, ``forward`` → drive on.
 
-After the last command the robot drives on ``finish_distance`` metres along the goal hallway.
+The last turn ends at most ``final_reach`` metres from where it was decided, so the robot stops
+near the start of the goal hallway; it may then drive on ``finish_distance`` metres along it.
 """
 
 from __future__ import annotations
@@ -214,7 +215,10 @@ class CommandExecutor:
                 "failure",
             )
         if decision is Status.TRANSITION:
-            self._go(_mean_goal([v.goal for v in self._confirm if v.output.status is decision]))
+            goal = _mean_goal([v.goal for v in self._confirm if v.output.status is decision])
+            if self._index == len(self._commands) - 1:
+                goal = _within(pose, goal, self.config.final_reach)
+            self._go(goal)
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)
         self._phase = ExecPhase.DRIVING
@@ -297,6 +301,15 @@ def _majority(votes: Sequence[_Vote] | deque[_Vote]) -> Status:
     """The most common status; ties go to ``forward`` (keep driving), then ``transition``."""
     counts = Counter(v.output.status for v in votes)
     return max((Status.FORWARD, Status.TRANSITION, Status.FAILURE), key=lambda s: counts[s])
+
+
+def _within(origin: Pose2D, goal: Pose2D, reach: float) -> Pose2D:
+    """``goal`` moved along the line from ``origin`` to at most ``reach`` metres from it."""
+    dist = origin.distance_to(goal)
+    if dist <= reach:
+        return goal
+    k = reach / dist
+    return Pose2D(origin.x + k * (goal.x - origin.x), origin.y + k * (goal.y - origin.y), goal.yaw)
 
 
 def _mean_goal(goals: Sequence[Pose2D]) -> Pose2D:
