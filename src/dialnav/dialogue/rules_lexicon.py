@@ -1,0 +1,408 @@
+"""The rule parser's phrase table: normalised words → route cues (see :mod:`rules_scan`).
+
+Each rule is a regular expression over the canonical words of :mod:`rules_normalize`; all rules are
+compiled into one alternation, tried left to right at each position, earlier rules first, so the
+table order is the priority ("turn around" before "turn", "to the left" before "to the …"). A rule
+names the :class:`CueKind` it yields and may capture ``side`` (left/right) and ``n`` (a count or
+ordinal) in groups named ``<rule>_side`` / ``<rule>_n`` (``<rule>_side2``, … when several).
+"""
+
+from __future__ import annotations
+
+from typing import Final
+
+from dialnav.dialogue.rules_cues import CueKind
+
+__all__ = ["RULES"]
+
+_ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the |that )?(?:far |very )?"
+_HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
+_BRANCH = (
+    r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch(?! off)"
+    r"|turnoff|side hall|side hallway|side corridor|passage|passageway|walkway|aisle)"
+)
+_DOOR = (
+    r"(?:doors?|doorway|room|office|entrance|opening|lab|classroom|suite|one|bathroom|restroom"
+    r"|kitchen|bedroom|closet|space|area|place|destination|conference room|cubicle|desk|bench)"
+)
+_COPULA = (
+    r"(?:its|it is|itll be|it will be|it should be|it would be|it going to be|it is going to be"
+    r"|youll (?:see|find) it|you will (?:see|find) it|youll see|you will see|should be|will be"
+    r"|would be|is|are|thats|which is)"
+)
+# Verbs that start a new instruction: a goal phrase ("it's … on your left") never spans one.
+_ACTION = r"(?:go|turn|take|walk|head|keep|ignore|skip|make|hang|follow)"
+_MOVE_VERB = (
+    r"(?:go|goes|going|walk|walking|walked|head|heading|drive|driving|move|moving|continue|continuing"
+    r"|proceed|travel|navigate|roll|pull|come(?! from)|follow|(?<!the )(?<!emergency )exit|leave"
+    r"|leaving|exiting|run|keep|cross|pass|enter|carry on)"
+)
+_TURN_VERB = (
+    r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|head|keep|stay|stick|hug|going|heading"
+    r"|turning|walking|walk|taking|hanging|making|turned|branch off|peel off|turn off|face)"
+)
+_ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
+_STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"
+_FLOORISH = r"(?:o\d+|n\d+|top|ground|basement|lobby|next|main|upper|lower|other)"
+
+# (rule name, cue kind, flag, pattern). Order is priority at a given position.
+RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
+    ("bd", CueKind.BOUNDARY, "", r"\|"),
+    (
+        "un",
+        CueKind.UNSURE,
+        "",
+        r"(?:im|i am) not (?:\w+ )?(?:sure|certain|positive)|not (?:sure|certain)"
+        r"|(?:i )?(?:dont|do not|didnt) (?:\w+ )?(?:know|remember|recall)"
+        r"(?: where (?:the |it )?(?:\w+ )?(?:is|are))?|no (?:idea|clue)"
+        r"|i (?:forget|forgot)(?= \||$| the rest| where| how| which| what| after| it)"
+        r"|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
+        r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
+        r"|beats me|who knows|no (?:\w+ )?idea|not the (?:right|best) person"
+        r"|somewhere(?: over)?(?: there| around| here)?|(?:thats|that is) (?:as far as|all)"
+        r" i (?:know|remember)",
+    ),
+    (
+        "pn",
+        CueKind.PASS,
+        "",
+        rf"(?:dont|do not|never) (?:turn|take|go)(?: at| down| into)? (?:the |a |your )?"
+        rf"(?:o1 |next )?(?:n(?P<pn_n>\d+) )?(?:(?P<pn_side>left|right)s?(?: {_BRANCH}s?| turn)?"
+        rf"|{_BRANCH} {_ON_SIDE}(?P<pn_side2>left|right))",
+    ),
+    (
+        "ip",
+        CueKind.MOVE,
+        "pass",
+        r"(?:dont|do not) (?:turn|take it|take that)|ignore (?:it|that|this|them)"
+        r"|(?:stay|keep|go|continue|head|keep going|keep walking) straight|go with it"
+        r"|(?:walk|go|drive) (?:past|by) it|pass it|keep going|keep(?= \||$)",
+    ),
+    (
+        "ng",
+        CueKind.NEGATION,
+        "",
+        r"(?:dont|do not|never|shouldnt|should not|avoid|not) (?:\w+ )?(?:go|turn|take|make|enter"
+        r"|walk|head)\b",
+    ),
+    (
+        "lm",
+        CueKind.IGNORE,
+        "",
+        rf"(?:past|by|next to|beside|near|across from|opposite|after|before) (?:the |a |an )?"
+        rf"(?:\w+ )?(?:{_ELEVATOR}|{_STAIRS})",
+    ),
+    (
+        "rd",
+        CueKind.RIDE,
+        "",
+        rf"(?:take|ride|use|get in|get on|get into|hop in|hop on|catch|board|jump in|climb)"
+        rf"(?: the| an| a| one of the| that| those)? (?:{_ELEVATOR}|{_STAIRS})"
+        rf"(?: (?:up|down))?(?: (?:to )?(?:the )?{_FLOORISH}(?: floor| level)?)?",
+    ),
+    (
+        "rs",
+        CueKind.RIDE,
+        "",
+        rf"(?:(?:go|walk|head|come|run|climb|take it|ride it|take them|take that|it) )?(?:up|down)"
+        rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
+        rf"|(?:(?:go|head|walk|come|run) )?(?:up|down)stairs"
+        rf"(?: to (?:the )?(?:o\d+|n\d+)(?: floor| level)?)?"
+        rf"|get (?:yourself )?(?:to )?(?:the )?(?:floor |level )?(?:o\d+|n\d+)(?! {_DOOR}| {_HALL})"
+        rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down)"
+        rf" (?:to )?(?:the )?"
+        rf"(?:floor |level )?(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
+        rf"|(?:go|get|head|come)(?: up| down)? to the o\d+(?= \||$)"
+        rf"|(?:up|down) (?:to )?(?:the )?{_FLOORISH} (?:floor|level)"
+        rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
+        rf"|(?:hop|get|step) (?:on|in)(?= \||$)"
+        rf"|press (?:the )?(?:button )?(?:for )?(?:floor |level )?(?:n\d+|o\d+)"
+        rf"|(?:to|on|onto) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
+        rf"|(?:(?:go|get|head|come) )?(?:to|on) (?:floor|level) n\d+|o\d+ floor",
+    ),
+    (
+        "of",
+        CueKind.OFF_ELEVATOR,
+        "strong",
+        rf"(?:(?:once|when|after|as soon as) you )?(?:get|getting|step|stepping|come|coming)"
+        rf" off(?: (?:of )?(?:the )?{_ELEVATOR})?(?: (?:on|at) (?:n\d+|o\d+|the \w+ floor))?"
+        rf"|(?:once|when) you (?:are|get) (?:up|down) there|when the doors open"
+        rf"|(?:once|when) you are (?:off |out of )?the {_ELEVATOR}"
+        rf"|(?:come|coming|step|stepping|get|getting) out (?:of )?(?:the )?{_ELEVATOR}"
+        rf"|(?:get|step|come) out of (?:the )?{_ELEVATOR}|(?:exit|leave|leaving|exiting)"
+        rf" (?:the )?{_ELEVATOR}|out of the {_ELEVATOR}|off (?:of )?(?:the )?{_ELEVATOR}",
+    ),
+    ("ow", CueKind.OFF_ELEVATOR, "weak", r"(?:(?:once|when) you )?(?:get|step) out"),
+    (
+        "ea",
+        CueKind.ELEVATOR_AT,
+        "to",
+        rf"(?:to|toward|towards|reach|get to) (?:the |an )?{_ELEVATOR}",
+    ),
+    (
+        "eb",
+        CueKind.ELEVATOR_AT,
+        "",
+        rf"(?:theres an? |there is an? |youll see (?:the |an )?|you will see (?:the |an )?)?"
+        rf"(?:the )?{_ELEVATOR}(?: (?:is|are|will be|should be|ll be|re))?"
+        rf"|(?:the )?{_STAIRS} (?:is|are|will be|should be)",
+    ),
+    (
+        "ue",
+        CueKind.ELBOW,
+        "",
+        r"(?P<ue_side>left|right) u turn|u turn (?:to the |to your )?(?P<ue_side2>left|right)"
+        r"|u turn around",
+    ),
+    (
+        "bk",
+        CueKind.BACK,
+        "",
+        r"turn(?:ed)? (?:back |all (?:the )?way )?a?round|turn n180(?: degrees?)?"
+        r"|(?:go|head|walk) (?:the )?other (?:direction|way)|double back"
+        r"|(?:do|make|pull|take|hang) an? (?:n180|u turn(?! around))|u turn(?! around)|about face"
+        r"|(?:go|head|walk|come|drive|move|turn|go right|come right|head straight) back"
+        r"(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
+        r"|back the way you came|the way you came|behind you|(?:go )?backwards?|reverse"
+        r"|(?:spin|flip|swing|whip|turn yourself) a?round|opposite direction|wrong way"
+        r"|(?:face|facing) the other way",
+    ),
+    (
+        "sl",
+        CueKind.MOVE,
+        "straight",
+        r"(?:(?:turn|bear|veer|go|head|angle) )?(?:slight|slightly|a little|a bit|a little bit"
+        r"|a tad)(?: to)?(?: the| your)? (?:left|right)",
+    ),
+    (
+        "ps",
+        CueKind.PASS,
+        "",
+        rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after"
+        rf"|count|counting)"
+        rf"(?: by)? (?:the |a |an |your )?(?:o1 )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
+        rf"(?:(?P<ps_side>left|right) )?"
+        rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
+        rf"(?: (?:on |to )?(?:your |the )?(?P<ps_side2>left|right)(?: side)?)?"
+        rf"|(?:go |walk )?past the (?:o1 |next )?{_ON_SIDE}(?P<ps_side4>left|right)"
+        rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{_BRANCH}s?) (?:go by|pass)"
+        rf"(?: {_ON_SIDE}(?P<ps_side3>left|right))?",
+    ),
+    (
+        "pl",
+        CueKind.MOVE,
+        "",
+        r"(?:pass|past|passing|go by|walk by|going by) (?:the |a |an |some )?(?:\w+ ){0,3}?"
+        rf"{_ON_SIDE}(?:left|right)(?: side)?",
+    ),
+    (
+        "eh",
+        CueKind.ELBOW,
+        "",
+        rf"(?:the )?(?:{_HALL}|it|itll|that|this)(?: {_HALL})? (?:kind of |sort of |then |up )?"
+        rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
+        rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
+        rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
+        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go| stay)"
+        rf"|(?:the )?{_HALL} (?P<eh_side2>left|right)"
+        rf"(?= (?:youll |you will |just )?(?:stay|follow))",
+    ),
+    (
+        "ei",
+        CueKind.ELBOW,
+        "",
+        r"(?:as|where) (?:it|the hall|the hallway|the corridor) (?:bends|curves|turns)(?: around)?"
+        r"(?: to)?(?: the| your)? (?P<ei_side>left|right)",
+    ),
+    (
+        "pa",
+        CueKind.PLACE,
+        "around",
+        rf"(?:turn |take |follow |following )?(?:around|round) (?:the |a |that )?"
+        rf"(?:corner|bend|curve)"
+        rf"(?: (?:to |on )?(?:the|your) (?P<pa_side>left|right))?"
+        rf"|follow(?:ing)? (?:the|that|this) (?:curve|bend)"
+        rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side4>left|right))?"
+        rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
+        rf"(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
+        rf"|(?:{_HALL}|it) (?:all the way )?a?round(?! (?:the |a )?(?:corner|bend|curve))"
+        rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side3>left|right))?"
+        rf"|(?:all the way |the way )around(?! (?:the |a )?(?:corner|bend|curve))"
+        rf"|(?:as|where) (?:it|the hall|the hallway) (?:bends|curves)",
+    ),
+    (
+        "pc",
+        CueKind.PLACE,
+        "elbow",
+        r"(?:at |to |reach |until )?(?:the |a |your )?(?:o\d+ |next )?(?:corner|bend|curve)s?",
+    ),
+    (
+        "pe",
+        CueKind.PLACE,
+        "end",
+        rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|come to|hit|toward|towards"
+        rf"|all the way to"
+        rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?ends?"
+        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend"
+        rf"|(?:a |the |(?<=at ))t(?: junction| intersection)?|t (?:junction|intersection)"
+        rf"|(?:the |a )?fork)"
+        rf"|(?:where |until |till )?(?:it|the {_HALL})"
+        rf" (?:dead )?(?:ends|stops|splits)|where (?:dead )?(?:ends|stops)"
+        rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
+        rf"|cant go any|cant (?=any)|can not go any|cant go straight|all the way"
+        rf"|all the (?:\w+ )?(?=down))"
+        rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
+        rf"| any further| any farther| straight anymore| go straight anymore)?",
+    ),
+    (
+        "pi",
+        CueKind.PLACE,
+        "int",
+        rf"(?:(?P<pi_to>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
+        rf"(?:(?:o(?P<pi_n>\d+)|next) )?(?:(?P<pi_side>left|right) )?"
+        rf"(?:intersection|junction|crossing|crossroads|cross hall|four way|n4 way|branch(?! off))"
+        rf"(?: (?:on|to) (?:your|the) (?P<pi_side2>left|right))?"
+        rf"|(?:(?P<pi_to2>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
+        rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
+        rf"{_BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
+        rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
+        rf"|where (?:the )?(?:halls|hallways|corridors|passages|walkways|aisles|paths)"
+        rf" (?:meet|cross|intersect|join)"
+        rf"|(?:the |a |an |your )?(?:(?:o(?P<pi_n4>\d+)|next) )?opening"
+        rf" {_ON_SIDE}(?P<pi_side9>left|right)"
+        rf"(?= (?:\| )?(?:dont turn|keep going|stay straight|go straight|continue straight|carry on"
+        rf"|ignore it|keep straight|go past it))"
+        rf"|(?:at |to )?(?:the |a |an |your )?(?:(?:o(?P<pi_n3>\d+)|next) )?"
+        rf"(?P<pi_side8>left|right) opening"
+        rf"|(?:where|when|once) (?:a |the |another )?{_BRANCH}s? (?:goes off|opens(?: up)?"
+        rf"|branches off|comes in|appears|splits off|leads off|heads off)(?: {_ON_SIDE}| off)? ?"
+        rf"(?P<pi_side7>left|right)",
+    ),
+    (
+        "lp",
+        CueKind.PLACE,
+        "landmark",
+        r"(?:at|after|when you (?:reach|get to|see|come to)|once you (?:reach|pass|see|get to))"
+        r" (?:the|a|an|that|this)"
+        r" (?!end|corner|start|beginning|moment|(?:o\d+ |next )?(?:left|right)\b)"
+        rf"(?!(?:\w+ )?{_BRANCH}\b)(?:\w+ ){{0,2}}?\w+",
+    ),
+    (
+        "tv",
+        CueKind.TURN,
+        "verb",
+        rf"{_TURN_VERB}(?: a| an| the| your| to the| to your| on the| off to the| over to the"
+        rf"| back to the| back to your| back| to| on your)?(?: o(?P<tv_n>\d+)| next| another)?"
+        rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?! u turn)"
+        rf"(?: turn| hand turn)?"
+        rf"(?: n90 degrees?)?",
+    ),
+    (
+        "th",
+        CueKind.TURN,
+        "verb",
+        rf"(?:take|turn into|go into|go down|head down|duck into|pop into|cut into|slip into)"
+        rf" (?:the |that |this |a )?"
+        rf"(?:o(?P<th_n>\d+) |next )?(?:{_BRANCH}|turn|turning|opening)"
+        rf" {_ON_SIDE}(?P<th_side>left|right)(?: side)?",
+    ),
+    (
+        "to",
+        CueKind.TURN,
+        "",
+        r"(?:(?:at|to) )?(?:the |your |a |an )?(?:o(?P<to_n>\d+)|next|another|immediate)"
+        r"(?: hard| sharp)?"
+        r" (?P<to_side>left|right)(?: turn)?",
+    ),
+    (
+        "ga",
+        CueKind.GOAL,
+        "",
+        rf"{_COPULA}(?: (?!{_ACTION}\b)\w+){{0,7}}? {_ON_SIDE}(?P<ga_side>left|right)(?: side)?",
+    ),
+    (
+        "lt",
+        CueKind.IGNORE,
+        "",
+        rf"(?:theres|there is|there are) (?:a |an |the |some )?"
+        rf"(?!{_BRANCH}|opening|elevator|it\b)(?:\w+ ){{0,3}}?{_ON_SIDE}(?:left|right)(?: side)?"
+        r"|(?:go|walk|pass|come|going) by (?:a |an |the |some )?\w+(?: \w+)?",
+    ),
+    (
+        "gy",
+        CueKind.GOAL,
+        "",
+        r"(?:its|it is|itll be|it will be) (?:on )?(?:your|you|the) (?P<gy_side>left|right)"
+        r"(?! turn| hall| hallway)|look (?:to |at )?(?:your|the) (?P<gy_side2>left|right)",
+    ),
+    (
+        "gc",
+        CueKind.GOAL,
+        "",
+        rf"(?:(?:to|towards|toward|into|through) )?(?:the |your )?(?P<gc_side>left|right) {_DOOR}",
+    ),
+    (
+        "tc",
+        CueKind.TURN,
+        "complement",
+        rf"(?:to|towards|toward) (?:the|your) (?P<tc_side>left|right)(?! {_DOOR})(?: side)?",
+    ),
+    (
+        "gb",
+        CueKind.GOAL,
+        "",
+        rf"{_DOOR}(?: \w+){{0,3}}? {_ON_SIDE}(?P<gb_side>left|right)(?: side)?"
+        rf"|{_DOOR} (?:the|your) (?P<gb_side2>left|right)\b",
+    ),
+    (
+        "gd",
+        CueKind.GOAL,
+        "weak",
+        r"on (?:your |the )?(?:far |very )?(?P<gd_side>left|right)(?! wall| side of)(?: side)?"
+        r"|(?:your|the) (?P<gd_side2>left|right) side(?! of)",
+    ),
+    (
+        "gf",
+        CueKind.GOAL,
+        "F",
+        rf"(?!are\b){_COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
+        r" (?:in front of you|in front"
+        r"|ahead(?: of you)?|straight ahead|straight on|dead ahead|there"
+        r"|at the (?:very )?end(?: of \w+ \w+)?"
+        r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
+        r"|(?<!hallway )(?<!hall )(?<!corridor )(?<!passage )(?<!walkway )(?<!aisle )(?<!path )"
+        r"in front of you|dead ahead|directly ahead"
+        r"|straight in front"
+        r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
+        r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
+        r"|(?:see|find) it (?:ahead|in front)|you made it"
+        r"|(?:youll |you will )?(?:run|bump|walk)(?: right)? into it|youll find it"
+        r"|you will find it|youll see it|you will see it|(?:youll |you will )?be facing it",
+    ),
+    (
+        "tn",
+        CueKind.TURN,
+        "verb",
+        r"take (?:that|it|this|the next|the o(?P<tn_n>\d+))(?: one| n1)?"
+        r"(?! all the way| to| up| down| straight| around)|turn",
+    ),
+    ("tb", CueKind.TURN, "", r"(?P<tb_side>left|right)(?: turn)?"),
+    (
+        "gw",
+        CueKind.GOAL,
+        "weak",
+        rf"(?:through|into|go in|step in|walk in|head in|enter|entering)"
+        rf"(?: the| a| an| that| this| those)?(?: \w+){{0,2}}"
+        rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
+        rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to)"
+        rf" (?:the|a|an|that|this) (?!left|right|elevator)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
+        rf"|(?:until|till) you (?:reach|get to|see|hit|find|come to|arrive)",
+    ),
+    (
+        "mv",
+        CueKind.MOVE,
+        "",
+        rf"{_MOVE_VERB}|straight|forward|ahead|upwards|onward|down (?:the|this|that) {_HALL}"
+        rf"|down there|down a bit|down it|until|till",
+    ),
+)
