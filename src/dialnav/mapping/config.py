@@ -31,7 +31,7 @@ class SlamConfig:
     grow_chunk: float = 10.0  # m, the map grows by whole chunks as the robot explores
     # Likelihood field the scans are matched against.
     field_sigma: float = 0.1  # m, std of the Gaussian around each wall cell
-    # Coarse-to-fine correlative search around the odometry prediction, then Gauss-Newton.
+    # Coarse-to-fine correlative search around the odometry prediction, then Newton ascent.
     search_linear: float = 0.2  # m, half-width of the translation window
     search_angular: float = math.radians(3.0)  # rad, half-width of the rotation window
     coarse_linear_step: float = 0.1  # m
@@ -39,7 +39,7 @@ class SlamConfig:
     fine_angular_step: float = math.radians(0.25)  # rad (the fine translation step is one cell)
     match_range: float = 25.0  # m: returns beyond this are not matched
     match_points: int = 180  # at most this many returns (evenly spread) are matched per scan
-    refine_iterations: int = 20  # Levenberg-Marquardt steps on the bicubic field
+    refine_iterations: int = 20  # damped Newton steps on the bicubic field
     # Trust in the odometry increment while refining, as score lost per point and cell² (or
     # rad²) away from it. Odometry over 0.1 s is good to millimetres, and it alone decides
     # directions the scan cannot (along a featureless hallway); its heading drifts

@@ -1,13 +1,12 @@
-"""Correlative scan matching on a likelihood field: coarse-to-fine search, then Gauss-Newton.
+"""Correlative scan matching on a likelihood field: coarse-to-fine search, then Newton ascent.
 
 The field holds, for each cell, how likely a LiDAR return is there (1 on a wall, falling off as
 a Gaussian). A pose is scored by the mean field value under the scan's points; the best pose in
 a window around the prediction is found by exhaustive search on a coarse lattice, again on a fine
-lattice around the coarse winner, and finally polished by Gauss-Newton on the bicubically
-interpolated field (as Hector SLAM does), with a weak pull towards the prediction so that
-featureless directions (a long hallway) keep the odometry's answer: the lattice score is
-penalised by the squared distance from the prediction, and the refinement is tied to the
-lattice winner.
+lattice around the coarse winner, and finally polished by damped Newton steps on the bicubically
+interpolated field. Featureless directions (a long hallway) keep the odometry's answer: the
+lattice score is penalised by the squared distance from the prediction, and the refinement can
+be tied to the prediction by a prior.
 """
 
 from __future__ import annotations
