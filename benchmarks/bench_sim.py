@@ -217,18 +217,23 @@ def timed_drive(
     return Rate(result.real_time_factor, result.sim_time / cpu), result
 
 
-def _one_core() -> str:
-    if hasattr(os, "sched_setaffinity"):
-        core = min(os.sched_getaffinity(0))
-        os.sched_setaffinity(0, {core})
-        return f"pinned to CPU {core}"
-    return "not pinned"
-
-
 def main() -> None:
-    """Print × real time for dialnav (with and without SLAM) and for ir-sim."""
+    """Print × real time for dialnav (with and without SLAM) and for ir-sim, on one core."""
     print(machine_note())
-    print(f"one core: {_one_core()}; load average {os.getloadavg()[0]:.1f}")
+    if hasattr(os, "sched_setaffinity"):
+        cores = os.sched_getaffinity(0)
+        os.sched_setaffinity(0, {min(cores)})
+        try:
+            print(f"one core: pinned to CPU {min(cores)}; load average {os.getloadavg()[0]:.1f}")
+            _measure()
+        finally:
+            os.sched_setaffinity(0, cores)  # later benchmarks in this process get them back
+    else:
+        print("one core: not pinned (no sched_setaffinity here)")
+        _measure()
+
+
+def _measure() -> None:
     world = office_floor()
     drive(world, 3.0)  # compile the kernels (numba caches them on disk for later runs)
     sim_only, _ = timed_drive(world, 200.0, with_slam=False)
