@@ -26,11 +26,11 @@ from dialnav.navigation.config import (
 )
 from dialnav.navigation.controller import Control, ControlStatus, PurePursuit
 from dialnav.navigation.costmap import Costmap, build_costmap
-from dialnav.navigation.drive import DriveReport, DriveStep, drive
 from dialnav.navigation.navigator import Navigator
 from dialnav.navigation.planner import MCPPlanner, Path, Planner, polyline_length
 from dialnav.navigation.recovery import RECOVERIES, Recovery
 from dialnav.navigation.result import NavFeedback, NavPhase, NavResult, NavStatus
+from dialnav.navigation.simloop import DriveReport, DriveStep, drive
 
 __all__ = [
     "RECOVERIES",

@@ -25,6 +25,13 @@ _ARC_STEP = 0.05
 _ANGLE_STEP = 0.1
 # Below this speed (m/s) a collision-limited command counts as a stop.
 _CREEP = 0.05
+# Lookahead (m) tried when the arc to the usual lookahead point is blocked.
+_SHORT_LOOKAHEAD = 0.3
+# Farthest straight move (m) to find room to turn in, and its speed (m/s).
+_REPOSITION = 0.8
+_REPOSITION_SPEED = 0.2
+# Speed (m/s) when reversing along the path because there is no room to turn.
+_REVERSE_SPEED = 0.3
 
 
 class ControlStatus(enum.StrEnum):
@@ -32,6 +39,7 @@ class ControlStatus(enum.StrEnum):
 
     TRACKING = "tracking"  # driving along the path
     ROTATING = "rotating"  # turning in place towards the path
+    MANOEUVRING = "manoeuvring"  # no room to turn: reversing along the path, or moving to room
     BLOCKED = "blocked"  # stopped: the motion it wanted would collide
 
 
@@ -52,11 +60,11 @@ class PurePursuit:
         self.padding = padding
         self._index = 0
         self._rotating = False
+        self._turn_sign: float | None = None  # direction of the turn in place under way
 
     def reset(self) -> None:
-        """Forget progress along the path (call when the path changes)."""
+        """Forget progress along the path (call when the path changes); a turn under way goes on."""
         self._index = 0
-        self._rotating = False
 
     def remaining(self, pose: Pose2D, path: FloatArray) -> float:
         """Distance (m) from ``pose`` to the path's end along the path, from the reached point."""
@@ -75,20 +83,99 @@ class PurePursuit:
         target: FloatArray = ahead[int(far[0])] if far.size else ahead[-1]
         return target
 
-    def rotate(self, error: float, obstacles: FloatArray) -> Control:
-        """Turn in place to cancel a heading ``error`` (rad), if the swept footprint is clear."""
+    def _can_turn(self, obstacles: FloatArray, angle: float) -> bool:
+        """Whether turning in place all the way by ``angle`` is clear."""
+        want = math.copysign(abs(angle) + _ANGLE_STEP, angle)
+        free = self.checker.free_rotation(obstacles, want, self.padding, _ANGLE_STEP)
+        return free >= abs(angle)
+
+    def _reposition(self, obstacles: FloatArray, angles: tuple[float, float]) -> float:
+        """The shortest straight move (m, + forward, - back; 0 if none) after which one of the
+        turns ``angles`` is clear: room to turn when the robot is wedged in a narrow spot."""
+        reach = {
+            sign: self.checker.free_arc(obstacles, 0.0, sign * _REPOSITION, 0.0, _ARC_STEP)
+            for sign in (1.0, -1.0)
+        }
+        for step in np.arange(0.1, _REPOSITION + 1e-9, 0.1):
+            for sign in (1.0, -1.0):
+                if reach[sign] < step:
+                    continue
+                moved = obstacles - np.array([sign * step, 0.0])
+                if any(self._can_turn(moved, a) for a in angles):
+                    return float(sign * step)
+        return 0.0
+
+    def rotate(
+        self, error: float, obstacles: FloatArray, target: FloatArray | None = None
+    ) -> Control:
+        """Turn in place to cancel a heading ``error`` (rad): the short way if the swept footprint
+        is clear, else the long way; else reverse towards a ``target`` behind the robot (robot
+        frame), else first move straight to where a turn is clear."""
         cfg = self.config
-        free = self.checker.free_rotation(
-            obstacles,
-            math.copysign(min(abs(error), 0.5) + _ANGLE_STEP, error),
-            self.padding,
-            _ANGLE_STEP,
-        )
-        if free < min(abs(error), _ANGLE_STEP):
+        long_way = error - math.copysign(2.0 * math.pi, error)
+        # Keep turning the way this turn began, so a turn the long way round does not dither.
+        ways = (error, long_way)
+        if self._turn_sign is not None and math.copysign(1.0, error) != self._turn_sign:
+            ways = (long_way, error)
+        for angle in ways:
+            if self._can_turn(obstacles, angle):
+                self._turn_sign = math.copysign(1.0, angle)
+                # Decelerate into the target heading: w <= sqrt(2 * alpha * remaining angle).
+                speed = min(cfg.max_angular, math.sqrt(cfg.angular_accel * abs(angle)))
+                return Control(
+                    Twist(0.0, math.copysign(max(speed, 0.15), angle)), ControlStatus.ROTATING
+                )
+        if target is not None and target[0] < 0.0:
+            back = self._arc(target, obstacles, Twist(), math.inf, 0.0, reverse=True)
+            if back.status is not ControlStatus.BLOCKED:
+                return back
+        move = self._reposition(obstacles, (error, long_way))
+        if move == 0.0:
             return Control(Twist(), ControlStatus.BLOCKED)
-        # Decelerate into the target heading: w <= sqrt(2 * alpha * remaining angle).
-        speed = min(cfg.max_angular, math.sqrt(2.0 * cfg.angular_accel * 0.5 * abs(error)))
-        return Control(Twist(0.0, math.copysign(max(speed, 0.15), error)), ControlStatus.ROTATING)
+        return Control(
+            Twist(math.copysign(_REPOSITION_SPEED, move), 0.0), ControlStatus.MANOEUVRING
+        )
+
+    def _arc(
+        self,
+        target: FloatArray,
+        obstacles: FloatArray,
+        current: Twist,
+        goal_gap: float,
+        dt: float,
+        *,
+        reverse: bool = False,
+    ) -> Control:
+        """Drive the circular arc through ``target`` (robot frame) as fast as is safe, forwards
+        or (``reverse``, slowly) backwards."""
+        cfg = self.config
+        dist2 = float(target[0] ** 2 + target[1] ** 2)
+        curvature = 2.0 * float(target[1]) / dist2 if dist2 > 1e-9 else 0.0
+        speed = _REVERSE_SPEED if reverse else cfg.max_linear
+        if abs(curvature) * cfg.regulated_min_radius > 1.0:  # tighter than the minimum radius
+            speed /= abs(curvature) * cfg.regulated_min_radius
+        clearance = self.checker.clearance(obstacles)
+        speed *= float(np.clip(clearance / cfg.slow_clearance, cfg.min_speed_fraction, 1.0))
+        # Brake at half the acceleration limit: margin for latency and the sim's own ramp.
+        brake = 0.5 * cfg.linear_accel
+        speed = min(speed, max(math.sqrt(2.0 * brake * max(goal_gap, 0.0)), 0.1))
+        horizon = speed**2 / (2.0 * brake) + cfg.collision_lookahead
+        direction = -1.0 if reverse else 1.0
+        free = self.checker.free_arc(
+            obstacles, curvature, direction * horizon, self.padding, _ARC_STEP
+        )
+        speed = min(speed, math.sqrt(2.0 * brake * max(free - _ARC_STEP, 0.0)))
+        if speed < _CREEP:
+            return Control(Twist(), ControlStatus.BLOCKED)
+        if reverse:
+            return Control(Twist(-speed, -speed * curvature), ControlStatus.MANOEUVRING)
+        # Ramp up (not down) at the acceleration limit so the arcs checked are the arcs driven.
+        speed = min(speed, max(current.linear, 0.0) + cfg.linear_accel * max(dt, 0.05))
+        angular = speed * curvature
+        if abs(angular) > cfg.max_angular:
+            angular = math.copysign(cfg.max_angular, angular)
+            speed = abs(angular / curvature)
+        return Control(Twist(speed, angular), ControlStatus.TRACKING)
 
     def compute(
         self,
@@ -104,7 +191,8 @@ class PurePursuit:
 
         ``obstacles`` are robot-frame points, ``current`` the last command (for the lookahead and
         the ramp), ``goal_gap`` the distance (m) left to where the robot must stop, ``dt`` the
-        time (s) since the last command.
+        time (s) since the last command. When the arc to the lookahead point is blocked (pure
+        pursuit cuts corners), the arc to a nearer point on the path is tried.
         """
         cfg = self.config
         c, s = math.cos(pose.yaw), math.sin(pose.yaw)
@@ -120,30 +208,17 @@ class PurePursuit:
         threshold = 0.4 * cfg.rotate_threshold if self._rotating else cfg.rotate_threshold
         if abs(error) > threshold and float(np.hypot(*target)) > 1e-3:
             self._rotating = True
-            return self.rotate(error, obstacles)
+            return self.rotate(error, obstacles, target)
         self._rotating = False
-        dist2 = float(target[0] ** 2 + target[1] ** 2)
-        curvature = 2.0 * float(target[1]) / dist2 if dist2 > 1e-9 else 0.0
-        speed = cfg.max_linear
-        if abs(curvature) * cfg.regulated_min_radius > 1.0:  # tighter than the minimum radius
-            speed /= abs(curvature) * cfg.regulated_min_radius
-        clearance = self.checker.clearance(obstacles)
-        speed *= float(np.clip(clearance / cfg.slow_clearance, cfg.min_speed_fraction, 1.0))
-        # Brake at half the acceleration limit: margin for latency and the sim's own ramp.
-        brake = 0.5 * cfg.linear_accel
-        speed = min(speed, max(math.sqrt(2.0 * brake * max(goal_gap, 0.0)), 0.1))
-        horizon = speed**2 / (2.0 * brake) + cfg.collision_lookahead
-        free = self.checker.free_arc(obstacles, curvature, horizon, self.padding, _ARC_STEP)
-        speed = min(speed, math.sqrt(2.0 * brake * max(free - _ARC_STEP, 0.0)))
-        if speed < _CREEP:
-            return Control(Twist(), ControlStatus.BLOCKED)
-        # Ramp up (not down) at the acceleration limit so the arcs checked are the arcs driven.
-        speed = min(speed, max(current.linear, 0.0) + cfg.linear_accel * max(dt, 0.05))
-        angular = speed * curvature
-        if abs(angular) > cfg.max_angular:
-            angular = math.copysign(cfg.max_angular, angular)
-            speed = abs(angular / curvature)
-        return Control(Twist(speed, angular), ControlStatus.TRACKING)
+        self._turn_sign = None
+        control = self._arc(target, obstacles, current, goal_gap, dt)
+        if control.status is ControlStatus.BLOCKED:
+            near = self._lookahead(local, _SHORT_LOOKAHEAD)
+            if abs(math.atan2(float(near[1]), float(near[0]))) <= cfg.rotate_threshold:
+                closer = self._arc(near, obstacles, current, goal_gap, dt)
+                if closer.status is not ControlStatus.BLOCKED:
+                    return closer
+        return control
 
 
 def heading_error(pose: Pose2D, yaw: float) -> float:

@@ -78,10 +78,13 @@ class Navigator:
         self.config = config or NavigatorConfig()
         self.planner = planner or MCPPlanner(self.config.planner)
         self._checker = FootprintChecker(self.config.footprint)
-        ctl = self.config.controller
-        self._controller = PurePursuit(ctl, self.config.footprint, ctl.collision_padding)
+        self._controller = self._new_controller()
         self._run: _Run | None = None
         self._result: NavResult | None = None
+
+    def _new_controller(self) -> PurePursuit:
+        ctl = self.config.controller
+        return PurePursuit(ctl, self.config.footprint, ctl.collision_padding)
 
     # -- Nav2's verbs ---------------------------------------------------------------------------
 
@@ -111,7 +114,7 @@ class Navigator:
             _check_on_map(goal, within)
         self._run = _Run(goal=goal, use_yaw=use_yaw, timeout=timeout)
         self._result = None
-        self._controller.reset()
+        self._controller = self._new_controller()
 
     def cancel(self) -> None:
         """Stop pursuing the active goal; its result becomes ``canceled``."""
@@ -239,7 +242,7 @@ class Navigator:
             run.force_replan = t - run.last_plan_t >= 0.5 * self.config.planner.replan_period
         else:
             run.phase = (
-                NavPhase.ROTATING if control.status is ControlStatus.ROTATING else NavPhase.DRIVING
+                NavPhase.DRIVING if control.status is ControlStatus.TRACKING else NavPhase.ROTATING
             )
         return control.twist
 
