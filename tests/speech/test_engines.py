@@ -18,8 +18,11 @@ from dialnav.speech import (
     Audio,
     EspeakConfig,
     PiperConfig,
+    SphinxConfig,
+    WhisperASR,
     WhisperConfig,
     add_white_noise,
+    build_language_model,
     make_asr,
     make_tts,
     read_wav,
@@ -130,3 +133,44 @@ def test_whisper_model_is_assembled_once_and_repaired(model_cache: Path) -> None
         fh.truncate(1000)
     assert whisper_base_dir(model_cache).joinpath("model.bin").stat().st_size == size
     assert [p.name for p in model_cache.iterdir()] == [folder.name]  # no temp folders left
+
+
+def test_piper_is_deterministic_without_noise(piper: TTS) -> None:
+    first, second = piper.synthesize("go left"), piper.synthesize("go left")
+    assert np.array_equal(first.samples, second.samples)
+
+
+@needs_sphinx
+def test_directions_language_model_helps_pocketsphinx(piper: TTS, tmp_path: Path) -> None:
+    lm = tmp_path / "nav.arpa"
+    lm.write_text(
+        build_language_model(
+            [
+                "go straight and take the second left",
+                "turn right at the end of the hallway",
+                "it's on your left",
+                "follow the hall around the corner",
+                "Take the 3rd right.",
+            ]
+        )
+    )
+    assert "\\data\\" in lm.read_text()
+    asr = make_asr("pocketsphinx", SphinxConfig(language_model=lm))
+    assert asr.name == "pocketsphinx+lm"
+    heard = asr.transcribe(piper.synthesize("turn right at the end of the hallway"))
+    assert heard.text == "turn right at the end of the hallway"
+
+
+@needs_sphinx
+def test_language_model_errors(tmp_path: Path) -> None:
+    with pytest.raises(SpeechError, match="no sentences"):
+        build_language_model(["", "!!"])
+    missing = make_asr("pocketsphinx", SphinxConfig(language_model=tmp_path / "none.arpa"))
+    with pytest.raises(SpeechError, match=r"none\.arpa does not exist"):
+        missing.transcribe(Audio.silence(0.2))
+
+
+def test_whisper_model_is_loaded_once_per_process(whisper: ASR, model_cache: Path) -> None:
+    assert isinstance(whisper, WhisperASR)
+    other = WhisperASR(WhisperConfig(cache_dir=model_cache, cpu_threads=2, beam_size=5))
+    assert other.load() is whisper.load()  # beam width is a decoding option, not a new model

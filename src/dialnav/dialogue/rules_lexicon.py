@@ -1,62 +1,25 @@
-"""The rule parser's phrase table: normalised words → a sequence of route cues.
+"""The rule parser's phrase table: normalised words → route cues (see :mod:`rules_scan`).
 
 Each rule is a regular expression over the canonical words of :mod:`rules_normalize`; all rules are
 compiled into one alternation, tried left to right at each position, earlier rules first, so the
 table order is the priority ("turn around" before "turn", "to the left" before "to the …"). A rule
 names the :class:`CueKind` it yields and may capture ``side`` (left/right) and ``n`` (a count or
-ordinal) in groups named ``<rule>_side`` / ``<rule>_n``.
+ordinal) in groups named ``<rule>_side`` / ``<rule>_n`` (``<rule>_side2``, … when several).
 """
 
 from __future__ import annotations
 
-import enum
-import re
-from dataclasses import dataclass
 from typing import Final
 
-__all__ = ["Cue", "CueKind", "scan"]
+from dialnav.dialogue.rules_cues import CueKind
 
+__all__ = ["RULES"]
 
-class CueKind(enum.Enum):
-    """What a matched phrase says about the route."""
-
-    BOUNDARY = "boundary"  # clause break
-    UNSURE = "unsure"  # "I'm not sure", "I don't know"
-    NEGATION = "negation"  # "don't go into the library": the rest of the clause is ignored
-    IGNORE = "ignore"  # landmarks passed ("past the kitchen on the right")
-    RIDE = "ride"  # take the elevator / stairs: a floor change
-    ELEVATOR_AT = "elevator-at"  # "the elevator is …": the next goal is the elevator's side
-    OFF_ELEVATOR = "off-elevator"  # "when you get off": what follows is on the new floor
-    BACK = "back"  # turn around
-    ELBOW = "elbow"  # the hallway bends (side or either)
-    PLACE = "place"  # an intersection a turn can happen at: end, elbow, int (side, ordinal)
-    PASS = "pass"  # pass n branches (side)
-    TURN = "turn"  # take a direction (side or None, ordinal)
-    GOAL = "goal"  # where the destination is (side, or F)
-    MOVE = "move"  # drive on (go, walk, straight, down the hall)
-
-
-@dataclass(frozen=True, slots=True)
-class Cue:
-    """One matched phrase: its kind and details.
-
-    ``side`` is ``left``/``right``/``None`` (``F`` for a goal ahead); ``n`` a count or ordinal;
-    ``flag`` a rule-specific detail (e.g. ``to`` for a place one drives *to*, ``weak`` for a goal
-    inferred from "through the door", ``verb`` for a turn said with a verb).
-    """
-
-    kind: CueKind
-    side: str | None = None
-    n: int | None = None
-    flag: str = ""
-
-
-# "on your left", "to the far right": the side of a door, a goal or a branch.
-_ON_SIDE = r"(?:on|to) (?:your |the )?(?:far |very )?"
+_ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the |that )?(?:far |very )?"
 _HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
 _BRANCH = (
-    r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch"
-    r"|turnoff|turn off|side hall|side hallway|side corridor|passage|passageway|walkway|aisle)"
+    r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch(?! off)"
+    r"|turnoff|side hall|side hallway|side corridor|passage|passageway|walkway|aisle)"
 )
 _DOOR = (
     r"(?:doors?|doorway|room|office|entrance|opening|lab|classroom|suite|one|bathroom|restroom"
@@ -65,23 +28,25 @@ _DOOR = (
 _COPULA = (
     r"(?:its|it is|itll be|it will be|it should be|it would be|it going to be|it is going to be"
     r"|youll (?:see|find) it|you will (?:see|find) it|youll see|you will see|should be|will be"
-    r"|would be|is|are|thats|which is|there is|theres)"
+    r"|would be|is|are|thats|which is)"
 )
+# Verbs that start a new instruction: a goal phrase ("it's … on your left") never spans one.
+_ACTION = r"(?:go|turn|take|walk|head|keep|ignore|skip|make|hang|follow)"
 _MOVE_VERB = (
-    r"(?:go|goes|going|walk|walking|head|heading|drive|driving|move|moving|continue|continuing"
-    r"|proceed|travel|navigate|roll|pull|come|follow|exit|leave|leaving|exiting|run|keep|cross"
-    r"|pass|enter)"
+    r"(?:go|goes|going|walk|walking|walked|head|heading|drive|driving|move|moving|continue|continuing"
+    r"|proceed|travel|navigate|roll|pull|come(?! from)|follow|(?<!the )(?<!emergency )exit|leave"
+    r"|leaving|exiting|run|keep|cross|pass|enter|carry on)"
 )
 _TURN_VERB = (
     r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|head|keep|stay|stick|hug|going|heading"
-    r"|turning|walking|walk|taking|hanging|making)"
+    r"|turning|walking|walk|taking|hanging|making|turned|branch off|peel off|turn off|face)"
 )
 _ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
 _STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"
 _FLOORISH = r"(?:o\d+|n\d+|top|ground|basement|lobby|next|main|upper|lower|other)"
 
 # (rule name, cue kind, flag, pattern). Order is priority at a given position.
-_RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
+RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
     ("bd", CueKind.BOUNDARY, "", r"\|"),
     (
         "un",
@@ -90,9 +55,28 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"(?:im|i am) not (?:\w+ )?(?:sure|certain|positive)|not (?:sure|certain)"
         r"|(?:i )?(?:dont|do not|didnt) (?:\w+ )?(?:know|remember|recall)"
         r"(?: where (?:the |it )?(?:\w+ )?(?:is|are))?|no (?:idea|clue)"
-        r"|i (?:forget|forgot)|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
+        r"|i (?:forget|forgot)(?= \||$| the rest| where| how| which| what| after| it)"
+        r"|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
         r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
-        r"|beats me|who knows|no (?:\w+ )?idea|somewhere(?: over)?(?: there| around| here)?",
+        r"|beats me|who knows|no (?:\w+ )?idea|not the (?:right|best) person"
+        r"|somewhere(?: over)?(?: there| around| here)?|(?:thats|that is) (?:as far as|all)"
+        r" i (?:know|remember)",
+    ),
+    (
+        "pn",
+        CueKind.PASS,
+        "",
+        rf"(?:dont|do not|never) (?:turn|take|go)(?: at| down| into)? (?:the |a |your )?"
+        rf"(?:o1 |next )?(?:n(?P<pn_n>\d+) )?(?:(?P<pn_side>left|right)s?(?: {_BRANCH}s?| turn)?"
+        rf"|{_BRANCH} {_ON_SIDE}(?P<pn_side2>left|right))",
+    ),
+    (
+        "ip",
+        CueKind.MOVE,
+        "pass",
+        r"(?:dont|do not) (?:turn|take it|take that)|ignore (?:it|that|this|them)"
+        r"|(?:stay|keep|go|continue|head|keep going|keep walking) straight|go with it"
+        r"|(?:walk|go|drive) (?:past|by) it|pass it|keep going|keep(?= \||$)",
     ),
     (
         "ng",
@@ -113,7 +97,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.RIDE,
         "",
         rf"(?:take|ride|use|get in|get on|get into|hop in|hop on|catch|board|jump in|climb)"
-        rf"(?: the| an| one of the| that| those)? (?:{_ELEVATOR}|{_STAIRS})"
+        rf"(?: the| an| a| one of the| that| those)? (?:{_ELEVATOR}|{_STAIRS})"
         rf"(?: (?:up|down))?(?: (?:to )?(?:the )?{_FLOORISH}(?: floor| level)?)?",
     ),
     (
@@ -122,13 +106,19 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "",
         rf"(?:(?:go|walk|head|come|run|climb|take it|ride it|take them|take that|it) )?(?:up|down)"
         rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
-        rf"|(?:up|down)stairs"
-        rf"|(?:(?:go|head|take it|ride it|it|come|ride) )?(?:up|down) (?:to )?(?:the )?"
-        rf"(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
+        rf"|(?:(?:go|head|walk|come|run) )?(?:up|down)stairs"
+        rf"(?: to (?:the )?(?:o\d+|n\d+)(?: floor| level)?)?"
+        rf"|get (?:yourself )?(?:to )?(?:the )?(?:floor |level )?(?:o\d+|n\d+)(?! {_DOOR}| {_HALL})"
+        rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down)"
+        rf" (?:to )?(?:the )?"
+        rf"(?:floor |level )?(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
+        rf"|(?:go|get|head|come)(?: up| down)? to the o\d+(?= \||$)"
         rf"|(?:up|down) (?:to )?(?:the )?{_FLOORISH} (?:floor|level)"
         rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
-        rf"|(?:to|on) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
-        rf"|(?:to|on) (?:floor|level) n\d+|o\d+ floor",
+        rf"|(?:hop|get|step) (?:on|in)(?= \||$)"
+        rf"|press (?:the )?(?:button )?(?:for )?(?:floor |level )?(?:n\d+|o\d+)"
+        rf"|(?:to|on|onto) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
+        rf"|(?:(?:go|get|head|come) )?(?:to|on) (?:floor|level) n\d+|o\d+ floor",
     ),
     (
         "of",
@@ -136,6 +126,9 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "strong",
         rf"(?:(?:once|when|after|as soon as) you )?(?:get|getting|step|stepping|come|coming)"
         rf" off(?: (?:of )?(?:the )?{_ELEVATOR})?(?: (?:on|at) (?:n\d+|o\d+|the \w+ floor))?"
+        rf"|(?:once|when) you (?:are|get) (?:up|down) there|when the doors open"
+        rf"|(?:once|when) you are (?:off |out of )?the {_ELEVATOR}"
+        rf"|(?:come|coming|step|stepping|get|getting) out (?:of )?(?:the )?{_ELEVATOR}"
         rf"|(?:get|step|come) out of (?:the )?{_ELEVATOR}|(?:exit|leave|leaving|exiting)"
         rf" (?:the )?{_ELEVATOR}|out of the {_ELEVATOR}|off (?:of )?(?:the )?{_ELEVATOR}",
     ),
@@ -144,7 +137,7 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ea",
         CueKind.ELEVATOR_AT,
         "to",
-        rf"(?:to|toward|towards|reach|get to|find) (?:the |an )?{_ELEVATOR}",
+        rf"(?:to|toward|towards|reach|get to) (?:the |an )?{_ELEVATOR}",
     ),
     (
         "eb",
@@ -165,12 +158,14 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "bk",
         CueKind.BACK,
         "",
-        r"turn (?:back )?a?round|turn n180(?: degrees?)?"
+        r"turn(?:ed)? (?:back |all (?:the )?way )?a?round|turn n180(?: degrees?)?"
+        r"|(?:go|head|walk) (?:the )?other (?:direction|way)|double back"
         r"|(?:do|make|pull|take|hang) an? (?:n180|u turn(?! around))|u turn(?! around)|about face"
         r"|(?:go|head|walk|come|drive|move|turn|go right|come right|head straight) back"
         r"(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
         r"|back the way you came|the way you came|behind you|(?:go )?backwards?|reverse"
-        r"|(?:spin|flip|swing|whip|turn yourself) a?round|opposite direction|wrong way",
+        r"|(?:spin|flip|swing|whip|turn yourself) a?round|opposite direction|wrong way"
+        r"|(?:face|facing) the other way",
     ),
     (
         "sl",
@@ -183,25 +178,34 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ps",
         CueKind.PASS,
         "",
-        rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after)"
+        rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after"
+        rf"|count|counting)"
         rf"(?: by)? (?:the |a |an |your )?(?:o1 )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
-        rf"(?:(?P<ps_side>left|right) )?(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches)"
-        rf"(?: (?:on|to) (?:your|the) (?P<ps_side2>left|right)(?: side)?)?",
+        rf"(?:(?P<ps_side>left|right) )?"
+        rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
+        rf"(?: (?:on |to )?(?:your |the )?(?P<ps_side2>left|right)(?: side)?)?"
+        rf"|(?:go |walk )?past the (?:o1 |next )?{_ON_SIDE}(?P<ps_side4>left|right)"
+        rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{_BRANCH}s?) (?:go by|pass)"
+        rf"(?: {_ON_SIDE}(?P<ps_side3>left|right))?",
     ),
     (
         "pl",
         CueKind.MOVE,
         "",
         r"(?:pass|past|passing|go by|walk by|going by) (?:the |a |an |some )?(?:\w+ ){0,3}?"
-        r"(?:on|to) (?:your|the) (?:left|right)(?: side)?",
+        rf"{_ON_SIDE}(?:left|right)(?: side)?",
     ),
     (
         "eh",
         CueKind.ELBOW,
         "",
-        rf"(?:the )?(?:{_HALL}|it|that|this)(?: {_HALL})? (?:kind of |sort of |will |then )?"
-        rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes|bend|curve)(?: around)?"
-        rf"(?: to)?(?: the| your)? (?P<eh_side>left|right)",
+        rf"(?:the )?(?:{_HALL}|it|itll|that|this)(?: {_HALL})? (?:kind of |sort of |then |up )?"
+        rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
+        rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
+        rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
+        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go| stay)"
+        rf"|(?:the )?{_HALL} (?P<eh_side2>left|right)"
+        rf"(?= (?:youll |you will |just )?(?:stay|follow))",
     ),
     (
         "ei",
@@ -214,11 +218,15 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pa",
         CueKind.PLACE,
         "around",
-        rf"(?:turn |take )?(?:around|round) (?:the |a |that )?(?:corner|bend|curve)"
-        rf"(?: (?:to|on) (?:the|your) (?P<pa_side>left|right))?"
-        rf"|turn (?:the|that|a) (?:corner|bend)"
+        rf"(?:turn |take |follow |following )?(?:around|round) (?:the |a |that )?"
+        rf"(?:corner|bend|curve)"
+        rf"(?: (?:to |on )?(?:the|your) (?P<pa_side>left|right))?"
+        rf"|follow(?:ing)? (?:the|that|this) (?:curve|bend)"
+        rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side4>left|right))?"
+        rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
         rf"(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
-        rf"|(?:{_HALL}|it) (?:all the way )?around(?! (?:the |a )?(?:corner|bend|curve))"
+        rf"|(?:{_HALL}|it) (?:all the way )?a?round(?! (?:the |a )?(?:corner|bend|curve))"
+        rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side3>left|right))?"
         rf"|(?:all the way |the way )around(?! (?:the |a )?(?:corner|bend|curve))"
         rf"|(?:as|where) (?:it|the hall|the hallway) (?:bends|curves)",
     ),
@@ -226,46 +234,65 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pc",
         CueKind.PLACE,
         "elbow",
-        r"(?:at |to |reach |until )?(?:the |a |your )?(?:o\d+ |next )?(?:corner|bend|curve)",
+        r"(?:at |to |reach |until )?(?:the |a |your )?(?:o\d+ |next )?(?:corner|bend|curve)s?",
     ),
     (
         "pe",
         CueKind.PLACE,
         "end",
-        rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|hit|toward|towards|all the way to"
-        rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?end"
-        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend|(?:a |the )t"
-        rf"(?: junction| intersection)?|t (?:junction|intersection)|(?:the |a )?fork)"
-        rf"|(?:where |until |till )?(?:it|the hall|the hallway|the corridor) (?:ends|stops|splits)"
-        rf"|(?P<pe_to2>run out of|hit the|as far as|cant go any|can not go any|all the way)"
-        rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down)?",
+        rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|come to|hit|toward|towards"
+        rf"|all the way to"
+        rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?ends?"
+        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend"
+        rf"|(?:a |the |(?<=at ))t(?: junction| intersection)?|t (?:junction|intersection)"
+        rf"|(?:the |a )?fork)"
+        rf"|(?:where |until |till )?(?:it|the {_HALL})"
+        rf" (?:dead )?(?:ends|stops|splits)|where (?:dead )?(?:ends|stops)"
+        rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
+        rf"|cant go any|cant (?=any)|can not go any|cant go straight|all the way"
+        rf"|all the (?:\w+ )?(?=down))"
+        rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
+        rf"| any further| any farther| straight anymore| go straight anymore)?",
     ),
     (
         "pi",
         CueKind.PLACE,
         "int",
-        rf"(?P<pi_to>at|to|reach|get to|hit|until|till|into)? ?(?:the |a |an |your )?"
+        rf"(?:(?P<pi_to>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n>\d+)|next) )?(?:(?P<pi_side>left|right) )?"
-        rf"(?:intersection|junction|crossing|crossroads|cross hall|four way|n4 way|branch)"
+        rf"(?:intersection|junction|crossing|crossroads|cross hall|four way|n4 way|branch(?! off))"
         rf"(?: (?:on|to) (?:your|the) (?P<pi_side2>left|right))?"
-        rf"|(?P<pi_to2>at|to|reach|get to|hit|until|till|into)? ?(?:the |a |an |your )?"
+        rf"|(?:(?P<pi_to2>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
         rf"{_BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
-        rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?",
+        rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
+        rf"|where (?:the )?(?:halls|hallways|corridors|passages|walkways|aisles|paths)"
+        rf" (?:meet|cross|intersect|join)"
+        rf"|(?:the |a |an |your )?(?:(?:o(?P<pi_n4>\d+)|next) )?opening"
+        rf" {_ON_SIDE}(?P<pi_side9>left|right)"
+        rf"(?= (?:\| )?(?:dont turn|keep going|stay straight|go straight|continue straight|carry on"
+        rf"|ignore it|keep straight|go past it))"
+        rf"|(?:at |to )?(?:the |a |an |your )?(?:(?:o(?P<pi_n3>\d+)|next) )?"
+        rf"(?P<pi_side8>left|right) opening"
+        rf"|(?:where|when|once) (?:a |the |another )?{_BRANCH}s? (?:goes off|opens(?: up)?"
+        rf"|branches off|comes in|appears|splits off|leads off|heads off)(?: {_ON_SIDE}| off)? ?"
+        rf"(?P<pi_side7>left|right)",
     ),
     (
         "lp",
         CueKind.PLACE,
         "landmark",
         r"(?:at|after|when you (?:reach|get to|see|come to)|once you (?:reach|pass|see|get to))"
-        r" (?:the|a|an|that|this) (?!end|corner)(?:\w+ ){0,2}?\w+",
+        r" (?:the|a|an|that|this)"
+        r" (?!end|corner|start|beginning|moment|(?:o\d+ |next )?(?:left|right)\b)"
+        rf"(?!(?:\w+ )?{_BRANCH}\b)(?:\w+ ){{0,2}}?\w+",
     ),
     (
         "tv",
         CueKind.TURN,
         "verb",
         rf"{_TURN_VERB}(?: a| an| the| your| to the| to your| on the| off to the| over to the"
-        rf"| back to the| back to your| back)?(?: o(?P<tv_n>\d+)| next| another)?"
+        rf"| back to the| back to your| back| to| on your)?(?: o(?P<tv_n>\d+)| next| another)?"
         rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?! u turn)"
         rf"(?: turn| hand turn)?"
         rf"(?: n90 degrees?)?",
@@ -274,21 +301,39 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "th",
         CueKind.TURN,
         "verb",
-        rf"(?:take|turn into|go into|go down|head down) (?:the |that |this |a )?"
-        rf"(?:o(?P<th_n>\d+) |next )?{_BRANCH} {_ON_SIDE}(?P<th_side>left|right)(?: side)?",
+        rf"(?:take|turn into|go into|go down|head down|duck into|pop into|cut into|slip into)"
+        rf" (?:the |that |this |a )?"
+        rf"(?:o(?P<th_n>\d+) |next )?(?:{_BRANCH}|turn|turning|opening)"
+        rf" {_ON_SIDE}(?P<th_side>left|right)(?: side)?",
     ),
     (
         "to",
         CueKind.TURN,
         "",
-        r"(?:the |your |a |an )?(?:o(?P<to_n>\d+)|next|another|immediate)(?: hard| sharp)?"
+        r"(?:(?:at|to) )?(?:the |your |a |an )?(?:o(?P<to_n>\d+)|next|another|immediate)"
+        r"(?: hard| sharp)?"
         r" (?P<to_side>left|right)(?: turn)?",
     ),
     (
         "ga",
         CueKind.GOAL,
         "",
-        rf"{_COPULA}(?: \w+){{0,7}}? {_ON_SIDE}(?P<ga_side>left|right)(?: side)?",
+        rf"{_COPULA}(?: (?!{_ACTION}\b)\w+){{0,7}}? {_ON_SIDE}(?P<ga_side>left|right)(?: side)?",
+    ),
+    (
+        "lt",
+        CueKind.IGNORE,
+        "",
+        rf"(?:theres|there is|there are) (?:a |an |the |some )?"
+        rf"(?!{_BRANCH}|opening|elevator|it\b)(?:\w+ ){{0,3}}?{_ON_SIDE}(?:left|right)(?: side)?"
+        r"|(?:go|walk|pass|come|going) by (?:a |an |the |some )?\w+(?: \w+)?",
+    ),
+    (
+        "gy",
+        CueKind.GOAL,
+        "",
+        r"(?:its|it is|itll be|it will be) (?:on )?(?:your|you|the) (?P<gy_side>left|right)"
+        r"(?! turn| hall| hallway)|look (?:to |at )?(?:your|the) (?P<gy_side2>left|right)",
     ),
     (
         "gc",
@@ -306,26 +351,33 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gb",
         CueKind.GOAL,
         "",
-        rf"{_DOOR}(?: \w+){{0,3}}? {_ON_SIDE}(?P<gb_side>left|right)(?: side)?",
+        rf"{_DOOR}(?: \w+){{0,3}}? {_ON_SIDE}(?P<gb_side>left|right)(?: side)?"
+        rf"|{_DOOR} (?:the|your) (?P<gb_side2>left|right)\b",
     ),
     (
         "gd",
         CueKind.GOAL,
         "weak",
-        r"on (?:your |the )?(?:far |very )?(?P<gd_side>left|right)(?! wall| side of)(?: side)?",
+        r"on (?:your |the )?(?:far |very )?(?P<gd_side>left|right)(?! wall| side of)(?: side)?"
+        r"|(?:your|the) (?P<gd_side2>left|right) side(?! of)",
     ),
     (
         "gf",
         CueKind.GOAL,
         "F",
-        rf"{_COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
+        rf"(?!are\b){_COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
         r" (?:in front of you|in front"
-        r"|ahead(?: of you)?|straight ahead|dead ahead|there|at the (?:very )?end(?: of \w+ \w+)?"
+        r"|ahead(?: of you)?|straight ahead|straight on|dead ahead|there"
+        r"|at the (?:very )?end(?: of \w+ \w+)?"
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
-        r"|in front of you|dead ahead|directly ahead|straight in front"
-        r"|stop|halt|wait|park|you are there|youll be there|you will be there|youve arrived"
+        r"|(?<!hallway )(?<!hall )(?<!corridor )(?<!passage )(?<!walkway )(?<!aisle )(?<!path )"
+        r"in front of you|dead ahead|directly ahead"
+        r"|straight in front"
+        r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
-        r"|you made it|youll find it|you will find it|youll see it|you will see it",
+        r"|(?:see|find) it (?:ahead|in front)|you made it"
+        r"|(?:youll |you will )?(?:run|bump|walk)(?: right)? into it|youll find it"
+        r"|you will find it|youll see it|you will see it|(?:youll |you will )?be facing it",
     ),
     (
         "tn",
@@ -339,11 +391,12 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gw",
         CueKind.GOAL,
         "weak",
-        rf"(?:through|into|in|enter|entering)(?: the| a| an| that| this| those)?(?: \w+)?"
+        rf"(?:through|into|go in|step in|walk in|head in|enter|entering)"
+        rf"(?: the| a| an| that| this| those)?(?: \w+){{0,2}}"
         rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
-        rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to|find)"
-        rf" (?:the|a|an|that|this) (?!left|right)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
-        rf"|until you (?:reach|get to|see|hit|find|come to|arrive)",
+        rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to)"
+        rf" (?:the|a|an|that|this) (?!left|right|elevator)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
+        rf"|(?:until|till) you (?:reach|get to|see|hit|find|come to|arrive)",
     ),
     (
         "mv",
@@ -353,73 +406,3 @@ _RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|down there|down a bit|down it|until|till",
     ),
 )
-
-_MOTION = re.compile(r"\b(?:down|along|past|further|farther)\b")
-_NEXT = re.compile(r"\b(?:next|another)\b")
-_ORDINAL = re.compile(r"\bo(\d+)\b")
-_IT = re.compile(r"(?:its|it|itll|youll see it|you will see it)\b")
-_HALL_WORD = re.compile(r"\b(?:hallway|hall|corridor|intersection)\b")
-# Whole words only; the guards sit outside the alternation so mid-word positions fail at once.
-_SCANNER = re.compile(
-    "(?<![a-z0-9])(?:"
-    + "|".join(rf"(?P<{name}>{pattern})" for name, _, _, pattern in _RULES)
-    + ")(?![a-z0-9])"
-)
-_BY_NAME = {name: (kind, flag) for name, kind, flag, _ in _RULES}
-_FIELDS: dict[str, dict[str, tuple[str, ...]]] = {
-    name: {
-        field: tuple(
-            g
-            for g in _SCANNER.groupindex
-            if g.startswith(f"{name}_") and g[len(name) + 1 :].rstrip("0123456789") == field
-        )
-        for field in ("side", "n", "to", "noun")
-    }
-    for name, *_ in _RULES
-}
-
-
-def scan(words: str) -> list[Cue]:
-    """The cues of normalised ``words``, in order of appearance."""
-    cues: list[Cue] = []
-    for m in _SCANNER.finditer(words):
-        name = m.lastgroup
-        if name is None:  # pragma: no cover - every alternative is a named group
-            continue
-        cues.append(_cue(name, m))
-    return cues
-
-
-def _cue(name: str, m: re.Match[str]) -> Cue:
-    """The cue of one match; some details depend on the matched words rather than on groups."""
-    kind, flag = _BY_NAME[name]
-    fields = {
-        field: next((m.group(g) for g in names if m.group(g)), None)
-        for field, names in _FIELDS[name].items()
-    }
-    n = int(fields["n"]) if fields["n"] else None
-    side, text = fields["side"], m.group(name)
-    if kind is CueKind.PASS:
-        noun = fields["noun"] or ""
-        if side is None and noun.startswith(("left", "right")):
-            side = "left" if noun.startswith("left") else "right"
-        return Cue(kind, side, n or 1)
-    if kind is CueKind.PLACE:
-        to = fields["to"]
-        if flag == "landmark":
-            ordinal = _ORDINAL.search(text)
-            n = int(ordinal.group(1)) if ordinal else None
-        if flag == "elbow" and text.startswith(("to ", "reach ", "until ")):
-            to = "to"
-        if flag in {"int", "end", "elbow"} and to and to not in {"at", "into"}:
-            return Cue(kind, side, n, f"{flag}:to")
-        return Cue(kind, side, n, flag)
-    if kind is CueKind.GOAL:
-        if name == "ga" and _HALL_WORD.search(text) and not _IT.match(text):
-            return Cue(CueKind.PLACE, side, None, "int")  # "the hallway is on your right"
-        if flag != "weak" and _MOTION.search(text):
-            flag = "move"  # "it's down the hall on the left": drive on to it
-        return Cue(kind, side or "F", None, flag if flag in {"weak", "move"} else "")
-    if kind is CueKind.TURN and n is None and _NEXT.search(text):
-        n = 1  # "take the next left": the first branch from here, so drive on to it
-    return Cue(kind, side, n, flag)

@@ -32,10 +32,20 @@ __all__ = [
     "prepare_dir",
     "read_manifest",
     "write_atomic",
+    "write_corpus",
     "write_shards",
 ]
 
 MANIFEST = "manifest.json"
+# Files a corpus build writes (removed from a folder it overwrites, so none is left stale).
+OWN_FILES = (
+    "dialogue-v*-*.jsonl",
+    "samples-*.jsonl",
+    "tts-asr.jsonl",
+    "stats.md",
+    "stats.json",
+    ".*.tmp",
+)
 
 
 def prepare_dir(out: Path, *, force: bool) -> None:
@@ -54,11 +64,17 @@ def prepare_dir(out: Path, *, force: bool) -> None:
         if not force:
             raise DataError(f"output folder {out} is not empty; pass --force to overwrite it")
         (out / MANIFEST).unlink(missing_ok=True)  # the old corpus stops being readable first
+        for pattern in OWN_FILES:
+            for stale in out.glob(pattern):
+                stale.unlink()
 
 
 def write_atomic(path: Path, data: bytes) -> None:
     """Write ``data`` to ``path`` through a temporary file and an atomic rename."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    except OSError as err:
+        raise DataError(f"cannot write in {path.parent}: {err.strerror}") from err
     try:
         os.fchmod(fd, 0o644)  # mkstemp makes 0600; a corpus is meant to be shared
         with os.fdopen(fd, "wb") as fh:
@@ -66,6 +82,9 @@ def write_atomic(path: Path, data: bytes) -> None:
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)
+    except OSError as err:
+        Path(tmp).unlink(missing_ok=True)
+        raise DataError(f"cannot write {path}: {err.strerror}") from err
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
@@ -105,6 +124,34 @@ def write_shards(
     if lines:
         flush()
     return entries
+
+
+def write_corpus(
+    out: Path | str,
+    samples: Iterable[Sample],
+    *,
+    force: bool = False,
+    shard_size: int = 10_000,
+    meta: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Write any samples as a corpus folder the reader accepts (shards, then the manifest).
+
+    For hand-made or filtered sample sets (tests, evaluation sets); ``meta`` goes into the
+    manifest. Returns the manifest.
+    """
+    out = Path(out)
+    prepare_dir(out, force=force)
+    rows = list(samples)
+    shards = write_shards(out, rows, prefix="samples", shard_size=shard_size)
+    manifest = {
+        **(meta or {}),
+        "generator": (meta or {}).get("generator", "custom"),
+        "counts": {"samples": len(rows)},
+        "speakers": sorted({s.speaker for s in rows}),
+        "shards": shards,
+    }
+    write_atomic(out / MANIFEST, (json.dumps(manifest, indent=2) + "\n").encode())
+    return manifest
 
 
 def read_manifest(folder: Path | str) -> dict[str, Any]:
