@@ -18,6 +18,7 @@ from dialnav.speech import (
     ASR_ENGINES,
     DEFAULT_ASR,
     DEFAULT_TTS,
+    DIRECTIONS_PROMPT,
     TTS_ENGINES,
     Microphone,
     Speaker,
@@ -82,7 +83,12 @@ def add_model_cache(parser: argparse._ActionsContainer) -> None:
 
 
 def add_sphinx_lm(parser: argparse._ActionsContainer) -> None:
-    """The ``--sphinx-lm`` flag (a directions language model for pocketsphinx)."""
+    """``--sphinx-lm`` (directions language model for pocketsphinx), ``--whisper-prompt``."""
+    parser.add_argument(
+        "--whisper-prompt",
+        action="store_true",
+        help="tell Whisper it hears directions (a prompt of direction words)",
+    )
     parser.add_argument(
         "--sphinx-lm",
         type=Path,
@@ -93,11 +99,17 @@ def add_sphinx_lm(parser: argparse._ActionsContainer) -> None:
 
 
 def build_asr(
-    name: str, model_cache: Path | None, beam_size: int = 1, sphinx_lm: Path | None = None
+    name: str,
+    model_cache: Path | None,
+    beam_size: int = 1,
+    sphinx_lm: Path | None = None,
+    whisper_prompt: bool = False,
 ) -> ASR:
     """The recogniser ``name`` configured from the CLI flags."""
     if name == "whisper":
-        return make_asr(name, WhisperConfig(cache_dir=model_cache, beam_size=beam_size))
+        prompt = DIRECTIONS_PROMPT if whisper_prompt else None
+        config = WhisperConfig(cache_dir=model_cache, beam_size=beam_size, initial_prompt=prompt)
+        return make_asr(name, config)
     if name == "pocketsphinx":
         return make_asr(name, SphinxConfig(language_model=sphinx_lm))
     return make_asr(name)
@@ -155,7 +167,12 @@ def talk_with_audio(dialogue: StepDialogue, args: argparse.Namespace, timeout_s:
 
     session = SpokenDialogue(
         source,
-        build_asr(args.asr, args.model_cache, sphinx_lm=args.sphinx_lm),
+        build_asr(
+            args.asr,
+            args.model_cache,
+            sphinx_lm=args.sphinx_lm,
+            whisper_prompt=args.whisper_prompt,
+        ),
         tts=make_tts(args.tts) if sink is not None else None,
         sink=sink,
         on_line=show,
@@ -213,7 +230,9 @@ def _transcribe(parser: argparse.ArgumentParser) -> Runner:
         if speech is None:
             info: dict[str, object] = {"silence": True, "text": None}
         else:
-            asr = build_asr(args.engine, args.model_cache, args.beam_size, args.sphinx_lm)
+            asr = build_asr(
+                args.engine, args.model_cache, args.beam_size, args.sphinx_lm, args.whisper_prompt
+            )
             heard = asr.transcribe(speech)
             info = {
                 "silence": False,
@@ -325,7 +344,9 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
         sentences = _sentences(args.source, args.sentences, args.seed)
         voices = [make_tts(v) for v in (args.voice or TTS_ENGINES)]
         asrs = [
-            build_asr(a, args.model_cache, sphinx_lm=args.sphinx_lm)
+            build_asr(
+                a, args.model_cache, sphinx_lm=args.sphinx_lm, whisper_prompt=args.whisper_prompt
+            )
             for a in (args.asr or ASR_ENGINES)
         ]
         plan_parser = make_parser(args.parser)

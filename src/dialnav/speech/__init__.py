@@ -42,7 +42,7 @@ from dialnav.speech.turns import (
     turn_files,
 )
 from dialnav.speech.vad import Endpointer, Utterance, VadConfig, cut_utterance, find_utterance
-from dialnav.speech.whisper_asr import WhisperASR, WhisperConfig
+from dialnav.speech.whisper_asr import DIRECTIONS_PROMPT, WhisperASR, WhisperConfig
 from dialnav.speech.whisper_model import default_cache_dir, whisper_base_dir
 
 __all__ = [
@@ -51,6 +51,7 @@ __all__ = [
     "ASR_SAMPLE_RATE",
     "DEFAULT_ASR",
     "DEFAULT_TTS",
+    "DIRECTIONS_PROMPT",
     "TTS",
     "TTS_ENGINES",
     "Audio",

@@ -15,7 +15,13 @@ from dialnav.speech.protocols import Transcript
 from dialnav.speech.text import spoken_form
 from dialnav.speech.whisper_model import whisper_base_dir
 
-__all__ = ["WhisperASR", "WhisperConfig"]
+__all__ = ["DIRECTIONS_PROMPT", "WhisperASR", "WhisperConfig"]
+
+# A prompt that tells Whisper it is hearing directions: "around", not "round"; "it is", not "a".
+DIRECTIONS_PROMPT = (
+    "Directions to an office: go straight, turn left, turn right, turn around, follow the "
+    "hallway around the corner, take the second left, it is on your right."
+)
 
 # Whisper's own rule for "this segment is not speech" (openai/whisper transcribe.py).
 _NO_SPEECH_PROB = 0.6
@@ -65,10 +71,10 @@ def _load_model(model_dir: str, compute_type: str, cpu_threads: int) -> Any:
 class WhisperASR:
     """Recognises an utterance with faster-whisper; the model is loaded once per process."""
 
-    name = "whisper"
-
     def __init__(self, config: WhisperConfig | None = None) -> None:
         self.config = config or WhisperConfig()
+        # Reports tell prompted and plain runs apart by name.
+        self.name = "whisper" if self.config.initial_prompt is None else "whisper+prompt"
 
     def load(self) -> Any:
         """The loaded model (assembling and loading it on the first call)."""
