@@ -18,7 +18,6 @@ import io
 import json
 import math
 import time
-import warnings
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
@@ -30,9 +29,15 @@ from dialnav._optional import require
 from dialnav.data.nav.record import STORE_CROP, decode_crops
 from dialnav.data.nav.shards import atomic_write, iter_shards, load_manifest, manifest_hash
 from dialnav.errors import ConfigError, DataError, ModelError
-from dialnav.nav.cnn import model_metadata
 from dialnav.nav.crop import CropConfig
-from dialnav.plan.commands import COMMAND_NAMES
+from dialnav.train.nav_export import export_model, export_onnx
+from dialnav.train.nav_model import (
+    CHECKPOINT_FORMAT,
+    N_COMMANDS,
+    ModelArgs,
+    build_model,
+    load_checkpoint,
+)
 
 __all__ = [
     "CHECKPOINT_FORMAT",
@@ -44,18 +49,6 @@ __all__ = [
     "load_checkpoint",
     "train_nav",
 ]
-
-CHECKPOINT_FORMAT = "dialnav-nav-ckpt-v1"
-N_COMMANDS = len(COMMAND_NAMES)
-
-
-@dataclass(frozen=True, slots=True)
-class ModelArgs:
-    """Shape of the network."""
-
-    crop: int = 64  # input crop side, cells
-    channels: tuple[int, ...] = (16, 32, 48, 64)  # the 4 convolutions (3×3, stride 2)
-    hidden: int = 128  # width of the 2 fully-connected layers
 
 
 @dataclass(frozen=True, slots=True)
@@ -94,48 +87,6 @@ class Reporter(Protocol):
 
     def validated(self, epoch: int, metrics: dict[str, float]) -> None:
         """Validation metrics after an epoch."""
-
-
-def _torch() -> Any:
-    return require("torch", "train")
-
-
-def build_model(args: ModelArgs) -> Any:
-    """The network as a ``torch.nn.Module`` with ``features(crop)`` and ``head(feat, onehot)``."""
-    torch = _torch()
-    nn = torch.nn
-
-    class NavNet(nn.Module):  # type: ignore[misc, name-defined]
-        def __init__(self) -> None:
-            super().__init__()
-            layers: list[Any] = []
-            c_in = 3
-            for c_out in args.channels:
-                layers += [nn.Conv2d(c_in, c_out, 3, stride=2, padding=1), nn.BatchNorm2d(c_out)]
-                layers.append(nn.ReLU(inplace=True))
-                c_in = c_out
-            self.conv = nn.Sequential(*layers, nn.Flatten())
-            side = args.crop // 2 ** len(args.channels)
-            self.fc = nn.Sequential(
-                nn.Linear(c_in * side * side + N_COMMANDS, args.hidden),
-                nn.ReLU(inplace=True),
-                nn.Linear(args.hidden, args.hidden),
-                nn.ReLU(inplace=True),
-            )
-            self.goal = nn.Linear(args.hidden, 2)
-            self.status = nn.Linear(args.hidden, 3)
-
-        def features(self, crop: Any) -> Any:  # (B, 3, S, S) → (B, F)
-            return self.conv(crop)
-
-        def head(self, feat: Any, onehot: Any) -> tuple[Any, Any]:  # (B, F), (B, 10)
-            h = self.fc(torch.cat([feat, onehot], dim=1))
-            return self.goal(h), self.status(h)
-
-        def forward(self, crop: Any, onehot: Any) -> tuple[Any, Any]:
-            return self.head(self.features(crop), onehot)
-
-    return NavNet()
 
 
 @dataclass
@@ -262,22 +213,14 @@ def evaluate(torch: Any, model: Any, split: _Split, out: CropConfig) -> dict[str
     }
 
 
+def _torch() -> Any:
+    return require("torch", "train")
+
+
 def _save(torch: Any, path: Path, state: dict[str, Any]) -> None:
     buf = io.BytesIO()
     torch.save(state, buf)
     atomic_write(path, buf.getvalue())
-
-
-def load_checkpoint(path: str | Path) -> dict[str, Any]:
-    """A checkpoint written by :func:`train_nav`, checked for its format."""
-    torch = _torch()
-    try:
-        state: dict[str, Any] = torch.load(Path(path), map_location="cpu", weights_only=False)
-    except (OSError, RuntimeError, EOFError) as err:
-        raise ModelError(f"cannot read checkpoint {path}: {err}") from err
-    if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
-        raise ModelError(f"{path} is not a {CHECKPOINT_FORMAT} checkpoint")
-    return state
 
 
 def train_nav(
@@ -385,59 +328,3 @@ def train_nav(
     }
     atomic_write(out / "summary.json", (json.dumps(summary, indent=1) + "\n").encode())
     return summary
-
-
-def export_onnx(checkpoint: str | Path, onnx_path: str | Path) -> Path:
-    """Export a checkpoint to the ONNX artefact :class:`~dialnav.nav.cnn.CnnPolicy` loads."""
-    state = load_checkpoint(checkpoint)
-    raw = state["model_args"]
-    args = ModelArgs(
-        crop=int(raw["crop"]), channels=tuple(raw["channels"]), hidden=int(raw["hidden"])
-    )
-    model = build_model(args)
-    model.load_state_dict(state["model"])
-    extra = {
-        "model_args": state["model_args"],
-        "data_manifest_hash": state["data"]["manifest_hash"],
-        "train_buildings": len(state["data"]["train"]),
-        "val_buildings": state["data"]["val"],
-        "val_metrics": state["best"],
-        "epoch": state["epoch"],
-        "train_seconds": round(state["train_seconds"], 1),
-    }
-    return export_model(model, args, extra, onnx_path)
-
-
-def export_model(model: Any, args: ModelArgs, extra: dict[str, Any], onnx_path: str | Path) -> Path:
-    """Write ``model`` as an ONNX artefact with dialnav's metadata (crop, commands, ``extra``)."""
-    torch = _torch()
-    onnx = require("onnx", "train")
-    model.eval()
-    crop = torch.zeros(1, 3, args.crop, args.crop)
-    onehot = torch.zeros(1, N_COMMANDS)
-    buf = io.BytesIO()
-    with torch.no_grad(), warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)  # the TorchScript exporter needs no
-        torch.onnx.export(  # onnxscript, which the torch.export-based one does
-            model,
-            (crop, onehot),
-            buf,
-            dynamo=False,
-            input_names=["crop", "command"],
-            output_names=["goal", "status"],
-            dynamic_axes={
-                "crop": {0: "batch"},
-                "command": {0: "batch"},
-                "goal": {0: "batch"},
-                "status": {0: "batch"},
-            },
-            opset_version=17,
-        )
-    proto = onnx.load_from_string(buf.getvalue())
-    crop_cfg = CropConfig(size=args.crop, resolution=STORE_CROP.resolution)
-    for key, value in model_metadata(crop_cfg, extra).items():
-        entry = proto.metadata_props.add()
-        entry.key, entry.value = key, value
-    path = Path(onnx_path)
-    atomic_write(path, proto.SerializeToString())
-    return path
