@@ -25,7 +25,18 @@ from dialnav.nav.policy import NavPolicy
 from dialnav.plan import Command
 from dialnav.plan.commands import COMMAND_NAMES
 
-__all__ = ["EvalConfig", "Predictions", "centre_crops", "predict_recording", "score"]
+__all__ = [
+    "Drive",
+    "EvalConfig",
+    "Predictions",
+    "centre_crops",
+    "drop_still",
+    "evaluate",
+    "markdown",
+    "moving_frames",
+    "predict_recording",
+    "score",
+]
 
 _COMMANDS = tuple(Command.from_name(n) for n in COMMAND_NAMES)
 _TRANSITION = STATUSES.index(Status.TRANSITION)
@@ -232,6 +243,25 @@ class Drive:
     group: str  # "suite" buildings or "real" maps: reported separately
     kinds: tuple[str, ...]
     recording: Recording
+
+
+def moving_frames(rec: Recording) -> npt.NDArray[np.bool_]:
+    """Frames where the robot moved or turned since the previous one (a robot stuck against a
+    wall repeats one frame for as long as it is stuck; those repeats are not scored)."""
+    step = np.hypot(*np.diff(rec.true_pose[:, :2], axis=0).T)
+    turn = np.abs(np.diff(np.unwrap(rec.true_pose[:, 2].astype(np.float64))))
+    return np.concatenate([[True], (step >= 0.005) | (turn >= 0.005)])
+
+
+def drop_still(drives: Sequence[Drive]) -> tuple[list[Drive], dict[str, int]]:
+    """The drives without their still frames (:func:`moving_frames`), and how many each lost."""
+    out, dropped = [], {}
+    for d in drives:
+        keep = moving_frames(d.recording)
+        rec = Recording(**{k: v[keep] for k, v in d.recording.arrays().items()})
+        out.append(Drive(d.name, d.group, d.kinds, rec))
+        dropped[d.name] = int((~keep).sum())
+    return out, dropped
 
 
 def evaluate(

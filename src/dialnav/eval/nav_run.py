@@ -19,7 +19,15 @@ from dialnav.data.nav.scene import DriveScene
 from dialnav.data.nav.shards import atomic_write, load_shard, write_shard
 from dialnav.data.nav.worlds import map_scene, suite_specs
 from dialnav.errors import ConfigError, ModelError
-from dialnav.eval.nav import Drive, EvalConfig, Predictions, centre_crops, evaluate, markdown
+from dialnav.eval.nav import (
+    Drive,
+    EvalConfig,
+    Predictions,
+    centre_crops,
+    drop_still,
+    evaluate,
+    markdown,
+)
 from dialnav.nav.output import STATUSES
 from dialnav.nav.policy import POLICIES, NavPolicy, make_policy
 from dialnav.plan.commands import COMMAND_NAMES
@@ -143,13 +151,16 @@ def run_eval(
         raise ConfigError("nothing to evaluate: give --buildings > 0 or --map")
     with reporter_factory() if reporter_factory else nullcontext() as bar:
         drives = record_drives(scenes, source, seed, bar, cache)
+    drives, dropped = drop_still(drives)
     report, preds = evaluate(drives, policies, EvalConfig())
+    report["still_frames_dropped"] = dropped
     report["meta"] = {
         "suite": f"{suite} × {buildings}" if buildings else "none",
         "maps": ", ".join(str(m) for m in maps) or "none",
         "source": source,
         "seed": seed,
-        "frames": sum(len(d.recording) for d in drives),
+        "frames scored": sum(len(d.recording) for d in drives),
+        "still frames dropped (robot stuck)": sum(dropped.values()),
         "policies": ", ".join(policies),
         **({"notes": "; ".join(notes)} if notes else {}),
         **({"model": str(model)} if model else {}),

@@ -18,7 +18,7 @@ from dialnav.data.nav.scene import DriveScene
 from dialnav.errors import RobotError
 from dialnav.mapping import Slam
 from dialnav.sim import Simulator, WaypointFollower
-from dialnav.types import FloatArray, Pose2D
+from dialnav.types import FloatArray, Pose2D, wrap_angle
 
 __all__ = ["SlamSource"]
 
@@ -37,7 +37,8 @@ class SlamSource:
         """One frame per LiDAR sweep until the route is driven (or 3× its ideal time).
 
         The drive starts at the first route pose where the robot fits; a waypoint the robot
-        gets no nearer to for ``stuck_after`` seconds (a wall in the way) is skipped.
+        gets no nearer to for ``stuck_after`` seconds (a wall in the way) is skipped, and a robot
+        that has not moved at all for three times that ends the drive.
         """
         poses = route_poses(scene.route, cfg)
         seed = zlib.crc32(scene.name.encode()) ^ self.seed  # each building its own noise
@@ -54,6 +55,7 @@ class SlamSource:
         )
         deadline = 3.0 * len(poses) / cfg.rate + 60.0
         target, best, since = -1, math.inf, 0.0
+        moved_at, moved_time = sim.true_pose, 0.0
         while not follower.done and sim.time < deadline:
             for scan in sim.step(follower.command(sim.true_pose), self.control_dt):
                 pose = slam.update(scan, sim.odometry())
@@ -67,6 +69,11 @@ class SlamSource:
                 target, best, since = follower.index, dist, sim.time
             elif sim.time - since > self.stuck_after:
                 follower.index += 1  # no progress towards this waypoint: go on to the next
+            here = sim.true_pose
+            if here.distance_to(moved_at) > 0.05 or abs(wrap_angle(here.yaw - moved_at.yaw)) > 0.05:
+                moved_at, moved_time = here, sim.time
+            elif sim.time - moved_time > 3 * self.stuck_after:
+                return  # wedged against a wall for good: end the drive here
 
     @staticmethod
     def _start(scene: DriveScene, poses: FloatArray, seed: int) -> tuple[Simulator, Pose2D]:
