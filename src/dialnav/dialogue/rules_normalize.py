@@ -199,6 +199,10 @@ def _map_words(raw: list[str]) -> list[str]:
     i, n = 0, len(words)
     while i < n:
         w = words[i]
+        if w not in _CONTEXTUAL and w not in _BIGRAM_FIRST:
+            out.append(w)  # most words map to themselves whatever their neighbours
+            i += 1
+            continue
         nxt = words[i + 1] if i + 1 < n else ""
         pair = _BIGRAM_MAP.get((w, nxt))
         if pair is not None:
@@ -213,6 +217,17 @@ def _map_words(raw: list[str]) -> list[str]:
         out.extend(_map_one(w, prev, nxt, words[i + 2] if i + 2 < n else ""))
         i += 1
     return _join_numbers(_lift_after_the(_no_repeats(out)))
+
+
+# Words whose canonical form depends on them or their neighbours (see _map_one).
+_CONTEXTUAL = (
+    _FILLERS
+    | _BOUNDARY_WORDS
+    | set(_CARDINALS)
+    | set(_ORDINALS)
+    | _wordset("to too for won lift right mom rear ghost ride laughed hand")
+)
+_BIGRAM_FIRST = frozenset(first for first, _ in (*_BIGRAM_MAP, *_FILLER_BIGRAMS))
 
 
 def _no_repeats(words: list[str]) -> list[str]:
