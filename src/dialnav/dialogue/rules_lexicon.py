@@ -268,6 +268,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
         rf"|where (?:the )?(?:halls|hallways|corridors|passages|walkways|aisles|paths)"
         rf" (?:meet|cross|intersect|join)"
+        rf"|at (?:the |a |an )?(?:(?:o(?P<pi_n5>\d+)|next) )?opening"
+        rf"(?: {_ON_SIDE}(?P<pi_side10>left|right))?"
         rf"|(?:the |a |an |your )?(?:(?:o(?P<pi_n4>\d+)|next) )?opening"
         rf" {_ON_SIDE}(?P<pi_side9>left|right)"
         rf"(?= (?:\| )?(?:dont turn|keep going|stay straight|go straight|continue straight|carry on"

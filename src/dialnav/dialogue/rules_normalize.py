@@ -124,6 +124,7 @@ _SAID_MEANT = re.compile(
 )
 _SAID = re.compile(r"\bi said (?:it was |its )?(?:left|right)(?: by mistake)?\b")
 _TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to your) elevator\b")
+_STRAIGHT_AHEAD = re.compile(r"\bstraight (?:had|head)\b(?! (?:down|to|toward|towards|for)\b)")
 _YOU_ARE_SIDE = re.compile(r"(?<=on )you are (?=(?:left|right)\b)")
 _WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=down the )whole\b")
 # Phrases that only join steps: "after you do that", "once you're there", "next, …".
@@ -182,6 +183,7 @@ def normalize(text: str) -> str:
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
     s = _WHOLE.sub("hall ", s)
     s = _YOU_ARE_SIDE.sub("your ", s)
+    s = _STRAIGHT_AHEAD.sub("straight ahead", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub("", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
@@ -225,7 +227,7 @@ _CONTEXTUAL = (
     | _BOUNDARY_WORDS
     | set(_CARDINALS)
     | set(_ORDINALS)
-    | _wordset("to too for won lift right mom rear ghost ride laughed hand")
+    | _wordset("to too for won lift right mom rear ghost ride laughed hand nose")
 )
 _BIGRAM_FIRST = frozenset(first for first, _ in (*_BIGRAM_MAP, *_FILLER_BIGRAMS))
 
@@ -281,6 +283,8 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["elevator" if elevator else "left"]
     if w == "right":
         return _right(prev, nxt, after)
+    if w == "nose" and nxt in {"left", "right", "sorry", "wait"}:
+        return ["no"]  # ASR "right, nose left": "no, left"
     if w == "mom" and nxt in {"the", "your", "you"}:
         return ["on"]  # ASR "the room mom the right"
     if w in {"rear", "ghost"} and nxt in {"left", "right", "straight", "ahead", "down"}:
