@@ -164,6 +164,8 @@ class _Reader:
             if seg.goal == "F":
                 seg.goal = None  # "it's around there somewhere": no goal after all
             self.skip = True  # "I don't know how to get to the lab": nothing more in the clause
+        elif kind is CueKind.ELEVATOR_AT and self.just_rode and seg.empty:
+            pass  # "ride it up … once you're up the elevator": the same elevator
         elif kind is CueKind.ELEVATOR_AT:
             seg.elevator = True
             if cue.flag == "to":

@@ -102,7 +102,7 @@ _DISCOURSE_VERB = _wordset(
 _DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they", "sorry"}
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
-    r"|the other way)"
+    r"|the other way|or sorry|or no|or wait)"
 )
 # The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
@@ -303,8 +303,10 @@ def _right(prev: str, nxt: str, after: str) -> list[str]:
         return []  # "right, take a left": a discourse marker
     if prev == "" and nxt == "at":
         return []  # "right, at the corner go right"
-    if prev in _CORRECTING:
-        return ["right"]  # "on the left, I mean right there": the corrected direction
+    if prev in _CORRECTING or (prev[:1] == "o" and prev[1:].isdigit()):
+        return [
+            "right"
+        ]  # a corrected direction, or "the first right from there"  # "on the left, I mean right there": the corrected direction
     if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
         return ["right"]  # ("scratch that, right after that": a direction)
     if nxt == "next" and after != "to":
