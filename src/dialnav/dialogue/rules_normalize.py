@@ -304,9 +304,7 @@ def _right(prev: str, nxt: str, after: str) -> list[str]:
     if prev == "" and nxt == "at":
         return []  # "right, at the corner go right"
     if prev in _CORRECTING or (prev[:1] == "o" and prev[1:].isdigit()):
-        return [
-            "right"
-        ]  # a corrected direction, or "the first right from there"  # "on the left, I mean right there": the corrected direction
+        return ["right"]  # "I mean right there" (corrected), "the first right from there"
     if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
         return ["right"]  # ("scratch that, right after that": a direction)
     if nxt == "next" and after != "to":
