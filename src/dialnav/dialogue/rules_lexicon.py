@@ -378,7 +378,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
         r"|(?:see|find) it (?:ahead|in front)|you made it"
-        r"|(?:youll |you will )?(?:run|bump|walk)(?: right)? into it|youll find it"
+        r"|(?:youll |you will )?(?:run|bump|walk|go|head)(?: right| straight)? into it"
+        r"|youll find it"
         r"|you will find it|youll see it|you will see it|(?:youll |you will )?be facing it",
     ),
     (

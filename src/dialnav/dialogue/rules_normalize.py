@@ -52,8 +52,8 @@ _WORD_MAP = {
     "hallways": "hallways", "hallwa": "hallway", "haul": "hall", "corrider": "corridor",
     "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
     "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
-    "gotta": "got to", "passed": "past", "weigh": "way", "taken": "take", "bright": "right",
-    "goal": "go", "churn": "turn", "wear": "where",
+    "gotta": "got to", "passed": "past", "weigh": "way", "hol": "hall", "taken": "take",
+    "bright": "right", "goal": "go", "churn": "turn", "wear": "where",
     "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your", "youre": "you are",
     "yourre": "you are", "lifts": "elevators",
 }  # fmt: skip
@@ -283,7 +283,7 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["elevator" if elevator else "left"]
     if w == "right":
         return _right(prev, nxt, after)
-    if w == "nose" and nxt in {"left", "right", "sorry", "wait"}:
+    if w == "nose" and nxt in {"left", "right", "sorry", "wait", "the"}:
         return ["no"]  # ASR "right, nose left": "no, left"
     if w == "mom" and nxt in {"the", "your", "you"}:
         return ["on"]  # ASR "the room mom the right"
