@@ -203,7 +203,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
         rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
         rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
-        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go| stay)"
+        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go| stay| youll)"
         rf"|(?:the )?{_HALL} (?P<eh_side2>left|right)"
         rf"(?= (?:youll |you will |just )?(?:stay|follow))",
     ),

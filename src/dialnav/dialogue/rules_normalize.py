@@ -97,7 +97,7 @@ _CORRECTING = _wordset("mean meant no sorry actually rather")
 _ALRIGHT_BEFORE = _wordset("your the a to turn make take swing go head hang hook bear veer")
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
-    " walked proceed"
+    " walked proceed face"
 )
 _DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they", "sorry"}
 _CORRECTION_MARKERS = (
@@ -124,6 +124,7 @@ _SAID_MEANT = re.compile(
 )
 _SAID = re.compile(r"\bi said (?:it was |its )?(?:left|right)(?: by mistake)?\b")
 _TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to your) elevator\b")
+_HALF_OFF = re.compile(r"\bhalf (?=(?:of )?the elevator)")
 _STRAIGHT_AHEAD = re.compile(r"\bstraight (?:had|head)\b(?! (?:down|to|toward|towards|for)\b)")
 _YOU_ARE_SIDE = re.compile(r"(?<=on )you are (?=(?:left|right)\b)")
 _WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=down the )whole\b")
@@ -154,7 +155,7 @@ _WRAPPER = re.compile(
     r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
     r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
-    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass)\b)"
+    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|start)\b)"
 )
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
@@ -184,6 +185,7 @@ def normalize(text: str) -> str:
     s = _WHOLE.sub("hall ", s)
     s = _YOU_ARE_SIDE.sub("your ", s)
     s = _STRAIGHT_AHEAD.sub("straight ahead", s)
+    s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub("", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
