@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from dialnav.dialogue.neural import NeuralParser
 from dialnav.dialogue.protocol import Parser
 from dialnav.dialogue.rules import RuleParser
 from dialnav.errors import ConfigError
@@ -11,7 +12,7 @@ from dialnav.errors import ConfigError
 __all__ = ["PARSERS", "make_parser", "register_parser"]
 
 # name → factory; a factory may raise MissingExtraError / ModelError when its model is absent.
-PARSERS: dict[str, Callable[[], Parser]] = {"rule": RuleParser}
+PARSERS: dict[str, Callable[[], Parser]] = {"rule": RuleParser, "neural": NeuralParser.load}
 
 
 def register_parser(name: str, factory: Callable[[], Parser]) -> None:

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from dialnav.dialogue import RuleParser, make_parser
+from dialnav.errors import MissingExtraError, ModelError
 from dialnav.eval.parser import (
     CorpusItem,
     ParserFactory,
@@ -45,7 +46,12 @@ def evaluate(
         items = load_labelled(path, group)
         rows: dict[str, Any] = {}
         for name in parsers:
-            score, ms = score_labelled(make_parser(name), items)
+            try:
+                parser = make_parser(name)
+            except (ModelError, MissingExtraError) as err:
+                report["notes"].append(f"{key}: parser {name!r} skipped: {err}")
+                continue
+            score, ms = score_labelled(parser, items)
             rows[name] = {**score.to_json(), "ms_per_turn": ms}
         report["sets"][key] = {"path": str(path), "results": rows}
     if corpus is None:

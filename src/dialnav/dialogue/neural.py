@@ -1,0 +1,197 @@
+"""``NeuralParser``: the learned parser of paper §IV-C (BertSum idea), run with onnxruntime.
+
+A frozen pretrained sentence encoder (all-MiniLM-L6-v2) reads ``current plan [SEP] transcript``;
+a small transformer decoder, attending to the encoder's token states and to the current plan's
+concepts, writes the updated plan one concept at a time. Decoding is greedy and constrained by
+the plan grammar (:mod:`dialnav.dialogue.plan_grammar`), so every output is a valid
+:class:`~dialnav.plan.Plan`. Trained by ``dialnav train parser`` (:mod:`dialnav.train.parser`);
+the runtime needs only ``onnxruntime``, ``tokenizers`` and numpy — no torch.
+
+The artefact is a folder (default: the shipped ``dialnav/assets/models/parser/``) holding
+``encoder.onnx``, ``decoder.onnx``, ``tokenizer.json`` and ``parser.json`` (vocabulary, input
+lengths, training record). :meth:`NeuralParser.load` reads it and raises :class:`ModelError`
+naming the missing path when no weights are installed; the constructor touches no disk.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from dialnav._optional import require
+from dialnav.dialogue.plan_grammar import END_OF_PLAN, allowed_next
+from dialnav.dialogue.protocol import MAX_INPUT_TOKENS, ParseResult, result_for, truncate
+from dialnav.errors import ModelError, PlanError
+from dialnav.plan import ALL_CONCEPTS, Plan
+
+__all__ = [
+    "ARTEFACT_FILES",
+    "DEFAULT_MODEL_DIR",
+    "FORMAT",
+    "VOCAB",
+    "NeuralParser",
+    "NeuralParserConfig",
+    "encoder_text",
+    "has_words",
+]
+
+log = logging.getLogger("dialnav.dialogue")
+
+# The shipped weights (src/dialnav/assets/models/parser/).
+DEFAULT_MODEL_DIR = Path(__file__).resolve().parents[1] / "assets" / "models" / "parser"
+ARTEFACT_FILES = ("encoder.onnx", "decoder.onnx", "tokenizer.json", "parser.json")
+FORMAT = "dialnav-neural-parser-1"
+
+PAD, BOS = "<pad>", "<bos>"
+# Decoder vocabulary: padding, begin, end, then the 14 plan concepts (ids are indices).
+VOCAB: tuple[str, ...] = (PAD, BOS, END_OF_PLAN, *sorted(ALL_CONCEPTS))
+_ID = {tok: i for i, tok in enumerate(VOCAB)}
+
+
+def encoder_text(plan: Plan) -> str:
+    """The current plan as the encoder's first segment: its concepts, space-separated."""
+    return " ".join(plan.tokens)
+
+
+def has_words(text: str) -> bool:
+    """Whether ``text`` holds any letter or digit (else it cannot change a plan)."""
+    return any(ch.isalnum() for ch in text)
+
+
+def plan_ids(plan: Plan) -> np.ndarray:
+    """The plan's concepts as decoder ids, shape (1, len(plan)), int64."""
+    return np.array([[_ID[t] for t in plan.tokens]], dtype=np.int64)
+
+
+@dataclass(frozen=True, slots=True)
+class NeuralParserConfig:
+    """Settings of the neural parser at run time."""
+
+    max_tokens: int = MAX_INPUT_TOKENS  # transcript words read (SPEC §4); the rest is dropped
+    max_subwords: int = 128  # encoder input length (plan + transcript word pieces)
+    max_plan: int = 40  # longest plan the decoder writes (concepts)
+    threads: int = 1  # onnxruntime intra-op threads
+    destination: str = "the destination"  # named in the follow-up question
+
+
+class NeuralParser:
+    """Encoder + grammar-constrained plan decoder; see the module docstring.
+
+    ``NeuralParser.load().parse(Plan.unknown(), "go straight, it's the second door on the
+    left")`` → the plan, its category and the follow-up question, as every :class:`Parser`.
+    """
+
+    name = "neural"
+
+    def __init__(
+        self,
+        encoder: Any,
+        decoder: Any,
+        tokenizer: Any,
+        config: NeuralParserConfig | None = None,
+    ) -> None:
+        """Wrap loaded parts: two onnxruntime sessions and a ``tokenizers.Tokenizer``."""
+        self.encoder, self.decoder, self.tokenizer = encoder, decoder, tokenizer
+        self.config = config or NeuralParserConfig()
+        self.tokenizer.enable_truncation(self.config.max_subwords, strategy="only_second")
+        self.tokenizer.no_padding()
+
+    @classmethod
+    def load(
+        cls, folder: Path | None = None, config: NeuralParserConfig | None = None
+    ) -> NeuralParser:
+        """The parser whose artefact lies in ``folder`` (default :data:`DEFAULT_MODEL_DIR`)."""
+        folder = DEFAULT_MODEL_DIR if folder is None else Path(folder)
+        for name in ARTEFACT_FILES:
+            if not (folder / name).is_file():
+                raise ModelError(
+                    f"neural parser weights are not installed: {folder / name} is missing; "
+                    "train them with `dialnav train parser --corpus DIR --out DIR` and load "
+                    "that folder, or use --parser rule"
+                )
+        try:
+            meta = json.loads((folder / "parser.json").read_text(encoding="utf-8"))
+        except (OSError, json.JSONDecodeError) as err:
+            raise ModelError(f"cannot read {folder / 'parser.json'}: {err}") from err
+        if meta.get("format") != FORMAT or tuple(meta.get("vocab", ())) != VOCAB:
+            raise ModelError(
+                f"{folder / 'parser.json'} is format {meta.get('format')!r} with another "
+                f"vocabulary; this dialnav reads {FORMAT!r}: retrain with `dialnav train parser`"
+            )
+        ort = require("onnxruntime", "infer")
+        tokenizers = require("tokenizers", "infer")
+        cfg = config or NeuralParserConfig(max_subwords=int(meta["max_subwords"]))
+        options = ort.SessionOptions()
+        options.intra_op_num_threads = cfg.threads
+        options.inter_op_num_threads = 1
+        try:
+            sessions = [
+                ort.InferenceSession(
+                    str(folder / name), options, providers=["CPUExecutionProvider"]
+                )
+                for name in ("encoder.onnx", "decoder.onnx")
+            ]
+            tokenizer = tokenizers.Tokenizer.from_file(str(folder / "tokenizer.json"))
+        except Exception as err:  # onnxruntime / tokenizers raise their own types
+            raise ModelError(f"neural parser artefact in {folder} is corrupt: {err}") from err
+        return cls(sessions[0], sessions[1], tokenizer, cfg)
+
+    def parse(self, plan_in: Plan, text: str) -> ParseResult:
+        """The updated plan, category and follow-up question after ``text``."""
+        text = truncate(text if isinstance(text, str) else "", self.config.max_tokens)
+        if not has_words(text):
+            return result_for(plan_in, self.config.destination)
+        return result_for(self.read(plan_in, text), self.config.destination)
+
+    def read(self, plan_in: Plan, text: str) -> Plan:
+        """The decoded plan for ``text`` in reply to ``plan_in`` (no truncation by words)."""
+        enc = self.tokenizer.encode(encoder_text(plan_in), text)
+        if enc.overflowing:
+            log.warning(
+                "transcript is longer than %d word pieces with its plan; the rest is dropped",
+                self.config.max_subwords,
+            )
+        ids = np.array([enc.ids], dtype=np.int64)
+        feeds = {
+            "input_ids": ids,
+            "attention_mask": np.ones_like(ids),
+            "token_type_ids": np.array([enc.type_ids], dtype=np.int64),
+        }
+        (memory,) = self.encoder.run(None, feeds)
+        return self.decode(memory, plan_in, plan_in)
+
+    def decode(self, memory: np.ndarray, plan_in: Plan, fallback: Plan) -> Plan:
+        """Greedy grammar-constrained decoding over encoder states ``memory`` (1, T, H)."""
+        current = plan_ids(plan_in)
+        prefix: list[str] = []
+        ids = [_ID[BOS]]
+        for step in range(self.config.max_plan + 1):
+            (logits,) = self.decoder.run(
+                None,
+                {
+                    "memory": memory,
+                    "plan_in": current,
+                    "prefix": np.array([ids], dtype=np.int64),
+                },
+            )
+            token = constrained_argmax(logits[0], prefix, self.config.max_plan - step)
+            if token == END_OF_PLAN:
+                break
+            prefix.append(token)
+            ids.append(_ID[token])
+        try:
+            return Plan(tuple(prefix))
+        except PlanError:  # the grammar mask makes this unreachable; guard all the same
+            log.warning("neural parser decoded an invalid plan %s; keeping the plan", prefix)
+            return fallback
+
+
+def constrained_argmax(logits: np.ndarray, prefix: list[str], room: int) -> str:
+    """The best-scoring token of ``logits`` (V,) that the plan grammar allows after ``prefix``."""
+    allowed = allowed_next(prefix, room)
+    return max(allowed, key=lambda tok: float(logits[_ID[tok]]))
