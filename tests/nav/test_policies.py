@@ -107,3 +107,16 @@ def test_unknown_policy_and_missing_model_are_typed_errors(tmp_path: Path) -> No
     bad.write_bytes(b"not a model")
     with pytest.raises(ModelError, match="not a loadable ONNX model"):
         CnnPolicy.load(bad)
+
+
+def test_shipped_cnn_conforms_and_reads_drawn_junctions() -> None:
+    from dialnav.nav import DEFAULT_MODEL
+
+    if not DEFAULT_MODEL.is_file():
+        pytest.skip(f"no shipped model at {DEFAULT_MODEL}")
+    policy = make_policy("cnn")
+    check_policy(policy)
+    assert DEFAULT_MODEL.stat().st_size < 5_000_000
+    out = policy.predict(scene_crop("hallway"), Command.from_name("end_left"))
+    assert out.status is Status.FORWARD
+    assert out.goal_x > 3.0
