@@ -122,3 +122,17 @@ def test_bad_config_is_rejected(bad: dict[str, float]) -> None:
 
 def test_exec_status_values_cover_robot_reports() -> None:
     assert {str(s) for s in ExecStatus} - {"canceled"} <= {str(r) for r in RobotReport}
+
+
+def test_failure_vote_first_drives_to_the_last_forward_goal(world: OccupancyGrid) -> None:
+    def script(i: int, command: Command) -> NavOutput:
+        return FORWARD if i <= 12 else FAILURE
+
+    policy = ScriptedPolicy(script)
+    result, robot, ticks = drive(world, policy, "[forward, end, left, goal-F]")
+    assert result.report is RobotReport.CANNOT_FOLLOW
+    phases = [t.phase for t in ticks]
+    assert ExecPhase.APPROACHING in phases
+    voted_at = next(t for t in ticks if t.phase == ExecPhase.APPROACHING).slam_pose
+    # It drove on toward the last forward goal (2 m ahead) before deciding.
+    assert robot.ground_truth().x > voted_at.x + 1.0

@@ -17,6 +17,8 @@ class ExecutorConfig:
     confirm: int = 10  # further outputs taken, stopped, before a transition/failure decision
     regoal_distance: float = 0.75  # m; a forward goal that moved this far replaces the active one
     regoal_period: float = 1.0  # s; the forward goal is refreshed at least this often
+    approach_min: float = 0.5  # m; a failure vote farther than this from the last forward goal
+    # first drives there: failure is decided where the hallway really ends
     turn_timeout: float = 60.0  # s allowed to drive to a transition goal
     final_reach: float = 2.5  # m; the last turn ends at most this far from where it was decided,
     # so the robot stops near the start of the goal hallway rather than deep inside it

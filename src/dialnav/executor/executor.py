@@ -5,6 +5,8 @@ and every wait has a deadline. Per tick the policy reads a crop of the current S
 current command; the last ``window`` outputs are voted on:
 
 - majority ``forward``: drive to the newest forward goal;
+- majority ``failure`` while the newest forward goal is still ahead: drive there first (the paper
+  decides failure when the robot "reaches the end of the hallway"), then confirm;
 - majority ``transition`` or ``failure``: stop and take ``confirm`` more outputs, then
   ``transition`` → drive to the mean of their transition goals and advance to the next command,
   ``failure`` → stop: the plan cannot be executed here, ``forward`` → drive on.
@@ -82,6 +84,7 @@ class CommandExecutor:
         self._last_pose = Pose2D(0.0, 0.0, 0.0)
         self._now = 0.0
         self._active_goal: Pose2D | None = None
+        self._approached = False  # whether this vote already drove to its last forward goal
 
     # -- Nav2-style verbs ------------------------------------------------------------------------
     def execute(self, commands: Sequence[Command]) -> None:
@@ -142,6 +145,8 @@ class CommandExecutor:
             return self._finishing(vote, pose, grid, scan, t)
         if self._phase is ExecPhase.CONFIRMING:
             return self._confirming(vote, pose, grid, scan, t)
+        if self._phase is ExecPhase.APPROACHING:
+            return self._approaching(vote, pose, grid, scan, t)
         return self._driving(vote, pose, grid, scan, t)
 
     def _current(self) -> Command | None:
@@ -157,16 +162,20 @@ class CommandExecutor:
         self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
     ) -> Twist:
         self._window.append(vote)
-        if (
-            len(self._window) == self._window.maxlen
-            and _majority(self._window) is not Status.FORWARD
-        ):
-            self.navigator.cancel()
-            self._phase, self._confirm = ExecPhase.CONFIRMING, []
-            return Twist()
         forward = next(
             (v for v in reversed(self._window) if v.output.status is Status.FORWARD), None
         )
+        majority = _majority(self._window)
+        if len(self._window) == self._window.maxlen and majority is not Status.FORWARD:
+            far = forward is not None and pose.distance_to(forward.goal) > self.config.approach_min
+            if majority is Status.FAILURE and far and not self._approached and forward:
+                self._approached = True
+                self._phase = ExecPhase.APPROACHING
+                self._go(forward.goal)
+                return self.navigator.step(pose, grid, scan, t)
+            self.navigator.cancel()
+            self._phase, self._confirm = ExecPhase.CONFIRMING, []
+            return Twist()
         if forward is None:
             return Twist()
         return self._pursue(forward.goal, pose, grid, scan, t)
@@ -199,6 +208,19 @@ class CommandExecutor:
             self._stuck = 0
         return twist
 
+    def _approaching(
+        self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+    ) -> Twist:
+        """Drive to the last forward goal while still voting; confirm once there (or on a
+        transition majority, or when the navigator gives up)."""
+        self._window.append(vote)
+        twist = self.navigator.step(pose, grid, scan, t)
+        if _majority(self._window) is Status.TRANSITION or self.navigator.is_done():
+            self.navigator.cancel()
+            self._phase, self._confirm = ExecPhase.CONFIRMING, []
+            return Twist()
+        return twist
+
     def _confirming(
         self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
     ) -> Twist:
@@ -221,7 +243,7 @@ class CommandExecutor:
             self._go(goal)
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)
-        self._phase = ExecPhase.DRIVING
+        self._phase, self._approached = ExecPhase.DRIVING, False
         self._window.clear()
         self._window.extend(self._confirm)
         return self._driving(self._confirm[-1], pose, grid, scan, t)
@@ -240,7 +262,7 @@ class CommandExecutor:
         self._close_command("transition", pose, t)
         self._index += 1
         self._window.clear()
-        self._goal = None
+        self._goal, self._approached = None, False
         self._phase = ExecPhase.DRIVING if self._current() is not None else ExecPhase.FINISHING
         return Twist()
 

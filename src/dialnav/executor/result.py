@@ -25,6 +25,7 @@ class ExecPhase(enum.StrEnum):
     """What the executor is doing."""
 
     DRIVING = "driving"  # voting over outputs, driving to the newest forward goal
+    APPROACHING = "approaching"  # a failure vote: first drive to the last forward goal
     CONFIRMING = "confirming"  # stopped, taking more outputs before deciding
     TURNING = "turning"  # driving to the mean transition goal
     FINISHING = "finishing"  # driving on along the goal hallway
