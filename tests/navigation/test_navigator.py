@@ -147,3 +147,16 @@ def test_idle_navigator_is_done_and_still():
     assert nav.feedback() is None
     grid = OccupancyGrid(np.zeros((10, 10), np.int8), 0.05)
     assert nav.step(Pose2D(0.2, 0.2), grid, None, 0.0) == Twist()
+
+
+def test_reverses_out_where_there_is_no_room_to_turn(drive):
+    """In a 1.1 m corridor the robot (0.6 m turning radius) cannot turn around: it backs up."""
+    occ = np.ones((round(3 / 0.05), round(12 / 0.05)), dtype=bool)
+    occ[round(0.95 / 0.05) : round(2.05 / 0.05), round(0.5 / 0.05) : round(11.5 / 0.05)] = False
+    world = FakeWorld(occ, reveal=False)
+    d = drive(world, Pose2D(8.0, 1.5, 0.0), Pose2D(5.5, 1.5), timeout=60.0)
+    assert d.result is not None
+    assert d.result.status is NavStatus.REACHED, d.result.reason
+    assert d.collisions == 0
+    assert any(cmd.linear < 0 for cmd in d.commands)
+    assert all(abs(math.remainder(p.yaw, 2 * math.pi)) < 0.6 for p in d.poses)  # never turned
