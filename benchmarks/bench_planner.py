@@ -137,24 +137,25 @@ def bench_replanning(seed: int) -> None:
         f"replanning on a fully known {grid.width * grid.resolution:.0f} x "
         f"{grid.height * grid.resolution:.0f} m floor at {grid.resolution} m, {len(pairs)} plans:"
     )
+    # CPU time of this process, so that other load on the machine does not count.
     times = {}
     for res in (cfg.costmap.resolution, grid.resolution):
         costmap_cfg = CostmapConfig(resolution=res)
-        began = time.perf_counter()
+        began = time.process_time()
         for s, g in pairs:
             points = ((s.x, s.y), (g.x, g.y))
             cm = build_costmap(grid, cfg.footprint, costmap_cfg, include=points)
             MCPPlanner().plan(cm, *points)
-        times[res] = (time.perf_counter() - began) / len(pairs) * 1e3
+        times[res] = (time.process_time() - began) / len(pairs) * 1e3
     fast, full = times[cfg.costmap.resolution], times[grid.resolution]
     report_ratio(
-        f"replan at {cfg.costmap.resolution} m vs baseline at {grid.resolution} m "
-        "(ms, lower is better)",
+        f"replan (costmap + search) at {cfg.costmap.resolution} m vs baseline at "
+        f"{grid.resolution} m (CPU ms, lower is better)",
         fast,
         full,
         "ms",
     )
-    print(f"  -> {1e3 / fast:.0f} replans/s possible at {cfg.costmap.resolution} m")
+    print(f"  -> {1e3 / fast:.0f} replans per CPU-second at {cfg.costmap.resolution} m")
 
 
 def bench_driving(sets: dict[str, list[Trial]], *, reachable: bool, verbose: bool) -> None:
