@@ -162,11 +162,12 @@ def bench_driving(sets: dict[str, list[Trial]], *, reachable: bool, verbose: boo
     """Drive every trial; print per-set outcome counts, collisions, times and distance ratio."""
     for name, trials in sets.items():
         counts: dict[NavStatus, int] = dict.fromkeys(NavStatus, 0)
-        collisions, sim, wall, driven, shortest = 0, 0.0, 0.0, 0.0, 0.0
+        collisions, sim, wall, cpu, driven, shortest = 0, 0.0, 0.0, 0.0, 0.0, 0.0
         for i, trial in enumerate(trials):
-            began = time.perf_counter()
+            began, began_cpu = time.perf_counter(), time.process_time()
             report = drive(trial.grid, trial.start, trial.goal, seed=i, timeout=TIMEOUT)
             spent = time.perf_counter() - began
+            cpu += time.process_time() - began_cpu
             status = report.result.status
             counts[status] += 1
             collisions += report.collisions
@@ -189,8 +190,8 @@ def bench_driving(sets: dict[str, list[Trial]], *, reachable: bool, verbose: boo
         print(
             f"{name}: {len(trials)} {kind} goals: {want} {counts[want]}/{len(trials)} "
             f"({100.0 * counts[want] / n:.1f}%) [{outcome}], collisions {collisions}, "
-            f"mean {sim / n:.1f} s sim and {wall / n:.2f} s wall per goal "
-            f"({sim / max(wall, 1e-9):.1f}x real time)"
+            f"mean {sim / n:.1f} s sim, {wall / n:.2f} s wall and {cpu / n:.2f} s CPU per goal "
+            f"({sim / max(cpu, 1e-9):.1f}x real time per CPU second)"
         )
         if reachable and shortest > 0:
             report_ratio(
