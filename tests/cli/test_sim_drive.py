@@ -111,3 +111,18 @@ def test_map_that_fails_to_load_exits_2(tmp_path, capsys, content):
     err = capsys.readouterr().err
     assert "bad.yaml" in err
     assert len(err.strip().splitlines()) == 1
+
+
+def test_bag_records_the_run(room_map, tmp_path, capsys):
+    record = pytest.importorskip("dialnav.record")
+    pytest.importorskip("rosbags")
+    bag = tmp_path / "runs" / "drive1"
+    args = ["sim", "drive", "--map", str(room_map), "--start", "2,4,0", "--goal", "3,4"]
+    assert main([*args, "--bag", str(bag)]) == 0
+    run = record.read_bag(bag)
+    assert [g.pose.as_tuple()[:2] for g in run.goals] == [(3.0, 4.0)]
+    assert len(run.scans) >= 10
+    assert run.maps
+    capsys.readouterr()
+    assert main([*args, "--bag", str(bag)]) == 2  # never overwrites a bag
+    assert "exists" in capsys.readouterr().err

@@ -8,9 +8,10 @@ import sys
 import time
 from typing import Any
 
+from dialnav._optional import require
 from dialnav.cli.common import print_json
 from dialnav.cli.registry import Runner, command
-from dialnav.navigation import DriveReport, DriveStep, NavigatorConfig, drive
+from dialnav.navigation import DriveReport, DriveStep, NavigatorConfig, SweepHook, drive
 from dialnav.types import Pose2D
 from dialnav.world import load_map
 
@@ -19,7 +20,8 @@ Load a map_server map as the true world, put the simulated robot at --start and 
 --goal with the navigator (global planner + controller) on the map its own SLAM builds. Prints
 the result (reached / blocked / timed_out), the distance driven, collisions, the SLAM pose error
 (ATE: RMSE of SLAM vs true positions), and the simulated and wall time. Poses are x,y[,yaw] in
-metres and radians in the map's frame; a goal yaw is only checked when given.
+metres and radians in the map's frame; a goal yaw is only checked when given. --bag writes the
+run (/scan, /odom, /tf, /map, /goal_pose, /ground_truth) as a ROS 2 bag.
 
 Exit status: 0 when the goal was reached, 1 when it was not (blocked or timed out), 2 for bad
 input (a pose that does not parse, a start in a wall, a goal off the map, a map that fails to
@@ -30,6 +32,7 @@ examples:
       --goal 22.7,21.1
   dialnav sim drive --map maps/test/office-test-v0-0000.yaml --start 20,53,0 --goal 10,46.6,1.57
   dialnav sim drive --map M.yaml --start 2,3,0 --goal 8,3 --seed 4 --timeout 120 --json
+  dialnav sim drive --map M.yaml --start 2,3,0 --goal 8,3 --bag runs/drive1
 """
 
 
@@ -113,6 +116,9 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument(
         "--timeout", type=_positive, default=None, help="deadline in simulated seconds"
     )
+    parser.add_argument(
+        "--bag", default=None, help="write the run as a ROS 2 bag to this new folder"
+    )
     parser.add_argument("--json", action="store_true", help="print one line of JSON")
 
     def run(args: argparse.Namespace) -> int:
@@ -120,8 +126,9 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         goal, use_yaw = args.goal
         progress = _Progress()
         began = time.perf_counter()
-        try:
-            report = drive(
+
+        def go(on_sweep: SweepHook | None) -> DriveReport:
+            return drive(
                 world.grid,
                 args.start,
                 goal,
@@ -130,7 +137,19 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
                 config=NavigatorConfig(),
                 seed=args.seed,
                 observer=progress,
+                on_sweep=on_sweep,
             )
+
+        try:
+            if args.bag is None:
+                report = go(None)
+            else:
+                # The bag appears only once complete (written under a temporary name).
+                record = require("dialnav.record", "ros")
+                with record.BagWriter(args.bag) as bag:
+                    recorder = record.RunRecorder(bag)
+                    recorder.goal(0.0, goal)
+                    report = go(recorder.sweep)
         finally:
             progress.close()
         info = summary(report, time.perf_counter() - began)

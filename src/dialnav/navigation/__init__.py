@@ -30,7 +30,7 @@ from dialnav.navigation.navigator import Navigator
 from dialnav.navigation.planner import MCPPlanner, Path, Planner, polyline_length
 from dialnav.navigation.recovery import RECOVERIES, Recovery
 from dialnav.navigation.result import NavFeedback, NavPhase, NavResult, NavStatus
-from dialnav.navigation.simloop import DriveReport, DriveStep, drive
+from dialnav.navigation.simloop import DriveReport, DriveStep, SweepHook, drive
 
 __all__ = [
     "RECOVERIES",
@@ -56,6 +56,7 @@ __all__ = [
     "PurePursuit",
     "Recovery",
     "RecoveryConfig",
+    "SweepHook",
     "build_costmap",
     "drive",
     "grid_points",

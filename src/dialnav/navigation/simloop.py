@@ -18,7 +18,10 @@ from dialnav.navigation.result import NavResult
 from dialnav.sim import SimConfig, Simulator
 from dialnav.types import LaserScan, OccupancyGrid, Pose2D, Twist
 
-__all__ = ["DriveReport", "DriveStep", "drive"]
+__all__ = ["DriveReport", "DriveStep", "SweepHook", "drive"]
+
+# Called with (scan, odometry pose, velocity, the SLAM, true pose) for every sweep.
+SweepHook = Callable[[LaserScan, Pose2D, Twist, Slam, Pose2D], None]
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,8 +61,13 @@ def drive(
     seed: int | None = 0,
     control_period: float = 0.1,
     observer: Callable[[DriveStep], None] | None = None,
+    on_sweep: SweepHook | None = None,
 ) -> DriveReport:
     """Drive from ``start`` to ``goal`` (world frame) in ``truth`` until the navigator is done.
+
+    ``observer`` sees every control period; ``on_sweep`` every LiDAR sweep once SLAM has taken
+    it, as ``(scan, odometry, velocity, slam, true_pose)`` (the arguments of
+    ``dialnav.record.RunRecorder.sweep``, so a run can be written as a bag).
 
     Raises :class:`~dialnav.errors.RobotError` for a start in a wall and
     :class:`~dialnav.errors.NavigationError` for a goal off ``truth``.
@@ -70,6 +78,8 @@ def drive(
     nav.go_to(goal, use_yaw=use_yaw, timeout=timeout, within=truth)
     scan = sim.scan()
     pose = slam.update(scan, sim.odometry())
+    if on_sweep is not None:
+        on_sweep(scan, sim.odometry(), sim.velocity, slam, sim.true_pose)
     grid = slam.map()
     estimate, truth_poses = [pose], [sim.true_pose]
     while True:
@@ -81,6 +91,8 @@ def drive(
             pose = slam.update(scan, sim.odometry())
             estimate.append(pose)
             truth_poses.append(sim.true_pose)
+            if on_sweep is not None:
+                on_sweep(scan, sim.odometry(), sim.velocity, slam, sim.true_pose)
         if scans:
             grid = slam.map()
         if observer is not None:
