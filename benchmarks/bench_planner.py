@@ -137,35 +137,37 @@ def bench_replanning(seed: int) -> None:
         f"replanning on a fully known {grid.width * grid.resolution:.0f} x "
         f"{grid.height * grid.resolution:.0f} m floor at {grid.resolution} m, {len(pairs)} plans:"
     )
+    # CPU time of this process, so that other load on the machine does not count.
     times = {}
     for res in (cfg.costmap.resolution, grid.resolution):
         costmap_cfg = CostmapConfig(resolution=res)
-        began = time.perf_counter()
+        began = time.process_time()
         for s, g in pairs:
             points = ((s.x, s.y), (g.x, g.y))
             cm = build_costmap(grid, cfg.footprint, costmap_cfg, include=points)
             MCPPlanner().plan(cm, *points)
-        times[res] = (time.perf_counter() - began) / len(pairs) * 1e3
+        times[res] = (time.process_time() - began) / len(pairs) * 1e3
     fast, full = times[cfg.costmap.resolution], times[grid.resolution]
     report_ratio(
-        f"replan at {cfg.costmap.resolution} m vs baseline at {grid.resolution} m "
-        "(ms, lower is better)",
+        f"replan (costmap + search) at {cfg.costmap.resolution} m vs baseline at "
+        f"{grid.resolution} m (CPU ms, lower is better)",
         fast,
         full,
         "ms",
     )
-    print(f"  -> {1e3 / fast:.0f} replans/s possible at {cfg.costmap.resolution} m")
+    print(f"  -> {1e3 / fast:.0f} replans per CPU-second at {cfg.costmap.resolution} m")
 
 
 def bench_driving(sets: dict[str, list[Trial]], *, reachable: bool, verbose: bool) -> None:
     """Drive every trial; print per-set outcome counts, collisions, times and distance ratio."""
     for name, trials in sets.items():
         counts: dict[NavStatus, int] = dict.fromkeys(NavStatus, 0)
-        collisions, sim, wall, driven, shortest = 0, 0.0, 0.0, 0.0, 0.0
+        collisions, sim, wall, cpu, driven, shortest = 0, 0.0, 0.0, 0.0, 0.0, 0.0
         for i, trial in enumerate(trials):
-            began = time.perf_counter()
+            began, began_cpu = time.perf_counter(), time.process_time()
             report = drive(trial.grid, trial.start, trial.goal, seed=i, timeout=TIMEOUT)
             spent = time.perf_counter() - began
+            cpu += time.process_time() - began_cpu
             status = report.result.status
             counts[status] += 1
             collisions += report.collisions
@@ -188,8 +190,8 @@ def bench_driving(sets: dict[str, list[Trial]], *, reachable: bool, verbose: boo
         print(
             f"{name}: {len(trials)} {kind} goals: {want} {counts[want]}/{len(trials)} "
             f"({100.0 * counts[want] / n:.1f}%) [{outcome}], collisions {collisions}, "
-            f"mean {sim / n:.1f} s sim and {wall / n:.2f} s wall per goal "
-            f"({sim / max(wall, 1e-9):.1f}x real time)"
+            f"mean {sim / n:.1f} s sim, {wall / n:.2f} s wall and {cpu / n:.2f} s CPU per goal "
+            f"({sim / max(cpu, 1e-9):.1f}x real time per CPU second)"
         )
         if reachable and shortest > 0:
             report_ratio(
