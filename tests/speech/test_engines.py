@@ -174,3 +174,8 @@ def test_whisper_model_is_loaded_once_per_process(whisper: ASR, model_cache: Pat
     assert isinstance(whisper, WhisperASR)
     other = WhisperASR(WhisperConfig(cache_dir=model_cache, cpu_threads=2, beam_size=5))
     assert other.load() is whisper.load()  # beam width is a decoding option, not a new model
+
+
+def test_whisper_hears_nothing_in_noise_despite_its_prompt(whisper: ASR) -> None:
+    hiss = Audio(np.random.default_rng(0).normal(0, 0.05, 32_000).astype(np.float32), 16_000)
+    assert whisper.transcribe(hiss).text == ""

@@ -86,8 +86,9 @@ def add_sphinx_lm(parser: argparse._ActionsContainer) -> None:
     """``--sphinx-lm`` (directions language model for pocketsphinx), ``--whisper-prompt``."""
     parser.add_argument(
         "--whisper-prompt",
-        action="store_true",
-        help="tell Whisper it hears directions (a prompt of direction words)",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="tell Whisper it hears directions, a prompt of direction words (default: on)",
     )
     parser.add_argument(
         "--sphinx-lm",
@@ -103,7 +104,7 @@ def build_asr(
     model_cache: Path | None,
     beam_size: int = 1,
     sphinx_lm: Path | None = None,
-    whisper_prompt: bool = False,
+    whisper_prompt: bool = True,
 ) -> ASR:
     """The recogniser ``name`` configured from the CLI flags."""
     if name == "whisper":
