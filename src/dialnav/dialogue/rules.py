@@ -1,11 +1,13 @@
 """``RuleParser``: the deterministic, weight-free baseline parser (SPEC §4, STYLE "baselines").
 
-normalise (:mod:`rules_normalize`) → scan phrases into cues (:mod:`rules_lexicon`) → read the cues
-into the reply's own plan (:mod:`rules_builder`) → fit that answer into the current plan: the reply
-fills the plan's first ``?`` (:func:`dialnav.plan.merge`), after two repairs a person's answer
-needs — "when you get off the elevator …" after a ride is already in the plan drops the ride it
-implies, and an answer about the start that restates known steps ("go straight and take the first
-right" to ``[?, int-R, right, goal-L]``) keeps those steps once.
+normalise (:mod:`rules_normalize`) → scan phrases into cues (:mod:`rules_scan`, with the table of
+:mod:`rules_lexicon`) → read the cues into the reply's own plan (:mod:`rules_builder`) → fit that
+answer into the current plan. The answer fills the plan's first ``?`` (:func:`dialnav.plan.merge`)
+after two repairs a person's answer needs — "when you get off the elevator …" after a ride already
+in the plan drops the ride it implies, and an answer about the start that restates the whole known
+route ("go straight, take the first right and it's on the left" to ``[?, int-R, right, goal-L]``)
+keeps those steps once — unless it is a correction ("sorry, turn around first", "at the end it's
+a left", "it's on the left, not the right"), which changes the step it names.
 """
 
 from __future__ import annotations
@@ -15,8 +17,8 @@ from dataclasses import dataclass
 
 from dialnav.dialogue.protocol import ParseResult, result_for, truncate
 from dialnav.dialogue.rules_builder import build_plan
-from dialnav.dialogue.rules_lexicon import scan
 from dialnav.dialogue.rules_normalize import normalize
+from dialnav.dialogue.rules_scan import scan
 from dialnav.plan import (
     CHANGE_FLOOR,
     GOALS,
@@ -93,14 +95,21 @@ def _after_ride(current: Plan, answer: Plan) -> Plan:
 
 
 def _without_restated_steps(current: Plan, answer: Plan) -> Plan:
-    """For an unknown start: cut the answer's steps that repeat the current plan's first steps.
+    """For an unknown start: an answer that restates the whole known route keeps only its start.
 
-    ``[?, int-R, right, goal-L]`` + ``[forward, int-R, right, goal-L]`` → the answer's start
-    only, so merging does not list ``int-R, right`` twice.
+    ``[?, int-R, right, goal-L]`` + "go straight, take the first right and it's on the left"
+    (``[forward, int-R, right, goal-L]``) → ``[forward, ?]``, so merging does not list
+    ``int-R, right`` twice. An answer that only *begins* like the known steps ("head right and take
+    the next left") may add a step, so it is merged as it is (:func:`dialnav.plan.merge`).
     """
     first = current.segments[0]
-    if first.is_unknown or len(answer.segments) > 1:
+    if first.is_unknown or len(answer.segments) > 1 or len(current.segments) > 1:
         return answer
+    rest = current.tokens[1:]  # the known steps and the goal
+    if len(answer.tokens) > len(rest) and answer.tokens[-len(rest) :] == rest:
+        head = answer.tokens[: -len(rest)]
+        return Plan((*head, UNKNOWN)) if head != (UNKNOWN,) else Plan.unknown()
+    return answer
     known = answer.tokens[:-1]  # start and steps; the tail is the current plan's business
     after = current.tokens[1 : len(first.tokens) - 1]  # the current plan's known steps
     for k in range(min(len(known) - 1, len(after)), 0, -1):

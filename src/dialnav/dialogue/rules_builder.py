@@ -1,6 +1,6 @@
 """From route cues to a plan: the rule parser's grammar (SPEC §2 and the labelling conventions).
 
-The cues of one utterance (:func:`rules_lexicon.scan`) are read in order into segments:
+The cues of one utterance (:func:`rules_scan.scan`) are read in order into segments:
 
 - the first movement sets a segment's start: "go straight" → ``forward``, "turn left" →
   ``left``, "turn around" → ``turn-around``; a turn *at* a place with no earlier movement leaves
@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from dialnav.dialogue.rules_lexicon import Cue, CueKind
+from dialnav.dialogue.rules_cues import Cue, CueKind
 from dialnav.errors import PlanError
 from dialnav.plan import CHANGE_FLOOR, UNKNOWN, Plan
 
@@ -144,7 +144,7 @@ class _Reader:
         elif kind is CueKind.TURN:
             self._turn(i, cue)
         elif kind is CueKind.BACK:
-            self._back()
+            self._back(i)
         elif kind is CueKind.PASS:
             side = cue.side or self._next_turn_side(i)
             if side is not None:
@@ -164,13 +164,15 @@ class _Reader:
             if seg.goal == "F":
                 seg.goal = None  # "it's around there somewhere": no goal after all
             self.skip = True  # "I don't know how to get to the lab": nothing more in the clause
+        elif kind is CueKind.ELEVATOR_AT and self.just_rode and seg.empty:
+            pass  # "ride it up … once you're up the elevator": the same elevator
         elif kind is CueKind.ELEVATOR_AT:
             seg.elevator = True
             if cue.flag == "to":
                 seg.begin("forward")
                 seg.see_goal("F", strong=False)
         elif kind is CueKind.RIDE or (kind is CueKind.OFF_ELEVATOR and cue.flag == "strong"):
-            if self.just_rode and not seg.steps and seg.goal is None:
+            if self.just_rode and not seg.steps and not seg.goal_strong:
                 self.seg = _Segment()  # "ride up, you'll go by …, off the elevator": one ride
             else:
                 self._ride()
@@ -188,14 +190,14 @@ class _Reader:
         self.seg = _Segment()
         self.just_rode = True
 
-    def _back(self) -> None:
+    def _back(self, i: int) -> None:
         seg = self.seg
         if seg.start is None:
             seg.start = "turn-around"
         elif (seg.steps[-1:] or [(seg.start,)])[-1] == ("turn-around",):
             return  # said twice
-        elif not seg.steps and seg.start == "forward" and seg.start_clause == self.clause:
-            seg.start = "turn-around"  # "go back": the MOVE and the turn are one act
+        elif not seg.steps and seg.start == "forward" and self._lone_move_before(i):
+            seg.start = "turn-around"  # "go … turn around" (a corrected "go straight"): one act
         else:
             seg.add("turn-around")
 
@@ -218,14 +220,14 @@ class _Reader:
             return
         side = cue.side
         if side is None:
-            if self._next_turn_side(i, adjacent=True) is not None:
-                return  # "turn … turn left": a restart
+            if self._next_turn_side(i, adjacent=True) is not None or self._before_back(i):
+                return  # "turn … turn left", "turn, face the other way": a restart
             side = self._last_pass_side(i)  # "pass the first left and take the next one"
             if side is None:
                 seg.begin(UNKNOWN)  # "turn to the next doorway": which way is not said
                 return
         if cue.flag == "complement" and self._after(i, CueKind.ELEVATOR_AT):
-            seg.see_goal(cue.side, strong=False)  # "there's an elevator to your right"
+            seg.see_goal(side, strong=False)  # "there's an elevator to your right"
             return
         if cue.flag == "complement" and self.clause_moved != self.clause:
             return  # "a fireplace towards your right": no movement, so no turn
@@ -248,6 +250,10 @@ class _Reader:
             seg.begin("forward")
             seg.branches(side, self._to_pass(side, n), take=True)
 
+    def _lone_move_before(self, i: int) -> bool:
+        """Whether cue ``i`` follows a single MOVE word that started the utterance."""
+        return i == 1 and self.cues[0].kind is CueKind.MOVE
+
     def _after(self, i: int, kind: CueKind) -> bool:
         """Whether the cue before ``i`` (in the same clause) is of ``kind``."""
         return i > 0 and self.cues[i - 1].kind is kind
@@ -264,6 +270,9 @@ class _Reader:
 
     def _passes_at(self, i: int) -> bool:
         """Whether the place at cue ``i`` is driven past: "… keep going straight", "ignore it"."""
+        before = self.cues[i - 1] if i else None
+        if before is not None and before.kind is CueKind.MOVE and before.flag == "pass":
+            return True  # "stay straight when a corridor opens on your left"
         clauses = 0
         for cue in self.cues[i + 1 :]:
             if cue.kind is CueKind.BOUNDARY:
@@ -282,7 +291,7 @@ class _Reader:
         if what == "landmark":
             return  # "at the water cooler" with no turn there says nothing
         if what == "around":
-            same = to == "it" and seg.steps and seg.steps[-1][0] == "elbow"
+            same = to == "it" and cue.side is None and seg.steps and seg.steps[-1][0] == "elbow"
             if not (same and self._right_after_step(i)):
                 seg.begin(UNKNOWN)  # (not "the hall bends left, follow it around": the same)
                 seg.add("elbow", cue.side or "either")
@@ -303,6 +312,11 @@ class _Reader:
             if cue.kind in _STEPISH:
                 return None
         return None
+
+    def _before_back(self, i: int) -> bool:
+        """Whether a bare "turn" is followed by turning around or driving on ("turn, go on")."""
+        following = [c for c in self.cues[i + 1 : i + 3] if c.kind is not CueKind.BOUNDARY]
+        return bool(following) and following[0].kind in {CueKind.BACK, CueKind.MOVE}
 
     def _next_turn_side(self, i: int, *, adjacent: bool = False) -> str | None:
         """Side of the next turn after cue ``i`` (only the very next cue when ``adjacent``)."""
@@ -328,8 +342,10 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
                 break
             if kind is CueKind.PLACE and j not in used:
                 following = cues[j + 1] if j + 1 < len(cues) else None
-                if not (following and following.kind is CueKind.TURN and following.side):
-                    found = j  # (in "turn left at the end turn right" the end is the right's)
+                later_turn = following and following.kind is CueKind.TURN and following.side
+                own_bend = cues[j].flag.startswith("around") and cues[j].side is not None
+                if not (later_turn or own_bend):
+                    found = j  # (not "… at the end turn right", "… follow the bend to the right")
                 break
         if found is None:
             for j in range(i - 1, -1, -1):

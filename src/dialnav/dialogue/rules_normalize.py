@@ -52,8 +52,8 @@ _WORD_MAP = {
     "hallways": "hallways", "hallwa": "hallway", "haul": "hall", "corrider": "corridor",
     "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
     "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
-    "gotta": "got to", "passed": "past", "bright": "right", "goal": "go",
-    "churn": "turn",
+    "gotta": "got to", "passed": "past", "weigh": "way", "hol": "hall", "taken": "take",
+    "bright": "right", "goal": "go", "churn": "turn", "wear": "where",
     "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your", "youre": "you are",
     "yourre": "you are", "lifts": "elevators",
 }  # fmt: skip
@@ -84,7 +84,7 @@ _COUNT_NOUNS = _wordset(
 )
 # Words before "right" that make it a direction ("turn right", "your right", "first right").
 _DIRECTION_LEAD = _wordset(
-    "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first "
+    "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first that "
     "next another hard sharp quick immediate immediately slight slightly back"
 )
 # Words after "right" that make it an intensifier ("right in front", "right at the end").
@@ -92,13 +92,17 @@ _INTENSIFIED = _wordset(
     "in there here away next beside behind outside inside across by past after before when as "
     "around at into through on off near ahead opposite up down over now from"
 )
+_RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
+_CORRECTING = _wordset("mean meant no sorry actually rather")
+_ALRIGHT_BEFORE = _wordset("your the a to turn make take swing go head hang hook bear veer")
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
+    " walked proceed face"
 )
-_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first"}
+_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they", "sorry"}
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
-    r"|the other way)"
+    r"|the other way|or sorry|or no|or wait)"
 )
 # The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
@@ -120,21 +124,28 @@ _SAID_MEANT = re.compile(
 )
 _SAID = re.compile(r"\bi said (?:it was |its )?(?:left|right)(?: by mistake)?\b")
 _TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to your) elevator\b")
+_HALF_OFF = re.compile(r"\bhalf (?=(?:of )?the elevator)")
+_STRAIGHT_AHEAD = re.compile(r"\bstraight (?:had|head)\b(?! (?:down|to|toward|towards|for)\b)")
+_YOU_ARE_SIDE = re.compile(r"(?<=on )you are (?=(?:left|right)\b)")
+_WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=down the )whole\b")
 # Phrases that only join steps: "after you do that", "once you're there", "next, …".
 _JOINER = re.compile(
     r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
-    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?= \| \w))\b"
+    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?= \| \w)|^ahead(?= \|))\b"
 )
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
     r"\b(?:if i (?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
-    r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess)\b"
+    r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
+    r"|o1 of all|to start with|to begin with|for starters"
+    r"|(?<!thats )(?<!that is )as far as i know)\b"
 )
 _ORDINAL_FIX = re.compile(
     r"\bo\d+(?: \|)*(?: (?:no|sorry|wait|i mean|actually|rather|oops))+(?: \|)* (?:the )?(?=o\d+\b)"
 )
 _NOT_CORRECTION = re.compile(
-    r"\b(left|right)(?: side)?(?: \|)? (?:and )?not (?:to )?(?:the |your |on the |on your )?"
+    r"\b((?:left|right)(?: o1)?)(?: side)?(?: \|)? (?:and )?not (?:to )?"
+    r"(?:the |your |on the |on your )?"
     r"(?:left|right)\b"
 )
 # "you're going to take …", "you want to turn …": the intention wrapper says nothing.
@@ -143,7 +154,8 @@ _WRAPPER = re.compile(
     r"(?:going to|want to|need to|have to|got to|will want to|will need to|should|can|could"
     r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
-    r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive)\b)"
+    r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
+    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|start)\b)"
 )
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
@@ -170,6 +182,10 @@ def normalize(text: str) -> str:
     s = _IT_IS.sub("its ", s)
     s = _SAID.sub("fix", s)
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
+    s = _WHOLE.sub("hall ", s)
+    s = _YOU_ARE_SIDE.sub("your ", s)
+    s = _STRAIGHT_AHEAD.sub("straight ahead", s)
+    s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub("", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
@@ -179,7 +195,7 @@ def normalize(text: str) -> str:
 def _map_words(raw: list[str]) -> list[str]:
     words: list[str] = []
     for n, w in enumerate(raw):
-        if w == "alright" and n and raw[n - 1] in {"your", "the", "a", "to", "turn", "make"}:
+        if w == "alright" and n and raw[n - 1] in _ALRIGHT_BEFORE:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
             words.extend(_WORD_MAP.get(w, w).split())
@@ -187,6 +203,10 @@ def _map_words(raw: list[str]) -> list[str]:
     i, n = 0, len(words)
     while i < n:
         w = words[i]
+        if w not in _CONTEXTUAL and w not in _BIGRAM_FIRST:
+            out.append(w)  # most words map to themselves whatever their neighbours
+            i += 1
+            continue
         nxt = words[i + 1] if i + 1 < n else ""
         pair = _BIGRAM_MAP.get((w, nxt))
         if pair is not None:
@@ -197,9 +217,26 @@ def _map_words(raw: list[str]) -> list[str]:
         if (w, nxt) in _FILLER_BIGRAMS:
             i += 2
             continue
-        out.extend(_map_one(w, out[-1] if out else "", nxt, words[i + 2] if i + 2 < n else ""))
+        prev = out[-1] if any(o != BOUNDARY for o in out[-3:]) else ""  # "" = the start
+        out.extend(_map_one(w, prev, nxt, words[i + 2] if i + 2 < n else ""))
         i += 1
-    return _join_numbers(_lift_after_the(out))
+    return _join_numbers(_lift_after_the(_no_repeats(out)))
+
+
+# Words whose canonical form depends on them or their neighbours (see _map_one).
+_CONTEXTUAL = (
+    _FILLERS
+    | _BOUNDARY_WORDS
+    | set(_CARDINALS)
+    | set(_ORDINALS)
+    | _wordset("to too for won lift right mom rear ghost ride laughed hand nose")
+)
+_BIGRAM_FIRST = frozenset(first for first, _ in (*_BIGRAM_MAP, *_FILLER_BIGRAMS))
+
+
+def _no_repeats(words: list[str]) -> list[str]:
+    """Drop a word said twice in a row ("the the end"): speech recognisers keep stutters."""
+    return [w for i, w in enumerate(words) if i == 0 or w != words[i - 1] or w == BOUNDARY]
 
 
 def _lift_after_the(words: list[str]) -> list[str]:
@@ -248,6 +285,14 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["elevator" if elevator else "left"]
     if w == "right":
         return _right(prev, nxt, after)
+    if w == "nose" and nxt in {"left", "right", "sorry", "wait", "the"}:
+        return ["no"]  # ASR "right, nose left": "no, left"
+    if w == "mom" and nxt in {"the", "your", "you"}:
+        return ["on"]  # ASR "the room mom the right"
+    if w in {"rear", "ghost"} and nxt in {"left", "right", "straight", "ahead", "down"}:
+        return ["veer" if w == "rear" else "go"]  # ASR "rear right", "ghost straight"
+    if w == "ride" and (prev in _DIRECTION_LEAD or prev in _CORRECTING) and nxt not in _RIDE_NEXT:
+        return ["right"]  # ASR "go ride from here"; "ride it up" stays
     if w == "laughed" and prev in _DIRECTION_LEAD:
         return ["left"]  # ASR "take a laughed"; "the teacher laughed" stays
     if w == "hand" and prev in {"left", "right"}:
@@ -258,6 +303,10 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
 def _right(prev: str, nxt: str, after: str) -> list[str]:
     if (prev == "" and nxt in _DISCOURSE_NEXT) or (prev == BOUNDARY and nxt in _DISCOURSE_VERB):
         return []  # "right, take a left": a discourse marker
+    if prev == "" and nxt == "at":
+        return []  # "right, at the corner go right"
+    if prev in _CORRECTING or (prev[:1] == "o" and prev[1:].isdigit()):
+        return ["right"]  # "I mean right there" (corrected), "the first right from there"
     if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
         return ["right"]  # ("scratch that, right after that": a direction)
     if nxt == "next" and after != "to":
@@ -281,6 +330,12 @@ def _join_numbers(words: list[str]) -> list[str]:
                 x, y = int(a), int(b)
                 if x == 1 and y in {80, 90}:
                     out[-1] = f"n{100 + y}"
+                    continue
+                if x < 10 and y == 100:  # "one hundred"
+                    out[-1] = f"n{100 * x}"
+                    continue
+                if x % 100 == 0 and 0 < y < 100:  # "a hundred eighty"
+                    out[-1] = f"n{x + y}"
                     continue
                 if x >= 20 and x % 10 == 0 and y < 10:
                     out[-1] = f"n{x + y}"

@@ -69,7 +69,7 @@ def test_complete_person_round_trip_through_the_rule_parser():
         plan = Plan.parse(text)
         hits += talk(SimulatedPerson(plan, PersonSpec(speaker, seed))).plan == plan
         total += 1
-    assert hits / total >= 0.6, f"{hits}/{total}"
+    assert hits / total >= 0.8, f"{hits}/{total}"
 
 
 @pytest.mark.parametrize("knows", ["no-start", "stops-early"])
@@ -83,7 +83,7 @@ def test_partial_person_answers_the_follow_up_until_the_plan_is_true(knows: str)
         hits += manager.plan == plan
         total += 1
     assert asked / total >= 0.6  # the robot had to ask
-    assert hits / total >= 0.5, f"{hits}/{total}"
+    assert hits / total >= 0.7, f"{hits}/{total}"
 
 
 @pytest.mark.parametrize(
@@ -200,3 +200,13 @@ def test_any_plan_can_be_told(start, steps, goal, knows, seed):
         follow_up(Plan(("?", *plan.tokens[1:])), "the room"),
     ):
         assert person.reply(question)
+
+
+def test_the_person_knows_the_true_route_of_the_building(tee):
+    import math
+
+    from dialnav.types import Pose2D
+
+    start = Pose2D(15.0, 6.0, math.pi / 2)
+    person = SimulatedPerson.for_route(tee.graph, start, (6.0, 15.6), PersonSpec("eli", 0))
+    assert person.plan == Plan.parse("[forward, end, left, goal-R]")
