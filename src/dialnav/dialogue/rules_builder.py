@@ -1,6 +1,6 @@
 """From route cues to a plan: the rule parser's grammar (SPEC §2 and the labelling conventions).
 
-The cues of one utterance (:func:`rules_lexicon.scan`) are read in order into segments:
+The cues of one utterance (:func:`rules_scan.scan`) are read in order into segments:
 
 - the first movement sets a segment's start: "go straight" → ``forward``, "turn left" →
   ``left``, "turn around" → ``turn-around``; a turn *at* a place with no earlier movement leaves
@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from dialnav.dialogue.rules_lexicon import Cue, CueKind
+from dialnav.dialogue.rules_cues import Cue, CueKind
 from dialnav.errors import PlanError
 from dialnav.plan import CHANGE_FLOOR, UNKNOWN, Plan
 
@@ -115,16 +115,16 @@ class _Reader:
         self.just_rode = False  # a floor change closed the last segment (the new one may be empty)
         self.clause = 0
         self.clause_moved = -1  # clause that had a MOVE
+        self.skip = False  # ignore the rest of the clause ("don't go into the library")
 
     def read(self) -> Plan:
-        skip = False
         for i, cue in enumerate(self.cues):
             if cue.kind is CueKind.BOUNDARY:
                 self.clause += 1
-                skip = False
+                self.skip = False
             elif cue.kind is CueKind.NEGATION:
-                skip = True
-            elif not skip:
+                self.skip = True
+            elif not self.skip:
                 self._cue(i, cue)
         if self.seg.elevator:
             self._ride()
@@ -144,30 +144,37 @@ class _Reader:
         elif kind is CueKind.TURN:
             self._turn(i, cue)
         elif kind is CueKind.BACK:
-            self._back()
+            self._back(i)
         elif kind is CueKind.PASS:
             side = cue.side or self._next_turn_side(i)
             if side is not None:
                 seg.begin("forward")
                 seg.branches(side, cue.n or 1, take=False)
         elif kind is CueKind.ELBOW:
-            seg.begin("forward")
+            seg.begin(UNKNOWN)  # "the hallway bends left": where from is not said
             seg.add("elbow", cue.side or "either")
         elif kind is CueKind.PLACE and i not in self.bound:
-            self._place(cue)
+            self._place(i, cue)
         elif kind is CueKind.GOAL:
-            if cue.flag == "weak" and cue.side == "F":
+            if cue.flag == "move" or (cue.flag == "weak" and cue.side == "F"):
                 seg.begin("forward")  # "through the door", "until you reach …": driving on
             seg.see_goal(cue.side or "F", strong=cue.flag != "weak")
         elif kind is CueKind.UNSURE:
             seg.unsure = not seg.empty
+            if seg.goal == "F":
+                seg.goal = None  # "it's around there somewhere": no goal after all
+            self.skip = True  # "I don't know how to get to the lab": nothing more in the clause
+        elif kind is CueKind.ELEVATOR_AT and self.just_rode and seg.empty:
+            pass  # "ride it up … once you're up the elevator": the same elevator
         elif kind is CueKind.ELEVATOR_AT:
             seg.elevator = True
             if cue.flag == "to":
                 seg.begin("forward")
                 seg.see_goal("F", strong=False)
         elif kind is CueKind.RIDE or (kind is CueKind.OFF_ELEVATOR and cue.flag == "strong"):
-            if not (self.just_rode and seg.empty):
+            if self.just_rode and not seg.steps and not seg.goal_strong:
+                self.seg = _Segment()  # "ride up, you'll go by …, off the elevator": one ride
+            else:
                 self._ride()
         elif kind is CueKind.OFF_ELEVATOR and not (self.just_rode and seg.empty):
             self._move()  # "get out of here" when no elevator was taken
@@ -183,14 +190,14 @@ class _Reader:
         self.seg = _Segment()
         self.just_rode = True
 
-    def _back(self) -> None:
+    def _back(self, i: int) -> None:
         seg = self.seg
         if seg.start is None:
             seg.start = "turn-around"
         elif (seg.steps[-1:] or [(seg.start,)])[-1] == ("turn-around",):
             return  # said twice
-        elif not seg.steps and seg.start == "forward" and seg.start_clause == self.clause:
-            seg.start = "turn-around"  # "go back": the MOVE and the turn are one act
+        elif not seg.steps and seg.start == "forward" and self._lone_move_before(i):
+            seg.start = "turn-around"  # "go … turn around" (a corrected "go straight"): one act
         else:
             seg.add("turn-around")
 
@@ -213,12 +220,15 @@ class _Reader:
             return
         side = cue.side
         if side is None:
-            if self._next_turn_side(i, adjacent=True) is not None:
-                return  # "turn … turn left": a restart
+            if self._next_turn_side(i, adjacent=True) is not None or self._before_back(i):
+                return  # "turn … turn left", "turn, face the other way": a restart
             side = self._last_pass_side(i)  # "pass the first left and take the next one"
             if side is None:
                 seg.begin(UNKNOWN)  # "turn to the next doorway": which way is not said
                 return
+        if cue.flag == "complement" and self._after(i, CueKind.ELEVATOR_AT):
+            seg.see_goal(side, strong=False)  # "there's an elevator to your right"
+            return
         if cue.flag == "complement" and self.clause_moved != self.clause:
             return  # "a fireplace towards your right": no movement, so no turn
         self._take(side, cue.n, complement=cue.flag == "complement")
@@ -240,19 +250,59 @@ class _Reader:
             seg.begin("forward")
             seg.branches(side, self._to_pass(side, n), take=True)
 
-    def _place(self, cue: Cue) -> None:
+    def _lone_move_before(self, i: int) -> bool:
+        """Whether cue ``i`` follows a single MOVE word that started the utterance."""
+        return i == 1 and self.cues[0].kind is CueKind.MOVE
+
+    def _after(self, i: int, kind: CueKind) -> bool:
+        """Whether the cue before ``i`` (in the same clause) is of ``kind``."""
+        return i > 0 and self.cues[i - 1].kind is kind
+
+    def _right_after_step(self, i: int) -> bool:
+        """Whether the step-ish cue just before cue ``i`` made the last step (within a clause)."""
+        clauses = 0
+        for cue in reversed(self.cues[:i]):
+            if cue.kind is CueKind.BOUNDARY:
+                clauses += 1
+            elif cue.kind in _STEPISH or cue.kind is CueKind.PLACE:
+                return clauses <= 1
+        return False
+
+    def _passes_at(self, i: int) -> bool:
+        """Whether the place at cue ``i`` is driven past: "… keep going straight", "ignore it"."""
+        before = self.cues[i - 1] if i else None
+        if before is not None and before.kind is CueKind.MOVE and before.flag == "pass":
+            return True  # "stay straight when a corridor opens on your left"
+        clauses = 0
+        for cue in self.cues[i + 1 :]:
+            if cue.kind is CueKind.BOUNDARY:
+                clauses += 1
+                if clauses > 1:
+                    return False
+            elif cue.kind is CueKind.MOVE:
+                return cue.flag == "pass"
+            elif cue.kind is not CueKind.IGNORE:
+                return False
+        return False
+
+    def _place(self, i: int, cue: Cue) -> None:
         what, _, to = cue.flag.partition(":")
         seg = self.seg
         if what == "landmark":
             return  # "at the water cooler" with no turn there says nothing
         if what == "around":
-            seg.begin("forward")
-            seg.add("elbow", cue.side or "either")
+            same = to == "it" and cue.side is None and seg.steps and seg.steps[-1][0] == "elbow"
+            if not (same and self._right_after_step(i)):
+                seg.begin(UNKNOWN)  # (not "the hall bends left, follow it around": the same)
+                seg.add("elbow", cue.side or "either")
+        elif what == "int" and cue.side is not None and self._passes_at(i):
+            seg.begin(UNKNOWN)  # "at the first hallway on your left keep going straight"
+            seg.branches(cue.side, 1, take=False)
         elif what == "int" and cue.side is not None and self.clause_moved == self.clause:
             self._take(cue.side, None, complement=True)  # "go down the hallway on the right"
         elif what in {"end", "elbow"} or to:
-            if to:
-                seg.begin("forward")
+            # "to the end" drives there; "at the end, …" is a place said before any movement
+            seg.begin("forward" if to == "to" else UNKNOWN)
             seg.see_goal("F", strong=False)
 
     def _last_pass_side(self, i: int) -> str | None:
@@ -262,6 +312,11 @@ class _Reader:
             if cue.kind in _STEPISH:
                 return None
         return None
+
+    def _before_back(self, i: int) -> bool:
+        """Whether a bare "turn" is followed by turning around or driving on ("turn, go on")."""
+        following = [c for c in self.cues[i + 1 : i + 3] if c.kind is not CueKind.BOUNDARY]
+        return bool(following) and following[0].kind in {CueKind.BACK, CueKind.MOVE}
 
     def _next_turn_side(self, i: int, *, adjacent: bool = False) -> str | None:
         """Side of the next turn after cue ``i`` (only the very next cue when ``adjacent``)."""
@@ -286,7 +341,11 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
             if kind is CueKind.BOUNDARY or kind is CueKind.MOVE or kind in _STEPISH:
                 break
             if kind is CueKind.PLACE and j not in used:
-                found = j
+                following = cues[j + 1] if j + 1 < len(cues) else None
+                later_turn = following and following.kind is CueKind.TURN and following.side
+                own_bend = cues[j].flag.startswith("around") and cues[j].side is not None
+                if not (later_turn or own_bend):
+                    found = j  # (not "… at the end turn right", "… follow the bend to the right")
                 break
         if found is None:
             for j in range(i - 1, -1, -1):
@@ -294,8 +353,8 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
                 if kind in _STEPISH:
                     break
                 if kind is CueKind.PLACE:
-                    if j not in used:
-                        found = j
+                    if j not in used and not cues[j].flag.startswith("around"):
+                        found = j  # (an "around the corner" behind a turn is its own step)
                     break
         if found is not None:
             binds[i] = found

@@ -57,6 +57,7 @@ class _Run:
     last_twist: Twist = _STOP
     remaining: float = math.inf
     failure: str = ""
+    inexact_plans: int = 0  # consecutive plans that end short of an impassable goal
 
 
 def _check_on_map(goal: Pose2D, grid: OccupancyGrid) -> None:
@@ -77,10 +78,13 @@ class Navigator:
         self.config = config or NavigatorConfig()
         self.planner = planner or MCPPlanner(self.config.planner)
         self._checker = FootprintChecker(self.config.footprint)
-        ctl = self.config.controller
-        self._controller = PurePursuit(ctl, self.config.footprint, ctl.collision_padding)
+        self._controller = self._new_controller()
         self._run: _Run | None = None
         self._result: NavResult | None = None
+
+    def _new_controller(self) -> PurePursuit:
+        ctl = self.config.controller
+        return PurePursuit(ctl, self.config.footprint, ctl.collision_padding)
 
     # -- Nav2's verbs ---------------------------------------------------------------------------
 
@@ -110,7 +114,7 @@ class Navigator:
             _check_on_map(goal, within)
         self._run = _Run(goal=goal, use_yaw=use_yaw, timeout=timeout)
         self._result = None
-        self._controller.reset()
+        self._controller = self._new_controller()
 
     def cancel(self) -> None:
         """Stop pursuing the active goal; its result becomes ``canceled``."""
@@ -221,11 +225,15 @@ class Navigator:
         assert run.path is not None
         run.remaining = self._controller.remaining(pose, run.path.points)
         if not run.path.exact_goal and run.remaining <= ctl.xy_tolerance:
-            return self._finish(
-                NavStatus.BLOCKED,
-                f"the goal is inside or too close to an obstacle; stopped {gap:.2f} m from it",
-                pose,
-            )
+            # As close as the map allows: give the next maps a few plans to open the goal up.
+            if run.inexact_plans >= rec.max_plan_failures:
+                return self._finish(
+                    NavStatus.BLOCKED,
+                    f"the goal is inside or too close to an obstacle; stopped {gap:.2f} m from it",
+                    pose,
+                )
+            run.phase = NavPhase.WAITING
+            return Twist()
         control = self._controller.compute(
             pose, run.path.points, obstacles, current=run.last_twist, goal_gap=run.remaining, dt=dt
         )
@@ -234,7 +242,7 @@ class Navigator:
             run.force_replan = t - run.last_plan_t >= 0.5 * self.config.planner.replan_period
         else:
             run.phase = (
-                NavPhase.ROTATING if control.status is ControlStatus.ROTATING else NavPhase.DRIVING
+                NavPhase.DRIVING if control.status is ControlStatus.TRACKING else NavPhase.ROTATING
             )
         return control.twist
 
@@ -271,6 +279,7 @@ class Navigator:
         if run.path is None and run.first_path_length == 0.0:
             run.first_path_length = path.length
         run.plan_failures = 0
+        run.inexact_plans = 0 if path.exact_goal else run.inexact_plans + 1
         run.path = path
         self._controller.reset()
         return True
