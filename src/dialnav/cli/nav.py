@@ -20,7 +20,7 @@ write versioned shards + manifest.json (with samples per command and status). In
 time; rerunning the same command resumes.
 
 examples:
-  dialnav data nav --out data/nav --buildings 24
+  dialnav data nav --out data/nav --buildings 28
   dialnav data nav --out /tmp/tiny --suite drawn-v0 --source true
 """
 
@@ -29,7 +29,7 @@ Train the navigation CNN on a `dialnav data nav` dataset; checkpoints every epoc
 (resumes from them), then exports nav-cnn-v1.onnx and summary.json.
 
 examples:
-  dialnav train nav --data data/nav --out runs/nav --epochs 12
+  dialnav train nav --data data/nav --out runs/nav --epochs 5 --stride 2
   dialnav train nav --data /tmp/tiny --out /tmp/run --epochs 1 --max-steps 5
 """
 
@@ -116,7 +116,7 @@ class _Bar:
 def _data(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--out", required=True, type=Path, help="dataset directory")
     parser.add_argument("--suite", default="office-train-v0", help="training buildings")
-    parser.add_argument("--buildings", type=int, default=24, help="number of buildings")
+    parser.add_argument("--buildings", type=int, default=28, help="number of buildings")
     parser.add_argument("--seed", type=int, default=0, help="selects buildings, seeds noise")
     parser.add_argument("--source", default="slam", help="map source: slam (default) or true")
 
@@ -149,10 +149,10 @@ def _data(parser: argparse.ArgumentParser) -> Runner:
 def _train(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--data", required=True, type=Path, help="dataset directory")
     parser.add_argument("--out", required=True, type=Path, help="run directory")
-    parser.add_argument("--epochs", type=int, default=12)
+    parser.add_argument("--epochs", type=int, default=5)
     parser.add_argument("--batch", type=int, default=64, help="maps per batch (× 10 commands)")
     parser.add_argument("--lr", type=float, default=2e-3)
-    parser.add_argument("--stride", type=int, default=1, help="use every n-th recorded frame")
+    parser.add_argument("--stride", type=int, default=2, help="use every n-th recorded frame")
     parser.add_argument("--threads", type=int, default=1, help="torch CPU threads")
     parser.add_argument("--max-steps", type=int, default=0, help="stop after n batches (smoke)")
     parser.add_argument("--seed", type=int, default=0)

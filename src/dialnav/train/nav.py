@@ -55,7 +55,7 @@ __all__ = [
 class TrainConfig:
     """How to train."""
 
-    epochs: int = 12
+    epochs: int = 5
     batch_maps: int = 64  # maps per batch; each pairs with all 10 commands
     lr: float = 2e-3  # AdamW, cosine-decayed to 5% over the run
     weight_decay: float = 1e-4
@@ -63,7 +63,7 @@ class TrainConfig:
     max_rotation_deg: float = 12.0  # augmentation: yaw error of the robot
     max_shift_m: float = 0.35  # augmentation: sideways offset from the hallway centre
     val_every: int = 6  # every n-th building (by shard order) is held out for validation
-    frame_stride: int = 1  # use every n-th recorded frame (10 Hz frames are near-duplicates)
+    frame_stride: int = 2  # use every n-th recorded frame (10 Hz frames are near-duplicates)
     threads: int = 1  # torch intra-op threads (more spin-wait badly on a busy machine)
     seed: int = 0
     max_steps: int = 0  # stop after this many batches in all (0: no limit; smoke runs)

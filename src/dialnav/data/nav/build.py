@@ -56,7 +56,7 @@ class NavDataConfig:
     """What to record and how to label it."""
 
     suite: str = "office-train-v0"  # buildings to drive (never a test suite)
-    buildings: int = 12  # how many buildings of the suite
+    buildings: int = 28  # how many buildings of the suite
     seed: int = 0  # selects the buildings and seeds the source's noise
     source: str = "slam"  # map source: "slam" (simulated LiDAR + online SLAM) or "true" map
     drive: DriveConfig = field(default_factory=DriveConfig)
