@@ -31,6 +31,7 @@ from dialnav.plan import ALL_CONCEPTS, Plan
 
 __all__ = [
     "ARTEFACT_FILES",
+    "BOS",
     "DEFAULT_MODEL_DIR",
     "FORMAT",
     "VOCAB",
@@ -73,7 +74,7 @@ class NeuralParserConfig:
     """Settings of the neural parser at run time."""
 
     max_tokens: int = MAX_INPUT_TOKENS  # transcript words read (SPEC §4); the rest is dropped
-    max_subwords: int = 128  # encoder input length (plan + transcript word pieces)
+    max_subwords: int = 96  # encoder input length (plan + transcript word pieces)
     max_plan: int = 40  # longest plan the decoder writes (concepts)
     threads: int = 1  # onnxruntime intra-op threads
     destination: str = "the destination"  # named in the follow-up question

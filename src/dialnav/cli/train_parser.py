@@ -1,0 +1,127 @@
+"""``dialnav train parser``: train the neural parser, export it, score it on held-out fold 4."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import sys
+from pathlib import Path
+from typing import Any
+
+from dialnav.cli.registry import Runner, command
+from dialnav.errors import DialnavError
+
+DESCRIPTION = """\
+Train the neural parser's plan decoder on a generated corpus (frozen all-MiniLM-L6-v2 encoder,
+grammar-constrained decoding), export encoder + decoder to ONNX in OUT/model/, then score it and
+the rule parser side by side on held-out fold 4 (a random --eval-samples subset plus every
+tts-asr sample of the fold): OUT/model/metrics.json. Checkpoints go to OUT/checkpoint.pt; the
+same command resumes an interrupted run. Fold 4 never touches training.
+
+examples:
+  dialnav train parser --corpus data-out/dialogue --out runs/parser
+  dialnav train parser --corpus data-out/dialogue --out runs/smoke --max-samples 200 --max-steps 5
+"""
+
+HELD_OUT = 4
+
+
+@command("train", "parser", help="train the neural parser (ONNX export)", description=DESCRIPTION)
+def _setup(parser: argparse.ArgumentParser) -> Runner:
+    parser.add_argument("--corpus", type=Path, required=True, help="generated corpus folder")
+    parser.add_argument("--out", type=Path, required=True, help="run folder")
+    parser.add_argument(
+        "--folds", type=int, nargs="+", default=[0, 1, 2, 3], help="training folds (0-3)"
+    )
+    parser.add_argument("--epochs", type=int, default=None, help="passes over the samples")
+    parser.add_argument("--max-steps", type=int, default=None, help="stop after N steps")
+    parser.add_argument("--max-samples", type=int, default=None, help="training subset size")
+    parser.add_argument(
+        "--eval-samples", type=int, default=2000, help="fold-4 samples scored (0: no scoring)"
+    )
+
+    def run(args: argparse.Namespace) -> int:
+        from rich.console import Console
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+
+        from dialnav.train.parser import ParserTrainConfig, train_parser
+
+        if HELD_OUT in args.folds:
+            raise DialnavError(f"fold {HELD_OUT} is held out for evaluation; train on 0-3")
+        base = ParserTrainConfig()
+        cfg = ParserTrainConfig(
+            folds=tuple(args.folds),
+            epochs=args.epochs or base.epochs,
+            max_steps=args.max_steps,
+            max_samples=args.max_samples or base.max_samples,
+        )
+        console = Console(stderr=True)
+        columns = (
+            TextColumn("{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TimeElapsedColumn(),
+            TimeRemainingColumn(),
+        )
+        with Progress(*columns, console=console) as bar:
+            tasks: dict[str, Any] = {}
+
+            def progress(phase: str, done: int, total: int) -> None:
+                if phase not in tasks:
+                    tasks[phase] = bar.add_task(phase, total=total)
+                bar.update(tasks[phase], completed=done)
+
+            try:
+                record = train_parser(args.corpus, args.out, cfg, progress=progress)
+            except KeyboardInterrupt:
+                console.print(f"interrupted; checkpoint saved in {args.out}; rerun to resume")
+                return 130
+            metrics: dict[str, Any] = {}
+            if args.eval_samples:
+                metrics = score_held_out(args.corpus, args.out / "model", args.eval_samples)
+                (args.out / "model" / "metrics.json").write_text(
+                    json.dumps(metrics, indent=2) + "\n"
+                )
+        summary = {
+            "steps": record["steps"],
+            "final_loss": record["final_loss"],
+            "encode_seconds": record["encode_seconds"],
+            "train_seconds": record["train_seconds"],
+        }
+        print(json.dumps(summary | {"held_out": metrics}, indent=2))
+        print(f"model: {args.out / 'model'}", file=sys.stderr)
+        return 0
+
+    return run
+
+
+def score_held_out(corpus: Path, model: Path, limit: int, seed: int = 0) -> dict[str, Any]:
+    """Exact-plan accuracy of the neural and rule parsers on held-out fold 4."""
+    from dialnav.data.dialogue.shards import load_corpus
+    from dialnav.dialogue import Parser, RuleParser
+    from dialnav.dialogue.neural import NeuralParser
+    from dialnav.eval.parser import TTS_ASR, Score
+
+    samples = load_corpus(corpus, folds=[HELD_OUT])
+    asr = [s for s in samples if s.source == TTS_ASR]
+    rest = [s for s in samples if s.source != TTS_ASR]
+    random.Random(seed).shuffle(rest)
+    chosen = rest[:limit]
+    parsers: dict[str, Parser] = {"neural": NeuralParser.load(model), "rule": RuleParser()}
+    out: dict[str, Any] = {"fold": HELD_OUT, "samples": len(chosen), "tts_asr_samples": len(asr)}
+    for name, parser in parsers.items():
+        per_category, tts = Score(), Score()
+        for s in chosen:
+            per_category.add(s.category, parser.parse(s.plan_in, s.text).plan == s.plan_out)
+        for s in asr:
+            tts.add(TTS_ASR, parser.parse(s.plan_in, s.text).plan == s.plan_out)
+        out[name] = {"fold4": per_category.to_json(), "tts_asr": tts.to_json()}
+    return out

@@ -1,0 +1,186 @@
+"""NeuralParser without weights: grammar-constrained decoding, loading errors, bad input."""
+
+from __future__ import annotations
+
+import json
+import logging
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from dialnav.dialogue import make_parser
+from dialnav.dialogue.neural import (
+    ARTEFACT_FILES,
+    VOCAB,
+    NeuralParser,
+    NeuralParserConfig,
+)
+from dialnav.dialogue.plan_grammar import END_OF_PLAN, allowed_next, state_of
+from dialnav.errors import ModelError, PlanError
+from dialnav.plan import Plan
+
+VALID = [
+    "[?]",
+    "[forward, goal-L]",
+    "[?, goal-R]",
+    "[forward, ?]",
+    "[turn-around, turn-around, end, left, goal-F]",
+    "[?, int-R, right, ?]",
+    "[left, elbow, either, int-L, forward, goal-R, change-floor, right, ?]",
+    "[?, change-floor, ?]",
+    "[forward, int-L, left, goal-R, change-floor, ?, end, right, goal-L]",
+]
+
+
+@pytest.mark.parametrize("text", VALID)
+def test_grammar_allows_every_valid_plan(text: str) -> None:
+    plan = Plan.parse(text)
+    for i, token in enumerate(plan.tokens):
+        assert token in allowed_next(plan.tokens[:i], room=40)
+    assert END_OF_PLAN in allowed_next(plan.tokens, room=40)
+
+
+@pytest.mark.parametrize(
+    ("prefix", "barred"),
+    [
+        ([], "goal-L"),  # a plan starts with a start direction or ?
+        (["?"], "?"),  # [?, ?] says nothing
+        (["forward"], END_OF_PLAN),  # a start needs a goal or ? after it
+        (["forward", "int-L"], "right"),  # (int-L, right) has no command
+        (["forward", "goal-L"], "end"),  # nothing follows a goal but change-floor
+        (["forward", "end"], END_OF_PLAN),  # an intersection needs its direction
+    ],
+)
+def test_grammar_bars_what_validate_rejects(prefix: list[str], barred: str) -> None:
+    assert barred not in allowed_next(prefix, room=40)
+
+
+def test_room_limit_offers_only_finishable_tokens() -> None:
+    # after [forward, end] one concept of room is too little for a direction plus a tail
+    assert allowed_next(["forward", "end"], room=1) == ()
+    assert set(allowed_next(["forward"], room=1)) == {"goal-F", "goal-L", "goal-R", "?"}
+
+
+def test_state_of_rejects_a_non_prefix() -> None:
+    with pytest.raises(PlanError, match="position 1"):
+        state_of(["forward", "left"])
+
+
+@dataclass
+class _Encoding:
+    ids: list[int]
+    type_ids: list[int]
+    overflowing: list[Any] = field(default_factory=list)
+
+
+class _Tokenizer:
+    """Stands in for ``tokenizers.Tokenizer``: one id per word, truncation like the real one."""
+
+    def __init__(self) -> None:
+        self.limit = 512
+
+    def enable_truncation(self, max_length: int, strategy: str) -> None:
+        self.limit = max_length
+
+    def no_padding(self) -> None:
+        pass
+
+    def encode(self, first: str, second: str) -> _Encoding:
+        ids = [101, *(7 for _ in first.split()), 102, *(9 for _ in second.split()), 102]
+        cut = ids[: self.limit]
+        return _Encoding(cut, [0] * len(cut), [ids[self.limit :]] if len(ids) > self.limit else [])
+
+
+class _Encoder:
+    def run(self, _names: Any, feeds: dict[str, np.ndarray]) -> list[np.ndarray]:
+        return [np.zeros((1, feeds["input_ids"].shape[1], 384), dtype=np.float32)]
+
+
+class _Decoder:
+    """Returns the next row of ``logits`` at every step (cycling), whatever its input."""
+
+    def __init__(self, logits: np.ndarray) -> None:
+        self.logits, self.calls = logits, 0
+
+    def run(self, _names: Any, feeds: dict[str, np.ndarray]) -> list[np.ndarray]:
+        row = self.logits[self.calls % len(self.logits)]
+        self.calls += 1
+        return [row[None, :]]
+
+
+def _parser(logits: np.ndarray, max_plan: int = 40) -> NeuralParser:
+    return NeuralParser(
+        _Encoder(), _Decoder(logits), _Tokenizer(), NeuralParserConfig(max_plan=max_plan)
+    )
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    steps=st.integers(1, 12),
+    max_plan=st.integers(1, 40),
+    plan_in=st.sampled_from(VALID),
+)
+def test_decoding_random_logits_always_yields_a_valid_plan(
+    seed: int, steps: int, max_plan: int, plan_in: str
+) -> None:
+    logits = np.random.default_rng(seed).normal(size=(steps, len(VOCAB))).astype(np.float32)
+    logits[:, VOCAB.index(END_OF_PLAN)] -= 1.0  # long plans too, so the length limit is exercised
+    result = _parser(logits, max_plan).parse(Plan.parse(plan_in), "go straight")
+    assert isinstance(result.plan, Plan)  # Plan(...) validated it
+    assert len(result.plan) <= max_plan
+
+
+def test_decoding_follows_the_logits_where_the_grammar_allows() -> None:
+    want = ["forward", "end", "left", "goal-R", END_OF_PLAN]
+    logits = np.full((len(want), len(VOCAB)), -5.0, dtype=np.float32)
+    for row, token in enumerate(want):
+        logits[row, VOCAB.index(token)] = 5.0
+    result = _parser(logits).parse(Plan.unknown(), "go to the end and turn left")
+    assert result.plan == Plan.parse("[forward, end, left, goal-R]")
+    assert result.question == "Got it. Thanks!"
+
+
+@pytest.mark.parametrize("text", ["", "   ", "🙂🙂🙂", "\x00\x01\x1b\x7f\t\n", "¿?!…"])
+def test_text_without_words_keeps_the_plan(text: str) -> None:
+    plan = Plan.parse("[forward, int-L, left, ?]")
+    decoder = _Decoder(np.zeros((1, len(VOCAB)), dtype=np.float32))
+    parser = NeuralParser(_Encoder(), decoder, _Tokenizer())
+    assert parser.parse(plan, text).plan == plan
+    assert decoder.calls == 0
+
+
+def test_long_text_is_truncated_with_a_warning(caplog: pytest.LogCaptureFixture) -> None:
+    logits = np.zeros((1, len(VOCAB)), dtype=np.float32)
+    with caplog.at_level(logging.WARNING, logger="dialnav.dialogue"):
+        result = _parser(logits).parse(Plan.unknown(), "left " * 20_000)  # 100 KB
+    assert isinstance(result.plan, Plan)
+    assert "only the first 200 are read" in caplog.text
+    assert "word pieces" in caplog.text
+
+
+def test_missing_weights_raise_model_error_naming_the_path(tmp_path: Path) -> None:
+    with pytest.raises(ModelError, match=str(tmp_path / "encoder.onnx")):
+        NeuralParser.load(tmp_path)
+
+
+def test_wrong_format_is_refused(tmp_path: Path) -> None:
+    for name in ARTEFACT_FILES:
+        (tmp_path / name).write_text("x")
+    (tmp_path / "parser.json").write_text(json.dumps({"format": "other", "vocab": []}))
+    with pytest.raises(ModelError, match="format 'other'"):
+        NeuralParser.load(tmp_path)
+
+
+def test_registered_as_neural() -> None:
+    try:
+        parser = make_parser("neural")
+    except ModelError as err:  # no shipped weights in this checkout
+        assert "parser" in str(err)
+    else:
+        assert parser.name == "neural"
