@@ -1,0 +1,60 @@
+"""NeuralParser latency per dialogue turn on one core (the bar: p95 ≤ 50 ms), vs RuleParser.
+
+Turns are the hand-written set's (plan_in, text) pairs, plus the real dev set when it is beside the
+checkout. The baseline, run in the same process, is RuleParser on the same turns. Needs the
+shipped weights (``src/dialnav/assets/models/parser/``) or ``DIALNAV_PARSER_MODEL=folder``.
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import time
+from pathlib import Path
+
+from benchmarks.bench_parser import _turns
+from benchmarks.common import report_ratio
+from dialnav.dialogue import Parser, RuleParser
+from dialnav.dialogue.neural import NeuralParser, NeuralParserConfig
+from dialnav.errors import ModelError
+from dialnav.plan import Plan
+
+
+def _times_ms(parser: Parser, turns: list[tuple[Plan, str]], rounds: int) -> list[float]:
+    """Per turn, the fastest of ``rounds`` parses (on a shared machine the minimum is stable)."""
+    out = []
+    for plan, text in turns:
+        best = float("inf")
+        for _ in range(rounds):
+            start = time.perf_counter()
+            parser.parse(plan, text)
+            best = min(best, time.perf_counter() - start)
+        out.append(1000 * best)
+    return sorted(out)
+
+
+def main() -> None:
+    folder = os.environ.get("DIALNAV_PARSER_MODEL")
+    try:
+        neural = NeuralParser.load(Path(folder) if folder else None, NeuralParserConfig(threads=1))
+    except ModelError as err:
+        print(f"skipped: {err}")
+        return
+    turns = _turns()
+    print(f"{len(turns)} turns; onnxruntime on 1 thread")
+    rule_ms = _times_ms(RuleParser(), turns, 3)
+    neural_ms = _times_ms(neural, turns, 3)
+    for name, ms in (("RuleParser", rule_ms), ("NeuralParser", neural_ms)):
+        p50, p95 = statistics.median(ms), ms[int(0.95 * (len(ms) - 1))]
+        print(f"{name}.parse per turn (best of 3): p50 {p50:.2f} ms, p95 {p95:.2f} ms")
+    report_ratio(  # the baseline is RuleParser on the same turns
+        "NeuralParser.parse",
+        1000 / statistics.mean(neural_ms),
+        1000 / statistics.mean(rule_ms),
+        "turns/s",
+    )
+    print("bar: NeuralParser p95 ≤ 50 ms per turn on one core")
+
+
+if __name__ == "__main__":
+    main()
