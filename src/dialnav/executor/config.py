@@ -20,6 +20,7 @@ class ExecutorConfig:
     approach_min: float = 0.5  # m; a failure vote farther than this from the last forward goal
     # first drives there: failure is decided where the hallway really ends
     turn_timeout: float = 60.0  # s allowed to drive to a transition goal
+    turn_retries: int = 2  # unreachable turn goals retried halfway nearer before giving up
     final_reach: float = 2.5  # m; the last turn ends at most this far from where it was decided,
     # so the robot stops near the start of the goal hallway rather than deep inside it
     finish_distance: float = 0.0  # m driven on along the goal hallway after the last command
@@ -28,6 +29,8 @@ class ExecutorConfig:
     deadline: float = 900.0  # s of simulated time for the whole plan
 
     def __post_init__(self) -> None:
+        if self.turn_retries < 0:
+            raise ConfigError(f"executor turn_retries must be ≥ 0, got {self.turn_retries!r}")
         for name in ("window", "confirm", "stuck_goals"):
             if getattr(self, name) < 1:
                 raise ConfigError(f"executor {name} must be ≥ 1, got {getattr(self, name)!r}")

@@ -85,6 +85,7 @@ class CommandExecutor:
         self._now = 0.0
         self._active_goal: Pose2D | None = None
         self._approached = False  # whether this vote already drove to its last forward goal
+        self._turn_retries = 0  # nearer turn goals tried after the navigator found no path
 
     # -- Nav2-style verbs ------------------------------------------------------------------------
     def execute(self, commands: Sequence[Command]) -> None:
@@ -255,6 +256,11 @@ class CommandExecutor:
         result = self.navigator.result()
         if result is None:
             return twist
+        if result.status is NavStatus.BLOCKED and self._turn_retries < self.config.turn_retries:
+            # The turn goal may sit in space the map cannot reach yet: aim halfway there.
+            self._turn_retries += 1
+            self._go(_within(pose, result.goal, 0.5 * pose.distance_to(result.goal)))
+            return Twist()
         if result.status is not NavStatus.REACHED and pose.distance_to(result.goal) > 1.5:
             return self._stop(
                 ExecStatus.BLOCKED, f"could not drive the turn: {result.reason}", str(result.status)
@@ -262,7 +268,7 @@ class CommandExecutor:
         self._close_command("transition", pose, t)
         self._index += 1
         self._window.clear()
-        self._goal, self._approached = None, False
+        self._goal, self._approached, self._turn_retries = None, False, 0
         self._phase = ExecPhase.DRIVING if self._current() is not None else ExecPhase.FINISHING
         return Twist()
 
