@@ -184,3 +184,29 @@ def test_registered_as_neural() -> None:
         assert "parser" in str(err)
     else:
         assert parser.name == "neural"
+
+
+def _shipped() -> NeuralParser:
+    pytest.importorskip("onnxruntime")
+    pytest.importorskip("tokenizers")
+    try:
+        return NeuralParser.load()
+    except ModelError:
+        pytest.skip("no shipped neural parser weights")
+
+
+@pytest.mark.parametrize(
+    ("plan_in", "text"),
+    [
+        ("[?]", "go straight and it's the second door on your left"),
+        ("[forward, int-L, left, ?]", "then it is on the right"),
+        ("[?]", "no idea, sorry"),
+        ("[?, goal-L]", "turn around and take the first right " * 30),
+    ],
+)
+def test_shipped_model_keeps_the_contract(plan_in: str, text: str) -> None:
+    parser = _shipped()
+    first = parser.parse(Plan.parse(plan_in), text)
+    again = parser.parse(Plan.parse(plan_in), text)
+    assert first == again  # deterministic, no state between calls
+    assert isinstance(first.plan, Plan)
