@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from dialnav.cli.main import main
-from dialnav.dialogue import RuleParser
+from dialnav.dialogue import PARSERS, RuleParser
 from dialnav.eval.parser import (
     CorpusItem,
     cross_validate,
@@ -129,7 +129,7 @@ def test_eval_parser_cli_writes_markdown_and_json(
     printed = capsys.readouterr().out
     assert "# Parser evaluation" in printed
     assert (out / "parser-eval.md").read_text().startswith("# Parser evaluation")
-    assert json.loads((out / "parser-eval.json").read_text())["parsers"] == ["rule"]
+    assert json.loads((out / "parser-eval.json").read_text())["parsers"] == sorted(PARSERS)
 
 
 def test_eval_parser_cli_bad_paths(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
