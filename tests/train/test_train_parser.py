@@ -86,3 +86,18 @@ def test_the_held_out_fold_cannot_be_trained_on(corpus: Path, tmp_path: Path) ->
         main(["train", "parser", "--corpus", str(corpus), "--out", str(tmp_path), "--folds", "4"])
         != 0
     )
+
+
+def test_a_finished_run_resumes_from_its_checkpoint(corpus: Path, run: Path) -> None:
+    cfg = ParserTrainConfig(max_samples=64, max_steps=4, batch=16, decoder=TINY)
+    before = torch_load(run / "checkpoint.pt")
+    record = train_parser(corpus, run, cfg)  # same config: nothing left to train
+    assert record["steps"] == 4
+    assert torch_load(run / "checkpoint.pt")["losses"] == before["losses"]
+
+
+def torch_load(path: Path) -> dict[str, object]:
+    import torch
+
+    loaded: dict[str, object] = torch.load(path, weights_only=False)
+    return loaded
