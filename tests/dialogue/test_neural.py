@@ -210,3 +210,11 @@ def test_shipped_model_keeps_the_contract(plan_in: str, text: str) -> None:
     again = parser.parse(Plan.parse(plan_in), text)
     assert first == again  # deterministic, no state between calls
     assert isinstance(first.plan, Plan)
+
+
+@pytest.mark.parametrize(
+    "text", ["go left \ud800 then right", "a\x00b", "右に曲がって", "x" * 100_000]
+)
+def test_odd_text_gives_a_valid_plan(text: str) -> None:
+    logits = np.random.default_rng(0).normal(size=(8, len(VOCAB))).astype(np.float32)
+    assert isinstance(_parser(logits).parse(Plan.unknown(), text).plan, Plan)

@@ -57,6 +57,7 @@ def test_run_is_self_describing(run: Path) -> None:
         "",
         "🙂 " * 50,
         "\x00\x07 turn left \x1b",
+        "turn left \ud800 then right",  # a lone surrogate (undecodable argv bytes)
         "left " * 20_000,
     ],
 )

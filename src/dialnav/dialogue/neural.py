@@ -145,6 +145,8 @@ class NeuralParser:
     def parse(self, plan_in: Plan, text: str) -> ParseResult:
         """The updated plan, category and follow-up question after ``text``."""
         text = truncate(text if isinstance(text, str) else "", self.config.max_tokens)
+        # lone surrogates (undecodable command-line bytes) cannot reach the tokenizer
+        text = text.encode("utf-8", "replace").decode("utf-8")
         if not has_words(text):
             return result_for(plan_in, self.config.destination)
         return result_for(self.read(plan_in, text), self.config.destination)
