@@ -53,9 +53,9 @@ class ParserTrainConfig:
     """Training settings (defaults: the shipped model's run)."""
 
     folds: tuple[int, ...] = (0, 1, 2, 3)  # training folds; fold 4 is held out
-    max_samples: int = 6_000  # random subset of the training folds (the encoder is the cost)
+    max_samples: int = 10_000  # random subset of the training folds (the encoder is the cost)
     max_subwords: int = 96  # encoder input length (plan + transcript word pieces)
-    epochs: int = 6
+    epochs: int = 8
     max_steps: int | None = None  # stop after this many optimiser steps (smoke runs)
     batch: int = 64
     lr: float = 1e-3
