@@ -37,6 +37,9 @@ class SphinxConfig:
     language_model: Path | None = None
     # Language-model weight (pocketsphinx -lw); higher trusts word statistics over the sound.
     language_weight: float = 6.5
+    # Add 1-bit noise before features: digital silence (exact zeros, e.g. espeak-ng's pauses)
+    # otherwise derails pocketsphinx (WER 50% → 23% on 8 espeak directions with the LM).
+    dither: bool = True
 
 
 class PocketsphinxASR:
@@ -51,7 +54,11 @@ class PocketsphinxASR:
     def _load(self) -> Any:
         if self._decoder is None:
             ps = require("pocketsphinx", "speech")
-            options: dict[str, Any] = {"loglevel": "FATAL", "lw": self.config.language_weight}
+            options: dict[str, Any] = {
+                "loglevel": "FATAL",
+                "lw": self.config.language_weight,
+                "dither": self.config.dither,
+            }
             lm = self.config.language_model
             if lm is not None:
                 if not lm.is_file():
