@@ -27,7 +27,7 @@ from dialnav.navigation.config import (
 from dialnav.navigation.controller import Control, ControlStatus, PurePursuit
 from dialnav.navigation.costmap import Costmap, build_costmap
 from dialnav.navigation.navigator import Navigator
-from dialnav.navigation.planner import MCPPlanner, Path, Planner, polyline_length
+from dialnav.navigation.planner import MCPPlanner, Path, Planner, path_cost, polyline_length
 from dialnav.navigation.recovery import RECOVERIES, Recovery
 from dialnav.navigation.result import NavFeedback, NavPhase, NavResult, NavStatus
 from dialnav.navigation.simloop import DriveReport, DriveStep, SweepHook, drive
@@ -60,6 +60,7 @@ __all__ = [
     "build_costmap",
     "drive",
     "grid_points",
+    "path_cost",
     "polyline_length",
     "scan_points",
 ]

@@ -96,11 +96,15 @@ class PlannerConfig:
 
     # Replan at this period while driving (1 Hz, as Nav2's default planner rate).
     replan_period: float = 1.0
+    # A new path replaces the current one (still passable) only when it costs less than this
+    # share of the current one's remainder: stops flip-flopping between routes through unknown
+    # space as each new scan nudges their costs.
+    switch_ratio: float = 0.85
     # A goal whose cell is impassable is served by the cheapest passable cell this close to it.
     goal_search_radius: float = 1.0
 
     def __post_init__(self) -> None:
-        _require_positive(self, "replan_period")
+        _require_positive(self, "replan_period", "switch_ratio")
         if self.goal_search_radius < 0:
             raise ConfigError("PlannerConfig.goal_search_radius must not be negative")
 

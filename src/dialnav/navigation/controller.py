@@ -62,6 +62,11 @@ class PurePursuit:
         self._rotating = False
         self._turn_sign: float | None = None  # direction of the turn in place under way
 
+    @property
+    def reached_index(self) -> int:
+        """Index of the path point the robot has reached."""
+        return self._index
+
     def reset(self) -> None:
         """Forget progress along the path (call when the path changes); a turn under way goes on."""
         self._index = 0

@@ -20,7 +20,7 @@ from dialnav.navigation.collision import FootprintChecker, grid_points, scan_poi
 from dialnav.navigation.config import NavigatorConfig
 from dialnav.navigation.controller import ControlStatus, PurePursuit, heading_error
 from dialnav.navigation.costmap import build_costmap
-from dialnav.navigation.planner import MCPPlanner, Path, Planner
+from dialnav.navigation.planner import MCPPlanner, Path, Planner, path_cost
 from dialnav.navigation.recovery import Recovery, start_recovery
 from dialnav.navigation.result import NavFeedback, NavPhase, NavResult, NavStatus
 from dialnav.types import FloatArray, LaserScan, OccupancyGrid, Pose2D, Twist
@@ -258,6 +258,7 @@ class Navigator:
 
     def _replan(self, run: _Run, pose: Pose2D, grid: OccupancyGrid, t: float) -> bool:
         """Plan on the latest map; ``False`` (and the old path dropped) when there is no path."""
+        forced = run.force_replan  # after a recovery or a blocked arc: take the new path
         run.phase, run.last_plan_t, run.force_replan = NavPhase.PLANNING, t, False
         run.replans += 1
         costmap = build_costmap(
@@ -280,6 +281,11 @@ class Navigator:
             run.first_path_length = path.length
         run.plan_failures = 0
         run.inexact_plans = 0 if path.exact_goal else run.inexact_plans + 1
+        if not forced and run.path is not None and run.path.exact_goal == path.exact_goal:
+            rest = run.path.points[self._controller.reached_index :]
+            current = path_cost(costmap, np.vstack(([pose.x, pose.y], rest)))
+            if path_cost(costmap, path.points) > self.config.planner.switch_ratio * current:
+                return True  # keep the current path: it is still passable and not much worse
         run.path = path
         self._controller.reset()
         return True

@@ -19,7 +19,7 @@ from dialnav.navigation.config import PlannerConfig
 from dialnav.navigation.costmap import Costmap
 from dialnav.types import FloatArray
 
-__all__ = ["MCPPlanner", "Path", "Planner", "polyline_length"]
+__all__ = ["MCPPlanner", "Path", "Planner", "path_cost", "polyline_length"]
 
 
 def polyline_length(points: FloatArray) -> float:
@@ -45,6 +45,21 @@ class Path:
     def length(self) -> float:
         """Length of the path in metres."""
         return polyline_length(self.points)
+
+
+def path_cost(costmap: Costmap, points: FloatArray) -> float:
+    """Cost of following the ``(N, 2)`` polyline on ``costmap``: each segment's length times the
+    mean cost of its ends' cells (``inf`` if a point is impassable or off the costmap)."""
+    rows = np.floor((points[:, 1] - costmap.origin_y) / costmap.resolution).astype(np.intp)
+    cols = np.floor((points[:, 0] - costmap.origin_x) / costmap.resolution).astype(np.intp)
+    height, width = costmap.shape
+    if not ((rows >= 0) & (rows < height) & (cols >= 0) & (cols < width)).all():
+        return math.inf
+    cost = costmap.cost[rows, cols]
+    if points.shape[0] < 2:
+        return 0.0 if np.isfinite(cost).all() else math.inf
+    lengths = np.hypot(*np.diff(points, axis=0).T)
+    return float((0.5 * (cost[1:] + cost[:-1]) * lengths).sum())
 
 
 class Planner(Protocol):
