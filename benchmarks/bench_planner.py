@@ -161,6 +161,9 @@ def bench_replanning(seed: int) -> None:
 def bench_driving(sets: dict[str, list[Trial]], *, reachable: bool, verbose: bool) -> None:
     """Drive every trial; print per-set outcome counts, collisions, times and distance ratio."""
     for name, trials in sets.items():
+        if not trials:
+            print(f"{name}: no {'reachable' if reachable else 'unreachable'} goals found")
+            continue
         counts: dict[NavStatus, int] = dict.fromkeys(NavStatus, 0)
         collisions, sim, wall, cpu, driven, shortest = 0, 0.0, 0.0, 0.0, 0.0, 0.0
         for i, trial in enumerate(trials):
