@@ -203,7 +203,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
         rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
         rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
-        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go| stay)"
+        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go| stay| youll)"
         rf"|(?:the )?{_HALL} (?P<eh_side2>left|right)"
         rf"(?= (?:youll |you will |just )?(?:stay|follow))",
     ),
@@ -268,6 +268,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
         rf"|where (?:the )?(?:halls|hallways|corridors|passages|walkways|aisles|paths)"
         rf" (?:meet|cross|intersect|join)"
+        rf"|at (?:the |a |an )?(?:(?:o(?P<pi_n5>\d+)|next) )?opening"
+        rf"(?: {_ON_SIDE}(?P<pi_side10>left|right))?"
         rf"|(?:the |a |an |your )?(?:(?:o(?P<pi_n4>\d+)|next) )?opening"
         rf" {_ON_SIDE}(?P<pi_side9>left|right)"
         rf"(?= (?:\| )?(?:dont turn|keep going|stay straight|go straight|continue straight|carry on"
@@ -376,7 +378,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
         r"|(?:see|find) it (?:ahead|in front)|you made it"
-        r"|(?:youll |you will )?(?:run|bump|walk)(?: right)? into it|youll find it"
+        r"|(?:youll |you will )?(?:run|bump|walk|go|head)(?: right| straight)? into it"
+        r"|youll find it"
         r"|you will find it|youll see it|you will see it|(?:youll |you will )?be facing it",
     ),
     (

@@ -52,8 +52,8 @@ _WORD_MAP = {
     "hallways": "hallways", "hallwa": "hallway", "haul": "hall", "corrider": "corridor",
     "til": "till", "untill": "until", "uturn": "u turn", "turnaround": "turn around",
     "upstair": "upstairs", "downstair": "downstairs", "wanna": "want to", "gonna": "going to",
-    "gotta": "got to", "passed": "past", "weigh": "way", "taken": "take", "bright": "right",
-    "goal": "go", "churn": "turn", "wear": "where",
+    "gotta": "got to", "passed": "past", "weigh": "way", "hol": "hall", "taken": "take",
+    "bright": "right", "goal": "go", "churn": "turn", "wear": "where",
     "lefthand": "left", "righthand": "right", "tee": "t", "ur": "your", "youre": "you are",
     "yourre": "you are", "lifts": "elevators",
 }  # fmt: skip
@@ -97,12 +97,12 @@ _CORRECTING = _wordset("mean meant no sorry actually rather")
 _ALRIGHT_BEFORE = _wordset("your the a to turn make take swing go head hang hook bear veer")
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
-    " walked proceed"
+    " walked proceed face"
 )
 _DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they", "sorry"}
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
-    r"|the other way)"
+    r"|the other way|or sorry|or no|or wait)"
 )
 # The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
@@ -124,6 +124,8 @@ _SAID_MEANT = re.compile(
 )
 _SAID = re.compile(r"\bi said (?:it was |its )?(?:left|right)(?: by mistake)?\b")
 _TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to your) elevator\b")
+_HALF_OFF = re.compile(r"\bhalf (?=(?:of )?the elevator)")
+_STRAIGHT_AHEAD = re.compile(r"\bstraight (?:had|head)\b(?! (?:down|to|toward|towards|for)\b)")
 _YOU_ARE_SIDE = re.compile(r"(?<=on )you are (?=(?:left|right)\b)")
 _WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=down the )whole\b")
 # Phrases that only join steps: "after you do that", "once you're there", "next, …".
@@ -153,7 +155,7 @@ _WRAPPER = re.compile(
     r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
     r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
-    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass)\b)"
+    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|start)\b)"
 )
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
@@ -182,6 +184,8 @@ def normalize(text: str) -> str:
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
     s = _WHOLE.sub("hall ", s)
     s = _YOU_ARE_SIDE.sub("your ", s)
+    s = _STRAIGHT_AHEAD.sub("straight ahead", s)
+    s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub("", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
@@ -199,6 +203,10 @@ def _map_words(raw: list[str]) -> list[str]:
     i, n = 0, len(words)
     while i < n:
         w = words[i]
+        if w not in _CONTEXTUAL and w not in _BIGRAM_FIRST:
+            out.append(w)  # most words map to themselves whatever their neighbours
+            i += 1
+            continue
         nxt = words[i + 1] if i + 1 < n else ""
         pair = _BIGRAM_MAP.get((w, nxt))
         if pair is not None:
@@ -213,6 +221,17 @@ def _map_words(raw: list[str]) -> list[str]:
         out.extend(_map_one(w, prev, nxt, words[i + 2] if i + 2 < n else ""))
         i += 1
     return _join_numbers(_lift_after_the(_no_repeats(out)))
+
+
+# Words whose canonical form depends on them or their neighbours (see _map_one).
+_CONTEXTUAL = (
+    _FILLERS
+    | _BOUNDARY_WORDS
+    | set(_CARDINALS)
+    | set(_ORDINALS)
+    | _wordset("to too for won lift right mom rear ghost ride laughed hand nose")
+)
+_BIGRAM_FIRST = frozenset(first for first, _ in (*_BIGRAM_MAP, *_FILLER_BIGRAMS))
 
 
 def _no_repeats(words: list[str]) -> list[str]:
@@ -266,6 +285,8 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["elevator" if elevator else "left"]
     if w == "right":
         return _right(prev, nxt, after)
+    if w == "nose" and nxt in {"left", "right", "sorry", "wait", "the"}:
+        return ["no"]  # ASR "right, nose left": "no, left"
     if w == "mom" and nxt in {"the", "your", "you"}:
         return ["on"]  # ASR "the room mom the right"
     if w in {"rear", "ghost"} and nxt in {"left", "right", "straight", "ahead", "down"}:
@@ -284,8 +305,8 @@ def _right(prev: str, nxt: str, after: str) -> list[str]:
         return []  # "right, take a left": a discourse marker
     if prev == "" and nxt == "at":
         return []  # "right, at the corner go right"
-    if prev in _CORRECTING:
-        return ["right"]  # "on the left, I mean right there": the corrected direction
+    if prev in _CORRECTING or (prev[:1] == "o" and prev[1:].isdigit()):
+        return ["right"]  # "I mean right there" (corrected), "the first right from there"
     if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
         return ["right"]  # ("scratch that, right after that": a direction)
     if nxt == "next" and after != "to":
