@@ -9,7 +9,7 @@
    goal, and the driven distance against the baseline of the shortest path on the true map
    (planned in the same process). A goal is *reachable* when a path joins it to the start through
    free cells at least ``CLEARANCE`` m from any wall or unknown cell (passages >= 1.0 m wide for
-   a 0.67 m wide robot), and the goal itself has that clearance.
+   a 0.67 m wide robot), and start and goal have ``START_CLEARANCE`` (the robot fits at any yaw).
 3. Unreachable goals (free cells cut off from the start even for a path that grazes the walls,
    i.e. through no gap as wide as the robot): the share reported ``blocked``.
 
@@ -46,8 +46,9 @@ REAL = {
     "willow": MAPS / "willow_garage/willow.yaml",
     "gdc": MAPS / "ut_gdc_floor2/gdc2.yaml",
 }
-CLEARANCE = 0.5  # m, free space around a reachable path and goal
-START_CLEARANCE = 0.6  # m, so the whole footprint starts in free space at any yaw
+CLEARANCE = 0.5  # m, free space around a reachable path
+# m around a start and a goal: the robot's circumscribed radius, so it fits there at any yaw.
+START_CLEARANCE = 0.6
 # An unreachable goal is cut off even for paths this close to walls: narrower than the robot.
 CUT_OFF = 0.5 * NavigatorConfig().footprint.width
 MIN_DISTANCE = 5.0  # m between start and goal
@@ -78,7 +79,7 @@ def sample_trials(
     passable = clear >= (CLEARANCE if reachable else CUT_OFF)
     labels, _ = ndimage.label(passable, structure=np.ones((3, 3)))
     starts = np.argwhere(clear >= START_CLEARANCE)
-    goals = np.argwhere(clear >= CLEARANCE)
+    goals = np.argwhere(clear >= START_CLEARANCE)
     trials: list[Trial] = []
     for _ in range(200_000):
         if len(trials) == count or not starts.size:

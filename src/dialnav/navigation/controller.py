@@ -23,8 +23,10 @@ __all__ = ["Control", "ControlStatus", "PurePursuit", "heading_error"]
 # Resolution of the swept-footprint checks: metres along arcs, radians in rotations.
 _ARC_STEP = 0.05
 _ANGLE_STEP = 0.1
-# Below this speed (m/s) a collision-limited command counts as a stop.
+# Below this speed (m/s) a collision-limited command counts as a stop, unless the unpadded
+# footprint clears this much (m) of the arc: then the robot creeps on at twice this speed.
 _CREEP = 0.05
+_CREEP_REACH = 0.2
 # Lookahead (m) tried when the arc to the usual lookahead point is blocked.
 _SHORT_LOOKAHEAD = 0.3
 # Farthest straight move (m) to find room to turn in, and its speed (m/s).
@@ -171,7 +173,12 @@ class PurePursuit:
         )
         speed = min(speed, math.sqrt(2.0 * brake * max(free - _ARC_STEP, 0.0)))
         if speed < _CREEP:
-            return Control(Twist(), ControlStatus.BLOCKED)
+            # Too close for the padded footprint: creep on if the true footprint clears the arc
+            # (the last centimetres to a goal near a wall, a tight doorway).
+            bare = self.checker.free_arc(obstacles, curvature, direction * _CREEP_REACH, 0.0, 0.02)
+            if bare < _CREEP_REACH - 0.02:
+                return Control(Twist(), ControlStatus.BLOCKED)
+            speed = 2.0 * _CREEP
         if reverse:
             return Control(Twist(-speed, -speed * curvature), ControlStatus.MANOEUVRING)
         # Ramp up (not down) at the acceleration limit so the arcs checked are the arcs driven.
