@@ -97,9 +97,11 @@ class PlannerConfig:
     # Replan at this period while driving (1 Hz, as Nav2's default planner rate).
     replan_period: float = 1.0
     # A new path replaces the current one (still passable) only when it costs less than this
-    # share of the current one's remainder: stops flip-flopping between routes through unknown
-    # space as each new scan nudges their costs.
-    switch_ratio: float = 0.85
+    # share of the current one's remainder. Below 1 it damps flip-flopping between routes through
+    # unknown space, but on the 39-trial suite 0.85 cut navigation success from 59% to 49%
+    # (goals that move every second make the old path stale), so the default only drops a
+    # path for a cheaper one.
+    switch_ratio: float = 1.0
     # A goal whose cell is impassable is served by the cheapest passable cell this close to it.
     goal_search_radius: float = 1.0
 
