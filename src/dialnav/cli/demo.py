@@ -1,8 +1,8 @@
 """``dialnav demo``: the main job on a built-in test-family building and dialogue.
 
-The robot asks the way to room 210, gets partial directions, asks a follow-up question, then drives
-through a building of the held-out test family on its own SLAM map; the dialogue and outcome are
-printed and the drive is written as an animated replay.
+The robot asks the way to the laser lab, gets partial directions, asks a follow-up question,
+then drives through a building of the held-out test family on its own SLAM map; the dialogue and
+outcome are printed and the drive is written as an animated replay.
 """
 
 from __future__ import annotations
@@ -19,11 +19,11 @@ from dialnav.world import make_world
 
 # The built-in trial: a test-family building, a start in a hallway, a door beyond a corner.
 SUITE, INDEX = "office-test-v0", 0
-START = Pose2D(24.99, 46.94, 1.88)
-GOAL = (37.62, 51.81)
+START = Pose2D(28.59, 34.85, 1.731)
+GOAL = (11.51, 41.70)
 REPLIES = (
-    "go down this hallway and turn right at the end",
-    "then follow the hall around the corner to the right, and it's the door on your left",
+    "keep going straight and at the end of the hall turn left",
+    "then follow the hallway around the corner to the left, and it's the door on your left",
 )
 
 
@@ -39,7 +39,7 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         agent = Agent.default(parser=args.parser, policy=args.policy)
         ticks: list[DriveTick] = []
         result = agent.run(
-            world.grid, START, ScriptedPerson(REPLIES), "room 210", on_tick=ticks.append
+            world.grid, START, ScriptedPerson(REPLIES), "the laser lab", on_tick=ticks.append
         )
         record = trial_record(world, START, GOAL, result)
         print_outcome(record)
