@@ -84,3 +84,19 @@ def test_map_that_fails_to_load(tmp_path: Path) -> None:
     res = trial("--map", str(bad), "--start", "1,0,0", "--goal", "2,0")
     assert res.returncode == 2
     assert "Traceback" not in res.stderr
+
+
+def test_voice_sim_hears_the_replies_through_tts_and_asr(t_map: Path, tmp_path: Path) -> None:
+    pytest.importorskip("faster_whisper")
+    pytest.importorskip("piper")
+    out = tmp_path / "r.json"
+    res = trial(
+        "--map", str(t_map), "--start", "1,0,0", "--goal", "10,5", "--voice-sim",
+        "--say", "go straight and take the first left", "--say", "it's straight ahead",
+        "--out", str(out),
+    )  # fmt: skip
+    assert res.returncode == 0, res.stderr
+    record = json.loads(out.read_text())
+    heard = [turn["text"].lower() for turn in record["dialogue"] if turn["speaker"] == "person"]
+    assert "left" in heard[0]  # what the recogniser made of the spoken reply
+    assert record["final_plan"][:3] == ["forward", "int-L", "left"]

@@ -5,10 +5,11 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from dialnav.agent import Agent, AgentRun, DriveTick, ScriptedPerson
+from dialnav.agent import Agent, AgentRun, DriveTick, Person, ScriptedPerson
 from dialnav.cli.common import write_json_atomic
 from dialnav.cli.registry import Runner, command
 from dialnav.errors import ConfigError, NavigationError
@@ -17,7 +18,7 @@ from dialnav.types import Pose2D
 from dialnav.world import World, execute_plan, load_map, route_plan
 from dialnav.world.topology import extract_topology
 
-__all__ = ["InteractivePerson", "parse_pose", "print_outcome", "trial_record"]
+__all__ = ["InteractivePerson", "SpokenPerson", "parse_pose", "print_outcome", "trial_record"]
 
 DESCRIPTION = """\
 Run one trial: the robot asks the way to the goal, builds a plan from the replies, then drives
@@ -64,6 +65,18 @@ class InteractivePerson:
         return line.rstrip("\n")
 
 
+class SpokenPerson:
+    """A person heard through a speech channel (TTS → ASR): the robot gets the transcript."""
+
+    def __init__(self, person: Person, channel: Callable[[str | None], str | None]) -> None:
+        self.person = person
+        self.channel = channel
+
+    def reply(self, robot_says: str) -> str | None:
+        """The person's reply as the recogniser heard it."""
+        return self.channel(self.person.reply(robot_says))
+
+
 def trial_record(
     world: World, start: Pose2D, goal: tuple[float, float], run: AgentRun
 ) -> dict[str, Any]:
@@ -96,6 +109,11 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--parser", default="rule", help="parser name (rule, neural)")
     parser.add_argument("--policy", default="geometric", help="navigation policy (geometric, cnn)")
     parser.add_argument("--seed", type=int, default=0, help="simulator noise seed")
+    parser.add_argument(
+        "--voice-sim",
+        action="store_true",
+        help="speak each reply with piper and recognise it with Whisper (needs dialnav[speech])",
+    )
     parser.add_argument("--out", type=Path, help="write the trial record as JSON here")
     parser.add_argument("--replay", type=Path, help="write an animated GIF of the drive here")
 
@@ -108,7 +126,11 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         if any(not s.strip() for s in args.say):
             raise ConfigError("--say needs a non-empty reply")
         agent = Agent.default(parser=args.parser, policy=args.policy)
-        person = InteractivePerson() if args.interactive else ScriptedPerson(args.say)
+        person: Person = InteractivePerson() if args.interactive else ScriptedPerson(args.say)
+        if args.voice_sim:
+            from dialnav.speech import SpeechChannel, make_asr, make_tts
+
+            person = SpokenPerson(person, SpeechChannel(make_tts("piper"), make_asr("whisper")))
         ticks: list[DriveTick] = []
         result = agent.run(world.grid, start, person, args.to, on_tick=ticks.append)
         record = trial_record(world, start, (goal[0], goal[1]), result)
