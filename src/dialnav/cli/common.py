@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import json
-import os
 import sys
-import tempfile
 from pathlib import Path
 from typing import Any
 
+from dialnav._atomic import write_atomic
 from dialnav.errors import DialnavError
 
 __all__ = ["MAX_INPUT_BYTES", "print_json", "read_text_arg", "write_json_atomic"]
@@ -43,14 +42,6 @@ def write_json_atomic(path: Path, value: Any) -> None:
     path = Path(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(suffix=".json.tmp", dir=path.parent)
     except OSError as err:
         raise DialnavError(f"cannot write {path}: {err.strerror}") from err
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            json.dump(value, fh, indent=2, ensure_ascii=False)
-            fh.write("\n")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_atomic(path, json.dumps(value, indent=2, ensure_ascii=False) + "\n")

@@ -8,10 +8,10 @@ import logging
 import os
 import select
 import sys
-import tempfile
 from pathlib import Path
 from typing import Any, TextIO
 
+from dialnav._atomic import write_atomic
 from dialnav.cli.common import print_json, read_text_arg
 from dialnav.cli.registry import Runner, command
 from dialnav.cli.speech import add_talk_audio_args, talk_with_audio, wants_audio
@@ -168,23 +168,8 @@ def parse_batch(parser: Parser, src: Path, dst: Path, destination: str = "the de
         if line.strip():
             result = parse_line(parser, line, where, destination)
             out.append(json.dumps(result, ensure_ascii=False))
-    _write_atomic(dst, "".join(f"{line}\n" for line in out))
+    write_atomic(dst, "".join(f"{line}\n" for line in out))
     return len(out)
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    folder = path.parent if str(path.parent) else Path()
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
-    except OSError as err:
-        raise DialnavError(f"cannot write {path}: {err.strerror}") from err
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 class _Listener:

@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
+from dialnav._atomic import write_atomic
 from dialnav.cli.common import print_json
 from dialnav.cli.registry import Runner, command
 from dialnav.errors import ConfigError
@@ -46,15 +45,7 @@ examples:
 
 
 def _write_json(path: Path, value: Any) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            json.dump(value, fh, indent=2)
-            fh.write("\n")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_atomic(path, json.dumps(value, indent=2) + "\n")
 
 
 def describe(world: World, graph: HallwayGraph) -> dict[str, Any]:

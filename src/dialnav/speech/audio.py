@@ -6,9 +6,7 @@ format every tool reads); reading also accepts 8/24/32-bit PCM and mixes stereo 
 
 from __future__ import annotations
 
-import contextlib
 import os
-import tempfile
 import wave
 from dataclasses import dataclass
 from math import gcd
@@ -17,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
+from dialnav._atomic import atomic_file
 from dialnav._optional import require
 from dialnav.errors import SpeechError
 
@@ -146,18 +145,11 @@ def write_wav(path: str | os.PathLike[str], audio: Audio) -> Path:
     """Write ``audio`` as 16-bit mono PCM WAV; atomic (temp file + rename), returns the path."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh, wave.open(fh, "wb") as wav:
-            wav.setnchannels(1)
-            wav.setsampwidth(2)
-            wav.setframerate(audio.sample_rate)
-            wav.writeframes(audio.to_pcm16())
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+    with atomic_file(path, error=SpeechError) as fh, wave.open(fh, "wb") as wav:
+        wav.setnchannels(1)
+        wav.setsampwidth(2)
+        wav.setframerate(audio.sample_rate)
+        wav.writeframes(audio.to_pcm16())
     return path
 
 

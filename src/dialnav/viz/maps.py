@@ -6,13 +6,12 @@ by kind (dead end red, elbow orange, T green, 4-way purple, larger hubs cyan, pa
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 import numpy.typing as npt
 
+from dialnav._atomic import atomic_file
 from dialnav._optional import require
 from dialnav.world.graph import HallwayGraph
 from dialnav.world.world import World
@@ -82,12 +81,6 @@ def save_png(image: RGB, path: Path) -> Path:
     """Write ``image`` as a PNG at ``path`` atomically (temp file + rename)."""
     pil = require("PIL.Image", "sim")
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            pil.fromarray(image, mode="RGB").save(fh, format="PNG")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_file(path) as fh:
+        pil.fromarray(image, mode="RGB").save(fh, format="PNG")
     return path

@@ -5,8 +5,6 @@ the goal it drives to, the current command and phase, and the dialogue that made
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -14,6 +12,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from dialnav._atomic import atomic_file
 from dialnav._optional import require
 from dialnav.agent import DriveTick
 from dialnav.types import OccupancyGrid, Pose2D
@@ -156,14 +155,13 @@ def save_gif(frames: Sequence[Any], path: Path, *, frame_ms: int = 100) -> Path:
         raise ValueError("no frames to write")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(suffix=".gif", dir=path.parent)
-    os.close(fd)
-    try:
+    with atomic_file(path) as fh:
         frames[0].save(
-            tmp, save_all=True, append_images=list(frames[1:]), duration=frame_ms, loop=0
+            fh,
+            format="GIF",
+            save_all=True,
+            append_images=list(frames[1:]),
+            duration=frame_ms,
+            loop=0,
         )
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
     return path

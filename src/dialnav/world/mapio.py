@@ -11,8 +11,6 @@ scaled to 1..99 (``scale``). Image row 0 is the top; grid row 0 is the bottom, a
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -21,6 +19,7 @@ import numpy as np
 import numpy.typing as npt
 import yaml
 
+from dialnav._atomic import write_atomic
 from dialnav._optional import require
 from dialnav.errors import MapFormatError
 from dialnav.types import Int8Array, OccupancyGrid, Pose2D
@@ -216,17 +215,6 @@ def load_map(yaml_path: str | Path, *, exterior: bool = True) -> World:
     return World(path.stem, grid, info)
 
 
-def _atomic_write(path: Path, payload: bytes) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(payload)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def save_map(world: World, out_dir: str | Path, stem: str) -> Path:
     """Write ``stem.pgm`` + ``stem.yaml`` (trinary, map_saver's values) into ``out_dir``.
 
@@ -242,7 +230,7 @@ def save_map(world: World, out_dir: str | Path, stem: str) -> Path:
     px = np.full(data.shape, UNKNOWN_PX, dtype=np.uint8)
     px[(data >= 0) & (data <= 25)] = FREE_PX
     px[data >= 65] = OCCUPIED_PX
-    _atomic_write(out / f"{stem}.pgm", encode_pgm(px[::-1]))
+    write_atomic(out / f"{stem}.pgm", encode_pgm(px[::-1]))
     o = world.grid.origin
     doc = {
         "image": f"{stem}.pgm",
@@ -255,5 +243,5 @@ def save_map(world: World, out_dir: str | Path, stem: str) -> Path:
     }
     text = yaml.safe_dump(doc, sort_keys=False, default_flow_style=None)
     yaml_path = out / f"{stem}.yaml"
-    _atomic_write(yaml_path, text.encode("utf-8"))
+    write_atomic(yaml_path, text.encode("utf-8"))
     return yaml_path

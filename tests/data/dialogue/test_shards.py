@@ -149,7 +149,7 @@ def test_unwritable_folder_is_a_data_error(tmp_path: Path, monkeypatch: pytest.M
     def refuse(*args: object, **kwargs: object) -> tuple[int, str]:
         raise PermissionError(13, "Permission denied")
 
-    monkeypatch.setattr("dialnav.data.dialogue.shards.tempfile.mkstemp", refuse)
+    monkeypatch.setattr("dialnav._atomic.tempfile.mkstemp", refuse)
     with pytest.raises(DataError, match=r"cannot write in .*Permission denied"):
         build_corpus(CorpusConfig(samples=20, seed=1), tmp_path / "c")
     with pytest.raises(DataError, match="manifest"):

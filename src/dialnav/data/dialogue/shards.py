@@ -17,11 +17,11 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
 from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 from typing import Any
 
+from dialnav._atomic import write_atomic as _write_atomic
 from dialnav.data.dialogue.sample import Sample
 from dialnav.errors import DataError
 
@@ -71,23 +71,7 @@ def prepare_dir(out: Path, *, force: bool) -> None:
 
 def write_atomic(path: Path, data: bytes) -> None:
     """Write ``data`` to ``path`` through a temporary file and an atomic rename."""
-    try:
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    except OSError as err:
-        raise DataError(f"cannot write in {path.parent}: {err.strerror}") from err
-    try:
-        os.fchmod(fd, 0o644)  # mkstemp makes 0600; a corpus is meant to be shared
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except OSError as err:
-        Path(tmp).unlink(missing_ok=True)
-        raise DataError(f"cannot write {path}: {err.strerror}") from err
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    _write_atomic(path, data, error=DataError)
 
 
 def _line(sample: Sample) -> bytes:

@@ -9,8 +9,6 @@ from __future__ import annotations
 import hashlib
 import io
 import json
-import os
-import tempfile
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
@@ -18,6 +16,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from dialnav._atomic import write_atomic
 from dialnav.data.nav.record import Recording
 from dialnav.errors import DataError
 from dialnav.nav.output import STATUSES
@@ -45,15 +44,7 @@ _FIELDS = tuple(Recording.__slots__)
 def atomic_write(path: Path, payload: bytes) -> None:
     """Write ``payload`` to ``path`` via a temporary file and a rename (never a partial file)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(payload)
-        os.chmod(tmp, 0o644)  # mkstemp makes files private; datasets are shared
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_atomic(path, payload)
 
 
 def count_stats(status: npt.NDArray[np.int8]) -> dict[str, dict[str, int]]:

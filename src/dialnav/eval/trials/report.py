@@ -5,12 +5,11 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from dialnav._atomic import write_atomic
 from dialnav.eval.trials.runner import TrialResult
 from dialnav.eval.trials.scoring import Outcome
 
@@ -165,22 +164,11 @@ def _trial_md(t: dict[str, Any]) -> list[str]:
     return out
 
 
-def _atomic_write(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def write_report(out_dir: Path, report: dict[str, Any]) -> tuple[Path, Path]:
     """Write ``report.json`` and ``report.md`` into ``out_dir`` atomically; returns both paths."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     js, md = out_dir / "report.json", out_dir / "report.md"
-    _atomic_write(js, json.dumps(report, indent=1, ensure_ascii=False) + "\n")
-    _atomic_write(md, to_markdown(report))
+    write_atomic(js, json.dumps(report, indent=1, ensure_ascii=False) + "\n")
+    write_atomic(md, to_markdown(report))
     return js, md
