@@ -10,7 +10,13 @@ from typing import Any
 from dialnav._atomic import write_atomic
 from dialnav.errors import DialnavError
 
-__all__ = ["MAX_INPUT_BYTES", "print_json", "read_text_arg", "write_json_atomic"]
+__all__ = [
+    "MAX_INPUT_BYTES",
+    "print_json",
+    "print_plan_summary",
+    "read_text_arg",
+    "write_json_atomic",
+]
 
 # Largest input read from stdin for one text argument.
 MAX_INPUT_BYTES = 1_000_000
@@ -30,6 +36,14 @@ def read_text_arg(value: str, what: str) -> str:
         return raw.decode("utf-8")
     except UnicodeDecodeError as err:
         raise DialnavError(f"{what} is not valid UTF-8 (bad byte at offset {err.start})") from err
+
+
+def print_plan_summary(info: dict[str, Any]) -> None:
+    """Print a plan's ``plan``/``category``/``question``/``commands`` summary for people."""
+    print(f"plan:     [{', '.join(info['plan'])}]")
+    print(f"category: {info['category']}")
+    print(f"question: {info['question']}")
+    print(f"commands: {', '.join(info['commands']) or '(none)'}")
 
 
 def print_json(value: Any) -> None:

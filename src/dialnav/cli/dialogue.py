@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from dialnav._atomic import write_atomic
-from dialnav.cli.common import print_json, read_text_arg
+from dialnav.cli.common import print_json, print_plan_summary, read_text_arg
 from dialnav.cli.registry import Runner, command
 from dialnav.cli.speech import add_talk_audio_args, talk_with_audio, wants_audio
 from dialnav.dialogue import PARSERS, DialogueConfig, DialogueManager, Parser, make_parser
@@ -108,10 +108,7 @@ def _parse_setup(parser: argparse.ArgumentParser) -> Runner:
         if args.json:
             print_json(info)
         else:
-            print(f"plan:     {Plan(tuple(info['plan']))}")
-            print(f"category: {info['category']}")
-            print(f"question: {info['question']}")
-            print(f"commands: {', '.join(info['commands']) or '(none)'}")
+            print_plan_summary(info)
         return 0
 
     return run

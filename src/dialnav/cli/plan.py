@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from dialnav.cli.common import print_json, read_text_arg
+from dialnav.cli.common import print_json, print_plan_summary, read_text_arg
 from dialnav.cli.registry import Runner, command
 from dialnav.plan import Plan, category, follow_up, plan_to_commands
 
@@ -47,10 +47,7 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         if args.json:
             print_json(info)
         else:
-            print(f"plan:     {plan}")
-            print(f"category: {info['category']}")
-            print(f"question: {info['question']}")
-            print(f"commands: {', '.join(info['commands']) or '(none)'}")
+            print_plan_summary(info)
         return 0
 
     return run
