@@ -14,6 +14,8 @@ import re
 import unicodedata
 from typing import Final
 
+from dialnav.dialogue.rules_asr import repair
+
 __all__ = ["BOUNDARY", "normalize"]
 
 BOUNDARY: Final = "|"
@@ -199,6 +201,7 @@ def _map_words(raw: list[str]) -> list[str]:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
             words.extend(_WORD_MAP.get(w, w).split())
+    words = repair(words)
     out: list[str] = []
     i, n = 0, len(words)
     while i < n:

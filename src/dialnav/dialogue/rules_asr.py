@@ -1,0 +1,115 @@
+"""Speech-recogniser confusions of route words, repaired in context before the rule parser reads.
+
+Whisper on synthetic speech (the real TTS → ASR pairs the corpus channel was fitted on) mishears
+route words as ordinary ones: "straight" as "trade"/"raid"/"rate", "hall" as "hull"/"hole", "t" as
+"feet", "bends" as "events", "follow it" as "of it", "left" as "red"/"rest", "is" as
+"ruby"/"visit", "of you" as "on you", and it inserts stray words ("on the want left"). A word that
+has another ordinary meaning is repaired only where its neighbours leave the route word as the one
+that fits ("go trade ahead", "at the feet junction", "it's on your rest"); elsewhere it is kept.
+"""
+
+from __future__ import annotations
+
+from typing import Final
+
+__all__ = ["repair"]
+
+BOUNDARY: Final = "|"
+
+# Misrecognitions with no other meaning in directions: always the route word.
+_ALWAYS: Final = {
+    "fright": "right", "straighter": "straight", "straighten": "straight", "trata": "straight",
+    "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
+    "runway": "way",
+}  # fmt: skip
+
+
+def _words(text: str) -> frozenset[str]:
+    return frozenset(text.split())
+
+
+_STRAIGHTISH = _words("trade raid rate trait state")
+_BEFORE_STRAIGHT = _words("go going keep head walk walking continue stay carry its door is")
+_AFTER_STRAIGHT = _words("ahead head had down on from for past through")
+_DETERMINER = _words("the this that")
+_SIDE_LEFT = _words("red rest progress")
+_SIDE_LEAD = _words("your to turn hang go take make on next hard sharp")  # or "a"/"the" after these
+_SIDE_END = _words(
+    f"{BOUNDARY} side hand at from down into turn here after past is its there then and you when"
+    " where once it"
+)
+_FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should")
+_ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to")
+_ASK_NEXT = _words("the a an two")
+_BRANCH_LEAD = _words("take pass past skip at turn into down by ignore miss")
+_STRAY_IT_PREV = _words("at the to of past pass reach into")
+_AT_PLACE = _words("end t corner bend intersection junction next")
+
+
+def repair(words: list[str]) -> list[str]:
+    """``words`` (lower-case, fillers gone) with route-word misrecognitions put right."""
+    out: list[str] = []
+    n = len(words)
+    for i, w in enumerate(words):
+        prev = out[-1] if out else BOUNDARY
+        nxt = words[i + 1] if i + 1 < n else BOUNDARY
+        after = words[i + 2] if i + 2 < n else BOUNDARY
+        lead = prev in _SIDE_LEAD or (
+            prev in {"a", "the"} and len(out) > 1 and out[-2] in _SIDE_LEAD
+        )
+        if w == "more" and (prev in {"the", "a", "next", "another"} or _is_ordinal(prev)):
+            # "take the first more on your left" (corridor) / "it's the third more on the left"
+            fixed = "corridor" if _BRANCH_LEAD.intersection(out[-4:]) else "door"
+        else:
+            fixed = _one(w, prev, nxt, after, side_lead=lead)
+        if fixed:
+            out.append(fixed)
+    return out
+
+
+def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool) -> str:
+    """The repaired word ``w`` between ``prev`` (already repaired) and ``nxt``; ``""`` drops it.
+
+    ``side_lead``: the words before ``w`` are the ones a side follows ("on your", "hang a").
+    """
+    if w in _ALWAYS:
+        return _ALWAYS[w]
+    if w in _STRAIGHTISH and (prev in _BEFORE_STRAIGHT or nxt in _AFTER_STRAIGHT):
+        return "straight"  # "go trade ahead", "it's the door state head"
+    if w in {"feet", "d"} and prev in {"the", "a"}:
+        return "t"  # "at the feet junction"
+    if w in {"eye", "dial"} and prev in _DETERMINER:
+        return "aisle"
+    if w == "my":
+        return "that" if prev == "after" else "the"  # "on my right", "after my" (after that)
+    if w in {"of", "ill", "load"} and nxt == "it" and prev in _FOLLOW_LEAD:
+        return "follow"  # "the hallway turns, just of it"
+    if w == "key" and nxt in {"going", "walking", "straight", "on"}:
+        return "keep"
+    if w == "ask" and nxt in _ASK_NEXT and prev in _ASK_LEAD:
+        return "pass"  # "you should ask the walkway on your left"
+    if w == "fake" and nxt in {"a", "the", "your", "left", "right"}:
+        return "take"
+    if w in _SIDE_LEFT and side_lead and nxt in _SIDE_END:
+        return "left"  # "it's on your rest", "hang a red at …"
+    if w in {"were", "bare"} and nxt in {"left", "right"}:
+        return "veer" if w == "were" else "bear"
+    if w in {"new", "you"} and nxt == "turn" and prev in {"a", "the", "make", "do", "an"}:
+        return "u"  # "make a you turn"
+    if w in {"never", "then"} and prev in {"the", "a"} and nxt in {"end", "ends"}:
+        return "dead"  # "at the never end"
+    if w == "long" and nxt in {"the", "your"} and prev not in {"a", "all", "how", "so", "as"}:
+        return "on"  # "the first room long the right"
+    if w == "on" and prev == "front" and nxt in {"you", "the", "your"}:
+        return "of"  # "right in front on you"
+    if w in {"half", "has", "if"} and nxt == "the" and (after in _AT_PLACE or _is_ordinal(after)):
+        return "at"  # "half the end of the hall"
+    if w == "want" and nxt != "to":
+        return ""  # an inserted word: "it's on the want left"
+    if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:
+        return ""  # "at it the corner"
+    return w
+
+
+def _is_ordinal(word: str) -> bool:
+    return word in {"first", "second", "third", "fourth", "fifth", "sixth"}

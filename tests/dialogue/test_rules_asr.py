@@ -1,0 +1,48 @@
+"""Recogniser confusions of route words: repaired where the context says so, kept elsewhere."""
+
+from __future__ import annotations
+
+import pytest
+
+from dialnav.dialogue import RuleParser
+from dialnav.dialogue.rules_asr import repair
+from dialnav.plan import Plan
+
+
+@pytest.mark.parametrize(
+    ("heard", "meant"),
+    [
+        ("go trade ahead", "go straight ahead"),
+        ("the rate thing", "the rate thing"),  # no route context: kept
+        ("at the feet junction", "at the t junction"),
+        ("about forty feet", "about forty feet"),
+        ("the hallway turns just of it", "the hallway turns just follow it"),
+        ("in front of it", "in front of it"),
+        ("it's on your rest", "it's on your left"),
+        ("i forget the rest", "i forget the rest"),
+        ("hang a red at the end", "hang a left at the end"),
+        ("the red door", "the red door"),
+        ("take the first more on your left", "take the first corridor on your left"),
+        ("it's the third more on the left", "it's the third door on the left"),
+        ("after my it's ahead", "after that it's ahead"),
+        ("right in front on you", "right in front of you"),
+        ("it's on the want left", "it's on the left"),
+        ("you want to go", "you want to go"),
+        ("make a you turn", "make a u turn"),
+        ("at it the corner", "at the corner"),
+    ],
+)
+def test_repair(heard: str, meant: str) -> None:
+    assert " ".join(repair(heard.split())) == meant
+
+
+@pytest.mark.parametrize(
+    ("text", "plan"),
+    [
+        ("go trade ahead and it's on your rest", "[forward, goal-L]"),
+        ("at the feet junction hang a right", "[?, end, right, ?]"),
+        ("the hallway events to the left just of it", "[?, elbow, left, ?]"),
+    ],
+)
+def test_misheard_routes(text: str, plan: str) -> None:
+    assert RuleParser().parse(Plan.unknown(), text).plan == Plan.parse(plan)
