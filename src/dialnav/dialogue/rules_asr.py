@@ -18,7 +18,7 @@ BOUNDARY: Final = "|"
 
 # Misrecognitions with no other meaning in directions: always the route word.
 _ALWAYS: Final = {
-    "fright": "right", "straighter": "straight", "straighten": "straight", "trata": "straight",
+    "straighter": "straight", "straighten": "straight", "trata": "straight",
     "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
     "runway": "way",
 }  # fmt: skip
@@ -33,7 +33,7 @@ _BEFORE_STRAIGHT = _words("go going keep head walk walking continue stay carry i
 _AFTER_STRAIGHT = _words("ahead head had down on from for past through")
 _DETERMINER = _words("the this that")
 _SIDE_LEFT = _words("red rest progress")
-_SIDE_LEAD = _words("your to turn hang go take make on next hard sharp")  # or "a"/"the" after these
+_SIDE_LEAD = _words("your to turn hang go take make on hard sharp")  # or "a"/"the" after these
 _SIDE_END = _words(
     f"{BOUNDARY} side hand at from down into turn here after past is its there then and you when"
     " where once it"
@@ -74,6 +74,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool) -> str:
     """
     if w in _ALWAYS:
         return _ALWAYS[w]
+    if w == "fright":
+        return "right" if prev != BOUNDARY else ""  # "turn fright"; a lone one opens a sentence
     if w in _STRAIGHTISH and (prev in _BEFORE_STRAIGHT or nxt in _AFTER_STRAIGHT):
         return "straight"  # "go trade ahead", "it's the door state head"
     if w in {"feet", "d"} and prev in {"the", "a"}:

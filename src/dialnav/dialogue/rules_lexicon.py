@@ -16,6 +16,13 @@ from dialnav.dialogue.rules_cues import CueKind
 __all__ = ["RULES"]
 
 _ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the |that )?(?:far |very )?"
+# The same for a goal, with up to three misheard or stray words before the side ("on the i'm left",
+# "on new left"); a word that starts an instruction or names a side ends it.
+_ON_SIDE_HEARD = (
+    r"(?:on|to|off to|off) (?:(?!(?:go|goes|going|turn|turns|turned|turning|take|taking|walk"
+    r"|walking|head|heading|keep|make|making|hang|hook|swing|bear|veer|cut|start|ill|so|level"
+    r"|floor|left|right)\b)\w+ ){0,3}?"
+)
 _HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
 _BRANCH = (
     r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch(?! off)"
@@ -320,7 +327,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ga",
         CueKind.GOAL,
         "",
-        rf"{_COPULA}(?: (?!{_ACTION}\b)\w+){{0,7}}? {_ON_SIDE}(?P<ga_side>left|right)(?: side)?",
+        rf"{_COPULA}(?: (?!{_ACTION}\b)\w+){{0,7}}? {_ON_SIDE_HEARD}"
+        r"(?P<ga_side>left|right)(?: side)?",
     ),
     (
         "lt",
@@ -353,7 +361,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gb",
         CueKind.GOAL,
         "",
-        rf"{_DOOR}(?: \w+){{0,3}}? {_ON_SIDE}(?P<gb_side>left|right)(?: side)?"
+        rf"{_DOOR}(?: \w+){{0,3}}? {_ON_SIDE_HEARD}(?P<gb_side>left|right)(?: side)?"
         rf"|{_DOOR} (?:the|your) (?P<gb_side2>left|right)\b",
     ),
     (

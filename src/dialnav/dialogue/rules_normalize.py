@@ -104,12 +104,13 @@ _DISCOURSE_VERB = _wordset(
 _DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they", "sorry"}
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
-    r"|the other way|or sorry|or no|or wait)"
+    r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
+    r"|(?:i |ive |i ve |night )?mean|i been)"  # (ASR: "i been", "night mean" for "i mean")
 )
 # The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
     rf"\b(?:left|right|straight)(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+ (?:a |an |the )?"
-    r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|hang|head) ){0,3}"
+    r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|it|are|hang|head) ){0,3}"
     r"(?:left|right|straight|turn around|around))"
 )
 # "it's on your right, sorry, I meant left" → "left".
