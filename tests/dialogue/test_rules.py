@@ -155,6 +155,36 @@ FOLLOW_ON = [
         "wait, go left first, not right",
         "[left, int-L, left, goal-L]",
     ),
+    (  # no hole left, so "sorry" is enough; the start is the first thing
+        "[right, int-L, left, goal-L]",
+        "sorry, you set off to the left, not the right",
+        "[left, int-L, left, goal-L]",
+    ),
+    (
+        "[forward, end, left, goal-R]",
+        "hold on, you need to turn around first",
+        "[turn-around, end, left, goal-R]",
+    ),
+    (  # a hole is left: "sorry … turn around first" alone is a correction
+        "[forward, end, left, ?]",
+        "sorry, turn around first, the rest is the same",
+        "[turn-around, end, left, ?]",
+    ),
+    (
+        "[forward, end, right, goal-L]",
+        "I got that wrong, at the T it's left, not right",
+        "[forward, end, left, goal-L]",
+    ),
+    (  # "not" misheard as "at"
+        "[turn-around, elbow, either, goal-L]",
+        "sorry I was wrong, the room is on the right at on the left",
+        "[turn-around, elbow, either, goal-R]",
+    ),
+    (  # an answer that opens with "sorry" fills the hole
+        "[forward, ?]",
+        "sorry, then take the first right and it's on the left",
+        "[forward, int-R, right, goal-L]",
+    ),
 ]
 
 

@@ -12,17 +12,16 @@ a left", "it's on the left, not the right"), which changes the step it names.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 
 from dialnav.dialogue.protocol import ParseResult, result_for, truncate
 from dialnav.dialogue.rules_builder import build_plan
+from dialnav.dialogue.rules_correct import correct
+from dialnav.dialogue.rules_cues import Cue
 from dialnav.dialogue.rules_normalize import normalize
 from dialnav.dialogue.rules_scan import scan
 from dialnav.plan import (
     CHANGE_FLOOR,
-    GOALS,
-    START_DIRECTIONS,
     UNKNOWN,
     Category,
     Plan,
@@ -61,21 +60,23 @@ class RuleParser:
     def parse(self, plan_in: Plan, text: str) -> ParseResult:
         """The plan after ``text`` is said in reply to ``plan_in``'s follow-up question."""
         words = normalize(truncate(text if isinstance(text, str) else "", self.config.max_tokens))
-        plan = fit(plan_in, build_plan(scan(words)), words)
+        cues = scan(words)
+        plan = fit(plan_in, build_plan(cues), words, cues)
         return result_for(plan, self.config.destination)
 
 
-def fit(current: Plan, answer: Plan, words: str = "") -> Plan:
-    """``answer`` (a reply's own plan, from normalised ``words``) fitted into ``current``.
+def fit(current: Plan, answer: Plan, words: str = "", cues: list[Cue] | None = None) -> Plan:
+    """``answer`` (a reply's own plan, from normalised ``words`` and their ``cues``) fitted into
+    ``current``.
 
-    A correction ("sorry, at the end go left, not right") changes the step it names; any other
-    answer fills the first ``?``.
+    A correction ("sorry, at the end go left, not right") changes the step it names
+    (:func:`rules_correct.correct`); any other answer fills the first ``?``.
     """
-    if current.tokens == (UNKNOWN,) or answer.tokens == (UNKNOWN,):
-        return merge(current, answer)
-    corrected = correct(current, answer, words)
+    corrected = correct(current, words, scan(words) if cues is None else cues)
     if corrected is not None:
         return corrected
+    if current.tokens == (UNKNOWN,) or answer.tokens == (UNKNOWN,):
+        return merge(current, answer)
     if current.is_complete:
         return current
     answer = _after_ride(current, answer)
@@ -110,48 +111,3 @@ def _without_restated_steps(current: Plan, answer: Plan) -> Plan:
         head = answer.tokens[: -len(rest)]
         return Plan((*head, UNKNOWN)) if head != (UNKNOWN,) else Plan.unknown()
     return answer
-    known = answer.tokens[:-1]  # start and steps; the tail is the current plan's business
-    after = current.tokens[1 : len(first.tokens) - 1]  # the current plan's known steps
-    for k in range(min(len(known) - 1, len(after)), 0, -1):
-        if known[-k:] == after[:k] and known[-k] in {
-            "int-L",
-            "int-R",
-            "end",
-            "elbow",
-            "turn-around",
-        }:
-            head = known[:-k]
-            return Plan((*head, UNKNOWN)) if head != (UNKNOWN,) else Plan.unknown()
-    return answer
-
-
-_CORRECTION = re.compile(
-    r"\b(?:fix|mistake|wrong|correction|correct|meant|forgot|actually|sorry|oops|instead"
-    r"|make that|my bad)\b"
-)
-_FIRST = re.compile(r"\b(?:o1|start|starting|begin|beginning|wrong way|facing)\b")
-
-
-def correct(current: Plan, answer: Plan, words: str) -> Plan | None:
-    """``current`` with the step a correction names replaced, or ``None`` if ``words`` is none.
-
-    Three corrections are understood: the start ("turn around first", "you start by going
-    left"), the direction at the end of a hallway ("at the end it's a right") and the goal's side
-    ("the room is on the left, not the right"). Each needs a correction word and a ``current``
-    plan that already has the part being corrected.
-    """
-    if not _CORRECTION.search(words):
-        return None
-    tokens, new = list(current.tokens), answer.tokens
-    start_only = len(new) == 2 and new[1] == UNKNOWN and new[0] in START_DIRECTIONS
-    if start_only and _FIRST.search(words) and tokens[0] not in {UNKNOWN, new[0]}:
-        return Plan((new[0], *tokens[1:]))
-    if len(new) == 4 and new[0] == UNKNOWN and new[1] == "end" and new[3] == UNKNOWN:
-        ends = [i for i, t in enumerate(tokens[:-1]) if t == "end" and tokens[i + 1] != new[2]]
-        if ends:
-            tokens[ends[-1] + 1] = new[2]
-            return Plan(tuple(tokens))
-    goal_only = len(new) == 2 and new[0] == UNKNOWN and new[1] in GOALS
-    if goal_only and tokens[-1] in GOALS and tokens[-1] != new[1]:
-        return Plan((*tokens[:-1], new[1]))
-    return None

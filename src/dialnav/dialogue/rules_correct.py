@@ -1,0 +1,80 @@
+"""Corrections: a reply that changes one step of the plan the robot already has (paper §IV-B).
+
+A correction is said with a marker ("wait, sorry", "I got that wrong", "let me correct that", "not
+the left") and names one thing: the start ("turn around first", "you set off to the right, not
+the left"), the turn at the end of a hallway ("at the T it's a left") or the goal's side ("the
+room is on the right"). What it names decides which step changes; the side it gives is the first
+side left in the normalised words once the side it takes back is gone ("not the left", "I said
+left" and "left, no, right" are removed by normalisation or here).
+"""
+
+from __future__ import annotations
+
+import re
+
+from dialnav.dialogue.rules_cues import Cue, CueKind
+from dialnav.plan import UNKNOWN, Plan
+
+__all__ = ["correct"]
+
+# Markers that only a correction uses; "sorry" and "I forgot" also open ordinary answers.
+_STRONG = re.compile(
+    r"\b(?:fix|mistake|wrong|correction|correct|meant|oops|instead|make that|my bad|hold on"
+    r"|wait|actually|mixed|i said|shouldve said|should have said|got that|was front|got it front"
+    r"|not (?:on )?(?:the |a |your )?(?:left|right))\b"
+)
+_WEAK = re.compile(r"\b(?:sorry|forgot|forget)\b")
+# Words that say the start is meant: "first", "to start", "set off", "before all that".
+_START = re.compile(
+    r"\b(?:o1|start|starting|begin|beginning|set off|wrong way|front way|facing|before all that"
+    r"|behind you|pointed|other way)\b"
+)
+# "not the left"; "at the left" after a side or "wrong" is a misheard "not" ("left at right").
+_TAKEN_BACK = re.compile(
+    r"\b(?:not|(?<=left )at|(?<=right )at|(?<=wrong )at) (?:on |to )?(?:the |a |your )?"
+    r"(?:left|right)\b"
+)
+_SIDE = re.compile(r"\b(left|right)\b")
+_ROUTE = frozenset({CueKind.TURN, CueKind.PLACE, CueKind.PASS, CueKind.GOAL, CueKind.RIDE})
+_GOAL_SIDE = {"left": "goal-L", "right": "goal-R"}
+
+
+def correct(current: Plan, words: str, cues: list[Cue]) -> Plan | None:
+    """``current`` with the step a correction in ``words`` names changed; ``None`` if it is none.
+
+    ``cues`` are the cues of ``words`` (:func:`rules_scan.scan`). A plan with a hole takes only a
+    correction said with a strong marker, or "sorry … turn around first"; a complete one takes
+    "sorry" too.
+    """
+    tokens = list(current.tokens)
+    kinds = {cue.kind for cue in cues}
+    weak = _WEAK.search(words) is not None
+    first_around = (  # "sorry, turn around first" and nothing more: not an answer filling a hole
+        weak and CueKind.BACK in kinds and not kinds & _ROUTE and _START.search(words) is not None
+    )
+    if tokens == [UNKNOWN] or not (
+        _STRONG.search(words) or (current.is_complete and weak) or first_around
+    ):
+        return None
+    side = _new_side(words)
+    if CueKind.BACK in kinds and tokens[0] not in {UNKNOWN, "turn-around"}:
+        return Plan(("turn-around", *tokens[1:]))  # "you need to turn around first"
+    ends = [i for i, t in enumerate(tokens[:-1]) if t == "end"]
+    at_end = any(c.kind is CueKind.PLACE and c.flag.startswith("end") for c in cues)
+    if at_end and side is not None and ends:
+        if tokens[ends[-1] + 1] == side:
+            return None
+        tokens[ends[-1] + 1] = side  # "at the end it's a left"
+        return Plan(tuple(tokens))
+    if side is not None and _START.search(words) and tokens[0] in {"left", "right"}:
+        return None if tokens[0] == side else Plan((side, *tokens[1:]))  # "first go left"
+    goal = _GOAL_SIDE.get(side or "")
+    if goal is not None and tokens[-1] in {"goal-L", "goal-R"} and tokens[-1] != goal:
+        return Plan((*tokens[:-1], goal))  # "the room is on the right, not the left"
+    return None
+
+
+def _new_side(words: str) -> str | None:
+    """The side a correction gives: the first one left once "not the …" is taken out."""
+    found = _SIDE.search(_TAKEN_BACK.sub(" ", words))
+    return found.group(1) if found else None
