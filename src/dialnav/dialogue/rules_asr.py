@@ -3,9 +3,10 @@
 Whisper on synthetic speech (the real TTS → ASR pairs the corpus channel was fitted on) mishears
 route words as ordinary ones: "straight" as "trade"/"raid"/"rate", "hall" as "hull"/"hole", "t" as
 "feet", "bends" as "events", "follow it" as "of it", "left" as "red"/"rest", "is" as
-"ruby"/"visit", "of you" as "on you", and it inserts stray words ("on the want left"). A word that
-has another ordinary meaning is repaired only where its neighbours leave the route word as the one
-that fits ("go trade ahead", "at the feet junction", "it's on your rest"); elsewhere it is kept.
+"ruby"/"visit", "it's" as "edit"/"let's"/"this", "of you" as "on you"; and it inserts stray
+words ("on the want left"). A word that has another ordinary meaning is repaired only where its
+neighbours leave the route word as the one that fits ("go trade ahead", "at the feet junction",
+"it's on your rest"); elsewhere it is kept.
 """
 
 from __future__ import annotations
@@ -41,8 +42,14 @@ _SIDE_END = _words(
 _FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should")
 _ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to")
 _ASK_NEXT = _words("the a an two")
-_BRANCH_LEAD = _words("take pass past skip at turn into down by ignore miss")
+_BRANCH_LEAD = _words("take pass past skip at turn into down by ignore miss follow along")
 _STRAY_IT_PREV = _words("at the to of past pass reach into")
+# What "it's" and "is" were heard as, and the words after them that make it so.
+_ITS_NEXT = _words("the a on in at straight")
+_ITS_HEARD: Final = {
+    "edit": _ITS_NEXT, "lets": _ITS_NEXT, "hard": _words("the a on"), "this": _words("the a"),
+    "places": _words("the a on in"), "as": _words("in on"),
+}  # fmt: skip
 _AT_PLACE = _words("end t corner bend intersection junction next")
 
 
@@ -106,6 +113,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool) -> str:
         return "of"  # "right in front on you"
     if w in {"half", "has", "if"} and nxt == "the" and (after in _AT_PLACE or _is_ordinal(after)):
         return "at"  # "half the end of the hall"
+    if w in _ITS_HEARD and nxt in _ITS_HEARD[w]:
+        return "is" if w in {"places", "as"} and prev != BOUNDARY else "its"  # "edit the door …"
     if w == "want" and nxt != "to":
         return ""  # an inserted word: "it's on the want left"
     if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:

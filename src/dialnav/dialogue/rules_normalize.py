@@ -94,6 +94,9 @@ _INTENSIFIED = _wordset(
     "in there here away next beside behind outside inside across by past after before when as "
     "around at into through on off near ahead opposite up down over now from"
 )
+# A bare "right" between a place or a distance and a new instruction is not a turn of its own.
+_NEW_INSTRUCTION = _wordset("take follow pass skip swing go turn hook hang head youll keep walk")
+_STRAY_AFTER = _wordset("t intersection junction crossing corner meters yards feet steps straight")
 _RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
 _CORRECTING = _wordset("mean meant no sorry actually rather")
 _ALRIGHT_BEFORE = _wordset("your the a to turn make take swing go head hang hook bear veer")
@@ -321,6 +324,8 @@ def _right(prev: str, nxt: str, after: str) -> list[str]:
         return []  # "it's right at the end"
     if prev in {"thats", "is"} and nxt in {BOUNDARY, ""}:
         return []  # "that's right"
+    if nxt in _NEW_INSTRUCTION and prev in _STRAY_AFTER:
+        return []  # a stray "right" (the recogniser inserts it): "at the t right take a right"
     return ["right"]
 
 

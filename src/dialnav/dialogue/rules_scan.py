@@ -77,7 +77,8 @@ def _cue(name: str, m: re.Match[str]) -> Cue:
             return Cue(kind, side, n, f"{flag}:{'to' if to in _DRIVE_TO else 'reach'}")
         return Cue(kind, side, n, flag)
     if kind is CueKind.GOAL:
-        if name == "ga" and _HALL_WORD.search(text) and not _IT.match(text):
+        subject = text.rsplit(" on ", 1)[0]  # "the hallway is on your right", not "… on hall the"
+        if name == "ga" and _HALL_WORD.search(subject) and not _IT.match(text):
             return Cue(CueKind.PLACE, side, None, "int")  # "the hallway is on your right"
         if flag != "weak" and _MOTION.search(text):
             flag = "move"  # "it's down the hall on the left": drive on to it
