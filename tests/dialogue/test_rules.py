@@ -27,6 +27,11 @@ FIRST_TURN = [
     ("yeah go straight and then make a right", "[forward, int-R, right, ?]"),
     ("turn right at the end of the hall", "[?, end, right, ?]"),
     ("at the end of the hall turn right", "[?, end, right, ?]"),
+    (  # a place passed ("keep going straight") is not the place of the next turn
+        "at the first hall on your right, keep going straight, take the next right, on the left",
+        "[?, int-R, forward, int-R, right, goal-L]",
+    ),
+    ("at the first right opening carry on, it's on your left", "[?, int-R, forward, goal-L]"),
     ("go straight and at the end of the hall turn right", "[forward, end, right, ?]"),
     ("take the second left", "[forward, int-L, forward, int-L, left, ?]"),
     ("pass two hallways on your right", "[forward, int-R, forward, int-R, forward, ?]"),

@@ -350,8 +350,8 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
         if found is None:
             for j in range(i - 1, -1, -1):
                 kind = cues[j].kind
-                if kind in _STEPISH:
-                    break
+                if kind in _STEPISH or (kind is CueKind.MOVE and cues[j].flag == "pass"):
+                    break  # (a place one "keeps going straight" at is passed, not turned at)
                 if kind is CueKind.PLACE:
                     if j not in used and not cues[j].flag.startswith("around"):
                         found = j  # (an "around the corner" behind a turn is its own step)

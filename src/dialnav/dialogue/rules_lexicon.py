@@ -83,7 +83,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pass",
         r"(?:dont|do not) (?:turn|take it|take that)|ignore (?:it|that|this|them)"
         r"|(?:stay|keep|go|continue|head|keep going|keep walking) straight|go with it"
-        r"|(?:walk|go|drive) (?:past|by) it|pass it|keep going|keep(?= \||$)",
+        r"|(?:walk|go|drive) (?:past|by) it|pass it|keep going|keep(?= \||$)"
+        r"|carry on(?! (?:to |towards? )?(?:the |your )?(?:left|right))",
     ),
     (
         "ng",
