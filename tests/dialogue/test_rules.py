@@ -32,6 +32,13 @@ FIRST_TURN = [
         "[?, int-R, forward, int-R, right, goal-L]",
     ),
     ("at the first right opening carry on, it's on your left", "[?, int-R, forward, goal-L]"),
+    ("look right and there's the elevator, take it up to three", "[?, goal-R, change-floor, ?]"),
+    ("go left, and right, skip the first right", "[left, int-R, forward, ?]"),  # "and right,"
+    ("take a left, no, the other way, right", "[right, ?]"),
+    (
+        "it's the second room on the right, there's a cork board full of flyers on your left",
+        "[?, goal-R]",
+    ),
     ("go straight and at the end of the hall turn right", "[forward, end, right, ?]"),
     ("take the second left", "[forward, int-L, forward, int-L, left, ?]"),
     ("pass two hallways on your right", "[forward, int-R, forward, int-R, forward, ?]"),
@@ -42,7 +49,8 @@ FIRST_TURN = [
         "go straight, skip the first right and take the second",
         "[forward, int-R, forward, int-R, right, ?]",
     ),
-    ("turn left at the second hallway", "[?, int-L, forward, int-L, left, ?]"),
+    # counting drives on (SPEC §2: "take the second left" → [forward, int-L, forward, …])
+    ("turn left at the second hallway", "[forward, int-L, forward, int-L, left, ?]"),
     # goals
     ("go straight and it's the third door on your right", "[forward, goal-R]"),
     ("it's the third door on your right", "[?, goal-R]"),
@@ -184,6 +192,11 @@ FOLLOW_ON = [
         "[turn-around, elbow, either, goal-L]",
         "sorry I was wrong, the room is on the right at on the left",
         "[turn-around, elbow, either, goal-R]",
+    ),
+    (  # "when you step out" says when: the new floor's start is what follows
+        "[left, end, left, goal-F, change-floor, ?]",
+        "when you step out, turn back around, and it's on your left",
+        "[left, end, left, goal-F, change-floor, turn-around, goal-L]",
     ),
     (  # an answer that opens with "sorry" fills the hole
         "[forward, ?]",

@@ -176,6 +176,8 @@ class _Reader:
                 self.seg = _Segment()  # "ride up, you'll go by …, off the elevator": one ride
             else:
                 self._ride()
+        elif kind is CueKind.OFF_ELEVATOR and cue.flag == "when":
+            pass  # "when you step out, turn around": says when, not where to
         elif kind is CueKind.OFF_ELEVATOR and not (self.just_rode and seg.empty):
             self._move()  # "get out of here" when no elevator was taken
 
@@ -208,7 +210,8 @@ class _Reader:
             place = self.cues[place_at]
             side = cue.side or place.side
             what = place.flag.split(":")[0]
-            seg.begin(UNKNOWN)
+            counted = what == "int" and (cue.n or place.n or 1) > 1
+            seg.begin("forward" if counted else UNKNOWN)  # counting ("the second hall") drives on
             if what in {"elbow", "around"}:
                 seg.add("elbow", side or "either")
             elif side is None:

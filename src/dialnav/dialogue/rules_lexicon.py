@@ -140,7 +140,9 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:get|step|come) out of (?:the )?{_ELEVATOR}|(?:exit|leave|leaving|exiting)"
         rf" (?:the )?{_ELEVATOR}|out of the {_ELEVATOR}|off (?:of )?(?:the )?{_ELEVATOR}",
     ),
-    ("ow", CueKind.OFF_ELEVATOR, "weak", r"(?:(?:once|when) you )?(?:get|step) out"),
+    # "when you step out": of the elevator, said as the time of the next step, not as a movement
+    ("ot", CueKind.OFF_ELEVATOR, "when", r"(?:once|when|after) you (?:get|step) out"),
+    ("ow", CueKind.OFF_ELEVATOR, "weak", r"(?:get|step) out"),
     (
         "ea",
         CueKind.ELEVATOR_AT,
@@ -336,7 +338,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.IGNORE,
         "",
         rf"(?:theres|there is|there are) (?:a |an |the |some )?"
-        rf"(?!{_BRANCH}|opening|elevator|it\b)(?:\w+ ){{0,3}}?{_ON_SIDE}(?:left|right)(?: side)?"
+        rf"(?!{_BRANCH}|opening|elevator|it\b)(?:(?!its |it |is |go )\w+ ){{0,5}}?{_ON_SIDE}"
+        r"(?:left|right)(?: side)?"
         r"|(?:go|walk|pass|come|going) by (?:a |an |the |some )?\w+(?: \w+)?",
     ),
     (
@@ -344,7 +347,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.GOAL,
         "",
         r"(?:its|it is|itll be|it will be) (?:on )?(?:your|you|the) (?P<gy_side>left|right)"
-        r"(?! turn| hall| hallway)|look (?:to |at )?(?:your|the) (?P<gy_side2>left|right)",
+        r"(?! turn| hall| hallway)|look (?:to |at )?(?:your |the )?(?P<gy_side2>left|right)",
     ),
     (
         "gc",

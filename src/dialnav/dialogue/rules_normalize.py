@@ -98,12 +98,14 @@ _INTENSIFIED = _wordset(
 _NEW_INSTRUCTION = _wordset("take follow pass skip swing go turn hook hang head youll keep walk")
 _STRAY_AFTER = _wordset("t intersection junction crossing corner meters yards feet steps straight")
 _RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
-_CORRECTING = _wordset("mean meant no sorry actually rather")
+_CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
+_CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
 _ALRIGHT_BEFORE = _wordset("your the a to turn make take swing go head hang hook bear veer")
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
     " walked proceed face"
 )
+_DISCOURSE_AFTER = _DISCOURSE_VERB | _wordset("skip its youll you pass")
 _DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they", "sorry"}
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
@@ -225,6 +227,10 @@ def _map_words(raw: list[str]) -> list[str]:
             i += 2
             continue
         prev = out[-1] if any(o != BOUNDARY for o in out[-3:]) else ""  # "" = the start
+        if w == "right" and prev == BOUNDARY:  # "left, no, sorry, right"; "…, the other way, right"
+            said = [o for o in out[-5:] if o != BOUNDARY][-2:]
+            if said and (said[-1] in _CORRECTING or " ".join(said) in _CORRECTING_PAIRS):
+                prev = "no"
         out.extend(_map_one(w, prev, nxt, words[i + 2] if i + 2 < n else ""))
         i += 1
     return _join_numbers(_lift_after_the(_no_repeats(out)))
@@ -312,6 +318,8 @@ def _right(prev: str, nxt: str, after: str) -> list[str]:
         return []  # "right, take a left": a discourse marker
     if prev == "" and nxt == "at":
         return []  # "right, at the corner go right"
+    if prev in {"", BOUNDARY} and nxt == BOUNDARY and after in _DISCOURSE_AFTER:
+        return []  # "… and right, skip the first right": a discourse marker between clauses
     if prev in _CORRECTING or (prev[:1] == "o" and prev[1:].isdigit()):
         return ["right"]  # "I mean right there" (corrected), "the first right from there"
     if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
