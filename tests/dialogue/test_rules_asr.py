@@ -42,7 +42,26 @@ def test_repair(heard: str, meant: str) -> None:
         ("go trade ahead and it's on your rest", "[forward, goal-L]"),
         ("at the feet junction hang a right", "[?, end, right, ?]"),
         ("the hallway events to the left just of it", "[?, elbow, left, ?]"),
+        ("find to elevator and go to floor one", "[?, change-floor, ?]"),
+        (
+            "go straight, the hall turns, of it, it's on the left",
+            "[forward, elbow, either, goal-L]",
+        ),
+        ("ride it up tired rammel prima", "[?, change-floor, ?]"),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:
+    assert RuleParser().parse(Plan.unknown(), text).plan == Plan.parse(plan)
+
+
+@pytest.mark.parametrize(
+    ("text", "plan"),
+    [
+        ("it's next to a potted palm", "[?]"),
+        ("i wish i knew the way to the reading room", "[?]"),
+        ("go straight from here, then turn back", "[forward, turn-around, ?]"),
+        ("go turn around", "[turn-around, ?]"),
+    ],
+)
+def test_what_is_no_route(text: str, plan: str) -> None:
     assert RuleParser().parse(Plan.unknown(), text).plan == Plan.parse(plan)

@@ -21,7 +21,7 @@ BOUNDARY: Final = "|"
 _ALWAYS: Final = {
     "straighter": "straight", "straighten": "straight", "trata": "straight",
     "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
-    "runway": "way",
+    "runway": "way", "rammel": "level",
 }  # fmt: skip
 
 
@@ -39,12 +39,19 @@ _SIDE_END = _words(
     f"{BOUNDARY} side hand at from down into turn here after past is its there then and you when"
     " where once it"
 )
-_FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should")
+_FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should turns bends curves")
 _ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to")
 _ASK_NEXT = _words("the a an two")
 _BRANCH_LEAD = _words("take pass past skip at turn into down by ignore miss follow along")
 _STRAY_IT_PREV = _words("at the to of past pass reach into")
 # What "it's" and "is" were heard as, and the words after them that make it so.
+_RIDE_WORDS = _words("up down go get it ride take")
+_FLOOR_NEXT = _words("level floor the one two three four five six seven")
+_FLOOR_HEARD: Final = {"prima": "three", "karim": "two", "im": "five"}
+_ELEVATOR = _words("elevator elevators lift stairs")
+_GO_HEARD = _words("broke build know ill")
+_GO_NEXT = _words("straight left right down ahead forward past")
+_BEFORE_DEAD = _words("the a hall hallway corridor passage walkway aisle it")
 _ITS_NEXT = _words("the a on in at straight")
 _ITS_HEARD: Final = {
     "edit": _ITS_NEXT, "lets": _ITS_NEXT, "hard": _words("the a on"), "this": _words("the a"),
@@ -59,7 +66,7 @@ def repair(words: list[str]) -> list[str]:
     n = len(words)
     for i, w in enumerate(words):
         prev = out[-1] if out else BOUNDARY
-        nxt = words[i + 1] if i + 1 < n else BOUNDARY
+        nxt = _ALWAYS.get(words[i + 1], words[i + 1]) if i + 1 < n else BOUNDARY
         after = words[i + 2] if i + 2 < n else BOUNDARY
         lead = prev in _SIDE_LEAD or (
             prev in {"a", "the"} and len(out) > 1 and out[-2] in _SIDE_LEAD
@@ -105,7 +112,7 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool) -> str:
         return "veer" if w == "were" else "bear"
     if w in {"new", "you"} and nxt == "turn" and prev in {"a", "the", "make", "do", "an"}:
         return "u"  # "make a you turn"
-    if w in {"never", "then"} and prev in {"the", "a"} and nxt in {"end", "ends"}:
+    if w in {"never", "then"} and prev in _BEFORE_DEAD and nxt in {"end", "ends"}:
         return "dead"  # "at the never end"
     if w == "long" and nxt in {"the", "your"} and prev not in {"a", "all", "how", "so", "as"}:
         return "on"  # "the first room long the right"
@@ -115,11 +122,26 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool) -> str:
         return "at"  # "half the end of the hall"
     if w in _ITS_HEARD and nxt in _ITS_HEARD[w]:
         return "is" if w in {"places", "as"} and prev != BOUNDARY else "its"  # "edit the door …"
+    if w in {"tired", "after"} and prev in _RIDE_WORDS and (nxt in _FLOOR_NEXT or nxt.isdigit()):
+        return "to"  # "ride it up tired level five"
+    if w in _FLOOR_HEARD and prev in {"level", "floor"}:
+        return _FLOOR_HEARD[w]  # "level prima" (three)
+    if w in {"to", "for"} and prev in {"find", "take", "use", "ride"} and nxt in _ELEVATOR:
+        return "the"  # "find to elevator"
+    if w in _GO_HEARD and prev not in {"you", "i", "dont", "to"} and _go_follows(nxt, after):
+        return "go"  # "broke with it", "i'll straight ahead"
+    if w == "where" and prev in {"go", "walk", "head", "move"} and nxt in {"a", "about", "for"}:
+        return "forward"  # "walk where a bit"
     if w == "want" and nxt != "to":
         return ""  # an inserted word: "it's on the want left"
     if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:
         return ""  # "at it the corner"
     return w
+
+
+def _go_follows(nxt: str, after: str) -> bool:
+    """Whether "go" fits before ``nxt`` ``after``: "go straight", "go with it"."""
+    return nxt in _GO_NEXT or (nxt == "with" and after == "it")
 
 
 def _is_ordinal(word: str) -> bool:

@@ -255,7 +255,8 @@ class _Reader:
 
     def _lone_move_before(self, i: int) -> bool:
         """Whether cue ``i`` follows a single MOVE word that started the utterance."""
-        return i == 1 and self.cues[0].kind is CueKind.MOVE
+        first = self.cues[0]
+        return i == 1 and first.kind is CueKind.MOVE and first.flag == ""  # not "go straight"
 
     def _after(self, i: int, kind: CueKind) -> bool:
         """Whether the cue before ``i`` (in the same clause) is of ``kind``."""

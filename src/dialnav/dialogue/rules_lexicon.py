@@ -65,7 +65,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|i (?:forget|forgot)(?= \||$| the rest| where| how| which| what| after| it)"
         r"|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
         r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
-        r"|beats me|who knows|no (?:\w+ )?idea|not the (?:right|best) person"
+        r"|beats me|who knows|no (?:\w+ )?idea|all idea|(?:i )?wish i knew|you got me"
+        r"|not the (?:right|best) person"
         r"|somewhere(?: over)?(?: there| around| here)?|(?:thats|that is) (?:as far as|all)"
         r" i (?:know|remember)",
     ),
@@ -213,7 +214,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
         rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
         rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
-        rf"|(?:the )?(?:{_HALL}|it) (?:bends|curves|turns)(?= \||$| follow| and| go| stay| youll)"
+        rf"|(?:the )?(?:{_HALL}|it|that) (?:bends|curves|turns|curve|bend)"
+        r"(?= \||$| follow| and| go| stay| youll| you| them| then| just| so| of it| ill| with)"
         rf"|(?:the )?{_HALL} (?P<eh_side2>left|right)"
         rf"(?= (?:youll |you will |just )?(?:stay|follow))",
     ),
@@ -411,7 +413,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:through|into|go in|step in|walk in|head in|enter|entering)"
         rf"(?: the| a| an| that| this| those)?(?: \w+){{0,2}}"
         rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
-        rf"|(?:to|toward|towards|until|till|reach|get to|hit|up to)"
+        rf"|(?<!next )(?<!close )(?<!way )(?:to|toward|towards|until|till|reach|get to|hit|up to)"
         rf" (?:the|a|an|that|this) (?!left|right|elevator)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
         rf"|(?:until|till) you (?:reach|get to|see|hit|find|come to|arrive)",
     ),
