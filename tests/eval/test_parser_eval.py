@@ -10,6 +10,7 @@ import pytest
 
 from dialnav.cli.main import main
 from dialnav.dialogue import PARSERS, RuleParser
+from dialnav.dialogue.protocol import ParseResult, result_for
 from dialnav.eval.parser import (
     CorpusItem,
     cross_validate,
@@ -18,6 +19,7 @@ from dialnav.eval.parser import (
     score_labelled,
 )
 from dialnav.eval.parser_report import evaluate, to_markdown
+from dialnav.plan import Plan
 
 REPO = Path(__file__).resolve().parents[2]
 DEV = REPO / "../shared/data/real_directions_dev.jsonl"
@@ -85,6 +87,24 @@ def test_cross_validation_holds_the_test_fold_out(tmp_path: Path) -> None:
     assert cv["tts_asr"]["total"] == 5
     assert cv["per_category"]["groups"]["need-last"]["correct"] == 4
     assert cv["relevance"]["correct"] == 15  # a wrong plan of the right category still asks well
+    assert cv["relevance_to_plan"]["correct"] == 15  # every question asks about the parsed plan
+
+
+class _Deaf:
+    """A parser that understands nothing: its questions ask about ``[?]``."""
+
+    name = "deaf"
+
+    def parse(self, plan_in: Plan, text: str) -> ParseResult:
+        return result_for(Plan.unknown())
+
+
+def test_relevance_against_gold_counts_wrong_categories_but_not_against_the_parse(
+    tmp_path: Path,
+) -> None:
+    cv = cross_validate(lambda _train: _Deaf(), load_corpus_items(_corpus(tmp_path)))
+    assert cv["relevance"]["correct"] == 5  # only the five empty samples are asked about rightly
+    assert cv["relevance_to_plan"]["correct"] == 15  # the question always fits what was parsed
 
 
 def test_generated_corpus_with_manifest_is_read_and_scored(

@@ -8,7 +8,10 @@ Three kinds of test set:
 - **a generated corpus** (``dialnav.data.dialogue``): 5-fold leave-one-speaker-fold-out — the
   parser for fold k is made from the other folds' samples only (the rule parser ignores them),
   then scored on fold k: exact plan overall, per category, on the real ``tts-asr`` shard, and
-  follow-up relevance (the category the predicted question asks about equals the gold plan's).
+  follow-up relevance twice: against the gold plan (the question asks what the gold plan's
+  category asks — so a parse of the wrong category counts against it) and against the parsed
+  plan (the question asks about what the robot understood: SPEC §2's relevance, 100% when
+  questions are made from the plan).
 """
 
 from __future__ import annotations
@@ -197,7 +200,7 @@ def cross_validate(
 ) -> dict[str, Any]:
     """Leave-one-speaker-fold-out scores: mean over folds, per category, tts-asr, relevance."""
     folds: dict[str, float] = {}
-    per_category, tts_asr, relevance = Score(), Score(), Score()
+    per_category, tts_asr, relevance, to_plan = Score(), Score(), Score(), Score()
     for k in range(n_folds):
         held_out = [it for it in items if it.fold == k]
         if not held_out:
@@ -211,8 +214,9 @@ def cross_validate(
             per_category.add(item.category, ok)
             if item.source == TTS_ASR:
                 tts_asr.add(TTS_ASR, ok)
-            relevant = question_category(result.question) == category(item.plan_out)
-            relevance.add(item.category, relevant)
+            asked = question_category(result.question)
+            relevance.add(item.category, asked == category(item.plan_out))
+            to_plan.add(item.category, asked == category(result.plan))
         folds[str(k)] = fold.accuracy
     mean = sum(folds.values()) / len(folds) if folds else float("nan")
     return {
@@ -221,6 +225,7 @@ def cross_validate(
         "per_category": per_category.to_json(),
         "tts_asr": tts_asr.to_json(),
         "relevance": relevance.to_json(),
+        "relevance_to_plan": to_plan.to_json(),
     }
 
 

@@ -120,11 +120,12 @@ def to_markdown(report: dict[str, Any]) -> str:
         out.append(
             "| tts-asr shard | " + " | ".join(_cell(res[n]["tts_asr"]) for n in names) + " |"
         )
-        out.append(
-            "| follow-up relevance | "
-            + " | ".join(_cell(res[n]["relevance"]) for n in names)
-            + " |"
-        )
+        for key, label in (
+            ("relevance", "follow-up relevance (vs gold category)"),
+            ("relevance_to_plan", "follow-up relevance (to the parsed plan)"),
+        ):
+            cells = (_cell(res[n].get(key)) for n in names)
+            out.append(f"| {label} | " + " | ".join(cells) + " |")
         out.append("")
     if report["notes"]:
         out += ["Notes:", "", *(f"- {note}" for note in report["notes"]), ""]
