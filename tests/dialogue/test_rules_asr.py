@@ -48,6 +48,9 @@ def test_repair(heard: str, meant: str) -> None:
             "[forward, elbow, either, goal-L]",
         ),
         ("ride it up tired rammel prima", "[?, change-floor, ?]"),
+        ("go past the swing on the left, it's on your light", "[forward, int-L, forward, goal-R]"),
+        ("go straight, at the take the right", "[forward, end, right, ?]"),
+        ("turn left, it's head of you", "[left, goal-F]"),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:

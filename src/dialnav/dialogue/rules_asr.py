@@ -45,6 +45,10 @@ _ASK_NEXT = _words("the a an two")
 _BRANCH_LEAD = _words("take pass past skip at turn into down by ignore miss follow along")
 _STRAY_IT_PREV = _words("at the to of past pass reach into")
 # What "it's" and "is" were heard as, and the words after them that make it so.
+_HALL_HEARD = _words("swing palm in little or we")  # what "hall", "opening", "corridor" became
+_HALL_WORDS = _words("hall hallway corridor passage walkway aisle opening")
+_COUNTED = _words("the a an next another first second third")
+_TURN_VERBS = _words("take turn go hang make swing hook head bear")
 _RIDE_WORDS = _words("up down go get it ride take")
 _FLOOR_NEXT = _words("level floor the one two three four five six seven")
 _FLOOR_HEARD: Final = {"prima": "three", "karim": "two", "im": "five"}
@@ -75,19 +79,32 @@ def repair(words: list[str]) -> list[str]:
             # "take the first more on your left" (corridor) / "it's the third more on the left"
             fixed = "corridor" if _BRANCH_LEAD.intersection(out[-4:]) else "door"
         else:
-            fixed = _one(w, prev, nxt, after, side_lead=lead)
-        if fixed:
-            out.append(fixed)
+            branch = bool(_BRANCH_LEAD.intersection(out[-3:]))
+            fixed = _one(w, prev, nxt, after, side_lead=lead, branch_lead=branch)
+        out.extend(fixed.split())
     return out
 
 
-def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool) -> str:
+def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lead: bool) -> str:
     """The repaired word ``w`` between ``prev`` (already repaired) and ``nxt``; ``""`` drops it.
 
-    ``side_lead``: the words before ``w`` are the ones a side follows ("on your", "hang a").
+    ``side_lead``: the words before ``w`` are the ones a side follows ("on your", "hang a");
+    ``branch_lead``: a verb that takes a branch came just before ("pass the …", "take the …").
     """
     if w in _ALWAYS:
         return _ALWAYS[w]
+    if w in _HALL_HEARD and prev in _COUNTED and nxt in {"on", "to"} and branch_lead:
+        return "hall"  # "pass the swing on your left", "go past the in on your right"
+    if w == "up" and prev == "the" and nxt in _HALL_WORDS:
+        return ""  # "pass the up hallway on your left"
+    if w == "the" and prev == "at" and nxt in _TURN_VERBS:
+        return "the t"  # the "t" dropped: "at the take the right"
+    if w == "head" and prev in {"its", "is", "straight", "dead"} and nxt in {"of", BOUNDARY}:
+        return "ahead"  # "it's head of you"
+    if w == "what" and prev == "your":
+        return "left"  # "there's an elevator to your what"
+    if w == "light" and side_lead and nxt in {BOUNDARY, "side", "hand"}:
+        return "right"  # "it's on your light"
     if w == "fright":
         return "right" if prev != BOUNDARY else ""  # "turn fright"; a lone one opens a sentence
     if w in _STRAIGHTISH and (prev in _BEFORE_STRAIGHT or nxt in _AFTER_STRAIGHT):
@@ -112,7 +129,7 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool) -> str:
         return "veer" if w == "were" else "bear"
     if w in {"new", "you"} and nxt == "turn" and prev in {"a", "the", "make", "do", "an"}:
         return "u"  # "make a you turn"
-    if w in {"never", "then"} and prev in _BEFORE_DEAD and nxt in {"end", "ends"}:
+    if w in {"never", "then"} and prev in _BEFORE_DEAD and nxt in {"end", "ends", "ahead"}:
         return "dead"  # "at the never end"
     if w == "long" and nxt in {"the", "your"} and prev not in {"a", "all", "how", "so", "as"}:
         return "on"  # "the first room long the right"
