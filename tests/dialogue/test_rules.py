@@ -193,6 +193,12 @@ FOLLOW_ON = [
         "sorry I was wrong, the room is on the right at on the left",
         "[turn-around, elbow, either, goal-R]",
     ),
+    (
+        "[right, elbow, right, ?]",
+        "right, it's the second room on the right",
+        "[right, elbow, right, goal-R]",
+    ),
+    ("[forward, ?]", "right, next, at the end turn left", "[forward, end, left, ?]"),  # discourse
     (  # "when you step out" says when: the new floor's start is what follows
         "[left, end, left, goal-F, change-floor, ?]",
         "when you step out, turn back around, and it's on your left",

@@ -30,6 +30,7 @@ from dialnav.plan import Plan
         ("you want to go", "you want to go"),
         ("make a you turn", "make a u turn"),
         ("at it the corner", "at the corner"),
+        ("once you've done left turn right", "once you've done that turn right"),
     ],
 )
 def test_repair(heard: str, meant: str) -> None:

@@ -21,7 +21,7 @@ BOUNDARY: Final = "|"
 _ALWAYS: Final = {
     "straighter": "straight", "straighten": "straight", "trata": "straight",
     "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
-    "runway": "way", "rammel": "level",
+    "runway": "way", "rammel": "level", "re": "sorry",
 }  # fmt: skip
 
 
@@ -101,6 +101,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "the t"  # the "t" dropped: "at the take the right"
     if w == "head" and prev in {"its", "is", "straight", "dead"} and nxt in {"of", BOUNDARY}:
         return "ahead"  # "it's head of you"
+    if w == "left" and prev in {"after", "done"}:
+        return "that"  # "once you've done left" (that)
     if w == "what" and prev == "your":
         return "left"  # "there's an elevator to your what"
     if w == "light" and side_lead and nxt in {BOUNDARY, "side", "hand"}:

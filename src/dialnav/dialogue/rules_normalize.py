@@ -106,7 +106,9 @@ _DISCOURSE_VERB = _wordset(
     " walked proceed face"
 )
 _DISCOURSE_AFTER = _DISCOURSE_VERB | _wordset("skip its youll you pass")
-_DISCOURSE_NEXT = _DISCOURSE_VERB | {BOUNDARY, "then", "first", "theyre", "there", "they", "sorry"}
+_DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
+    f"{BOUNDARY} then first theyre there they sorry is its once next start to"
+)
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
