@@ -33,6 +33,12 @@ FIRST_TURN = [
     ),
     ("at the first right opening carry on, it's on your left", "[?, int-R, forward, goal-L]"),
     ("look right and there's the elevator, take it up to three", "[?, goal-R, change-floor, ?]"),
+    (
+        "when there's a passage going left turn into it, it's on your left",
+        "[?, int-L, left, goal-L]",
+    ),
+    ("turn left at the end of the aisle take the first left", "[?, end, left, int-L, left, ?]"),
+    ("go straight, it's in front of you, somewhere around the donation box", "[forward, goal-F]"),
     ("go left, and right, skip the first right", "[left, int-R, forward, ?]"),  # "and right,"
     ("take a left, no, the other way, right", "[right, ?]"),
     (

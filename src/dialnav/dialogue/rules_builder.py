@@ -346,7 +346,12 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
                 break
             if kind is CueKind.PLACE and j not in used:
                 following = cues[j + 1] if j + 1 < len(cues) else None
-                later_turn = following and following.kind is CueKind.TURN and following.side
+                later_turn = (  # (a counted turn, "take the first left", has its own place)
+                    following
+                    and following.kind is CueKind.TURN
+                    and following.side
+                    and following.n is None
+                )
                 own_bend = cues[j].flag.startswith("around") and cues[j].side is not None
                 if not (later_turn or own_bend):
                     found = j  # (not "… at the end turn right", "… follow the bend to the right")

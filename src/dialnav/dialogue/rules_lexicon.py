@@ -45,7 +45,7 @@ _MOVE_VERB = (
     r"|leaving|exiting|run|keep|cross|pass|enter|carry on)"
 )
 _TURN_VERB = (
-    r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|head|keep|stay|stick|hug|going|heading"
+    r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|goes|head|keep|stay|stick|hug|going|heading"
     r"|turning|walking|walk|taking|hanging|making|turned|branch off|peel off|turn off|face)"
 )
 _ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
@@ -67,7 +67,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
         r"|beats me|who knows|no (?:\w+ )?idea|all idea|(?:i )?wish i knew|you got me"
         r"|not the (?:right|best) person"
-        r"|somewhere(?: over)?(?: there| around| here)?|(?:thats|that is) (?:as far as|all)"
+        r"|somewhere(?! (?:around|near|by|close to|next to) (?:the|a|an|some)\b)"
+        r"(?: over)?(?: there| around| here)?|(?:thats|that is) (?:as far as|all)"
         r" i (?:know|remember)",
     ),
     (
@@ -288,7 +289,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|ignore it|keep straight|go past it))"
         rf"|(?:at |to )?(?:the |a |an |your )?(?:(?:o(?P<pi_n3>\d+)|next) )?"
         rf"(?P<pi_side8>left|right) opening"
-        rf"|(?:where|when|once) (?:a |the |another )?{_BRANCH}s? (?:goes off|opens(?: up)?"
+        rf"|(?:(?:where|when|once) )?(?:theres |there is )?(?:a |the |another )?{_BRANCH}s?"
+        r" (?:goes off|going|heading|leading|opens(?: up)?"
         rf"|branches off|comes in|appears|splits off|leads off|heads off)(?: {_ON_SIDE}| off)? ?"
         rf"(?P<pi_side7>left|right)",
     ),
