@@ -52,6 +52,9 @@ def test_repair(heard: str, meant: str) -> None:
         ("go past the swing on the left, it's on your light", "[forward, int-L, forward, goal-R]"),
         ("go straight, at the take the right", "[forward, end, right, ?]"),
         ("turn left, it's head of you", "[left, goal-F]"),
+        ("go down to the ground floor, off the elevator turn left", "[?, change-floor, left, ?]"),
+        ("get to the before, stepping half turn left", "[?, change-floor, left, ?]"),
+        ("turn left, it's the fourth floor on your right", "[left, goal-R]"),  # door, misheard
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:

@@ -145,6 +145,12 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "to"  # "ride it up tired level five"
     if w in _FLOOR_HEARD and prev in {"level", "floor"}:
         return _FLOOR_HEARD[w]  # "level prima" (three)
+    if w == "im" and prev == "to" and nxt in {BOUNDARY, "floor", "level"}:
+        return "five"  # "get to im"
+    if w == "before" and prev == "the":
+        return "fourth"  # "get to the before"
+    if w == "half" and prev in {"step", "stepping", "get", "getting", "come", "coming"}:
+        return "off"  # "stepping half"
     if w in {"to", "for"} and prev in {"find", "take", "use", "ride"} and nxt in _ELEVATOR:
         return "the"  # "find to elevator"
     if w in _GO_HEARD and prev not in {"you", "i", "dont", "to"} and _go_follows(nxt, after):

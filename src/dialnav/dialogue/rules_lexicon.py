@@ -123,12 +123,14 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf" (?:to )?(?:the )?"
         rf"(?:floor |level )?(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
         rf"|(?:go|get|head|come)(?: up| down)? to the o\d+(?= \||$)"
-        rf"|(?:up|down) (?:to )?(?:the )?{_FLOORISH} (?:floor|level)"
+        rf"|(?:(?:go|head|get|come|take it|ride it) )?(?:up|down) (?:to )?(?:the )?{_FLOORISH}"
+        rf" (?:floor|level)"
         rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
         rf"|(?:hop|get|step) (?:on|in)(?= \||$)"
         rf"|press (?:the )?(?:button )?(?:for )?(?:floor |level )?(?:n\d+|o\d+)"
         rf"|(?:to|on|onto) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
-        rf"|(?:(?:go|get|head|come) )?(?:to|on) (?:floor|level) n\d+|o\d+ floor",
+        rf"|(?:(?:go|get|head|come) )?(?:to|on) (?:floor|level) n\d+"
+        r"|o\d+ floor(?! (?:on|to) )",  # ("the fourth floor on your left": a misheard door)
     ),
     (
         "of",
