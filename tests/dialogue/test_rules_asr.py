@@ -55,6 +55,10 @@ def test_repair(heard: str, meant: str) -> None:
         ("go down to the ground floor, off the elevator turn left", "[?, change-floor, left, ?]"),
         ("get to the before, stepping half turn left", "[?, change-floor, left, ?]"),
         ("turn left, it's the fourth floor on your right", "[left, goal-R]"),  # door, misheard
+        ("turn right, go till you a cant straight anymore, turn left", "[right, end, left, ?]"),
+        ("hook a left, at its t take the left", "[left, end, left, ?]"),
+        ("go straight, continue past the rest", "[forward, int-L, forward, ?]"),
+        ("go straight, pass the on your left", "[forward, int-L, forward, ?]"),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:

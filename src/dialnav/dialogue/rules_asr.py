@@ -34,10 +34,12 @@ _BEFORE_STRAIGHT = _words("go going keep head walk walking continue stay carry i
 _AFTER_STRAIGHT = _words("ahead head had down on from for past through")
 _DETERMINER = _words("the this that")
 _SIDE_LEFT = _words("red rest progress")
-_SIDE_LEAD = _words("your to turn hang go take make on hard sharp")  # or "a"/"the" after these
+_SIDE_LEAD = _words(
+    "your to turn hang go take make on hard sharp past pass skip"
+)  # or "a"/"the" after these
 _SIDE_END = _words(
     f"{BOUNDARY} side hand at from down into turn here after past is its there then and you when"
-    " where once it"
+    " where once it next"
 )
 _FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should turns bends curves")
 _ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to")
@@ -157,6 +159,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "go"  # "broke with it", "i'll straight ahead"
     if w == "where" and prev in {"go", "walk", "head", "move"} and nxt in {"a", "about", "for"}:
         return "forward"  # "walk where a bit"
+    if w in {"type", "cord"} or (w == "car" and prev in _STRAY_IT_PREV | {"end"}):
+        return ""  # inserted words: "at type the end", "the end of car the corridor"
     if w == "want" and nxt != "to":
         return ""  # an inserted word: "it's on the want left"
     if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:

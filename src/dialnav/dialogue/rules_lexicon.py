@@ -198,7 +198,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?P<ps_side>left|right) )?"
         rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
         rf"(?: (?:on |to )?(?:your |the )?(?P<ps_side2>left|right)(?: side)?)?"
-        rf"|(?:go |walk )?past the (?:o1 |next )?{_ON_SIDE}(?P<ps_side4>left|right)"
+        rf"|(?:go |walk )?(?:past|pass) the (?:o1 |next )?{_ON_SIDE}(?P<ps_side4>left|right)"
         rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{_BRANCH}s?) (?:go by|pass)"
         rf"(?: {_ON_SIDE}(?P<ps_side3>left|right))?",
     ),
@@ -257,14 +257,16 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "end",
         rf"(?:(?P<pe_to>at|to|until|till|reach|reaches|get to|come to|hit|toward|towards"
         rf"|all the way to"
-        rf"|all the way down to|down to|up to) )?(?:(?:the )?(?:very )?(?:far )?ends?"
+        rf"|all the way down to|down to|up to) )?(?:(?:the |that |this )?(?:very )?(?:far )?ends?"
         rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend"
-        rf"|(?:a |the |(?<=at ))t(?: junction| intersection)?|t (?:junction|intersection)"
+        rf"|(?:a |the |its |that |this |(?<=at ))t(?: junction| intersection)?"
+        rf"|t (?:junction|intersection)"
         rf"|(?:the |a )?fork)"
         rf"|(?:where |until |till )?(?:it|the {_HALL})"
         rf" (?:dead )?(?:ends|stops|splits)|where (?:dead )?(?:ends|stops)"
-        rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out of|hit the|as far as"
-        rf"|cant go any|cant (?=any)|can not go any|cant go straight|all the way"
+        rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out(?: of| \w+)?|hit the"
+        rf"|as far as|cant go any|cant (?=any)|can not go any|cant go straight|all (?:the|that) way"
+        rf"|cant(?: \w+){{0,2}}?(?= any (?:further|farther)| straight anymore)"
         rf"|all the (?:\w+ )?(?=down))"
         rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
         rf"| any further| any farther| straight anymore| go straight anymore)?",
