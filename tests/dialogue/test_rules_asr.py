@@ -30,6 +30,8 @@ from dialnav.plan import Plan
         ("you want to go", "you want to go"),
         ("make a you turn", "make a u turn"),
         ("at it the corner", "at the corner"),
+        ("take the left right", "take the next right"),
+        ("it's on the left right by the sink", "it's on the left right by the sink"),
         ("once you've done left turn right", "once you've done that turn right"),
     ],
 )

@@ -51,6 +51,7 @@ _HALL_HEARD = _words("swing palm in little or we")  # what "hall", "opening", "c
 _HALL_WORDS = _words("hall hallway corridor passage walkway aisle opening")
 _COUNTED = _words("the a an next another first second third")
 _TURN_VERBS = _words("take turn go hang make swing hook head bear")
+_RIGHT_BY = _words("by in at next there here beside behind past after before near across around")
 _RIDE_WORDS = _words("up down go get it ride take")
 _FLOOR_NEXT = _words("level floor the one two three four five six seven")
 _FLOOR_HEARD: Final = {"prima": "three", "karim": "two", "im": "five"}
@@ -95,6 +96,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
     """
     if w in _ALWAYS:
         return _ALWAYS[w]
+    if w == "left" and prev in {"the", "your", "a"} and nxt == "right" and after not in _RIGHT_BY:
+        return "next"  # "take the left right": "next" heard as "left" (not "on the left right by")
     if w in _HALL_HEARD and prev in _COUNTED and nxt in {"on", "to"} and branch_lead:
         return "hall"  # "pass the swing on your left", "go past the in on your right"
     if w == "up" and prev == "the" and nxt in _HALL_WORDS:
