@@ -31,6 +31,12 @@ from dialnav.plan import Plan
         ("make a you turn", "make a u turn"),
         ("at it the corner", "at the corner"),
         ("take the left right", "take the next right"),
+        ("follow the car with more around", "follow the corridor around"),
+        ("it's just a head of you", "it's just ahead of you"),
+        ("at the junction hangar right", "at the junction hang a right"),
+        ("type or get the rest", "i forget the rest"),
+        ("take the first look", "take the first left"),
+        ("next look to your left", "next look to your left"),
         ("it's on the left right by the sink", "it's on the left right by the sink"),
         ("once you've done left turn right", "once you've done that turn right"),
     ],
@@ -61,6 +67,11 @@ def test_repair(heard: str, meant: str) -> None:
         ("hook a left, at its t take the left", "[left, end, left, ?]"),
         ("go straight, continue past the rest", "[forward, int-L, forward, ?]"),
         ("go straight, pass the on your left", "[forward, int-L, forward, ?]"),
+        ("ghost raid", "[forward, ?]"),
+        (
+            "you walked straight, you got a skip too always on your right",
+            "[forward, int-R, forward, int-R, forward, ?]",
+        ),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:

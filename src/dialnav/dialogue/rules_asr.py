@@ -11,6 +11,7 @@ neighbours leave the route word as the one that fits ("go trade ahead", "at the 
 
 from __future__ import annotations
 
+import re
 from typing import Final
 
 __all__ = ["repair"]
@@ -30,7 +31,9 @@ def _words(text: str) -> frozenset[str]:
 
 
 _STRAIGHTISH = _words("trade raid rate trait state")
-_BEFORE_STRAIGHT = _words("go going keep head walk walking continue stay carry its door is")
+_BEFORE_STRAIGHT = _words(
+    "go going keep head walk walking continue stay carry its door is ghost just"
+)
 _AFTER_STRAIGHT = _words("ahead head had down on from for past through")
 _DETERMINER = _words("the this that")
 _SIDE_LEFT = _words("red rest progress")
@@ -51,6 +54,7 @@ _HALL_HEARD = _words("swing palm in little or we")  # what "hall", "opening", "c
 _HALL_WORDS = _words("hall hallway corridor passage walkway aisle opening")
 _COUNTED = _words("the a an next another first second third")
 _TURN_VERBS = _words("take turn go hang make swing hook head bear")
+_LOOK_NEXT = _words("to at for around out like your the left right")
 _RIGHT_BY = _words("by in at next there here beside behind past after before near across around")
 _RIDE_WORDS = _words("up down go get it ride take")
 _FLOOR_NEXT = _words("level floor the one two three four five six seven")
@@ -67,8 +71,23 @@ _ITS_HEARD: Final = {
 _AT_PLACE = _words("end t corner bend intersection junction next")
 
 
+# Misrecognitions spread over several words.
+_PHRASES = re.compile(
+    r"\b(?:(?P<corridor>car with more)|(?P<ahead>a head)(?= of\b)|(?P<hang>hangar)|(?P<hook>hooker)"
+    r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
+    r"|(?<=i )get (?:the|a) rest))\b"
+)
+_PHRASE_FOR = {
+    "corridor": "corridor", "ahead": "ahead", "hang": "hang a", "hook": "hook a",
+    "passage": "passage", "forget": "i forget the rest",
+}  # fmt: skip
+
+
 def repair(words: list[str]) -> list[str]:
     """``words`` (lower-case, fillers gone) with route-word misrecognitions put right."""
+    text = " ".join(words)
+    if _PHRASES.search(text):
+        words = _PHRASES.sub(lambda m: _PHRASE_FOR[m.lastgroup or ""], text).split()
     out: list[str] = []
     n = len(words)
     for i, w in enumerate(words):
@@ -108,6 +127,14 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "ahead"  # "it's head of you"
     if w == "left" and prev in {"after", "done"}:
         return "that"  # "once you've done left" (that)
+    if w == "look" and (prev == "next" or _is_ordinal(prev)) and nxt not in _LOOK_NEXT:
+        return "left"  # "take the first look"
+    if w == "head" and prev in {"door", "room", "office", "one"} and nxt == BOUNDARY:
+        return "ahead"  # "the last door head"
+    if w == "always" and prev in {"too", "to", "two", "three", "four", "the", "pass", "skip"}:
+        return "hallways"  # "skip too always on your right"
+    if w == "adjust" and nxt in _STRAIGHTISH | {"straight", "go", "keep"}:
+        return "just"
     if w == "what" and prev == "your":
         return "left"  # "there's an elevator to your what"
     if w == "light" and side_lead and nxt in {BOUNDARY, "side", "hand"}:
@@ -128,7 +155,7 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "keep"
     if w == "ask" and nxt in _ASK_NEXT and prev in _ASK_LEAD:
         return "pass"  # "you should ask the walkway on your left"
-    if w == "fake" and nxt in {"a", "the", "your", "left", "right"}:
+    if w == "fake" and nxt in {"a", "the", "your", "left", "right", "it"}:
         return "take"
     if w in _SIDE_LEFT and side_lead and nxt in _SIDE_END:
         return "left"  # "it's on your rest", "hang a red at …"

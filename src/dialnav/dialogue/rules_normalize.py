@@ -318,8 +318,8 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
 def _right(prev: str, nxt: str, after: str) -> list[str]:
     if (prev == "" and nxt in _DISCOURSE_NEXT) or (prev == BOUNDARY and nxt in _DISCOURSE_VERB):
         return []  # "right, take a left": a discourse marker
-    if prev == "" and nxt == "at":
-        return []  # "right, at the corner go right"
+    if prev == "" and (nxt == "at" or (nxt, after) == ("after", "that")):
+        return []  # "right, at the corner go right", "right, after that, …" (a reply's opening)
     if prev in {"", BOUNDARY} and nxt == BOUNDARY and after in _DISCOURSE_AFTER:
         return []  # "… and right, skip the first right": a discourse marker between clauses
     if prev in _CORRECTING or (prev[:1] == "o" and prev[1:].isdigit()):
