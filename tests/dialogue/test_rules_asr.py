@@ -68,6 +68,10 @@ def test_repair(heard: str, meant: str) -> None:
         ("go straight, continue past the rest", "[forward, int-L, forward, ?]"),
         ("go straight, pass the on your left", "[forward, int-L, forward, ?]"),
         ("ghost raid", "[forward, ?]"),
+        ("turn left at the intersection, it the door straight ahead", "[?, int-L, left, goal-F]"),
+        ("go down this hall, room 347 is on, your right", "[forward, goal-R]"),
+        ("hook a right, it's on the red, no, the other way, right side", "[right, goal-R]"),
+        ("turn left, the study room is the last most head", "[left, goal-F]"),
         (
             "you walked straight, you got a skip too always on your right",
             "[forward, int-R, forward, int-R, forward, ?]",

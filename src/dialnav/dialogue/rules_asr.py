@@ -42,12 +42,12 @@ _SIDE_LEAD = _words(
 )  # or "a"/"the" after these
 _SIDE_END = _words(
     f"{BOUNDARY} side hand at from down into turn here after past is its there then and you when"
-    " where once it next"
+    " where once it next no sorry wait i or err"
 )
 _FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should turns bends curves")
 _ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to")
 _ASK_NEXT = _words("the a an two")
-_BRANCH_LEAD = _words("take pass past skip at turn into down by ignore miss follow along")
+_BRANCH_LEAD = _words("take pass past skip at turn into down by ignore miss follow along ill")
 _STRAY_IT_PREV = _words("at the to of past pass reach into")
 # What "it's" and "is" were heard as, and the words after them that make it so.
 _HALL_HEARD = _words("swing palm in little or we")  # what "hall", "opening", "corridor" became
@@ -97,7 +97,9 @@ def repair(words: list[str]) -> list[str]:
         lead = prev in _SIDE_LEAD or (
             prev in {"a", "the"} and len(out) > 1 and out[-2] in _SIDE_LEAD
         )
-        if w == "more" and (prev in {"the", "a", "next", "another"} or _is_ordinal(prev)):
+        if w == "most" and (prev in {"the", "last", "a"} or _is_ordinal(prev)):
+            fixed = "door"  # "the last most ahead"
+        elif w == "more" and (prev in {"the", "a", "next", "another", "last"} or _is_ordinal(prev)):
             # "take the first more on your left" (corridor) / "it's the third more on the left"
             fixed = "corridor" if _BRANCH_LEAD.intersection(out[-4:]) else "door"
         else:
@@ -129,8 +131,10 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "that"  # "once you've done left" (that)
     if w == "look" and (prev == "next" or _is_ordinal(prev)) and nxt not in _LOOK_NEXT:
         return "left"  # "take the first look"
-    if w == "head" and prev in {"door", "room", "office", "one"} and nxt == BOUNDARY:
+    if w in {"head", "had"} and prev in {"door", "doors", "room", "office"}:
         return "ahead"  # "the last door head"
+    if w == "go" and prev in {"your", "the"} and nxt in {"left", "right"}:
+        return ""  # "it's on your go right"
     if w == "always" and prev in {"too", "to", "two", "three", "four", "the", "pass", "skip"}:
         return "hallways"  # "skip too always on your right"
     if w == "adjust" and nxt in _STRAIGHTISH | {"straight", "go", "keep"}:

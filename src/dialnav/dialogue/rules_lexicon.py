@@ -354,7 +354,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gy",
         CueKind.GOAL,
         "",
-        r"(?:its|it is|itll be|it will be) (?:on )?(?:your|you|the) (?P<gy_side>left|right)"
+        r"(?:its|it is|itll be|it will be|will be) (?:on )?(?:your|you|the) (?P<gy_side>left|right)"
         r"(?! turn| hall| hallway)|look (?:to |at )?(?:your |the )?(?P<gy_side2>left|right)",
     ),
     (
@@ -395,7 +395,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|(?<!hallway )(?<!hall )(?<!corridor )(?<!passage )(?<!walkway )(?<!aisle )(?<!path )"
         r"in front of(?: \w+)? you|dead ahead|directly ahead"
         r"|straight in front"
-        rf"|(?:{_DOOR}|doors) (?:straight|directly)(?: ahead| on| head| had)?(?= \||$)"
+        rf"|(?:{_DOOR}|doors) (?:straight ahead|directly ahead|straight on|straight(?= \||$))"
+        rf"|{_COPULA} straight(?= \||$)"
         r"|(?:will|youll|you will) be facing(?: that| it)?"
         r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"

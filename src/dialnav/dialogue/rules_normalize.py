@@ -112,7 +112,7 @@ _DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
-    r"|(?:i |ive |i ve |night )?mean|i been)"  # (ASR: "i been", "night mean" for "i mean")
+    r"|(?:i |ive |i ve |night |or )?mean|i been)"  # (ASR: "i been", "night mean" for "i mean")
 )
 # The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
@@ -126,7 +126,14 @@ _MEANT = re.compile(
     r"(left|right)\b"
 )
 # "| it straight ahead" (a dropped "'s" in speech) → "its straight ahead".
-_IT_IS = re.compile(r"(?:^|(?<=\| ))it (?=(?:straight|just|on|in|at|there|ahead|down|up|off)\b)")
+_IT_IS = re.compile(
+    r"(?:^|(?<=\| ))it (?=(?:straight|just|on|in|at|there|ahead|down|up|off)\b)"
+    r"|\bit (?=(?:the|a) (?:\w+ ){0,3}?(?:door|doors|room|office|one)\b)"  # "it the door ahead"
+)
+# "room 347 is on, your right" (a clause break heard inside "on your right") → "on your right".
+_SPLIT_SIDE = re.compile(
+    r"\b(on (?:your|the)|on(?= \| (?:your|the) )) \| (?=(?:your |the )?(?:left|right)\b)"
+)
 # "I said left at the end, I meant right" → "right at the end".
 _SAID_MEANT = re.compile(
     r"\bi said (?:it was |its )?(left|right)\b([^|]*?)(?: \|)?"
@@ -194,6 +201,7 @@ def normalize(text: str) -> str:
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
     s = _WHOLE.sub("hall ", s)
     s = _YOU_ARE_SIDE.sub("your ", s)
+    s = _SPLIT_SIDE.sub(r"\1 ", s)
     s = _STRAIGHT_AHEAD.sub("straight ahead", s)
     s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
