@@ -38,6 +38,10 @@ FIRST_TURN = [
         "[?, int-L, left, goal-L]",
     ),
     ("turn left at the end of the aisle take the first left", "[?, end, left, int-L, left, ?]"),
+    (  # a place said as a time ("when you come to …") belongs to the turn right after it
+        "go straight, when you come to the end swing left, when you come to the end, swing right",
+        "[forward, end, left, end, right, ?]",
+    ),
     ("go straight, it's in front of you, somewhere around the donation box", "[forward, goal-F]"),
     ("go left, and right, skip the first right", "[left, int-R, forward, ?]"),  # "and right,"
     ("take a left, no, the other way, right", "[right, ?]"),

@@ -72,6 +72,10 @@ def test_repair(heard: str, meant: str) -> None:
         ("go down this hall, room 347 is on, your right", "[forward, goal-R]"),
         ("hook a right, it's on the red, no, the other way, right side", "[right, goal-R]"),
         ("turn left, the study room is the last most head", "[left, goal-F]"),
+        ("keep going straight, go all the we down, right", "[forward, end, right, ?]"),
+        ("go straight, when you cant any turn right", "[forward, end, right, ?]"),
+        ("at the ill t take a right", "[?, end, right, ?]"),
+        ("turn right, then end left at the next opening", "[right, int-L, left, ?]"),
         (
             "you walked straight, you got a skip too always on your right",
             "[forward, int-R, forward, int-R, forward, ?]",

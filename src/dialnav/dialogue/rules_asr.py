@@ -55,6 +55,7 @@ _HALL_WORDS = _words("hall hallway corridor passage walkway aisle opening")
 _COUNTED = _words("the a an next another first second third")
 _TURN_VERBS = _words("take turn go hang make swing hook head bear")
 _LOOK_NEXT = _words("to at for around out like your the left right")
+_END_LEAD = _words("the a this that very far its an then and")
 _RIGHT_BY = _words("by in at next there here beside behind past after before near across around")
 _RIDE_WORDS = _words("up down go get it ride take")
 _FLOOR_NEXT = _words("level floor the one two three four five six seven")
@@ -147,7 +148,17 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "right" if prev != BOUNDARY else ""  # "turn fright"; a lone one opens a sentence
     if w in _STRAIGHTISH and (prev in _BEFORE_STRAIGHT or nxt in _AFTER_STRAIGHT):
         return "straight"  # "go trade ahead", "it's the door state head"
-    if w in {"feet", "d"} and prev in {"the", "a"}:
+    if w == "end" and nxt in {"left", "right"} and prev not in _END_LEAD:
+        return "head"  # "you'll want to end left at the next opening"
+    if w == "ill" and prev in {"the", "a"}:
+        return ""  # an inserted word: "at the ill t"
+    if w == "we" and prev == "the" and nxt in {"down", "to", "you", BOUNDARY}:
+        return "way"  # "all the we down"
+    if w == "wall" and nxt == "the" and after == "way":
+        return "all"  # "take that wall the way to the end"
+    if w == "at" and prev == "where" and nxt in {"stops", "ends", "splits", "bends", "curves"}:
+        return "it"  # "where at stops"
+    if w in {"feet", "d"} and prev in {"the", "a", "these"}:
         return "t"  # "at the feet junction"
     if w in {"eye", "dial"} and prev in _DETERMINER:
         return "aisle"

@@ -340,6 +340,11 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
         if cue.kind is not CueKind.TURN or cue.flag == "complement":
             continue
         found = None
+        before = cues[i - 1] if i else Cue(CueKind.BOUNDARY)
+        if before.kind is CueKind.PLACE and before.flag.endswith(":reach") and i - 1 not in used:
+            binds[i] = i - 1  # "when you come to the end swing left": the place just said
+            used.add(i - 1)
+            continue
         for j in range(i + 1, len(cues)):
             kind = cues[j].kind
             if kind is CueKind.BOUNDARY or kind is CueKind.MOVE or kind in _STEPISH:

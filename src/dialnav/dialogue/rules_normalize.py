@@ -148,6 +148,7 @@ _WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=
 # Phrases that only join steps: "after you do that", "once you're there", "next, …".
 _JOINER = re.compile(
     r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
+    r"|(?:once|when) your there"
     r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?= \| \w)|^ahead(?= \|))\b"
 )
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
