@@ -23,6 +23,11 @@ FIRST_TURN = [
     ("go back the way you came", "[turn-around, ?]"),
     ("turn left out of here", "[left, ?]"),
     ("do a one eighty", "[turn-around, ?]"),
+    ("do the one eighty, take the first right", "[turn-around, int-R, right, ?]"),
+    ("back the other way, at the t take a right", "[turn-around, end, right, ?]"),
+    ("go take an elevator to the fifth floor", "[?, change-floor, ?]"),  # a bare "go": no route
+    ("going down to level two, when you get out turn left", "[?, change-floor, left, ?]"),
+    ("head downstairs to the third, when you get out take a left", "[?, change-floor, left, ?]"),
     # intersections and turns
     ("yeah go straight and then make a right", "[forward, int-R, right, ?]"),
     ("turn right at the end of the hall", "[?, end, right, ?]"),

@@ -116,6 +116,7 @@ class _Reader:
         self.clause = 0
         self.clause_moved = -1  # clause that had a MOVE
         self.skip = False  # ignore the rest of the clause ("don't go into the library")
+        self.seg_begin = 0  # index of the current segment's first cue
 
     def read(self) -> Plan:
         for i, cue in enumerate(self.cues):
@@ -175,7 +176,10 @@ class _Reader:
             if self.just_rode and not seg.steps and not seg.goal_strong:
                 self.seg = _Segment()  # "ride up, you'll go by …, off the elevator": one ride
             else:
+                if kind is CueKind.RIDE and self._only_going(i):
+                    self.seg = _Segment()  # "go take the elevator", "going down to level 2"
                 self._ride()
+            self.seg_begin = i + 1
         elif kind is CueKind.OFF_ELEVATOR and cue.flag == "when":
             pass  # "when you step out, turn around": says when, not where to
         elif kind is CueKind.OFF_ELEVATOR and not (self.just_rode and seg.empty):
@@ -186,6 +190,11 @@ class _Reader:
             self.seg.start = "forward"
             self.seg.start_clause = self.clause
         self.clause_moved = self.clause
+
+    def _only_going(self, i: int) -> bool:
+        """Whether the segment so far is a bare "go" said just before the ride at cue ``i``."""
+        said = [c for c in self.cues[self.seg_begin : i] if c.kind is not CueKind.BOUNDARY]
+        return len(said) == 1 and said[0].kind is CueKind.MOVE and said[0].flag == ""
 
     def _ride(self) -> None:
         self.done.append(self.seg.tokens(at_elevator=True))

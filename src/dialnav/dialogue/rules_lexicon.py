@@ -59,7 +59,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "un",
         CueKind.UNSURE,
         "",
-        r"(?:im|i am) not (?:\w+ )?(?:sure|certain|positive)|not (?:sure|certain)"
+        r"(?:im|i am|i) (?:not|at) (?:\w+ )?(?:sure|certain|positive)|not (?:sure|certain)"
         r"|(?:i )?(?:dont|do not|didnt) (?:\w+ )?(?:know|remember|recall)"
         r"(?: where (?:the |it )?(?:\w+ )?(?:is|are))?|no (?:idea|clue)"
         r"|i (?:forget|forgot)(?= \||$| the rest| where| how| which| what| after| it)"
@@ -116,9 +116,10 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "",
         rf"(?:(?:go|walk|head|come|run|climb|take it|ride it|take them|take that|it) )?(?:up|down)"
         rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
-        rf"|(?:(?:go|head|walk|come|run) )?(?:up|down)stairs"
+        rf"|(?:(?:(?:go|head|walk|come|run) )?(?:up|down)stairs|(?:go|head|walk) stairs(?= to))"
         rf"(?: to (?:the )?(?:o\d+|n\d+)(?: floor| level)?)?"
-        rf"|get (?:yourself )?(?:to )?(?:the )?(?:floor |level )?(?:o\d+|n\d+)(?! {_DOOR}| {_HALL})"
+        rf"|get (?:yourself )?(?:to )?(?:the )?(?:floor |level )?(?:o\d+|n\d+|basement|lobby)"
+        rf"(?! {_DOOR}| {_HALL})"
         rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down)"
         rf" (?:to )?(?:the )?"
         rf"(?:floor |level )?(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
@@ -173,8 +174,10 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.BACK,
         "",
         r"turn(?:ed)? (?:back |all (?:the )?way )?a?round|turn n180(?: degrees?)?"
-        r"|(?:go|head|walk) (?:the )?other (?:direction|way)|double back"
+        r"|(?:go|goes|going|head|walk|build|broke) (?:the )?other (?:direction|way)|double back"
         r"|(?:do|make|pull|take|hang) an? (?:n180|u turn(?! around))|u turn(?! around)|about face"
+        r"|(?:(?:do|make|pull|take|hang|hook|still|doing)(?: an?| the| to the)? )?n180"
+        r"|back the (?:other|opposite) (?:way|direction)|u (?!that|it|this)\w+ turn(?! around)"
         r"|(?:go|head|walk|come|drive|move|turn|go right|come right|head straight) back"
         r"(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
         r"|back the way you came|the way you came|behind you|(?:go )?backwards?|reverse"
