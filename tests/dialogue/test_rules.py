@@ -26,6 +26,16 @@ FIRST_TURN = [
     ("do the one eighty, take the first right", "[turn-around, int-R, right, ?]"),
     ("back the other way, at the t take a right", "[turn-around, end, right, ?]"),
     ("go take an elevator to the fifth floor", "[?, change-floor, ?]"),  # a bare "go": no route
+    ("go straight, you'll pass a couple of couches on the left side", "[forward, ?]"),  # landmark
+    (
+        "go straight, you'll pass two corridors on your left",
+        "[forward, int-L, forward, int-L, forward, ?]",
+    ),
+    ("the biology office is across from the shredder", "[?]"),
+    ("I'm not sure where it is, someone upstairs might know", "[?]"),
+    ("is it going to rain today", "[?]"),
+    ("to get to the elevator, head left, it bends, go with it", "[left, elbow, either, ?]"),
+    ("get to the ground floor, stepping off, turn left", "[?, change-floor, left, ?]"),
     ("going down to level two, when you get out turn left", "[?, change-floor, left, ?]"),
     ("head downstairs to the third, when you get out take a left", "[?, change-floor, left, ?]"),
     # intersections and turns

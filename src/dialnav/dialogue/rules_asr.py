@@ -200,7 +200,7 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "off"  # "stepping half"
     if w in {"to", "for"} and prev in {"find", "take", "use", "ride"} and nxt in _ELEVATOR:
         return "the"  # "find to elevator"
-    if w in _GO_HEARD and prev not in {"you", "i", "dont", "to"} and _go_follows(nxt, after):
+    if w in _GO_HEARD and prev not in {"you", "i", "dont"} and _go_follows(nxt, after):
         return "go"  # "broke with it", "i'll straight ahead"
     if w == "where" and prev in {"go", "walk", "head", "move"} and nxt in {"a", "about", "for"}:
         return "forward"  # "walk where a bit"

@@ -40,7 +40,8 @@ _COPULA = (
 # Verbs that start a new instruction: a goal phrase ("it's … on your left") never spans one.
 _ACTION = r"(?:go|turn|take|walk|head|keep|ignore|skip|make|hang|follow)"
 _MOVE_VERB = (
-    r"(?:go|goes|going|walk|walking|walked|head|heading|drive|driving|move|moving|continue|continuing"
+    r"(?:go|goes|going(?! to (?!the |a |an |your |that ))|walk|walking|walked|head|heading|drive"
+    r"|driving|move|moving|continue|continuing"
     r"|proceed|travel|navigate|roll|pull|come(?! from)|follow|(?<!the )(?<!emergency )exit|leave"
     r"|leaving|exiting|run|keep|cross|pass|enter|carry on)"
 )
@@ -65,7 +66,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|i (?:forget|forgot)(?= \||$| the rest| where| how| which| what| after| it)"
         r"|(?:i )?(?:cant|can not|cannot) remember|(?:im|i am) (?:lost|unsure)"
         r"|(?:never|not) been(?: (?:to|in|there)(?: the| that| this)?(?: \w+)?)?"
-        r"|beats me|who knows|no (?:\w+ )?idea|all idea|(?:i )?wish i knew|you got me"
+        r"|beats me|who knows|no (?:\w+ )?idea|all idea|(?:i )?wish i knew|you got me|not a clue"
+        r"|someone (?:\w+ )?(?:might|may|could|would|will|should|can) (?:know|help)"
         r"|not the (?:right|best) person"
         r"|somewhere(?! (?:around|near|by|close to|next to) (?:the|a|an|some)\b)"
         r"(?: over)?(?: there| around| here)?|(?:thats|that is) (?:as far as|all)"
@@ -118,7 +120,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
         rf"|(?:(?:(?:go|head|walk|come|run) )?(?:up|down)stairs|(?:go|head|walk) stairs(?= to))"
         rf"(?: to (?:the )?(?:o\d+|n\d+)(?: floor| level)?)?"
-        rf"|get (?:yourself )?(?:to )?(?:the )?(?:floor |level )?(?:o\d+|n\d+|basement|lobby)"
+        rf"|get (?:yourself )?(?:to )?(?:the )?(?:floor |level )?"
+        rf"(?:o\d+|n\d+|basement|lobby|ground floor|top floor)"
         rf"(?! {_DOOR}| {_HALL})"
         rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down)"
         rf" (?:to )?(?:the )?"
@@ -353,7 +356,12 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:theres|there is|there are) (?:a |an |the |some )?"
         rf"(?!{_BRANCH}|opening|elevator|it\b)(?:(?!its |it |is |go )\w+ ){{0,5}}?{_ON_SIDE}"
         r"(?:left|right)(?: side)?"
-        r"|(?:go|walk|pass|come|going) by (?:a |an |the |some )?\w+(?: \w+)?",
+        r"|(?:go|walk|pass|come|going) by (?:a |an |the |some )?\w+(?: \w+)?"
+        # "you'll pass the restrooms": a landmark on the way, not a branch passed
+        rf"|(?:youll|you will|you) pass (?!(?:\w+ ){{0,2}}?(?:{_BRANCH}s?|openings?|lefts?|rights?"
+        rf"|turns?|it|them|that)\b)(?:(?:(?!{_ACTION}\b|its?\b|is\b)\w+ ){{0,5}}?{_ON_SIDE}"
+        rf"(?:left|right)(?: side)?|(?:a |an |the |some )?(?!{_ACTION}\b)\w+"
+        rf"(?: (?!{_ACTION}\b|so\b|its?\b|is\b|the\b|then\b)\w+)?)",
     ),
     (
         "gy",
@@ -396,7 +404,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r" (?:in front of you|in front"
         r"|ahead(?: of you)?|straight ahead|straight on|dead ahead|there"
         r"|at the (?:very )?end(?: of \w+ \w+)?"
-        r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you|the \w+))"
+        r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you))"
         r"|(?<!hallway )(?<!hall )(?<!corridor )(?<!passage )(?<!walkway )(?<!aisle )(?<!path )"
         r"in front of(?: \w+)? you|dead ahead|directly ahead"
         r"|straight in front"

@@ -91,7 +91,7 @@ _DIRECTION_LEAD = _wordset(
 )
 # Words after "right" that make it an intensifier ("right in front", "right at the end").
 _INTENSIFIED = _wordset(
-    "in there here away next beside behind outside inside across by past after before when as "
+    "in there here away next beside behind outside inside across by past after before when as be "
     "around at into through on off near ahead opposite up down over now from"
 )
 # A bare "right" between a place or a distance and a new instruction is not a turn of its own.
@@ -153,7 +153,8 @@ _JOINER = re.compile(
 )
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
-    r"\b(?:if i (?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
+    r"\b(?:to (?:get|go) to the elevators?(?= \||$)"  # "to get to the elevator, go left"
+    r"|if i (?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
     r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
     r"|o1 of all|to start with|to begin with|for starters"
     r"|(?<!thats )(?<!that is )as far as i know)\b"
@@ -173,7 +174,7 @@ _WRAPPER = re.compile(
     r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
     r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
-    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|start)\b)"
+    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|start|dont)\b)"
 )
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
