@@ -76,6 +76,10 @@ def test_repair(heard: str, meant: str) -> None:
         ("go straight, when you cant any turn right", "[forward, end, right, ?]"),
         ("at the ill t take a right", "[?, end, right, ?]"),
         ("turn right, then end left at the next opening", "[right, int-L, left, ?]"),
+        ("go to you left, by the first left", "[left, int-L, forward, ?]"),
+        ("go to two the left, take the first right", "[left, int-R, right, ?]"),
+        ("to you're left, at the end of the corridor turn right", "[left, end, right, ?]"),
+        ("you'll want to start by left", "[left, ?]"),
         (
             "you walked straight, you got a skip too always on your right",
             "[forward, int-R, forward, int-R, forward, ?]",

@@ -56,6 +56,7 @@ _COUNTED = _words("the a an next another first second third")
 _TURN_VERBS = _words("take turn go hang make swing hook head bear")
 _LOOK_NEXT = _words("to at for around out like your the left right")
 _END_LEAD = _words("the a this that very far its an then and")
+_SIDES = _words("left right")
 _RIGHT_BY = _words("by in at next there here beside behind past after before near across around")
 _RIDE_WORDS = _words("up down go get it ride take")
 _FLOOR_NEXT = _words("level floor the one two three four five six seven")
@@ -206,6 +207,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "forward"  # "walk where a bit"
     if w in {"type", "cord"} or (w == "car" and prev in _STRAY_IT_PREV | {"end"}):
         return ""  # inserted words: "at type the end", "the end of car the corridor"
+    if w in {"two", "zero"} and prev in {"to", "up"} and nxt in {"the", "your"} and after in _SIDES:
+        return ""  # "go to two the left"
     if w == "want" and nxt != "to":
         return ""  # an inserted word: "it's on the want left"
     if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:
@@ -214,8 +217,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
 
 
 def _go_follows(nxt: str, after: str) -> bool:
-    """Whether "go" fits before ``nxt`` ``after``: "go straight", "go with it"."""
-    return nxt in _GO_NEXT or (nxt == "with" and after == "it")
+    """Whether "go" fits before ``nxt`` ``after``: "go straight", "go with it", "go to your"."""
+    return nxt in _GO_NEXT or (nxt, after) in {("with", "it"), ("to", "your"), ("to", "the")}
 
 
 def _is_ordinal(word: str) -> bool:

@@ -241,8 +241,8 @@ class _Reader:
         if cue.flag == "complement" and self._after(i, CueKind.ELEVATOR_AT):
             seg.see_goal(side, strong=False)  # "there's an elevator to your right"
             return
-        if cue.flag == "complement" and self.clause_moved != self.clause:
-            return  # "a fireplace towards your right": no movement, so no turn
+        if cue.flag == "complement" and self.clause_moved != self.clause and i:
+            return  # "a fireplace towards your right": no movement, so no turn (but "to your left")
         self._take(side, cue.n, complement=cue.flag == "complement")
 
     def _to_pass(self, side: str, ordinal: int | None) -> int:

@@ -199,8 +199,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.PASS,
         "",
         rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after"
-        rf"|count|counting)"
-        rf"(?: by)? (?:the |a |an |your )?(?:o1 )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
+        rf"|count|counting|(?<!right )(?<!left )(?<!start )(?<!starting )by)"
+        rf"(?: by)? (?:(?:the|a|an|your) ){{0,2}}(?:o1 )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
         rf"(?:(?P<ps_side>left|right) )?"
         rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
         rf"(?: (?:on |to )?(?:your |the )?(?P<ps_side2>left|right)(?: side)?)?"

@@ -143,7 +143,9 @@ _SAID = re.compile(r"\bi said (?:it was |its )?(?:left|right)(?: by mistake)?\b"
 _TO_THE_ELEVATOR = re.compile(r"\b(bends|curves|veers|swings|hooks) (to the|to your) elevator\b")
 _HALF_OFF = re.compile(r"\bhalf (?=(?:of )?the elevator)")
 _STRAIGHT_AHEAD = re.compile(r"\bstraight (?:had|head)\b(?! (?:down|to|toward|towards|for)\b)")
-_YOU_ARE_SIDE = re.compile(r"(?<=on )you are (?=(?:left|right)\b)")
+_YOU_ARE_SIDE = re.compile(
+    r"(?<=on |up |to )you(?: are)? (?=(?:left|right)\b)"
+)  # "on you are left", "go to you left"
 _WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=down the )whole\b")
 # Phrases that only join steps: "after you do that", "once you're there", "next, …".
 _JOINER = re.compile(
