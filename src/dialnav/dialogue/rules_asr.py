@@ -143,6 +143,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "just"
     if w == "what" and prev == "your":
         return "left"  # "there's an elevator to your what"
+    if w == "light" and nxt in _SIDES:
+        return ""  # an inserted word: "the opening on the light right"
     if w == "light" and side_lead and nxt in {BOUNDARY, "side", "hand"}:
         return "right"  # "it's on your light"
     if w == "fright":
