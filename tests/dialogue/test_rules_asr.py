@@ -80,6 +80,10 @@ def test_repair(heard: str, meant: str) -> None:
         ("go to two the left, take the first right", "[left, int-R, right, ?]"),
         ("to you're left, at the end of the corridor turn right", "[left, end, right, ?]"),
         ("you'll want to start by left", "[left, ?]"),
+        ("end straight down the hallway, at the corner go left", "[forward, elbow, left, ?]"),
+        ("go straight, follow the we around to the right", "[forward, elbow, right, ?]"),
+        ("turn left, it's, straight ahead", "[left, goal-F]"),
+        ("go straight, when you can't go further turn right", "[forward, end, right, ?]"),
         (
             "you walked straight, you got a skip too always on your right",
             "[forward, int-R, forward, int-R, forward, ?]",

@@ -55,6 +55,8 @@ _HALL_WORDS = _words("hall hallway corridor passage walkway aisle opening")
 _COUNTED = _words("the a an next another first second third")
 _TURN_VERBS = _words("take turn go hang make swing hook head bear")
 _LOOK_NEXT = _words("to at for around out like your the left right")
+_HEAD_NEXT = _words("straight down forward ahead up back past")
+_WHOLE_NEXT = _words("ahead the your left right follow and")
 _END_LEAD = _words("the a this that very far its an then and")
 _SIDES = _words("left right")
 _RIGHT_BY = _words("by in at next there here beside behind past after before near across around")
@@ -151,6 +153,16 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "right" if prev != BOUNDARY else ""  # "turn fright"; a lone one opens a sentence
     if w in _STRAIGHTISH and (prev in _BEFORE_STRAIGHT or nxt in _AFTER_STRAIGHT):
         return "straight"  # "go trade ahead", "it's the door state head"
+    if w == "end" and prev == BOUNDARY and nxt in _HEAD_NEXT:
+        return "head"  # "end straight down the hallway" opening a clause
+    if (
+        w == "we"
+        and prev == "the"
+        and nxt in {"around", "turns", "bends", "curves", "swings", "on"}
+    ):
+        return "hall"  # "follow the we around to the right"
+    if w == "whole" and (nxt in _WHOLE_NEXT or prev in {"straight", "left", "right"}):
+        return ""  # an inserted word: "the door straight whole ahead"
     if w == "end" and nxt in {"left", "right"} and prev not in _END_LEAD:
         return "head"  # "you'll want to end left at the next opening"
     if w == "ill" and prev in {"the", "a"}:
@@ -159,7 +171,7 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "way"  # "all the we down"
     if w == "wall" and nxt == "the" and after == "way":
         return "all"  # "take that wall the way to the end"
-    if w == "at" and prev == "where" and nxt in {"stops", "ends", "splits", "bends", "curves"}:
+    if w in {"at", "for"} and prev == "where" and nxt in {"stops", "ends", "splits", "bends"}:
         return "it"  # "where at stops"
     if w in {"feet", "d"} and prev in {"the", "a", "these"}:
         return "t"  # "at the feet junction"

@@ -273,6 +273,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf" (?:dead )?(?:ends|stops|splits)|where (?:dead )?(?:ends|stops)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out(?: of| \w+)?|hit the"
         rf"|as far as|cant go any|cant(?= any)|can not go any|cant go straight"
+        rf"|cant go(?= further| farther)"
         rf"|all (?:the|that|a) way"
         rf"|cant(?: \w+){{0,2}}?(?= any (?:further|farther)| straight anymore)"
         rf"|all the (?:\w+ )?(?=down))"
