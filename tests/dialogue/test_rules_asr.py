@@ -84,6 +84,11 @@ def test_repair(heard: str, meant: str) -> None:
         ("go straight, follow the we around to the right", "[forward, elbow, right, ?]"),
         ("turn left, it's, straight ahead", "[left, goal-F]"),
         ("go straight, when you can't go further turn right", "[forward, end, right, ?]"),
+        ("where the hallway goes in to the right keep straight", "[?, int-R, forward, ?]"),
+        ("at the corner follow that around", "[?, elbow, either, ?]"),
+        ("at the first passage on doctor your left keep going straight", "[?, int-L, forward, ?]"),
+        ("go straight, keep on past the opening on the left", "[forward, int-L, forward, ?]"),
+        ("turn left, the elevators are ride in front of you", "[left, goal-F, change-floor, ?]"),
         (
             "you walked straight, you got a skip too always on your right",
             "[forward, int-R, forward, int-R, forward, ?]",

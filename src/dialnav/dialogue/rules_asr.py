@@ -47,7 +47,9 @@ _SIDE_END = _words(
 _FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should turns bends curves")
 _ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to")
 _ASK_NEXT = _words("the a an two")
-_BRANCH_LEAD = _words("take pass past skip at turn into down by ignore miss follow along ill")
+_BRANCH_LEAD = _words(
+    "take pass past skip at turn into down by ignore miss follow along ill get reach see"
+)
 _STRAY_IT_PREV = _words("at the to of past pass reach into")
 # What "it's" and "is" were heard as, and the words after them that make it so.
 _HALL_HEARD = _words("swing palm in little or we")  # what "hall", "opening", "corridor" became
@@ -59,6 +61,7 @@ _HEAD_NEXT = _words("straight down forward ahead up back past")
 _WHOLE_NEXT = _words("ahead the your left right follow and")
 _END_LEAD = _words("the a this that very far its an then and")
 _SIDES = _words("left right")
+_ON_KEEP = _words("the your a an my to top its it this that either both past pass by down up")
 _RIGHT_BY = _words("by in at next there here beside behind past after before near across around")
 _RIDE_WORDS = _words("up down go get it ride take")
 _FLOOR_NEXT = _words("level floor the one two three four five six seven")
@@ -223,6 +226,10 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return ""  # inserted words: "at type the end", "the end of car the corridor"
     if w in {"two", "zero"} and prev in {"to", "up"} and nxt in {"the", "your"} and after in _SIDES:
         return ""  # "go to two the left"
+    if w == "ride" and prev in {"are", "is", "its", "be"} and nxt in {"in", "there", "at", "by"}:
+        return ""  # "the elevators are ride in front of you" (right, an intensifier)
+    if prev == "on" and nxt == "your" and w not in _ON_KEEP:
+        return ""  # an inserted word: "the first passage on doctor your left"
     if w == "want" and nxt != "to":
         return ""  # an inserted word: "it's on the want left"
     if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:

@@ -246,7 +246,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side4>left|right))?"
         rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
         rf"(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
-        rf"|(?:{_HALL}|it) (?:all the way )?a?round(?! (?:the |a )?(?:corner|bend|curve))"
+        rf"|(?:{_HALL}|it|that|at) (?:all the way )?a?round(?! (?:the |a )?(?:corner|bend|curve))"
         rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side3>left|right))?"
         rf"|(?:all the way |the way )around(?! (?:the |a )?(?:corner|bend|curve))"
         rf"|(?:as|where) (?:it|the hall|the hallway) (?:bends|curves)",
@@ -303,8 +303,9 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:at |to )?(?:the |a |an |your )?(?:(?:o(?P<pi_n3>\d+)|next) )?"
         rf"(?P<pi_side8>left|right) opening"
         rf"|(?:(?:where|when|once) )?(?:theres |there is )?(?:a |the |another )?{_BRANCH}s?"
-        r" (?:goes off|going|heading|leading|opens(?: up)?"
-        rf"|branches off|comes in|appears|splits off|leads off|heads off)(?: {_ON_SIDE}| off)? ?"
+        r" (?:goes off|goes(?: \w+)?|going|heading|leading|opens(?: up)?"
+        rf"|branches off|comes in|appears|splits off|leads off|heads off)"
+        rf"(?: {_ON_SIDE}| off| into the)? ?"
         rf"(?P<pi_side7>left|right)",
     ),
     (
@@ -410,7 +411,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"in front of(?: \w+)? you|dead ahead|directly ahead"
         r"|straight in front"
         rf"|(?:{_DOOR}|doors) (?:straight ahead|directly ahead|straight on|straight(?= \||$))"
-        rf"|{_COPULA} straight(?= \||$)"
+        rf"|{_COPULA} straight(?= \||$)|(?:its|it is) the (?:double )?doors?(?= \||$)"
         r"|(?:will|youll|you will) be facing(?: that| it)?"
         r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
