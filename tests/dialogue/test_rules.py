@@ -224,6 +224,7 @@ FOLLOW_ON = [
         "[right, elbow, right, goal-R]",
     ),
     ("[forward, ?]", "right, next, at the end turn left", "[forward, end, left, ?]"),  # discourse
+    ("[right, elbow, either, ?]", "right, will be on the left", "[right, elbow, either, goal-L]"),
     (  # "when you step out" says when: the new floor's start is what follows
         "[left, end, left, goal-F, change-floor, ?]",
         "when you step out, turn back around, and it's on your left",

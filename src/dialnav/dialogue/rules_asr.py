@@ -126,6 +126,10 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return _ALWAYS[w]
     if w == "left" and prev in {"the", "your", "a"} and nxt == "right" and after not in _RIGHT_BY:
         return "next"  # "take the left right": "next" heard as "left" (not "on the left right by")
+    if w in _HALL_HEARD and prev == "the" and nxt in {"turns", "bends", "curves", "swings"}:
+        return "hall"  # "the or turns, follow it"
+    if prev == "straight" and nxt == "ahead" and w not in {"its", "is", "it", "and", "then"}:
+        return ""  # an inserted word: "the door straight with ahead"
     if w in _HALL_HEARD and prev in _COUNTED and nxt in {"on", "to"} and branch_lead:
         return "hall"  # "pass the swing on your left", "go past the in on your right"
     if w == "up" and prev == "the" and nxt in _HALL_WORDS:

@@ -246,7 +246,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side4>left|right))?"
         rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
         rf"(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
-        rf"|(?:{_HALL}|it|that|at) (?:all the way )?a?round(?! (?:the |a )?(?:corner|bend|curve))"
+        rf"|(?:{_HALL}|it|that|at|for) (?:all the way )?a?round"
+        rf"(?! (?:the |a )?(?:corner|bend|curve))"
         rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side3>left|right))?"
         rf"|(?:all the way |the way )around(?! (?:the |a )?(?:corner|bend|curve))"
         rf"|(?:as|where) (?:it|the hall|the hallway) (?:bends|curves)",

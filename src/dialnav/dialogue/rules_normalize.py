@@ -108,7 +108,7 @@ _DISCOURSE_VERB = _wordset(
 _DISCOURSE_AFTER = _DISCOURSE_VERB | _wordset("skip its youll you pass")
 _DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
     f"{BOUNDARY} then first theyre there they sorry is its once next start to back straight look"
-    " starting hook swing bear veer it here youll you"
+    " starting hook swing bear veer it here youll you will itll"
 )
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
