@@ -234,6 +234,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return ""  # "the elevators are ride in front of you" (right, an intensifier)
     if prev == "on" and nxt == "your" and w not in _ON_KEEP:
         return ""  # an inserted word: "the first passage on doctor your left"
+    if w == "your" and prev == "be" and nxt in {"it", "that", "turn", "go", BOUNDARY}:
+        return "facing"  # "you'll be your it"
     if w == "want" and nxt != "to":
         return ""  # an inserted word: "it's on the want left"
     if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:

@@ -410,7 +410,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you))"
         r"|(?<!hallway )(?<!hall )(?<!corridor )(?<!passage )(?<!walkway )(?<!aisle )(?<!path )"
         r"in front of(?: \w+)? you|dead ahead|directly ahead"
-        r"|straight in front"
+        r"|straight in front|the (?:last|final) (?:door|room|office)(?: ahead)?(?= \||$)"
         rf"|(?:{_DOOR}|doors) (?:straight ahead|directly ahead|straight on|straight(?= \||$))"
         rf"|{_COPULA} straight(?= \||$)|(?:its|it is) the (?:double )?doors?(?= \||$)"
         r"|(?:will|youll|you will) be facing(?: that| it)?"

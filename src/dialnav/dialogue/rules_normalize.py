@@ -130,7 +130,10 @@ _MEANT = re.compile(
 _IT_IS = re.compile(
     r"(?:^|(?<=\| ))it (?=(?:straight|just|on|in|at|there|ahead|down|up|off)\b)"
     r"|\bit (?=(?:the|a) (?:\w+ ){0,3}?(?:door|doors|room|office|one)\b)"  # "it the door ahead"
+    r"|\b(?:it|this) (?:the )?(?=straight ahead\b)"
 )
+# A clause break heard inside a phrase: "its the | double doors", "in | front of you".
+_SPLIT_WORD = re.compile(r"(?<=\bthe) \| | \| (?=front\b)")
 # "it's, uh, straight ahead" → "its straight ahead".
 _SPLIT_AHEAD = re.compile(r"\bits \| (?=(?:straight|ahead|in front|right in front)\b)")
 # "room 347 is on, your right" (a clause break heard inside "on your right") → "on your right".
@@ -210,6 +213,7 @@ def normalize(text: str) -> str:
     s = _YOU_ARE_SIDE.sub("your ", s)
     s = _SPLIT_SIDE.sub(r"\1 ", s)
     s = _SPLIT_AHEAD.sub("its ", s)
+    s = _SPLIT_WORD.sub(" ", s)
     s = _STRAIGHT_AHEAD.sub("straight ahead", s)
     s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
