@@ -104,7 +104,13 @@ def repair(words: list[str]) -> list[str]:
         lead = prev in _SIDE_LEAD or (
             prev in {"a", "the"} and len(out) > 1 and out[-2] in _SIDE_LEAD
         )
-        if w == "most" and (prev in {"the", "last", "a"} or _is_ordinal(prev)):
+        if (
+            w in {"you", "that"}
+            and out[-2:] in (["at", "the"], ["if", "the"])
+            and nxt in _TURN_VERBS
+        ):
+            fixed = "t" if nxt != "turn" else w  # "at the you take the left" (not "a you turn")
+        elif w == "most" and (prev in {"the", "last", "a"} or _is_ordinal(prev)):
             fixed = "door"  # "the last most ahead"
         elif w == "more" and (prev in {"the", "a", "next", "another", "last"} or _is_ordinal(prev)):
             # "take the first more on your left" (corridor) / "it's the third more on the left"
@@ -134,8 +140,10 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "hall"  # "pass the swing on your left", "go past the in on your right"
     if w == "up" and prev == "the" and nxt in _HALL_WORDS:
         return ""  # "pass the up hallway on your left"
-    if w == "the" and prev == "at" and nxt in _TURN_VERBS:
+    if w == "the" and prev in {"at", "if"} and nxt in _TURN_VERBS:
         return "the t"  # the "t" dropped: "at the take the right"
+    if w == "if" and nxt == "the" and after in _TURN_VERBS | {"you", "that"}:
+        return "at"  # "if the take a left"
     if w == "head" and prev in {"its", "is", "straight", "dead"} and nxt in {"of", BOUNDARY}:
         return "ahead"  # "it's head of you"
     if w == "left" and prev in {"after", "done"}:

@@ -270,8 +270,9 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:a |the |its |that |this |(?<=at ))t(?: junction| intersection)?"
         rf"|t (?:junction|intersection)"
         rf"|(?:the |a )?fork)"
-        rf"|(?:where |until |till )?(?:it|the {_HALL})"
-        rf" (?:dead )?(?:ends|stops|splits)|where (?:dead )?(?:ends|stops)"
+        rf"|(?:where |until |till )?(?:it|the {_HALL}|(?<=where |until )(?:turn|go|for))"
+        rf" (?:dead )?(?:ends|stops|splits|starts)|where (?:dead )?(?:ends|stops)"
+        rf"|(?<=you )go any (?:further|farther)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out(?: of| \w+)?|hit the"
         rf"|as far as|cant go any|cant(?= any)|can not go any|cant go straight"
         rf"|cant go(?= further| farther)"
@@ -322,7 +323,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "tv",
         CueKind.TURN,
         "verb",
-        rf"{_TURN_VERB}(?: a| an| the| your| to the| to your| on the| off to the| over to the"
+        rf"{_TURN_VERB}(?: a| an| the| your| it| to the| to your| on the| off to the| over to the"
         rf"| back to the| back to your| back| to| on your)?(?: o(?P<tv_n>\d+)| next| another)?"
         rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?! u turn)"
         rf"(?: turn| hand turn)?"
