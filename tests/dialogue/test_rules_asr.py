@@ -20,6 +20,7 @@ from dialnav.plan import Plan
         ("in front of it", "in front of it"),
         ("it's on your rest", "it's on your left"),
         ("i forget the rest", "i forget the rest"),
+        ("i'm fuzzy on the rest", "i'm fuzzy on the rest"),
         ("hang a red at the end", "hang a left at the end"),
         ("the red door", "the red door"),
         ("take the first more on your left", "take the first corridor on your left"),

@@ -104,6 +104,8 @@ def repair(words: list[str]) -> list[str]:
         lead = prev in _SIDE_LEAD or (
             prev in {"a", "the"} and len(out) > 1 and out[-2] in _SIDE_LEAD
         )
+        if w == "rest" and out[-2:] == ["on", "the"] and nxt not in {"side", "hand"}:
+            lead = False  # "I'm fuzzy on the rest" (but "past the rest", "on the rest side")
         if (
             w in {"you", "that"}
             and out[-2:] in (["at", "the"], ["if", "the"])
