@@ -25,7 +25,7 @@ def corpus_dir(tmp_path: Path) -> Path:
 
 def test_manifest_lists_shards_counts_speakers(corpus_dir: Path) -> None:
     manifest = json.loads((corpus_dir / MANIFEST).read_text())
-    assert manifest["generator"] == "dialogue-v1"
+    assert manifest["generator"] == "dialogue-v2"
     assert manifest["seed"] == 5
     assert len(manifest["speakers"]) == 50
     assert sum(e["lines"] for e in manifest["shards"]) == manifest["counts"]["samples"]
@@ -57,7 +57,7 @@ def test_same_seed_gives_byte_identical_folders(tmp_path: Path) -> None:
 
 
 def test_altered_shard_is_rejected(corpus_dir: Path) -> None:
-    shard = sorted(corpus_dir.glob("dialogue-v1-*.jsonl"))[0]
+    shard = sorted(corpus_dir.glob("dialogue-v2-*.jsonl"))[0]
     shard.write_bytes(shard.read_bytes().replace(b'"left"', b'"right"', 1))
     with pytest.raises(DataError, match="hash"):
         load_corpus(corpus_dir)
@@ -65,8 +65,8 @@ def test_altered_shard_is_rejected(corpus_dir: Path) -> None:
 
 def test_unlisted_shard_is_ignored(corpus_dir: Path) -> None:
     n = len(load_corpus(corpus_dir))
-    stray = corpus_dir / "dialogue-v1-00099.jsonl"
-    stray.write_text((corpus_dir / "dialogue-v1-00000.jsonl").read_text())
+    stray = corpus_dir / "dialogue-v2-00099.jsonl"
+    stray.write_text((corpus_dir / "dialogue-v2-00000.jsonl").read_text())
     assert len(load_corpus(corpus_dir)) == n
 
 
@@ -137,10 +137,10 @@ def test_real_tts_asr_samples_are_a_shard_of_their_own(corpus_dir: Path) -> None
 
 def test_force_replaces_the_old_corpus_and_keeps_other_files(corpus_dir: Path) -> None:
     (corpus_dir / "notes.txt").write_text("mine")
-    (corpus_dir / "dialogue-v1-00042.jsonl").write_text("stale")
+    (corpus_dir / "dialogue-v2-00042.jsonl").write_text("stale")
     build_corpus(CorpusConfig(samples=50, seed=1), corpus_dir, force=True)
     assert (corpus_dir / "notes.txt").read_text() == "mine"
-    assert not (corpus_dir / "dialogue-v1-00042.jsonl").exists()
+    assert not (corpus_dir / "dialogue-v2-00042.jsonl").exists()
     assert len([s for s in load_corpus(corpus_dir) if s.source != "tts-asr"]) == 50
 
 

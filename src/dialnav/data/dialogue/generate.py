@@ -27,7 +27,7 @@ from dialnav.plan import Plan
 
 __all__ = ["BUILDERS", "DEFAULT_MIX", "GENERATOR_VERSION", "CorpusConfig", "generate"]
 
-GENERATOR_VERSION = "dialogue-v1"
+GENERATOR_VERSION = "dialogue-v2"
 BUILDERS = {**FIRST_TURN, **LATER_TURN}
 
 DEFAULT_MIX: dict[str, float] = {

@@ -6,27 +6,41 @@ table ships as ``assets/asr_channel.json``). Words seen too rarely in the fit us
 Substitutions draw from the confusions observed for the word, mixed with a phonetic prior
 (right/write, left/lift, to/two, for/four, …) so rare homophones still occur. ``level`` scales
 every rate: TTS audio is cleaner than a person in a hallway, so speakers get levels above 1.
-Words that carry the route (left, right, around, end, …) are never deleted, only misheard, so the
-label of a noisy transcript is still the label of its clean text.
+The label of a noisy transcript must stay the label of its clean text, so the channel never loses
+or makes up a route step (route-bearing words: :data:`route_words.ROUTE_WORDS`):
+
+- a route-bearing word is never deleted, and an insertion is never route-bearing;
+- a substitution that involves a route-bearing word (misheard, or misheard *as*) is kept only when
+  it is a listed sound-alike (:data:`HOMOPHONES`: right → write, hall → hole, for → four, second →
+  2nd), a confusion a listener undoes from the sound and the context. Fitted confusions that turn
+  one word into another ("next" → "left", "door" → "floor", "straight" → "right") are dropped from
+  the word's table, so its misheard forms are drawn from the rest (or the phonetic prior, or the
+  word is kept).
+
+Everything that does not touch a route-bearing word keeps its fitted rates and confusions.
 """
 
 from __future__ import annotations
 
 import json
 import random
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import resources
 from typing import Any, Final
 
+from dialnav.data.dialogue.route_words import ROUTE_WORDS, carries_route
 from dialnav.errors import DataError
 from dialnav.speech.text import spoken_form
 
-__all__ = ["HOMOPHONES", "PROTECTED", "AsrChannel", "normalize"]
+__all__ = ["HOMOPHONES", "AsrChannel", "normalize", "sound_safe"]
 
 
-# Phonetic prior of confusions (used with the word's fitted substitution rate).
+# Sound-alikes: the phonetic prior of confusions (used with the word's fitted substitution rate),
+# and the only confusions allowed to touch a route-bearing word. Route words' entries include the
+# sound-alikes observed in the fit (right → ride, hall → hull).
 HOMOPHONES: Final[dict[str, tuple[str, ...]]] = {
-    "right": ("write", "rite", "bright", "alright"),
+    "right": ("write", "rite", "bright", "alright", "ride", "light", "fright"),
     "left": ("lift", "lef", "laughed"),
     "to": ("two", "too", "the"),
     "two": ("to", "too", "2"),
@@ -34,11 +48,11 @@ HOMOPHONES: Final[dict[str, tuple[str, ...]]] = {
     "for": ("four", "far", "from"),
     "four": ("for", "4"),
     "turn": ("term", "turned", "ton", "churn"),
-    "hall": ("haul", "whole", "hol"),
+    "hall": ("haul", "whole", "hol", "hull", "hole"),
     "through": ("threw", "thru"),
     "there": ("their", "they're"),
     "your": ("you're", "you"),
-    "straight": ("strait", "straighten", "state"),
+    "straight": ("strait", "straighten", "state", "straighter", "trade", "trait"),
     "way": ("weigh", "we"),
     "floor": ("flour", "flow", "for"),
     "then": ("than", "and", "them"),
@@ -51,24 +65,36 @@ HOMOPHONES: Final[dict[str, tuple[str, ...]]] = {
     "corner": ("corners", "coroner"),
     "around": ("round", "a round"),
     "elevator": ("elevators", "alligator"),
-    "hallway": ("hall way", "hallways"),
+    "elevators": ("elevator",),
+    "hallway": ("hall way", "hallways", "hole"),
+    "hallways": ("always", "hallway"),
     "second": ("2nd", "seconds"),
     "third": ("3rd", "thirds"),
-    "u": ("you", "a"),
+    "u": ("you",),
     "past": ("passed", "pass"),
-    "take": ("takes", "taken"),
+    "pass": ("past", "passed"),
+    "take": ("takes", "taken", "fake"),
+    "ahead": ("head", "had"),
+    "t": ("tee", "tea"),
+    "veer": ("we're", "vere"),
+    "bear": ("bare",),
+    "aisle": ("eye", "isle", "i'll"),
+    "intersection": ("intersections",),
+    "curves": ("curve",),
+    "cross": ("crossed",),
+    "round": ("around",),
+    "room": ("rooms",),
+    "doors": ("door", "door's"),
     "go": ("goal", "so"),
 }
 
-# Words that carry a route step: misheard at most, never dropped.
-PROTECTED: Final = frozenset(
-    (
-        "left", "right", "around", "back", "straight", "forward", "end", "corner", "bend",
-        "elevator", "elevators", "lift", "stairs", "floor", "first", "second", "third", "fourth",
-        "fifth", "two", "three", "four", "one", "five", "u", "hallway", "hall", "corridor",
-        "pass", "past", "not", "no", "don't", "ahead", "front",
-    )
-)  # fmt: skip
+
+def sound_safe(word: str, heard: str) -> bool:
+    """Whether hearing ``word`` as ``heard`` keeps the route recoverable: neither is route-bearing,
+    or the confusion is a listed sound-alike (:data:`HOMOPHONES`)."""
+    if heard in HOMOPHONES.get(word, ()):
+        return True
+    return word not in ROUTE_WORDS and not carries_route(heard)
 
 
 def normalize(text: str) -> str:
@@ -96,6 +122,17 @@ class AsrChannel:
     words: dict[str, WordRates] = field(default_factory=dict)
     ins_words: tuple[tuple[str, ...], tuple[float, ...]] = (("uh",), (1.0,))
     meta: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        # Drop the confusions and insertions that would change the route (module docstring); the
+        # word's substitution rate is kept, its misheard forms come from what is left.
+        words = {
+            w: WordRates(r.sub, r.dele, _only(r.subs, lambda heard, w=w: sound_safe(w, heard)))
+            for w, r in self.words.items()
+        }
+        ins = _only(self.ins_words, lambda heard: not carries_route(heard))
+        object.__setattr__(self, "words", words)
+        object.__setattr__(self, "ins_words", ins if ins[0] else (("uh",), (1.0,)))
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> AsrChannel:
@@ -151,7 +188,7 @@ class AsrChannel:
         for w in normalize(text).split():
             rates = words.get(w)
             p_sub = (rates.sub if rates else self.sub) * level
-            p_del = 0.0 if w in PROTECTED else (rates.dele if rates else self.dele) * level
+            p_del = 0.0 if w in ROUTE_WORDS else (rates.dele if rates else self.dele) * level
             x = rng.random()  # one draw decides: deleted, misheard, followed by an insertion, kept
             if x < p_del:
                 continue
@@ -174,6 +211,15 @@ class AsrChannel:
         if prior:
             return rng.choice(prior)
         return w
+
+
+def _only(
+    table: tuple[tuple[str, ...], tuple[float, ...]], keep: Callable[[str], bool]
+) -> tuple[tuple[str, ...], tuple[float, ...]]:
+    """The entries of a cumulative draw table that ``keep`` accepts, re-accumulated."""
+    words, cum = table
+    kept = [(w, c - p) for w, c, p in zip(words, cum, (0.0, *cum), strict=False) if keep(w)]
+    return tuple(w for w, _ in kept), _cum(n for _, n in kept)
 
 
 def _cum(values: Any) -> tuple[float, ...]:

@@ -3,7 +3,7 @@
 Layout of a corpus folder::
 
     manifest.json                      written last: version, seed, counts, speakers, shard hashes
-    dialogue-v1-00000.jsonl …          one sample per line (fields of :data:`sample.FIELDS`)
+    dialogue-v2-00000.jsonl …          one sample per line (fields of :data:`sample.FIELDS`)
     tts-asr.jsonl                      real TTS → ASR transcripts (a shard of its own)
     stats.md, stats.json               the statistics report
 
