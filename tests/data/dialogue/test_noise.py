@@ -88,9 +88,11 @@ def test_sound_safe(word: str, heard: str, safe: bool) -> None:
 def test_fitted_table_keeps_only_safe_confusions_and_insertions() -> None:
     for word, rates in CHANNEL.words.items():
         assert all(sound_safe(word, heard) for heard in rates.subs[0]), word
-    assert CHANNEL.ins_words[0] and not any(carries_route(w) for w in CHANNEL.ins_words[0])
+    assert CHANNEL.ins_words[0]
+    assert not any(carries_route(w) for w in CHANNEL.ins_words[0])
     heard_for_that = CHANNEL.words["that"].subs[0]
-    assert heard_for_that and not {"left", "not"} & set(heard_for_that)  # the others stay
+    assert heard_for_that  # the other confusions of "that" stay
+    assert not {"left", "not"} & set(heard_for_that)
     assert CHANNEL.words["next"].subs[0] == ()  # "left" and "and" (a dropped "next") are gone
     assert CHANNEL.words["next"].sub > 0.05  # the rate itself is still the fitted one
 

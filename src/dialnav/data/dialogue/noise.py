@@ -26,6 +26,7 @@ import json
 import random
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 from importlib import resources
 from typing import Any, Final
 
@@ -127,7 +128,7 @@ class AsrChannel:
         # Drop the confusions and insertions that would change the route (module docstring); the
         # word's substitution rate is kept, its misheard forms come from what is left.
         words = {
-            w: WordRates(r.sub, r.dele, _only(r.subs, lambda heard, w=w: sound_safe(w, heard)))
+            w: WordRates(r.sub, r.dele, _only(r.subs, partial(sound_safe, w)))
             for w, r in self.words.items()
         }
         ins = _only(self.ins_words, lambda heard: not carries_route(heard))

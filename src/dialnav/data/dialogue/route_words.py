@@ -32,8 +32,8 @@ _HALLWAYS: Final = (
     "walkway", "walkways", "aisle", "aisles",
 )  # fmt: skip
 _COUNTING: Final = (
-    *COUNTS, *ORDINALS, "2nd", "3rd", "4th", "5th", "2", "3", "4", "5", "pass", "past", "skip", "miss", "ignore",
-    "count", "next", "last", "once", "twice", "double",
+    *COUNTS, *ORDINALS, "2nd", "3rd", "4th", "5th", "2", "3", "4", "5", "pass", "past", "skip",
+    "miss", "ignore", "count", "next", "last", "once", "twice", "double",
 )  # fmt: skip
 _FLOORS: Final = (
     "elevator", "elevators", "elevator's", "lift", "lifts", "stairs", "upstairs", "downstairs",
