@@ -39,7 +39,7 @@ def test_fit_recovers_the_rates_of_a_known_channel() -> None:
             x = rng.random()
             if x < 0.05:
                 continue  # deleted
-            hyp.append("right" if w == "turn" and x < 0.25 else w)  # "turn" misheard 20%
+            hyp.append("term" if w == "turn" and x < 0.25 else w)  # "turn" misheard 20%
         pairs.append((" ".join(ref), " ".join(hyp)))
     table = fit_channel(pairs)
     assert table["global"]["del"] == pytest.approx(0.05, abs=0.01)
@@ -47,4 +47,4 @@ def test_fit_recovers_the_rates_of_a_known_channel() -> None:
     assert table["words"]["go"]["sub"] == pytest.approx(0.0, abs=0.01)
     assert table["global"]["ins"] == pytest.approx(0.0, abs=0.005)
     channel = AsrChannel.from_json(table)
-    assert channel.words["turn"].subs[0] == ("right",)
+    assert channel.words["turn"].subs[0] == ("term",)

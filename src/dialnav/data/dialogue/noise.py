@@ -76,6 +76,7 @@ HOMOPHONES: Final[dict[str, tuple[str, ...]]] = {
     "pass": ("past", "passed"),
     "take": ("takes", "taken", "fake"),
     "ahead": ("head", "had"),
+    "about": ("out", "a bout"),
     "t": ("tee", "tea"),
     "veer": ("we're", "vere"),
     "bear": ("bare",),
