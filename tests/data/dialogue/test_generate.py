@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import random
 from collections import Counter
 from functools import cache
 
@@ -9,6 +10,8 @@ import pytest
 
 from dialnav.data.dialogue import SPEAKER_NAMES, CorpusConfig, Sample, generate, normalize
 from dialnav.data.dialogue.generate import BUILDERS
+from dialnav.data.dialogue.noise import HOMOPHONES, AsrChannel
+from dialnav.data.dialogue.route_words import ROUTE_WORDS
 from dialnav.errors import ConfigError
 from dialnav.plan import Category, Plan, category, follow_up, question_category
 
@@ -113,3 +116,27 @@ def test_unknown_speaker_is_named() -> None:
 def test_speaker_subset_only_uses_those_speakers() -> None:
     got = {s.speaker for s in generate(CorpusConfig(samples=50, speakers=("ada", "bea")))}
     assert got == {"ada", "bea"}
+
+
+def test_spoken_samples_keep_every_route_word_of_what_was_said() -> None:
+    """The guarantee behind the labels: each spoken transcript holds every route-bearing word of
+    the clean text (or a listed sound-alike of it) and no route-bearing word that was not said."""
+    heard: list[tuple[str, str]] = []
+
+    class Recording(AsrChannel):
+        def apply(self, text: str, rng: random.Random, level: float = 1.0) -> str:
+            out = super().apply(text, rng, level)
+            heard.append((normalize(text), out))
+            return out
+
+    channel = Recording.load()
+    spoken = {s.text for s in generate(CorpusConfig(samples=600, seed=5), channel)}
+    pairs = [(clean, out) for clean, out in heard if out in spoken]
+    assert len(pairs) > 200
+    for clean, out in pairs:
+        alikes = {w: {w, *" ".join(HOMOPHONES.get(w, ())).split()} for w in clean.split()}
+        said = set().union(*alikes.values())
+        assert {w for w in out.split() if w in ROUTE_WORDS} <= said, (clean, out)
+        for w in clean.split():
+            if w in ROUTE_WORDS:
+                assert alikes[w] & set(out.split()), (w, clean, out)
