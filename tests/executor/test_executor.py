@@ -49,7 +49,7 @@ class LeftBranchPolicy(ScriptedPolicy):
 def test_transition_turns_and_advances(world: OccupancyGrid) -> None:
     policy = LeftBranchPolicy()
     result, robot, ticks = drive(
-        world, policy, "[forward, int-L, left, goal-F]", finish_distance=0.5
+        world, policy, "[forward, int-L, left, goal-F]", finish_distance=0.5, final_depth=2.0
     )
     assert result.report is RobotReport.DONE
     assert [e.name for e in result.log] == ["int-L_left", "finish"]

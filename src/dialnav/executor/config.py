@@ -21,8 +21,12 @@ class ExecutorConfig:
     # first drives there: failure is decided where the hallway really ends
     turn_timeout: float = 60.0  # s allowed to drive to a transition goal
     turn_retries: int = 2  # unreachable turn goals retried halfway nearer before giving up
-    final_reach: float = 2.5  # m; the last turn ends at most this far from where it was decided,
-    # so the robot stops near the start of the goal hallway rather than deep inside it
+    turn_depth: float = 2.5  # m past the junction a turn into a side branch ends, so the next
+    # junction is still ahead and the one just left is behind
+    final_depth: float = 0.9  # m past the junction the last turn ends: the start of the goal
+    # hallway (the scoring's hallway starts 0.5 m past the junction centre)
+    final_reach: float = 2.5  # m; a last transition straight on ends at most this far away
+    turnaround_reach: float = 1.0  # m; a turn-around ends this far behind the robot
     finish_distance: float = 0.0  # m driven on along the goal hallway after the last command
     finish_timeout: float = 30.0  # s allowed for that last stretch
     stuck_goals: int = 5  # forward goals in a row the navigator cannot reach before giving up
@@ -37,5 +41,8 @@ class ExecutorConfig:
         for name in ("regoal_period", "turn_timeout", "finish_timeout", "deadline"):
             if not getattr(self, name) > 0:
                 raise ConfigError(f"executor {name} must be > 0 s, got {getattr(self, name)!r}")
-        if self.regoal_distance < 0 or self.finish_distance < 0 or not self.final_reach > 0:
+        if self.regoal_distance < 0 or self.finish_distance < 0:
             raise ConfigError("executor distances must be ≥ 0 m")
+        for name in ("turn_depth", "final_depth", "final_reach", "turnaround_reach"):
+            if not getattr(self, name) > 0:
+                raise ConfigError(f"executor {name} must be > 0 m, got {getattr(self, name)!r}")

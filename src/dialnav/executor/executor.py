@@ -11,8 +11,10 @@ current command; the last ``window`` outputs are voted on:
   ``transition`` → drive to the mean of their transition goals and advance to the next command,
   ``failure`` → stop: the plan cannot be executed here, ``forward`` → drive on.
 
-The last turn ends at most ``final_reach`` metres from where it was decided, so the robot stops
-near the start of the goal hallway; it may then drive on ``finish_distance`` metres along it.
+A turn ends just inside the new hallway (``turn_depth`` past the junction, where the goal's branch
+crosses the robot's heading), so a junction soon after it is not driven past unseen; the last turn
+ends ``final_depth`` past its junction, near the start of the goal hallway, and the robot may then
+drive on ``finish_distance`` metres along it.
 """
 
 from __future__ import annotations
@@ -86,6 +88,7 @@ class CommandExecutor:
         self._active_goal: Pose2D | None = None
         self._approached = False  # whether this vote already drove to its last forward goal
         self._turn_retries = 0  # nearer turn goals tried after the navigator found no path
+        self._confirm_yaw = 0.0  # rad; the heading the robot stopped at to confirm (map frame)
 
     # -- Nav2-style verbs ------------------------------------------------------------------------
     def execute(self, commands: Sequence[Command]) -> None:
@@ -154,6 +157,8 @@ class CommandExecutor:
         return self._commands[self._index] if self._index < len(self._commands) else None
 
     def _observe(self, pose: Pose2D, grid: OccupancyGrid, command: Command) -> _Vote:
+        if self._phase is ExecPhase.CONFIRMING:
+            pose = Pose2D(pose.x, pose.y, self._confirm_yaw)
         crop = crop_grid(grid, pose, self.policy.crop_config)
         out = self.policy.predict(crop, command)
         self._outputs += 1
@@ -175,7 +180,7 @@ class CommandExecutor:
                 self._go(forward.goal)
                 return self.navigator.step(pose, grid, scan, t)
             self.navigator.cancel()
-            self._phase, self._confirm = ExecPhase.CONFIRMING, []
+            self._start_confirming(pose)
             return Twist()
         if forward is None:
             return Twist()
@@ -218,9 +223,14 @@ class CommandExecutor:
         twist = self.navigator.step(pose, grid, scan, t)
         if _majority(self._window) is Status.TRANSITION or self.navigator.is_done():
             self.navigator.cancel()
-            self._phase, self._confirm = ExecPhase.CONFIRMING, []
+            self._start_confirming(pose)
             return Twist()
         return twist
+
+    def _start_confirming(self, pose: Pose2D) -> None:
+        """Stop and take ``confirm`` outputs, all read with the heading the robot stopped at: a
+        robot still turning as it brakes must not flip which hallway is "ahead" mid-vote."""
+        self._phase, self._confirm, self._confirm_yaw = ExecPhase.CONFIRMING, [], pose.yaw
 
     def _confirming(
         self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
@@ -239,9 +249,7 @@ class CommandExecutor:
             )
         if decision is Status.TRANSITION:
             goal = _mean_goal([v.goal for v in self._confirm if v.output.status is decision])
-            if self._index == len(self._commands) - 1:
-                goal = _within(pose, goal, self.config.final_reach)
-            self._go(goal)
+            self._go(self._turn_goal(pose, goal))
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)
         self._phase, self._approached = ExecPhase.DRIVING, False
@@ -289,6 +297,25 @@ class CommandExecutor:
         return self._pursue(
             Pose2D(*pose.to_parent(gx * scale, gy * scale), vote.goal.yaw), pose, grid, scan, t
         )
+
+    def _turn_goal(self, pose: Pose2D, goal: Pose2D) -> Pose2D:
+        """Where a turn ends: just inside the new hallway, not deep in it.
+
+        A goal to the side lies down a branch; the junction is where the branch's line crosses the
+        robot's heading, and the turn ends ``turn_depth`` (``final_depth`` after the last command:
+        the start of the goal hallway) past it. A turn-around ends ``turnaround_reach`` behind the
+        robot; a goal ahead (passing a branch) at most ``final_reach`` away after the last command.
+        Stopping short keeps the next junction in view for the next command."""
+        cfg = self.config
+        last = self._index == len(self._commands) - 1
+        x, y = pose.to_local(goal.x, goal.y)
+        if x < 0 and abs(y) < -x:  # behind: turning around
+            return _within(pose, goal, cfg.turnaround_reach)
+        if abs(y) <= x:  # ahead: driving on past a branch
+            return _within(pose, goal, cfg.final_reach) if last else goal
+        junction = Pose2D(*pose.to_parent(x, 0.0), goal.yaw)
+        depth = cfg.final_depth if last else cfg.turn_depth
+        return _within(junction, goal, depth)
 
     # -- bookkeeping ------------------------------------------------------------------------------
     @property

@@ -1,10 +1,23 @@
-"""A non-learned policy that reads the crop directly: ray casting for openings (the baseline).
+"""A non-learned policy that reads the crop directly, in the frame of the hallway (the baseline).
 
-Rays from the robot find how far free space reaches in each bearing. On circles of growing radius
-the free bearings form runs; a run narrow enough to be a hallway's cross-section and wide enough for
-the robot marks a hallway, and its midpoint approximates the hallway centre there. Each direction's
-goal is its best hallway-centre point (the same score the training labels use), and the paper's rule
-(:func:`dialnav.nav.semantics.decide`) turns available directions into a status.
+Office walls are rectilinear, so the crop's wall edges give the hallway's axis (their gradient
+orientations, averaged modulo 90°). Along that axis the policy probes free space with straight
+rays, as a person looking down a hallway would:
+
+- the *wall lines* beside the robot (lateral rays, a low percentile over a short stretch so a
+  branch beside the robot does not move them) give the hallway's centreline and half width;
+- *forward* (and *backward*) is available when free space runs on along the hallway far enough
+  for a goal with ``end_clearance`` beyond it; its goal sits on the centreline;
+- a *left* (or *right*) branch is a stretch of the hallway, at least ``min_width`` long, where
+  free space reaches ``branch_depth`` past the wall line; it counts while its centre is between
+  ``fire_behind`` behind and ``fire_ahead`` ahead of the robot, so the status turns to
+  ``transition`` at the junction, not metres before it, and a branch just passed is gone.
+
+A branch is classified by where it leaves the hallway rather than by the bearing of its goal, so a
+hallway bending round a corner is never read as ``forward``. The paper's rule
+(:func:`dialnav.nav.semantics.decide`) then turns the available directions into a status; an
+``elbow`` command also accepts a corner that shows an opening on the other side as well (a door or
+a recess at an elbow is common; a hallway that ends is never read as going on).
 """
 
 from __future__ import annotations
@@ -12,74 +25,149 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 import numpy as np
 import numpy.typing as npt
 
 from dialnav.errors import ConfigError
-from dialnav.nav.crop import CropConfig, local_to_crop
+from dialnav.nav.crop import CropConfig
 from dialnav.nav.output import NavOutput
 from dialnav.nav.policy import check_crops, one_hot, register_policy
-from dialnav.nav.semantics import (
-    FORWARD_HALF_ANGLE,
-    SIDE_LIMIT,
-    Direction,
-    decide,
-    direction_of,
-    goal_score,
-)
+from dialnav.nav.semantics import Direction, decide, turn_command
 from dialnav.plan import Command
 
-__all__ = ["GeometricConfig", "GeometricPolicy"]
+__all__ = ["GeometricConfig", "GeometricPolicy", "hallway_axis"]
 
 F32Array = npt.NDArray[np.float32]
+F64Array = npt.NDArray[np.float64]
 
 
 @dataclass(frozen=True, slots=True)
 class GeometricConfig:
-    """Thresholds of the ray-casting policy."""
+    """Thresholds of the hallway-frame probing policy (metres unless named otherwise)."""
 
-    n_rays: int = 120  # bearings, evenly spaced (3° apart)
-    max_range: float = 4.9  # metres; goals lie at most this far (labels use positions within 5 m)
-    min_range: float = 1.0  # metres; nearer openings are the robot's own spot
-    radius_step: float = 0.2  # metres between the circles searched for hallway cross-sections
-    min_width: float = 1.0  # metres; narrower openings (doors, gaps) are not hallways
-    end_clearance: float = 1.2  # metres; a hallway centre needs this much free space beyond it
-    max_span: float = math.radians(100.0)  # wider free arcs are open areas, not cross-sections
-    occupied_blocks: float = 0.2  # a ray stops in a cell at least this occupied …
+    step: float = 0.1  # spacing of samples along a probe
+    max_range: float = 4.9  # goals lie at most this far (labels use positions within 5 m)
+    min_range: float = 1.0  # a forward/backward goal at least this far along the hallway
+    end_clearance: float = 1.2  # free space needed beyond a forward goal: nearer walls end it
+    wall_window: float = 1.5  # the wall lines are read over ± this along the hallway
+    wall_percentile: float = 25.0  # low percentile of lateral reach: openings don't move walls
+    max_half_width: float = 3.0  # wall lines farther than this are open space
+    min_width: float = 1.0  # a branch's opening along the hallway (doors are narrower)
+    branch_depth: float = 1.5  # free space past the wall line that makes a branch (not a recess)
+    fire_ahead: float = 1.5  # a branch counts once its centre is this close ahead …
+    fire_behind: float = 0.8  # … until it is this far behind
+    scan_behind: float = 4.0  # openings are traced from this far behind (their full extent)
+    lane_spacing: float = 0.2  # parallel forward probes, so clutter on the centreline
+    lane_margin: float = 0.45  # … is driven round; lanes keep this far inside the walls
+    axis_sigma: float = 3.0  # Gaussian weight radius of wall edges for the axis estimate
+    occupied_blocks: float = 0.2  # a probe stops in a cell at least this occupied …
     unknown_blocks: float = 0.6  # … or at least this unknown
-    forward_half_angle: float = FORWARD_HALF_ANGLE  # radians; sectors as the labeller's
-    side_limit: float = SIDE_LIMIT
 
     def __post_init__(self) -> None:
         if not 0.0 < self.min_range < self.max_range:
             raise ConfigError(
                 f"need 0 < min_range < max_range, got {self.min_range}, {self.max_range}"
             )
-        if self.n_rays < 16:
-            raise ConfigError(f"n_rays must be ≥ 16, got {self.n_rays}")
+        if not 0.0 < self.step <= 0.5:
+            raise ConfigError(f"step must be in (0, 0.5] m, got {self.step}")
+        if not 0.0 <= self.wall_percentile <= 100.0:
+            raise ConfigError(f"wall_percentile must be in [0, 100], got {self.wall_percentile}")
+        for name in ("min_width", "branch_depth", "max_half_width", "lane_spacing", "axis_sigma"):
+            if not getattr(self, name) > 0:
+                raise ConfigError(f"{name} must be > 0, got {getattr(self, name)}")
 
 
-@lru_cache(maxsize=8)
-def _ray_cells(crop: CropConfig, cfg: GeometricConfig) -> tuple[npt.NDArray[np.intp], F32Array]:
-    """Flat crop-cell index of every ray sample ``(n_rays, n_steps)`` and the sample radii."""
-    step = 0.5 * crop.resolution
-    far = min(cfg.max_range + cfg.end_clearance, crop.half_extent)
-    radii = np.arange(step, far + step, step, dtype=np.float64)
-    bearings = np.arange(cfg.n_rays) * (2.0 * math.pi / cfg.n_rays)
-    x = np.cos(bearings)[:, None] * radii[None, :]
-    y = np.sin(bearings)[:, None] * radii[None, :]
-    row, col = local_to_crop(x, y, crop)  # works elementwise on arrays
-    r = np.clip(np.floor(row).astype(np.intp), 0, crop.size - 1)
-    c = np.clip(np.floor(col).astype(np.intp), 0, crop.size - 1)
-    return r * crop.size + c, radii.astype(np.float32)
+def hallway_axis(crop: F32Array, config: CropConfig, sigma: float = 3.0) -> float:
+    """The hallway axis nearest the robot's heading, radians in ``[-π/4, π/4)`` (robot frame).
+
+    The walls of a rectilinear building run along two perpendicular axes: projected across the
+    right axis, occupied cells pile up in a few sharp peaks (one per wall). Each candidate axis
+    (1° apart) is scored by the sum of squares of both projections' histograms, occupied cells
+    weighted by occupancy and nearness. ``0`` when the crop shows no walls.
+    """
+    occ = crop[2]
+    rows, cols = np.nonzero(occ > 0.05)
+    if rows.size < 3:
+        return 0.0
+    half = 0.5 * config.size
+    x = (half - rows - 0.5) * config.resolution  # cell centres, robot frame (see crop_to_local)
+    y = (half - cols - 0.5) * config.resolution
+    weight = occ[rows, cols] * np.exp(-0.5 * (x**2 + y**2) / sigma**2)
+    theta = _AXES[:, None]
+    bin_m = 0.5 * config.resolution
+    span = math.ceil(config.half_extent * math.sqrt(2.0) / bin_m) + 1
+    n_bins = 2 * span + 1
+    offset = np.arange(len(_AXES))[:, None] * n_bins
+    score = np.zeros(len(_AXES))
+    for across in (-x * np.sin(theta) + y * np.cos(theta), x * np.cos(theta) + y * np.sin(theta)):
+        idx = np.floor(across / bin_m).astype(np.intp) + span + offset
+        hist = np.bincount(idx.ravel(), np.tile(weight, len(_AXES)), len(_AXES) * n_bins)
+        score += (hist.reshape(len(_AXES), n_bins) ** 2).sum(axis=1)
+    return float(_AXES[int(np.argmax(score))])
+
+
+# Candidate hallway axes (radians, robot frame), 1° apart over a quarter turn.
+_AXES = np.radians(np.arange(-45.0, 45.0, 1.0))
+
+
+def _runs(mask: npt.NDArray[np.bool_]) -> list[tuple[int, int]]:
+    """``(start, stop)`` index ranges of the True runs of a 1-D mask."""
+    edges = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True))
+
+
+class _Probe:
+    """Free-space probes in the hallway frame (``u`` along the axis, ``v`` to its left)."""
+
+    def __init__(self, crop: F32Array, config: CropConfig, cfg: GeometricConfig, axis: float):
+        self.cfg = cfg
+        self.size = config.size
+        self.crop = config
+        self.cos, self.sin = math.cos(axis), math.sin(axis)
+        self.blocked = ((crop[2] >= cfg.occupied_blocks) | (crop[0] >= cfg.unknown_blocks)).ravel()
+
+    def to_robot(self, u: float, v: float) -> tuple[float, float]:
+        """Robot-frame ``(x, y)`` of a hallway-frame point."""
+        return u * self.cos - v * self.sin, u * self.sin + v * self.cos
+
+    def is_blocked(self, u: F64Array, v: F64Array) -> npt.NDArray[np.bool_]:
+        """Whether each hallway-frame point is blocked (off the crop counts as blocked)."""
+        x = u * self.cos - v * self.sin
+        y = u * self.sin + v * self.cos
+        half = 0.5 * self.size  # crop cell of each point (see local_to_crop)
+        r = np.floor(half - x / self.crop.resolution).astype(np.intp)
+        c = np.floor(half - y / self.crop.resolution).astype(np.intp)
+        inside = (r >= 0) & (r < self.size) & (c >= 0) & (c < self.size)
+        out = np.ones(np.shape(u), dtype=bool)
+        out[inside] = self.blocked[r[inside] * self.size + c[inside]]
+        return out
+
+    def reach(
+        self, u0: npt.ArrayLike, v0: npt.ArrayLike, du: float, dv: float, far: float
+    ) -> F64Array:
+        """Free distance from each start point along unit direction ``(du, dv)``, capped at
+        ``far`` (``0`` when the start itself is blocked)."""
+        s = np.arange(0.0, far + 1e-9, self.cfg.step)
+        u = np.asarray(u0, dtype=np.float64)[:, None] + du * s[None, :]
+        v = np.asarray(v0, dtype=np.float64)[:, None] + dv * s[None, :]
+        hit = self.is_blocked(u, v)
+        first = np.where(hit.any(axis=1), hit.argmax(axis=1), len(s))
+        out: F64Array = np.where(first == len(s), far, s[np.maximum(first - 1, 0)])
+        return np.where(first == 0, 0.0, out)
+
+    def centre(self, u: float, v: float, du: float, dv: float, width: float) -> float:
+        """The midpoint offset of the free interval through ``(u, v)`` along ``±(du, dv)``;
+        ``0`` where that interval is wider than ``width`` (beside a branch there is no middle)."""
+        pos = self.reach(np.array([u]), np.array([v]), du, dv, width)[0]
+        neg = self.reach(np.array([u]), np.array([v]), -du, -dv, width)[0]
+        return 0.0 if pos + neg > width else 0.5 * (pos - neg)
 
 
 @register_policy("geometric")
 @dataclass(frozen=True)
 class GeometricPolicy:
-    """Ray-casting baseline behind the :class:`~dialnav.nav.policy.NavPolicy` contract."""
+    """Hallway-frame probing baseline behind the :class:`~dialnav.nav.policy.NavPolicy` contract."""
 
     config: GeometricConfig = field(default_factory=GeometricConfig)
     crop: CropConfig = field(default_factory=CropConfig)
@@ -89,56 +177,83 @@ class GeometricPolicy:
         """The crop this policy reads."""
         return self.crop
 
-    def free_range(self, crop: F32Array) -> F32Array:
-        """Metres of free space along each ray, shape ``(n_rays,)``, capped at
-        ``max_range + end_clearance`` (or the crop's edge)."""
-        cells, radii = _ray_cells(self.crop, self.config)
-        unknown = crop[0].reshape(-1)[cells]
-        occupied = crop[2].reshape(-1)[cells]
-        blocked = (occupied >= self.config.occupied_blocks) | (
-            unknown >= self.config.unknown_blocks
-        )
-        first = np.where(blocked.any(axis=1), blocked.argmax(axis=1), blocked.shape[1])
-        reach = np.concatenate([[0.0], radii])[first]  # last free radius before the block
-        return np.asarray(reach, dtype=np.float32)
-
     def goals(self, crop: F32Array) -> dict[Direction, tuple[float, float]]:
-        """The best hallway-centre goal of each direction that has one."""
+        """The goal (robot frame) of each direction available at the robot's position."""
         cfg = self.config
-        reach = self.free_range(crop)
-        dtheta = 2.0 * math.pi / cfg.n_rays
-        best: dict[Direction, tuple[float, tuple[float, float]]] = {}
-        for radius in np.arange(cfg.min_range, cfg.max_range + 1e-6, cfg.radius_step):
-            open_ = reach >= radius
-            if open_.all() or not open_.any():
+        probe = _Probe(crop, self.crop, cfg, hallway_axis(crop, self.crop, cfg.axis_sigma))
+        # Wall lines beside the robot → centreline offset vc and half width.
+        us = np.arange(-cfg.wall_window, cfg.wall_window + 1e-9, 2 * cfg.step)
+        zeros = np.zeros_like(us)
+        left = probe.reach(us, zeros, 0.0, 1.0, cfg.max_half_width)
+        right = probe.reach(us, zeros, 0.0, -1.0, cfg.max_half_width)
+        wl = float(np.percentile(left, cfg.wall_percentile))
+        wr = float(np.percentile(right, cfg.wall_percentile))
+        vc, half = 0.5 * (wl - wr), 0.5 * (wl + wr)
+        out: dict[Direction, tuple[float, float]] = {}
+        for direction, sign in ((Direction.FORWARD, 1.0), (Direction.BACKWARD, -1.0)):
+            goal = self._along(probe, vc, half, sign)
+            if goal is not None:
+                out[direction] = goal
+        for direction, sign in ((Direction.LEFT, 1.0), (Direction.RIGHT, -1.0)):
+            goal = self._branch(probe, vc, half, sign)
+            if goal is not None:
+                out[direction] = goal
+        return out
+
+    def _along(
+        self, probe: _Probe, vc: float, half: float, sign: float
+    ) -> tuple[float, float] | None:
+        """The goal straight along the hallway (``sign`` +1 ahead, -1 behind), if it goes on."""
+        cfg = self.config
+        spread = max(half - cfg.lane_margin, 0.0)
+        k = np.arange(
+            -math.floor(spread / cfg.lane_spacing), math.floor(spread / cfg.lane_spacing) + 1
+        )
+        lanes = (vc + k * cfg.lane_spacing).astype(np.float64)
+        far = cfg.max_range + cfg.end_clearance
+        reach = probe.reach(np.zeros_like(lanes), lanes, sign, 0.0, far)
+        centre = len(lanes) // 2
+        best = centre if reach[centre] >= far else int(np.argmax(reach - 1e-3 * np.abs(k)))
+        if reach[best] < cfg.min_range + cfg.end_clearance:
+            return None
+        u = sign * min(float(reach[best]) - cfg.end_clearance, cfg.max_range)
+        v = float(lanes[best])
+        v += probe.centre(u, v, 0.0, 1.0, 2.0 * half + 0.5)
+        return probe.to_robot(u, v)
+
+    def _branch(
+        self, probe: _Probe, vc: float, half: float, sign: float
+    ) -> tuple[float, float] | None:
+        """The goal down the nearest branch on one side (``sign`` +1 left, -1 right), if one
+        leaves the hallway at the robot."""
+        cfg = self.config
+        us = np.arange(-cfg.scan_behind, cfg.max_range + 1e-9, cfg.step)
+        far = cfg.max_half_width + cfg.branch_depth + 1.0
+        side = probe.reach(us, np.full_like(us, vc), 0.0, sign, far)
+        wall = half  # the wall lines' distance from the centreline
+        best: tuple[float, float] | None = None
+        for start, stop in _runs(side >= wall + cfg.branch_depth):
+            if (stop - start) * cfg.step < cfg.min_width:
                 continue
-            # Runs of open rays on the circle: rotate so that ray 0 closes a run.
-            shift = int(np.argmin(open_))
-            rolled = np.roll(open_, -shift).astype(np.int8)
-            edges = np.diff(np.concatenate([[0], rolled, [0]]))
-            for start, stop in zip(
-                np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True
-            ):
-                span = (stop - start) * dtheta
-                if span > cfg.max_span or 2.0 * radius * math.sin(0.5 * span) < cfg.min_width:
-                    continue
-                mid_ray = (shift + (start + stop - 1) // 2) % cfg.n_rays
-                if reach[mid_ray] < radius + cfg.end_clearance:
-                    continue  # too near a wall ahead: the end of a hallway, not its centre
-                mid = (shift + 0.5 * (start + stop - 1)) * dtheta
-                point = (float(radius * math.cos(mid)), float(radius * math.sin(mid)))
-                direction = direction_of(*point, cfg.forward_half_angle, cfg.side_limit)
-                score = goal_score(direction, *point)
-                if direction not in best or score > best[direction][0]:
-                    best[direction] = (score, point)
-        return {d: p for d, (_, p) in best.items()}
+            ub = float(0.5 * (us[start] + us[stop - 1]))
+            if not -cfg.fire_behind <= ub <= cfg.fire_ahead:
+                continue
+            if best is not None and abs(ub) >= abs(best[0]):
+                continue
+            depth = float(np.median(side[start:stop]))
+            limit = math.sqrt(max(cfg.max_range**2 - ub**2, 0.0)) - abs(vc)
+            v = min(limit, depth - 0.6 if depth < far else math.inf)
+            v = max(v, wall + 0.5)
+            u = ub + probe.centre(ub, vc + sign * v, 1.0, 0.0, 2.0 * cfg.max_half_width)
+            best = (u, vc + sign * v)
+        return None if best is None else probe.to_robot(*best)
 
     def predict(self, crop: F32Array, command: Command) -> NavOutput:
         """Goal and status for one crop and command."""
         return self.predict_batch(crop[None], [command])[0]
 
     def predict_batch(self, crops: F32Array, commands: Sequence[Command]) -> list[NavOutput]:
-        """Goal and status for each crop and command (one at a time; rays are cheap)."""
+        """Goal and status for each crop and command (one at a time; probes are cheap)."""
         arr = check_crops(crops, self.crop, len(commands))
         one_hot(commands)  # validates the commands before any work
         out: list[NavOutput] = []
@@ -146,5 +261,10 @@ class GeometricPolicy:
         for i, (crop, command) in enumerate(zip(arr, commands, strict=True)):
             if i == 0 or not np.array_equal(crop, arr[i - 1]):  # one map, many commands: once
                 goals = self.goals(crop)
-            out.append(decide(command, goals))
+            kind, wanted = turn_command(command)
+            seen = goals
+            if kind == "elbow" and Direction.FORWARD not in goals:
+                # A corner with an opening on its other side still bends the way it is asked.
+                seen = {d: p for d, p in goals.items() if d in wanted or d is Direction.BACKWARD}
+            out.append(decide(command, seen))
         return out

@@ -59,13 +59,19 @@ def test_turn_counts_cycle_through_the_range(plus: Building):
 
 
 def test_registry():
-    assert trial_suite_ids() == ("trials-office-test-v0", "trials-real-v0")
+    assert trial_suite_ids() == (
+        "trials-office-test-v0",
+        "trials-office-train-v0",
+        "trials-real-v0",
+    )
     office = TRIAL_SUITES["trials-office-test-v0"]
     refs = office.worlds(Path("unused"))
     assert [r.to_json() for r in refs] == [
         {"suite": "office-test-v0", "index": i, "map_path": None} for i in range(3)
     ]
     assert office.placement.trials == 13
+    dev = TRIAL_SUITES["trials-office-train-v0"].worlds(Path("unused"))
+    assert [(r.suite, r.index) for r in dev] == [("office-train-v0", i) for i in range(4)]
     with pytest.raises(ConfigError, match="trials-office-test-v0"):
         make_trials("trials-nowhere-v0")
 

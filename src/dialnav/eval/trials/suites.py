@@ -1,7 +1,9 @@
 """Trial suites: versioned, reproducible lists of trials (building, start, goal, person).
 
 ``make_trials("trials-office-test-v0")`` places 13 trials in each of three held-out test
-buildings (39, like the paper's Table VII); ``trials-real-v0`` places trials on the real
+buildings (39, like the paper's Table VII); ``trials-office-train-v0`` is the development suite
+(four training-family buildings) that the executor and policies are tuned on, so the test suites
+stay measurements; ``trials-real-v0`` places trials on the real
 map_server maps under ``maps_dir`` (the shared ``willow_garage`` and ``ut_gdc_floor2`` maps) and is
 empty when they are absent. Starts lie on hallway centrelines facing along the hallway; goals
 are a door on one side of a hallway, reached with 1–4 turns, the goal hallway being the one the
@@ -156,6 +158,10 @@ def _office_test(_maps: Path) -> tuple[WorldRef, ...]:
     return tuple(WorldRef("office-test-v0", i) for i in range(3))
 
 
+def _office_train(_maps: Path) -> tuple[WorldRef, ...]:
+    return tuple(WorldRef("office-train-v0", i) for i in range(4))
+
+
 # The shared real maps, relative to the maps folder (those present make up trials-real-v0).
 REAL_MAPS = ("willow_garage/willow.yaml", "ut_gdc_floor2/gdc2.yaml")
 
@@ -171,6 +177,12 @@ TRIAL_SUITES: dict[str, TrialSuite] = {
             "trials-office-test-v0",
             "3 held-out office-test-v0 buildings x 13 trials (the paper's 39), 1-4 turns",
             _office_test,
+        ),
+        TrialSuite(
+            "trials-office-train-v0",
+            "development: 4 office-train-v0 buildings x 13 trials, 1-4 turns (tune here, not on"
+            " the test suites)",
+            _office_train,
         ),
         TrialSuite(
             "trials-real-v0",
