@@ -20,8 +20,11 @@ def test_follow_drives_into_the_left_branch() -> None:
     assert str(run.plan) == "[forward, int-L, left, goal-R]"
     assert run.robot_report is RobotReport.DONE, run.reason
     assert run.collisions == 0
-    assert run.final_pose.y > 1.5  # it is in the branch, north of the main hallway
+    # It turned left at the junction (x = 10) and stopped just past its centre, at the start of
+    # the branch (the scoring's hallway starts 0.5 m past the junction centre).
+    assert run.final_pose.y > 0.5
     assert 8.5 < run.final_pose.x < 11.5
+    assert run.final_pose.yaw > 0.5
     assert run.ate < 0.2
     record = json.loads(json.dumps(run.to_json()))
     assert record["robot_report"] == "done"

@@ -136,3 +136,31 @@ def test_failure_vote_first_drives_to_the_last_forward_goal(world: OccupancyGrid
     voted_at = next(t for t in ticks if t.phase == ExecPhase.APPROACHING).slam_pose
     # It drove on toward the last forward goal (2 m ahead) before deciding.
     assert robot.ground_truth().x > voted_at.x + 1.0
+
+
+@pytest.mark.parametrize("depth", [0.9, 2.0])
+def test_last_turn_ends_its_depth_past_the_junction(world: OccupancyGrid, depth: float) -> None:
+    # The branch's goal is 3 m to the left: the junction is where its line crosses the hallway,
+    # and the last turn stops ``final_depth`` past it (the start of the goal hallway).
+    result, robot, _ = drive(
+        world, LeftBranchPolicy(), "[forward, int-L, left, goal-F]", final_depth=depth
+    )
+    assert result.report is RobotReport.DONE
+    turned = result.log[0].end_pose
+    assert robot.ground_truth().y == pytest.approx(depth, abs=0.35)
+    assert 8.75 < turned.x < 11.25  # within the branch's mouth, not past it
+
+
+def test_turn_around_turns_on_the_spot(world: OccupancyGrid) -> None:
+    # The backward goal is 4.9 m behind, but a turn-around ends within turnaround_reach.
+    def script(i: int, command: Command) -> NavOutput:
+        del i
+        if command.name == "int-B_backward":
+            return NavOutput(-4.9, 0.0, Status.TRANSITION)
+        return FORWARD
+
+    result, robot, _ = drive(world, ScriptedPolicy(script), "[turn-around, goal-F]")
+    assert result.report is RobotReport.DONE
+    end = robot.ground_truth()
+    assert end.distance_to(START) < 1.0 + 0.35
+    assert abs(end.yaw) > 2.4  # facing back down the hallway

@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 import pytest
-from tests.nav.conftest import CFG, scene_crop
+from tests.nav.conftest import CFG, SCENES, scene_crop
 
+from dialnav.data.nav.scene import Hall, draw_halls
 from dialnav.errors import ConfigError, ModelError, NavigationError
 from dialnav.nav import (
     POLICIES,
@@ -19,10 +22,13 @@ from dialnav.nav import (
     NavOutput,
     Status,
     check_policy,
+    crop_grid,
+    hallway_axis,
     hallway_crop,
     make_policy,
 )
 from dialnav.plan import Command
+from dialnav.types import OccupancyGrid, Pose2D
 
 
 def test_geometric_policy_conforms() -> None:
@@ -118,5 +124,54 @@ def test_shipped_cnn_conforms_and_reads_drawn_junctions() -> None:
     check_policy(policy)
     assert DEFAULT_MODEL.stat().st_size < 5_000_000
     out = policy.predict(scene_crop("hallway"), Command.from_name("end_left"))
+    assert out.status is Status.FORWARD
+    assert out.goal_x > 3.0
+
+
+@pytest.mark.parametrize("turn_deg", [-40.0, -25.0, -10.0, 0.0, 15.0, 30.0, 44.0])
+def test_hallway_axis_follows_the_walls(turn_deg: float) -> None:
+    # The robot turned by turn_deg: the hallway's axis lies at -turn_deg in its frame.
+    halls, pose = SCENES["branch-left"]
+    crop = crop_grid(draw_halls(halls), Pose2D(pose.x, pose.y, math.radians(turn_deg)), CFG)
+    assert math.degrees(hallway_axis(crop, CFG)) == pytest.approx(-turn_deg, abs=1.5)
+
+
+@pytest.mark.parametrize("turn_deg", [-30.0, -15.0, 15.0, 30.0])
+def test_geometric_policy_reads_junctions_when_not_facing_down_the_hallway(
+    turn_deg: float,
+) -> None:
+    # A robot turned off the hallway's axis still sees the branch on its left, not "forward".
+    halls, pose = SCENES["branch-left"]
+    crop = crop_grid(draw_halls(halls), Pose2D(pose.x, pose.y, math.radians(turn_deg)), CFG)
+    out = GeometricPolicy().predict(crop, Command.from_name("int-L_left"))
+    assert out.status is Status.TRANSITION
+    bearing = math.degrees(math.atan2(out.goal_y, out.goal_x)) + turn_deg  # in the map frame
+    assert bearing == pytest.approx(90.0, abs=8.0)
+
+
+def _elbow_with(extra: list[Hall]) -> npt.NDArray[np.float32]:
+    """Crop 1.2 m before the corner of a right elbow, with ``extra`` halls drawn in."""
+    halls = [Hall(0, 0, 15, 0, 2.0), Hall(15, 0, 15, -10, 2.0), *extra]
+    return crop_grid(draw_halls(halls), Pose2D(14.0, 0.0, 0.0), CFG)
+
+
+def test_geometric_policy_does_not_drive_on_through_a_door_at_an_elbow() -> None:
+    # An open office behind a 0.8 m door in the elbow's end wall: the hallway still ends.
+    door = _elbow_with([Hall(15.5, 0, 17.5, 0, 0.8), Hall(19.0, -2.0, 19.0, 2.0, 3.0)])
+    out = GeometricPolicy().predict(door, Command.from_name("elbow_right"))
+    assert out.status is Status.TRANSITION
+    assert out.goal_y < -3.0
+
+
+def test_geometric_policy_drives_on_past_clutter() -> None:
+    # A bin against the left wall narrows a 2 m hallway to 1.2 m: it still goes on.
+    grid = draw_halls([Hall(0, 0, 30, 0, 2.0)])
+    data = grid.data.copy()
+    rows = slice(*(int((y - grid.origin.y) / grid.resolution) for y in (0.2, 1.0)))
+    cols = slice(*(int((x - grid.origin.x) / grid.resolution) for x in (14.5, 15.0)))
+    data[rows, cols] = 100
+    cluttered = OccupancyGrid(data, grid.resolution, grid.origin)
+    crop = crop_grid(cluttered, Pose2D(12.0, 0.0, 0.0), CFG)
+    out = GeometricPolicy().predict(crop, Command.from_name("end_left"))
     assert out.status is Status.FORWARD
     assert out.goal_x > 3.0

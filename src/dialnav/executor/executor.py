@@ -35,7 +35,7 @@ from dialnav.executor.result import (
     ExecutionFeedback,
     ExecutionResult,
 )
-from dialnav.nav import NavOutput, NavPolicy, Status, crop_grid
+from dialnav.nav import NavOutput, NavPolicy, Status, crop_grid, hallway_axis
 from dialnav.navigation import Navigator, NavStatus
 from dialnav.plan import Command, CommandKind
 from dialnav.types import LaserScan, OccupancyGrid, Pose2D, Twist, wrap_angle
@@ -89,6 +89,7 @@ class CommandExecutor:
         self._approached = False  # whether this vote already drove to its last forward goal
         self._turn_retries = 0  # nearer turn goals tried after the navigator found no path
         self._confirm_yaw = 0.0  # rad; the heading the robot stopped at to confirm (map frame)
+        self._turn_t0 = 0.0  # s; when the robot set off on the current turn
 
     # -- Nav2-style verbs ------------------------------------------------------------------------
     def execute(self, commands: Sequence[Command]) -> None:
@@ -249,7 +250,12 @@ class CommandExecutor:
             )
         if decision is Status.TRANSITION:
             goal = _mean_goal([v.goal for v in self._confirm if v.output.status is decision])
-            self._go(self._turn_goal(pose, goal))
+            stopped = Pose2D(pose.x, pose.y, self._confirm_yaw)
+            crop = crop_grid(grid, stopped, self.policy.crop_config)
+            axis = hallway_axis(crop, self.policy.crop_config)  # the hallway it stopped in
+            along = Pose2D(pose.x, pose.y, wrap_angle(stopped.yaw + axis))
+            self._go(self._turn_goal(along, goal))
+            self._turn_t0 = t
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)
         self._phase, self._approached = ExecPhase.DRIVING, False
@@ -262,6 +268,15 @@ class CommandExecutor:
     ) -> Twist:
         twist = self.navigator.step(pose, grid, scan, t)
         result = self.navigator.result()
+        goal = self._active_goal
+        last = self._index == len(self._commands) - 1
+        settled = not last or t - self._turn_t0 > self.config.turn_settle
+        near = goal is not None and pose.distance_to(goal) <= self.config.turn_tolerance
+        if result is None and near and settled:
+            # Near enough: a turn goal is a mean of policy goals, not a place to hit exactly, and
+            # a navigator creeping up on it in a tight corner can stall.
+            self.navigator.cancel()
+            result = self.navigator.result()
         if result is None:
             return twist
         if result.status is NavStatus.BLOCKED and self._turn_retries < self.config.turn_retries:
@@ -298,22 +313,24 @@ class CommandExecutor:
             Pose2D(*pose.to_parent(gx * scale, gy * scale), vote.goal.yaw), pose, grid, scan, t
         )
 
-    def _turn_goal(self, pose: Pose2D, goal: Pose2D) -> Pose2D:
+    def _turn_goal(self, along: Pose2D, goal: Pose2D) -> Pose2D:
         """Where a turn ends: just inside the new hallway, not deep in it.
 
-        A goal to the side lies down a branch; the junction is where the branch's line crosses the
-        robot's heading, and the turn ends ``turn_depth`` (``final_depth`` after the last command:
-        the start of the goal hallway) past it. A turn-around ends ``turnaround_reach`` behind the
-        robot; a goal ahead (passing a branch) at most ``final_reach`` away after the last command.
-        Stopping short keeps the next junction in view for the next command."""
+        ``along`` is the robot's position, facing along the hallway it stopped in (its walls'
+        axis nearest the robot's heading). A goal to the side lies down a branch; the junction is
+        where the branch's line crosses that hallway, and the turn ends ``turn_depth`` past it
+        (``final_depth`` after the last command: the start of the goal hallway). A turn-around
+        ends ``turnaround_reach`` behind the robot; a goal ahead (passing a branch) at most
+        ``final_reach`` away after the last command. Stopping short keeps the next junction in
+        view for the next command."""
         cfg = self.config
         last = self._index == len(self._commands) - 1
-        x, y = pose.to_local(goal.x, goal.y)
+        x, y = along.to_local(goal.x, goal.y)
         if x < 0 and abs(y) < -x:  # behind: turning around
-            return _within(pose, goal, cfg.turnaround_reach)
+            return _within(along, goal, cfg.turnaround_reach)
         if abs(y) <= x:  # ahead: driving on past a branch
-            return _within(pose, goal, cfg.final_reach) if last else goal
-        junction = Pose2D(*pose.to_parent(x, 0.0), goal.yaw)
+            return _within(along, goal, cfg.final_reach) if last else goal
+        junction = Pose2D(*along.to_parent(x, 0.0), goal.yaw)
         depth = cfg.final_depth if last else cfg.turn_depth
         return _within(junction, goal, depth)
 

@@ -8,6 +8,7 @@
     out.status, out.goal_pose(pose)
 """
 
+from dialnav.nav.axis import hallway_axis
 from dialnav.nav.check import check_policy, hallway_crop
 from dialnav.nav.cnn import DEFAULT_MODEL, CnnPolicy
 from dialnav.nav.crop import CHANNELS, CropConfig, crop_grid, crop_to_local, local_to_crop
@@ -35,6 +36,7 @@ __all__ = [
     "crop_to_local",
     "decide",
     "direction_of",
+    "hallway_axis",
     "hallway_crop",
     "intersection_types",
     "local_to_crop",

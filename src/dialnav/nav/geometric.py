@@ -30,13 +30,14 @@ import numpy as np
 import numpy.typing as npt
 
 from dialnav.errors import ConfigError
+from dialnav.nav.axis import hallway_axis
 from dialnav.nav.crop import CropConfig
 from dialnav.nav.output import NavOutput
 from dialnav.nav.policy import check_crops, one_hot, register_policy
 from dialnav.nav.semantics import Direction, decide, turn_command
 from dialnav.plan import Command
 
-__all__ = ["GeometricConfig", "GeometricPolicy", "hallway_axis"]
+__all__ = ["GeometricConfig", "GeometricPolicy"]
 
 F32Array = npt.NDArray[np.float32]
 F64Array = npt.NDArray[np.float64]
@@ -58,8 +59,9 @@ class GeometricConfig:
     fire_ahead: float = 1.5  # a branch counts once its centre is this close ahead …
     fire_behind: float = 0.8  # … until it is this far behind
     scan_behind: float = 4.0  # openings are traced from this far behind (their full extent)
-    lane_spacing: float = 0.2  # parallel forward probes, so clutter on the centreline
-    lane_margin: float = 0.45  # … is driven round; lanes keep this far inside the walls
+    lane_spacing: float = 0.1  # parallel forward probes across the hallway, this far apart
+    passage: float = 0.6  # the narrowest band of probes that counts as the hallway going on
+    door_tolerance: float = 0.4  # a narrow band walled in at equal distances (±this) is a door
     axis_sigma: float = 3.0  # Gaussian weight radius of wall edges for the axis estimate
     occupied_blocks: float = 0.2  # a probe stops in a cell at least this occupied …
     unknown_blocks: float = 0.6  # … or at least this unknown
@@ -73,42 +75,16 @@ class GeometricConfig:
             raise ConfigError(f"step must be in (0, 0.5] m, got {self.step}")
         if not 0.0 <= self.wall_percentile <= 100.0:
             raise ConfigError(f"wall_percentile must be in [0, 100], got {self.wall_percentile}")
-        for name in ("min_width", "branch_depth", "max_half_width", "lane_spacing", "axis_sigma"):
+        for name in (
+            "min_width",
+            "branch_depth",
+            "max_half_width",
+            "lane_spacing",
+            "passage",
+            "axis_sigma",
+        ):
             if not getattr(self, name) > 0:
                 raise ConfigError(f"{name} must be > 0, got {getattr(self, name)}")
-
-
-def hallway_axis(crop: F32Array, config: CropConfig, sigma: float = 3.0) -> float:
-    """The hallway axis nearest the robot's heading, radians in ``[-π/4, π/4)`` (robot frame).
-
-    The walls of a rectilinear building run along two perpendicular axes: projected across the
-    right axis, occupied cells pile up in a few sharp peaks (one per wall). Each candidate axis
-    (1° apart) is scored by the sum of squares of both projections' histograms, occupied cells
-    weighted by occupancy and nearness. ``0`` when the crop shows no walls.
-    """
-    occ = crop[2]
-    rows, cols = np.nonzero(occ > 0.05)
-    if rows.size < 3:
-        return 0.0
-    half = 0.5 * config.size
-    x = (half - rows - 0.5) * config.resolution  # cell centres, robot frame (see crop_to_local)
-    y = (half - cols - 0.5) * config.resolution
-    weight = occ[rows, cols] * np.exp(-0.5 * (x**2 + y**2) / sigma**2)
-    theta = _AXES[:, None]
-    bin_m = 0.5 * config.resolution
-    span = math.ceil(config.half_extent * math.sqrt(2.0) / bin_m) + 1
-    n_bins = 2 * span + 1
-    offset = np.arange(len(_AXES))[:, None] * n_bins
-    score = np.zeros(len(_AXES))
-    for across in (-x * np.sin(theta) + y * np.cos(theta), x * np.cos(theta) + y * np.sin(theta)):
-        idx = np.floor(across / bin_m).astype(np.intp) + span + offset
-        hist = np.bincount(idx.ravel(), np.tile(weight, len(_AXES)), len(_AXES) * n_bins)
-        score += (hist.reshape(len(_AXES), n_bins) ** 2).sum(axis=1)
-    return float(_AXES[int(np.argmax(score))])
-
-
-# Candidate hallway axes (radians, robot frame), 1° apart over a quarter turn.
-_AXES = np.radians(np.arange(-45.0, 45.0, 1.0))
 
 
 def _runs(mask: npt.NDArray[np.bool_]) -> list[tuple[int, int]]:
@@ -203,21 +179,36 @@ class GeometricPolicy:
     def _along(
         self, probe: _Probe, vc: float, half: float, sign: float
     ) -> tuple[float, float] | None:
-        """The goal straight along the hallway (``sign`` +1 ahead, -1 behind), if it goes on."""
+        """The goal straight along the hallway (``sign`` +1 ahead, -1 behind), if it goes on.
+
+        Parallel probes cross the hallway ``lane_spacing`` apart. The hallway goes on where a band
+        of them ``passage`` wide runs on — past clutter, which narrows it from one side — unless
+        that band is narrower than ``min_width`` and walled in at the same distance on both
+        sides: a door in a wall across the hallway, which leads into a room, not on."""
         cfg = self.config
-        spread = max(half - cfg.lane_margin, 0.0)
-        k = np.arange(
-            -math.floor(spread / cfg.lane_spacing), math.floor(spread / cfg.lane_spacing) + 1
-        )
+        n = math.floor(half / cfg.lane_spacing)
+        k = np.arange(-n, n + 1)
         lanes = (vc + k * cfg.lane_spacing).astype(np.float64)
         far = cfg.max_range + cfg.end_clearance
+        need = cfg.min_range + cfg.end_clearance
         reach = probe.reach(np.zeros_like(lanes), lanes, sign, 0.0, far)
-        centre = len(lanes) // 2
-        best = centre if reach[centre] >= far else int(np.argmax(reach - 1e-3 * np.abs(k)))
-        if reach[best] < cfg.min_range + cfg.end_clearance:
+        band = min(len(lanes), math.ceil(cfg.passage / cfg.lane_spacing - 1e-9) + 1)
+        runs = np.lib.stride_tricks.sliding_window_view(reach, band).min(axis=1)
+        mid = np.arange(len(runs)) + 0.5 * (band - 1) - n  # band centres, in lanes from vc
+        best = int(np.argmax(runs - 1e-3 * np.abs(mid)))  # ties: the band nearest the centre
+        if runs[best] < need:
             return None
-        u = sign * min(float(reach[best]) - cfg.end_clearance, cfg.max_range)
-        v = float(lanes[best])
+        lo, hi = best, best + band - 1  # widen to every lane that runs on beside the band
+        while lo > 0 and reach[lo - 1] >= need:
+            lo -= 1
+        while hi < len(lanes) - 1 and reach[hi + 1] >= need:
+            hi += 1
+        if (hi - lo) * cfg.lane_spacing < cfg.min_width and lo > 0 and hi < len(lanes) - 1:
+            left, right = float(reach[lo - 1]), float(reach[hi + 1])
+            if min(left, right) >= cfg.min_range and abs(left - right) <= cfg.door_tolerance:
+                return None
+        u = sign * min(float(runs[best]) - cfg.end_clearance, cfg.max_range)
+        v = vc + float(mid[best]) * cfg.lane_spacing
         v += probe.centre(u, v, 0.0, 1.0, 2.0 * half + 0.5)
         return probe.to_robot(u, v)
 
