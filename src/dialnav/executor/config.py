@@ -27,8 +27,7 @@ class ExecutorConfig:
     # hallway (the scoring's hallway starts 0.5 m past the junction centre)
     final_reach: float = 2.5  # m; a last transition straight on ends at most this far away
     turnaround_reach: float = 1.0  # m; a turn-around ends this far behind the robot
-    turn_tolerance: float = 0.5  # m; a turn ends this near its goal (the last turn: only after
-    turn_settle: float = 10.0  # s of creeping closer, so the stop stays at the hallway's start)
+    turn_tolerance: float = 0.5  # m; a turn (not the last) ends this near its goal
     finish_distance: float = 0.0  # m driven on along the goal hallway after the last command
     finish_timeout: float = 30.0  # s allowed for that last stretch
     stuck_goals: int = 5  # forward goals in a row the navigator cannot reach before giving up
@@ -51,7 +50,6 @@ class ExecutorConfig:
             "final_reach",
             "turnaround_reach",
             "turn_tolerance",
-            "turn_settle",
         ):
             if not getattr(self, name) > 0:
                 raise ConfigError(f"executor {name} must be > 0 m, got {getattr(self, name)!r}")

@@ -89,7 +89,8 @@ class CommandExecutor:
         self._approached = False  # whether this vote already drove to its last forward goal
         self._turn_retries = 0  # nearer turn goals tried after the navigator found no path
         self._confirm_yaw = 0.0  # rad; the heading the robot stopped at to confirm (map frame)
-        self._turn_t0 = 0.0  # s; when the robot set off on the current turn
+        self._stop_line: tuple[Pose2D, float] | None = None  # the last turn's junction, facing
+        # down the goal hallway, and how far past it to stop (m)
 
     # -- Nav2-style verbs ------------------------------------------------------------------------
     def execute(self, commands: Sequence[Command]) -> None:
@@ -255,7 +256,6 @@ class CommandExecutor:
             axis = hallway_axis(crop, self.policy.crop_config)  # the hallway it stopped in
             along = Pose2D(pose.x, pose.y, wrap_angle(stopped.yaw + axis))
             self._go(self._turn_goal(along, goal))
-            self._turn_t0 = t
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)
         self._phase, self._approached = ExecPhase.DRIVING, False
@@ -269,29 +269,32 @@ class CommandExecutor:
         twist = self.navigator.step(pose, grid, scan, t)
         result = self.navigator.result()
         goal = self._active_goal
-        last = self._index == len(self._commands) - 1
-        settled = not last or t - self._turn_t0 > self.config.turn_settle
-        near = goal is not None and pose.distance_to(goal) <= self.config.turn_tolerance
-        if result is None and near and settled:
-            # Near enough: a turn goal is a mean of policy goals, not a place to hit exactly, and
-            # a navigator creeping up on it in a tight corner can stall.
+        if self._stop_line is not None:
+            # The last turn drives on toward a goal deeper in the hallway (a wide, smooth turn)
+            # and stops once it is far enough past the junction.
+            junction, depth = self._stop_line
+            done = junction.to_local(pose.x, pose.y)[0] >= depth
+        else:
+            done = goal is not None and pose.distance_to(goal) <= self.config.turn_tolerance
+        if done:
+            # A turn goal is a mean of policy goals, not a place to hit exactly, and a navigator
+            # creeping up on it in a tight corner can stall: near enough is there.
             self.navigator.cancel()
-            result = self.navigator.result()
-        if result is None:
+        elif result is None:
             return twist
-        if result.status is NavStatus.BLOCKED and self._turn_retries < self.config.turn_retries:
+        elif result.status is NavStatus.BLOCKED and self._turn_retries < self.config.turn_retries:
             # The turn goal may sit in space the map cannot reach yet: aim halfway there.
             self._turn_retries += 1
             self._go(_within(pose, result.goal, 0.5 * pose.distance_to(result.goal)))
             return Twist()
-        if result.status is not NavStatus.REACHED and pose.distance_to(result.goal) > 1.5:
+        elif result.status is not NavStatus.REACHED and pose.distance_to(result.goal) > 1.5:
             return self._stop(
                 ExecStatus.BLOCKED, f"could not drive the turn: {result.reason}", str(result.status)
             )
         self._close_command("transition", pose, t)
         self._index += 1
         self._window.clear()
-        self._goal, self._approached, self._turn_retries = None, False, 0
+        self._goal, self._approached, self._turn_retries, self._stop_line = None, False, 0, None
         self._phase = ExecPhase.DRIVING if self._current() is not None else ExecPhase.FINISHING
         return Twist()
 
@@ -318,8 +321,9 @@ class CommandExecutor:
 
         ``along`` is the robot's position, facing along the hallway it stopped in (its walls'
         axis nearest the robot's heading). A goal to the side lies down a branch; the junction is
-        where the branch's line crosses that hallway, and the turn ends ``turn_depth`` past it
-        (``final_depth`` after the last command: the start of the goal hallway). A turn-around
+        where the branch's line crosses that hallway, and the turn ends ``turn_depth`` past it;
+        the last turn heads there too but stops ``final_depth`` past the junction (the start of
+        the goal hallway, see :meth:`_turning`). A turn-around
         ends ``turnaround_reach`` behind the robot; a goal ahead (passing a branch) at most
         ``final_reach`` away after the last command. Stopping short keeps the next junction in
         view for the next command."""
@@ -330,9 +334,11 @@ class CommandExecutor:
             return _within(along, goal, cfg.turnaround_reach)
         if abs(y) <= x:  # ahead: driving on past a branch
             return _within(along, goal, cfg.final_reach) if last else goal
-        junction = Pose2D(*along.to_parent(x, 0.0), goal.yaw)
-        depth = cfg.final_depth if last else cfg.turn_depth
-        return _within(junction, goal, depth)
+        crossing = along.to_parent(x, 0.0)
+        junction = Pose2D(*crossing, math.atan2(goal.y - crossing[1], goal.x - crossing[0]))
+        if last:
+            self._stop_line = (junction, cfg.final_depth)
+        return _within(junction, goal, cfg.turn_depth)
 
     # -- bookkeeping ------------------------------------------------------------------------------
     @property

@@ -61,6 +61,7 @@ def test_turn_counts_cycle_through_the_range(plus: Building):
 def test_registry():
     assert trial_suite_ids() == (
         "trials-office-test-v0",
+        "trials-office-train-rot-v0",
         "trials-office-train-v0",
         "trials-real-v0",
     )
@@ -72,6 +73,9 @@ def test_registry():
     assert office.placement.trials == 13
     dev = TRIAL_SUITES["trials-office-train-v0"].worlds(Path("unused"))
     assert [(r.suite, r.index) for r in dev] == [("office-train-v0", i) for i in range(4)]
+    rotated = TRIAL_SUITES["trials-office-train-rot-v0"].worlds(Path("unused"))
+    assert [(r.suite, r.index) for r in rotated] == [("office-train-v0", i) for i in range(4, 8)]
+    assert all(10.0 <= abs(r.rotate_deg) <= 30.0 for r in rotated)
     with pytest.raises(ConfigError, match="trials-office-test-v0"):
         make_trials("trials-nowhere-v0")
 
@@ -104,3 +108,15 @@ def test_an_office_test_building_gets_13_trials_with_1_to_4_turns():
     assert sum(t.person.mistake is not None for t in trials) == 1
     assert {t.person.knows for t in trials} == {"all", "no-start", "stops-early"}
     assert trials[0].id == "trials-office-test-v0/office-test-v0-0000/00"
+
+
+def test_a_rotated_world_turns_its_floor_and_junctions():
+    plain, turned = WorldRef("office-train-v0", 4), WorldRef("office-train-v0", 4, rotate_deg=90.0)
+    a, b = plain.load(), turned.load()
+    assert b.name == f"{a.name}-rot+90"
+    assert b.free_area_m2 == pytest.approx(a.free_area_m2, rel=0.01)
+    # A quarter turn swaps the floor's width and height, and every junction stays on free space.
+    assert b.size_m == pytest.approx(a.size_m[::-1], abs=0.1)
+    assert len(b.junctions) == len(a.junctions)
+    assert all(b.is_free(j.x, j.y) for j in b.junctions)
+    assert turned.to_json()["rotate_deg"] == 90.0

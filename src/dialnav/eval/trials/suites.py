@@ -1,9 +1,10 @@
 """Trial suites: versioned, reproducible lists of trials (building, start, goal, person).
 
 ``make_trials("trials-office-test-v0")`` places 13 trials in each of three held-out test
-buildings (39, like the paper's Table VII); ``trials-office-train-v0`` is the development suite
-(four training-family buildings) that the executor and policies are tuned on, so the test suites
-stay measurements; ``trials-real-v0`` places trials on the real
+buildings (39, like the paper's Table VII); ``trials-office-train-v0`` and
+``trials-office-train-rot-v0`` (four more training-family buildings, rotated as test floors are)
+are the development suites the executor and policies are tuned on, so the test suites stay
+measurements; ``trials-real-v0`` places trials on the real
 map_server maps under ``maps_dir`` (the shared ``willow_garage`` and ``ut_gdc_floor2`` maps) and is
 empty when they are absent. Starts lie on hallway centrelines facing along the hallway; goals
 are a door on one side of a hallway, reached with 1–4 turns, the goal hallway being the one the
@@ -27,7 +28,7 @@ from dialnav.data.dialogue.names import destination as destination_name
 from dialnav.errors import ConfigError, DialnavError
 from dialnav.eval.trials.person import HELD_OUT_SPEAKERS, PersonSpec, flippable
 from dialnav.plan import Plan
-from dialnav.types import FloatArray, Pose2D
+from dialnav.types import FloatArray, OccupancyGrid, Pose2D
 from dialnav.world import (
     HallwayGraph,
     World,
@@ -39,6 +40,8 @@ from dialnav.world import (
     sample_goal,
     sample_start,
 )
+from dialnav.world.generator import rotate_grid
+from dialnav.world.world import Junction
 
 __all__ = [
     "DEFAULT_MAPS_DIR",
@@ -62,23 +65,48 @@ DEFAULT_MAPS_DIR = Path("../shared/maps")
 @dataclass(frozen=True, slots=True)
 class WorldRef:
     """Where a trial's building comes from: building ``index`` of generated ``suite``, or the
-    map_server YAML at ``map_path``."""
+    map_server YAML at ``map_path``; turned ``rotate_deg`` degrees counter-clockwise (so a
+    development suite can have rotated floors like the test family's without using its
+    buildings)."""
 
     suite: str | None = None
     index: int = 0
     map_path: str | None = None
+    rotate_deg: float = 0.0
 
     def load(self) -> World:
         """The building (generated or read from disk)."""
         if self.map_path is not None:
-            return load_map(self.map_path)
-        if self.suite is None:
+            world = load_map(self.map_path)
+        elif self.suite is None:
             raise ConfigError("a WorldRef needs a suite id or a map path")
-        return make_world(self.suite, self.index)
+        else:
+            world = make_world(self.suite, self.index)
+        return world if self.rotate_deg == 0.0 else _rotated(world, self.rotate_deg)
 
     def to_json(self) -> dict[str, object]:
         """JSON-ready fields."""
-        return {"suite": self.suite, "index": self.index, "map_path": self.map_path}
+        out: dict[str, object] = {"suite": self.suite, "index": self.index}
+        out["map_path"] = self.map_path
+        if self.rotate_deg:
+            out["rotate_deg"] = self.rotate_deg
+        return out
+
+
+def _rotated(world: World, degrees: float) -> World:
+    """``world`` turned counter-clockwise about its centre (the grid grows; new cells unknown)."""
+    grid = world.grid
+    if grid.origin.yaw != 0.0:
+        raise ConfigError(f"{world.name}: cannot rotate a map whose origin has a yaw")
+    pts = [(j.x - grid.origin.x, j.y - grid.origin.y) for j in world.junctions]
+    data, moved = rotate_grid(grid.data, math.radians(degrees), pts, grid.resolution)
+    junctions = tuple(
+        Junction(x + grid.origin.x, y + grid.origin.y, j.kind)
+        for (x, y), j in zip(moved, world.junctions, strict=True)
+    )
+    meta = {**world.meta, "rotated_deg": degrees}
+    name = f"{world.name}-rot{degrees:+g}"
+    return World(name, OccupancyGrid(data, grid.resolution, grid.origin), meta, junctions)
 
 
 @dataclass(frozen=True, slots=True)
@@ -162,6 +190,16 @@ def _office_train(_maps: Path) -> tuple[WorldRef, ...]:
     return tuple(WorldRef("office-train-v0", i) for i in range(4))
 
 
+# Rotations of the second development suite's buildings, degrees (the test family's are ±30°).
+_DEV_ROTATIONS = (17.0, -28.0, 24.0, -12.0)
+
+
+def _office_train_rotated(_maps: Path) -> tuple[WorldRef, ...]:
+    return tuple(
+        WorldRef("office-train-v0", 4 + i, rotate_deg=deg) for i, deg in enumerate(_DEV_ROTATIONS)
+    )
+
+
 # The shared real maps, relative to the maps folder (those present make up trials-real-v0).
 REAL_MAPS = ("willow_garage/willow.yaml", "ut_gdc_floor2/gdc2.yaml")
 
@@ -183,6 +221,11 @@ TRIAL_SUITES: dict[str, TrialSuite] = {
             "development: 4 office-train-v0 buildings x 13 trials, 1-4 turns (tune here, not on"
             " the test suites)",
             _office_train,
+        ),
+        TrialSuite(
+            "trials-office-train-rot-v0",
+            "development: 4 more office-train-v0 buildings (4-7) rotated 12-28 degrees x 13 trials",
+            _office_train_rotated,
         ),
         TrialSuite(
             "trials-real-v0",
