@@ -11,10 +11,12 @@ current command; the last ``window`` outputs are voted on:
   ``transition`` → drive to the mean of their transition goals and advance to the next command,
   ``failure`` → stop: the plan cannot be executed here, ``forward`` → drive on.
 
-A turn ends just inside the new hallway (``turn_depth`` past the junction, where the goal's branch
-crosses the robot's heading), so a junction soon after it is not driven past unseen; the last turn
-ends ``final_depth`` past its junction, near the start of the goal hallway, and the robot may then
-drive on ``finish_distance`` metres along it.
+The confirming outputs are read at the heading the robot stopped at, so a robot still braking
+out of a turn does not change which way is "ahead" mid-vote. A turn ends just inside the new
+hallway (``turn_depth`` past the junction, where the goal's branch crosses the axis of the hallway
+the robot stopped in), so a junction soon after it is not driven past unseen; the last turn stops
+``final_depth`` past its junction, at the start of the goal hallway, and the robot may then drive
+on ``finish_distance`` metres along it.
 """
 
 from __future__ import annotations
@@ -255,7 +257,8 @@ class CommandExecutor:
             crop = crop_grid(grid, stopped, self.policy.crop_config)
             axis = hallway_axis(crop, self.policy.crop_config)  # the hallway it stopped in
             along = Pose2D(pose.x, pose.y, wrap_angle(stopped.yaw + axis))
-            self._go(self._turn_goal(along, goal))
+            turn_goal, self._stop_line = self._turn_goal(along, goal)
+            self._go(turn_goal)
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)
         self._phase, self._approached = ExecPhase.DRIVING, False
@@ -316,8 +319,9 @@ class CommandExecutor:
             Pose2D(*pose.to_parent(gx * scale, gy * scale), vote.goal.yaw), pose, grid, scan, t
         )
 
-    def _turn_goal(self, along: Pose2D, goal: Pose2D) -> Pose2D:
-        """Where a turn ends: just inside the new hallway, not deep in it.
+    def _turn_goal(self, along: Pose2D, goal: Pose2D) -> tuple[Pose2D, tuple[Pose2D, float] | None]:
+        """Where a turn heads, and for the last turn the line to stop at: just inside the new
+        hallway, not deep in it.
 
         ``along`` is the robot's position, facing along the hallway it stopped in (its walls'
         axis nearest the robot's heading). A goal to the side lies down a branch; the junction is
@@ -331,14 +335,13 @@ class CommandExecutor:
         last = self._index == len(self._commands) - 1
         x, y = along.to_local(goal.x, goal.y)
         if x < 0 and abs(y) < -x:  # behind: turning around
-            return _within(along, goal, cfg.turnaround_reach)
+            return _within(along, goal, cfg.turnaround_reach), None
         if abs(y) <= x:  # ahead: driving on past a branch
-            return _within(along, goal, cfg.final_reach) if last else goal
+            return (_within(along, goal, cfg.final_reach) if last else goal), None
         crossing = along.to_parent(x, 0.0)
         junction = Pose2D(*crossing, math.atan2(goal.y - crossing[1], goal.x - crossing[0]))
-        if last:
-            self._stop_line = (junction, cfg.final_depth)
-        return _within(junction, goal, cfg.turn_depth)
+        stop_line = (junction, cfg.final_depth) if last else None
+        return _within(junction, goal, cfg.turn_depth), stop_line
 
     # -- bookkeeping ------------------------------------------------------------------------------
     @property
