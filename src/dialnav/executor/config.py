@@ -23,7 +23,7 @@ class ExecutorConfig:
     turn_retries: int = 2  # unreachable turn goals retried halfway nearer before giving up
     turn_depth: float = 2.5  # m past the junction a turn into a side branch ends, so the next
     # junction is still ahead and the one just left is behind
-    final_depth: float = 0.75  # m past the junction the last turn ends: the start of the goal
+    final_depth: float = 0.9  # m past the junction the last turn ends: the start of the goal
     # hallway (the scoring's hallway starts 0.5 m past the junction centre)
     final_reach: float = 2.5  # m; a last transition straight on ends at most this far away
     turnaround_reach: float = 1.0  # m; a turn-around ends this far behind the robot
