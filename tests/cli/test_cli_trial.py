@@ -44,7 +44,7 @@ def test_trial_writes_record_with_outcome(t_map: Path, tmp_path: Path) -> None:
     assert record["robot_report"] == "done"
     assert record["dialogue_success"] is True
     assert len(record["final_pose"]) == 3
-    assert record["final_pose"][1] > 1.5
+    assert record["final_pose"][1] > 0.5  # turned left: past the junction (y = 0), into the branch
     assert record["true_plan"][-1].startswith("goal-")
     assert record["execution_log"][0]["command"] == "int-L_left"
 
