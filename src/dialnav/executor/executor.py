@@ -11,8 +11,12 @@ current command; the last ``window`` outputs are voted on:
   ``transition`` → drive to the mean of their transition goals and advance to the next command,
   ``failure`` → stop: the plan cannot be executed here, ``forward`` → drive on.
 
-The last turn ends at most ``final_reach`` metres from where it was decided, so the robot stops
-near the start of the goal hallway; it may then drive on ``finish_distance`` metres along it.
+The confirming outputs are read at the heading the robot stopped at, so a robot still braking
+out of a turn does not change which way is "ahead" mid-vote. A turn ends just inside the new
+hallway (``turn_depth`` past the junction, where the goal's branch crosses the axis of the hallway
+the robot stopped in), so a junction soon after it is not driven past unseen; the last turn stops
+``final_depth`` past its junction, at the start of the goal hallway, and the robot may then drive
+on ``finish_distance`` metres along it.
 """
 
 from __future__ import annotations
@@ -33,7 +37,7 @@ from dialnav.executor.result import (
     ExecutionFeedback,
     ExecutionResult,
 )
-from dialnav.nav import NavOutput, NavPolicy, Status, crop_grid
+from dialnav.nav import NavOutput, NavPolicy, Status, crop_grid, hallway_axis
 from dialnav.navigation import Navigator, NavStatus
 from dialnav.plan import Command, CommandKind
 from dialnav.types import LaserScan, OccupancyGrid, Pose2D, Twist, wrap_angle
@@ -86,6 +90,9 @@ class CommandExecutor:
         self._active_goal: Pose2D | None = None
         self._approached = False  # whether this vote already drove to its last forward goal
         self._turn_retries = 0  # nearer turn goals tried after the navigator found no path
+        self._confirm_yaw = 0.0  # rad; the heading the robot stopped at to confirm (map frame)
+        self._stop_line: tuple[Pose2D, float] | None = None  # the last turn's junction, facing
+        # down the goal hallway, and how far past it to stop (m)
 
     # -- Nav2-style verbs ------------------------------------------------------------------------
     def execute(self, commands: Sequence[Command]) -> None:
@@ -154,6 +161,8 @@ class CommandExecutor:
         return self._commands[self._index] if self._index < len(self._commands) else None
 
     def _observe(self, pose: Pose2D, grid: OccupancyGrid, command: Command) -> _Vote:
+        if self._phase is ExecPhase.CONFIRMING:
+            pose = Pose2D(pose.x, pose.y, self._confirm_yaw)
         crop = crop_grid(grid, pose, self.policy.crop_config)
         out = self.policy.predict(crop, command)
         self._outputs += 1
@@ -175,7 +184,7 @@ class CommandExecutor:
                 self._go(forward.goal)
                 return self.navigator.step(pose, grid, scan, t)
             self.navigator.cancel()
-            self._phase, self._confirm = ExecPhase.CONFIRMING, []
+            self._start_confirming(pose)
             return Twist()
         if forward is None:
             return Twist()
@@ -218,9 +227,14 @@ class CommandExecutor:
         twist = self.navigator.step(pose, grid, scan, t)
         if _majority(self._window) is Status.TRANSITION or self.navigator.is_done():
             self.navigator.cancel()
-            self._phase, self._confirm = ExecPhase.CONFIRMING, []
+            self._start_confirming(pose)
             return Twist()
         return twist
+
+    def _start_confirming(self, pose: Pose2D) -> None:
+        """Stop and take ``confirm`` outputs, all read with the heading the robot stopped at: a
+        robot still turning as it brakes must not flip which hallway is "ahead" mid-vote."""
+        self._phase, self._confirm, self._confirm_yaw = ExecPhase.CONFIRMING, [], pose.yaw
 
     def _confirming(
         self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
@@ -239,9 +253,12 @@ class CommandExecutor:
             )
         if decision is Status.TRANSITION:
             goal = _mean_goal([v.goal for v in self._confirm if v.output.status is decision])
-            if self._index == len(self._commands) - 1:
-                goal = _within(pose, goal, self.config.final_reach)
-            self._go(goal)
+            stopped = Pose2D(pose.x, pose.y, self._confirm_yaw)
+            crop = crop_grid(grid, stopped, self.policy.crop_config)
+            axis = hallway_axis(crop, self.policy.crop_config)  # the hallway it stopped in
+            along = Pose2D(pose.x, pose.y, wrap_angle(stopped.yaw + axis))
+            turn_goal, self._stop_line = self._turn_goal(along, goal)
+            self._go(turn_goal)
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)
         self._phase, self._approached = ExecPhase.DRIVING, False
@@ -254,21 +271,33 @@ class CommandExecutor:
     ) -> Twist:
         twist = self.navigator.step(pose, grid, scan, t)
         result = self.navigator.result()
-        if result is None:
+        goal = self._active_goal
+        if self._stop_line is not None:
+            # The last turn drives on toward a goal deeper in the hallway (a wide, smooth turn)
+            # and stops once it is far enough past the junction.
+            junction, depth = self._stop_line
+            done = junction.to_local(pose.x, pose.y)[0] >= depth
+        else:
+            done = goal is not None and pose.distance_to(goal) <= self.config.turn_tolerance
+        if done:
+            # A turn goal is a mean of policy goals, not a place to hit exactly, and a navigator
+            # creeping up on it in a tight corner can stall: near enough is there.
+            self.navigator.cancel()
+        elif result is None:
             return twist
-        if result.status is NavStatus.BLOCKED and self._turn_retries < self.config.turn_retries:
+        elif result.status is NavStatus.BLOCKED and self._turn_retries < self.config.turn_retries:
             # The turn goal may sit in space the map cannot reach yet: aim halfway there.
             self._turn_retries += 1
             self._go(_within(pose, result.goal, 0.5 * pose.distance_to(result.goal)))
             return Twist()
-        if result.status is not NavStatus.REACHED and pose.distance_to(result.goal) > 1.5:
+        elif result.status is not NavStatus.REACHED and pose.distance_to(result.goal) > 1.5:
             return self._stop(
                 ExecStatus.BLOCKED, f"could not drive the turn: {result.reason}", str(result.status)
             )
         self._close_command("transition", pose, t)
         self._index += 1
         self._window.clear()
-        self._goal, self._approached, self._turn_retries = None, False, 0
+        self._goal, self._approached, self._turn_retries, self._stop_line = None, False, 0, None
         self._phase = ExecPhase.DRIVING if self._current() is not None else ExecPhase.FINISHING
         return Twist()
 
@@ -289,6 +318,30 @@ class CommandExecutor:
         return self._pursue(
             Pose2D(*pose.to_parent(gx * scale, gy * scale), vote.goal.yaw), pose, grid, scan, t
         )
+
+    def _turn_goal(self, along: Pose2D, goal: Pose2D) -> tuple[Pose2D, tuple[Pose2D, float] | None]:
+        """Where a turn heads, and for the last turn the line to stop at: just inside the new
+        hallway, not deep in it.
+
+        ``along`` is the robot's position, facing along the hallway it stopped in (its walls'
+        axis nearest the robot's heading). A goal to the side lies down a branch; the junction is
+        where the branch's line crosses that hallway, and the turn ends ``turn_depth`` past it;
+        the last turn heads there too but stops ``final_depth`` past the junction (the start of
+        the goal hallway, see :meth:`_turning`). A turn-around
+        ends ``turnaround_reach`` behind the robot; a goal ahead (passing a branch) at most
+        ``final_reach`` away after the last command. Stopping short keeps the next junction in
+        view for the next command."""
+        cfg = self.config
+        last = self._index == len(self._commands) - 1
+        x, y = along.to_local(goal.x, goal.y)
+        if x < 0 and abs(y) < -x:  # behind: turning around
+            return _within(along, goal, cfg.turnaround_reach), None
+        if abs(y) <= x:  # ahead: driving on past a branch
+            return (_within(along, goal, cfg.final_reach) if last else goal), None
+        crossing = along.to_parent(x, 0.0)
+        junction = Pose2D(*crossing, math.atan2(goal.y - crossing[1], goal.x - crossing[0]))
+        stop_line = (junction, cfg.final_depth) if last else None
+        return _within(junction, goal, cfg.turn_depth), stop_line
 
     # -- bookkeeping ------------------------------------------------------------------------------
     @property
