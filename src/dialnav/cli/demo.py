@@ -17,13 +17,13 @@ from dialnav.cli.trial import print_outcome, trial_record
 from dialnav.types import Pose2D
 from dialnav.world import make_world
 
-# The built-in trial: a test-family building, a start in a hallway, a door beyond a corner.
-SUITE, INDEX = "office-test-v0", 0
-START = Pose2D(28.59, 34.85, 1.731)
-GOAL = (11.51, 41.70)
+# The built-in trial: a test-family building, a start in a hallway, a door two turns away.
+SUITE, INDEX = "office-test-v0", 2
+START = Pose2D(28.07, 22.48, 2.863)
+GOAL = (15.61, 15.86)
 REPLIES = (
-    "keep going straight and at the end of the hall turn left",
-    "then follow the hallway around the corner to the left, and it's the door on your left",
+    "go straight down this hall and take the first left",
+    "after that turn right at the junction, and the lab is on your left",
 )
 
 
