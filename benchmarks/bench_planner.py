@@ -23,6 +23,8 @@ import argparse
 import math
 import sys
 import time
+from collections.abc import Iterator
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -53,6 +55,7 @@ START_CLEARANCE = 0.6
 CUT_OFF = 0.5 * NavigatorConfig().footprint.width
 MIN_DISTANCE = 5.0  # m between start and goal
 TIMEOUT = 600.0  # s of simulated time per goal
+MAX_BUILDINGS_PER_GOAL = 10  # buildings tried per office goal wanted, at most
 
 
 @dataclass(frozen=True)
@@ -101,17 +104,15 @@ def _sets(names: list[str], count: int, seed: int, *, reachable: bool) -> dict[s
     rng = np.random.default_rng(seed)
     out: dict[str, list[Trial]] = {}
     if "office" in names:
-        out["office-test-v0"] = [
-            t
-            for i in range(count)
-            for t in sample_trials(
-                f"office-test-v0-{i}",
-                make_world("office-test-v0", i).grid,
-                rng,
-                1,
-                reachable=reachable,
-            )
-        ]
+        # One goal per building, building after building, until there are ``count`` (not every
+        # building has a place cut off from the rest, so unreachable goals may need more).
+        trials: list[Trial] = []
+        for i in range(MAX_BUILDINGS_PER_GOAL * count):
+            if len(trials) == count:
+                break
+            grid = make_world("office-test-v0", i).grid
+            trials += sample_trials(f"office-test-v0-{i}", grid, rng, 1, reachable=reachable)
+        out["office-test-v0"] = trials
     for key, path in REAL.items():
         if key in names and path.is_file():
             grid = load_map(path).grid
@@ -159,7 +160,54 @@ def bench_replanning(seed: int) -> None:
     print(f"  -> {1e3 / fast:.0f} replans per CPU-second at {cfg.costmap.resolution} m")
 
 
-def bench_driving(sets: dict[str, list[Trial]], *, reachable: bool, verbose: bool) -> None:
+@dataclass(frozen=True)
+class Outcome:
+    """What driving one trial gave."""
+
+    trial: Trial
+    status: NavStatus
+    reason: str
+    collisions: int
+    sim: float  # s simulated
+    wall: float  # s
+    cpu: float  # s of the driving process's CPU
+    driven: float  # m, ground truth
+    shortest: float  # m, the baseline path on the true map (reached goals only; else nan)
+
+
+def drive_trial(job: tuple[Trial, int]) -> Outcome:
+    """Drive one trial with the simulator seeded by ``job[1]`` (a worker process runs this)."""
+    trial, seed = job
+    began, began_cpu = time.perf_counter(), time.process_time()
+    report = drive(trial.grid, trial.start, trial.goal, seed=seed, timeout=TIMEOUT)
+    wall, cpu = time.perf_counter() - began, time.process_time() - began_cpu
+    status = report.result.status
+    return Outcome(
+        trial,
+        status,
+        report.result.reason,
+        report.collisions,
+        report.sim_time,
+        wall,
+        cpu,
+        report.true_distance,
+        _shortest(trial) if status is NavStatus.REACHED else math.nan,
+    )
+
+
+def _outcomes(trials: list[Trial], workers: int) -> Iterator[Outcome]:
+    """Every trial driven, in order, by ``workers`` processes (1: in this process)."""
+    jobs = [(trial, i) for i, trial in enumerate(trials)]
+    if workers <= 1:
+        yield from map(drive_trial, jobs)
+        return
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        yield from pool.map(drive_trial, jobs)
+
+
+def bench_driving(
+    sets: dict[str, list[Trial]], *, reachable: bool, verbose: bool, workers: int = 1
+) -> None:
     """Drive every trial; print per-set outcome counts, collisions, times and distance ratio."""
     for name, trials in sets.items():
         if not trials:
@@ -167,35 +215,33 @@ def bench_driving(sets: dict[str, list[Trial]], *, reachable: bool, verbose: boo
             continue
         counts: dict[NavStatus, int] = dict.fromkeys(NavStatus, 0)
         collisions, sim, wall, cpu, driven, shortest = 0, 0.0, 0.0, 0.0, 0.0, 0.0
-        for i, trial in enumerate(trials):
-            began, began_cpu = time.perf_counter(), time.process_time()
-            report = drive(trial.grid, trial.start, trial.goal, seed=i, timeout=TIMEOUT)
-            spent = time.perf_counter() - began
-            cpu += time.process_time() - began_cpu
-            status = report.result.status
-            counts[status] += 1
-            collisions += report.collisions
-            sim += report.sim_time
-            wall += spent
-            if reachable and status is NavStatus.REACHED:
-                driven += report.true_distance
-                shortest += _shortest(trial)
-            if verbose or (reachable and status is not NavStatus.REACHED) or report.collisions:
+        want = NavStatus.REACHED if reachable else NavStatus.BLOCKED
+        for out in _outcomes(trials, workers):
+            counts[out.status] += 1
+            collisions += out.collisions
+            sim += out.sim
+            wall += out.wall
+            cpu += out.cpu
+            if reachable and out.status is NavStatus.REACHED:
+                driven += out.driven
+                shortest += out.shortest
+            if verbose or out.status is not want or out.collisions:
+                t = out.trial
                 print(
-                    f"  {trial.name} {trial.start.as_tuple()} -> ({trial.goal.x:.2f}, "
-                    f"{trial.goal.y:.2f}): {status} ({report.result.reason}), "
-                    f"{report.collisions} collisions, {report.sim_time:.0f} s sim, {spent:.1f} s",
+                    f"  {t.name} {t.start.as_tuple()} -> ({t.goal.x:.2f}, {t.goal.y:.2f}): "
+                    f"{out.status} ({out.reason}), {out.collisions} collisions, "
+                    f"{out.sim:.0f} s sim, {out.wall:.1f} s",
                     flush=True,
                 )
         n = max(len(trials), 1)
-        want = NavStatus.REACHED if reachable else NavStatus.BLOCKED
         kind = "reachable" if reachable else "unreachable"
         outcome = ", ".join(f"{s} {c}" for s, c in counts.items() if c)
         print(
             f"{name}: {len(trials)} {kind} goals: {want} {counts[want]}/{len(trials)} "
             f"({100.0 * counts[want] / n:.1f}%) [{outcome}], collisions {collisions}, "
             f"mean {sim / n:.1f} s sim, {wall / n:.2f} s wall and {cpu / n:.2f} s CPU per goal "
-            f"({sim / max(cpu, 1e-9):.1f}x real time per CPU second)"
+            f"({sim / max(cpu, 1e-9):.1f}x real time per CPU second)",
+            flush=True,
         )
         if reachable and shortest > 0:
             report_ratio(
@@ -215,17 +261,24 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--sets", default="office,willow,gdc", help="map sets to drive in")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--verbose", action="store_true", help="print every goal")
+    parser.add_argument(
+        "--workers", type=int, default=1, help="processes driving goals in parallel"
+    )
     args = parser.parse_args(argv or [])
     names = args.sets.split(",")
     bench_replanning(args.seed)
     bench_driving(
-        _sets(names, args.goals, args.seed, reachable=True), reachable=True, verbose=args.verbose
+        _sets(names, args.goals, args.seed, reachable=True),
+        reachable=True,
+        verbose=args.verbose,
+        workers=args.workers,
     )
     if args.unreachable:
         bench_driving(
             _sets(names, args.unreachable, args.seed + 1, reachable=False),
             reachable=False,
             verbose=args.verbose,
+            workers=args.workers,
         )
 
 

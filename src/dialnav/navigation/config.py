@@ -182,6 +182,14 @@ class RecoveryConfig:
     max_recoveries: int = 6
     # ... or after this many consecutive plans that find no path.
     max_plan_failures: int = 3
+    # Exploring: give up (``blocked``) when the distance still to drive along the planned path
+    # has not fallen below its lowest value by goal_progress_distance in goal_progress_timeout.
+    # The path crosses unknown space optimistically; when every way tried turns out closed (the
+    # goal lies behind a gap narrower than the robot, somewhere not yet seen) the remaining
+    # distance only grows or flips between routes, and this ends the search in bounded time.
+    # Long enough for a detour of ~100 m back and around after a route closes.
+    goal_progress_timeout: float = 150.0
+    goal_progress_distance: float = 1.0
 
     def __post_init__(self) -> None:
         _require_positive(
@@ -194,6 +202,8 @@ class RecoveryConfig:
             "recovery_timeout",
             "max_recoveries",
             "max_plan_failures",
+            "goal_progress_timeout",
+            "goal_progress_distance",
         )
         if not self.behaviours:
             raise ConfigError("RecoveryConfig.behaviours must name at least one behaviour")

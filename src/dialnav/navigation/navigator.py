@@ -5,7 +5,9 @@ control rate until ``is_done()``, then ``result()``. A step replans on the lates
 period is up (or the way is blocked), follows the path with regulated pure pursuit, checks the
 swept footprint against the scan and the map, and runs recovery behaviours when the robot makes no
 progress. Every wait is bounded by simulated time: the goal's deadline, each recovery's deadline,
-and a bounded count of recoveries and failed plans, after which the result is ``blocked``.
+a bounded count of recoveries and failed plans, and a bounded time in which the path to the goal
+(through unknown space, optimistically) may go without getting shorter; after these the result is
+``blocked``: the goal is unreachable as far as the robot has seen.
 """
 
 from __future__ import annotations
@@ -58,6 +60,8 @@ class _Run:
     remaining: float = math.inf
     failure: str = ""
     inexact_plans: int = 0  # consecutive plans that end short of an impassable goal
+    closest: float = math.inf  # m, the least distance still to drive along a path so far ...
+    closest_t: float = 0.0  # ... and when it last fell by the goal progress distance
 
 
 def _check_on_map(goal: Pose2D, grid: OccupancyGrid) -> None:
@@ -224,6 +228,15 @@ class Navigator:
                 return self._recover(run, pose, obstacles, t, "no path")
         assert run.path is not None
         run.remaining = self._controller.remaining(pose, run.path.points)
+        if run.remaining <= run.closest - rec.goal_progress_distance:
+            run.closest, run.closest_t = run.remaining, t
+        elif t - run.closest_t > rec.goal_progress_timeout:
+            return self._finish(
+                NavStatus.BLOCKED,
+                f"no way to the goal found: in {rec.goal_progress_timeout:.0f} s the path to it "
+                f"got no shorter than {run.closest:.1f} m (every route tried was closed)",
+                pose,
+            )
         if not run.path.exact_goal and run.remaining <= ctl.xy_tolerance:
             # As close as the map allows: give the next maps a few plans to open the goal up.
             if run.inexact_plans >= rec.max_plan_failures:
