@@ -104,11 +104,22 @@ class PlannerConfig:
     switch_ratio: float = 1.0
     # A goal whose cell is impassable is served by the cheapest passable cell this close to it.
     goal_search_radius: float = 1.0
+    # Closed routes are remembered for the goal: where the path in use turns impassable within
+    # closed_range of the robot (seen closed from near by, which is reliable), later plans for
+    # the same goal pay closed_cost per metre within closed_radius of that point. Without this
+    # a gap that looks open from afar (rays through it at grazing angles clear its cells) and
+    # closed from near by draws the robot back to it again and again.
+    closed_range: float = 3.0
+    closed_radius: float = 0.6
+    closed_cost: float = 200.0
 
     def __post_init__(self) -> None:
-        _require_positive(self, "replan_period", "switch_ratio")
-        if self.goal_search_radius < 0:
-            raise ConfigError("PlannerConfig.goal_search_radius must not be negative")
+        _require_positive(self, "replan_period", "switch_ratio", "closed_radius")
+        if self.goal_search_radius < 0 or self.closed_range < 0 or self.closed_cost < 0:
+            raise ConfigError(
+                "PlannerConfig.goal_search_radius, closed_range and closed_cost must not be "
+                "negative"
+            )
 
 
 @dataclass(frozen=True, slots=True)
@@ -187,8 +198,8 @@ class RecoveryConfig:
     # The path crosses unknown space optimistically; when every way tried turns out closed (the
     # goal lies behind a gap narrower than the robot, somewhere not yet seen) the remaining
     # distance only grows or flips between routes, and this ends the search in bounded time.
-    # Long enough for a detour of ~100 m back and around after a route closes.
-    goal_progress_timeout: float = 150.0
+    # Long enough for a detour of ~150 m back and around after a route closes (willow needs it).
+    goal_progress_timeout: float = 300.0
     goal_progress_distance: float = 1.0
 
     def __post_init__(self) -> None:

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -23,7 +23,7 @@ from dialnav._optional import require
 from dialnav.navigation.config import CostmapConfig, Footprint
 from dialnav.types import FloatArray, Int8Array, OccupancyGrid
 
-__all__ = ["BoolArray", "Costmap", "IntArray", "build_costmap"]
+__all__ = ["BoolArray", "Costmap", "IntArray", "build_costmap", "penalize"]
 
 BoolArray = npt.NDArray[np.bool_]
 IntArray = npt.NDArray[np.intp]
@@ -171,3 +171,24 @@ def build_costmap(
         inscribed_radius=footprint.inscribed_radius,
         escape_cost=config.unknown_cost + 2.0 * config.inflation_weight,
     )
+
+
+def penalize(costmap: Costmap, points: FloatArray, radius: float, extra: float) -> Costmap:
+    """``costmap`` with ``extra`` added to the cost of every passable cell within ``radius`` (m)
+    of any of the ``(N, 2)`` map-frame ``points`` (a soft keep-out: still passable, at a price)."""
+    if points.shape[0] == 0 or extra == 0:
+        return costmap
+    reach = math.ceil(radius / costmap.resolution)
+    rows, cols = costmap.shape
+    cost = costmap.cost.copy()
+    for x, y in points:
+        row, col = costmap.world_to_cell(float(x), float(y))
+        r0, r1 = max(row - reach, 0), min(row + reach + 1, rows)
+        c0, c1 = max(col - reach, 0), min(col + reach + 1, cols)
+        if r0 >= r1 or c0 >= c1:
+            continue
+        rr, cc = np.mgrid[r0:r1, c0:c1]
+        near = np.hypot(rr - row, cc - col) * costmap.resolution <= radius
+        window = cost[r0:r1, c0:c1]
+        window[near & np.isfinite(window)] += extra
+    return replace(costmap, cost=cost)

@@ -13,7 +13,7 @@ a bounded count of recoveries and failed plans, and a bounded time in which the 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -21,7 +21,7 @@ from dialnav.errors import NavigationError
 from dialnav.navigation.collision import FootprintChecker, grid_points, scan_points
 from dialnav.navigation.config import NavigatorConfig
 from dialnav.navigation.controller import ControlStatus, PurePursuit, heading_error
-from dialnav.navigation.costmap import build_costmap
+from dialnav.navigation.costmap import Costmap, build_costmap, penalize
 from dialnav.navigation.planner import MCPPlanner, Path, Planner, path_cost
 from dialnav.navigation.recovery import Recovery, start_recovery
 from dialnav.navigation.result import NavFeedback, NavPhase, NavResult, NavStatus
@@ -62,6 +62,7 @@ class _Run:
     inexact_plans: int = 0  # consecutive plans that end short of an impassable goal
     closest: float = math.inf  # m, the least distance still to drive along a path so far ...
     closest_t: float = 0.0  # ... and when it last fell by the goal progress distance
+    closed: list[tuple[float, float]] = field(default_factory=list)  # routes seen closed (m)
 
 
 def _check_on_map(goal: Pose2D, grid: OccupancyGrid) -> None:
@@ -280,6 +281,12 @@ class Navigator:
             self.config.costmap,
             include=((pose.x, pose.y), (run.goal.x, run.goal.y)),
         )
+        self._remember_closed(run, pose, costmap)
+        if run.closed:
+            planner = self.config.planner
+            costmap = penalize(
+                costmap, np.asarray(run.closed), planner.closed_radius, planner.closed_cost
+            )
         path = self.planner.plan(costmap, (pose.x, pose.y), (run.goal.x, run.goal.y))
         if path is None:
             run.plan_failures += 1
@@ -302,6 +309,29 @@ class Navigator:
         run.path = path
         self._controller.reset()
         return True
+
+    def _remember_closed(self, run: _Run, pose: Pose2D, costmap: Costmap) -> None:
+        """Note where the path in use has turned impassable, if the robot is near enough there
+        to trust what it sees (see :class:`~dialnav.navigation.config.PlannerConfig`)."""
+        if run.path is None:
+            return
+        rest = run.path.points[self._controller.reached_index :]
+        far = np.hypot(rest[:, 0] - pose.x, rest[:, 1] - pose.y)
+        # Beyond the robot's own footprint: a robot brushing a wall has no closed route.
+        ahead = (far > self.config.footprint.circumscribed_radius) & (
+            far <= self.config.planner.closed_range
+        )
+        if not ahead.any():
+            return
+        rows = np.floor((rest[ahead, 1] - costmap.origin_y) / costmap.resolution).astype(np.intp)
+        cols = np.floor((rest[ahead, 0] - costmap.origin_x) / costmap.resolution).astype(np.intp)
+        height, width = costmap.shape
+        inside = (rows >= 0) & (rows < height) & (cols >= 0) & (cols < width)
+        blocked = np.zeros(rows.shape, dtype=bool)
+        blocked[inside] = ~np.isfinite(costmap.cost[rows[inside], cols[inside]])
+        if blocked.any():
+            x, y = rest[ahead][int(np.argmax(blocked))]
+            run.closed.append((float(x), float(y)))
 
     def _recover(self, run: _Run, pose: Pose2D, obstacles: FloatArray, t: float, why: str) -> Twist:
         """Start the next recovery behaviour, or give up once they are spent."""
