@@ -25,7 +25,7 @@ from dialnav.navigation.config import (
     RecoveryConfig,
 )
 from dialnav.navigation.controller import Control, ControlStatus, PurePursuit
-from dialnav.navigation.costmap import Costmap, build_costmap
+from dialnav.navigation.costmap import Costmap, build_costmap, penalize
 from dialnav.navigation.navigator import Navigator
 from dialnav.navigation.planner import MCPPlanner, Path, Planner, path_cost, polyline_length
 from dialnav.navigation.recovery import RECOVERIES, Recovery
@@ -61,6 +61,7 @@ __all__ = [
     "drive",
     "grid_points",
     "path_cost",
+    "penalize",
     "polyline_length",
     "scan_points",
 ]
