@@ -89,8 +89,8 @@ def costmap() -> Costmap:
 def test_penalize_adds_the_cost_in_a_disc_and_keeps_walls_impassable(radius):
     before = costmap()
     after = penalize(before, np.array([[3.0, 2.0], [0.2, 0.2]]), radius, 50.0)
-    diff = after.cost - before.cost
     finite = np.isfinite(before.cost)
+    diff = np.where(finite, after.cost - np.where(finite, before.cost, 0.0), 0.0)
     centres = before.cells_to_world(np.argwhere(np.ones(before.shape, dtype=bool)))
     near = (np.hypot(centres[:, 0] - 3.0, centres[:, 1] - 2.0) <= radius).reshape(before.shape)
     assert np.all(diff[near & finite] == pytest.approx(50.0))

@@ -188,7 +188,13 @@ def penalize(costmap: Costmap, points: FloatArray, radius: float, extra: float) 
         if r0 >= r1 or c0 >= c1:
             continue
         rr, cc = np.mgrid[r0:r1, c0:c1]
-        near = np.hypot(rr - row, cc - col) * costmap.resolution <= radius
+        near = (
+            np.hypot(
+                costmap.origin_x + (cc + 0.5) * costmap.resolution - x,
+                costmap.origin_y + (rr + 0.5) * costmap.resolution - y,
+            )
+            <= radius
+        )
         window = cost[r0:r1, c0:c1]
         window[near & np.isfinite(window)] += extra
     return replace(costmap, cost=cost)
