@@ -104,13 +104,13 @@ class PlannerConfig:
     switch_ratio: float = 1.0
     # A goal whose cell is impassable is served by the cheapest passable cell this close to it.
     goal_search_radius: float = 1.0
-    # Closed routes are remembered for the goal: where the path in use turns impassable within
+    # Closed routes are remembered for the goal: where a wall crosses the path in use within
     # closed_range of the robot (seen closed from near by, which is reliable), later plans for
     # the same goal pay closed_cost per metre within closed_radius of that point. Without this
     # a gap that looks open from afar (rays through it at grazing angles clear its cells) and
     # closed from near by draws the robot back to it again and again.
     closed_range: float = 3.0
-    closed_radius: float = 0.6
+    closed_radius: float = 0.5
     closed_cost: float = 200.0
 
     def __post_init__(self) -> None:
@@ -198,8 +198,8 @@ class RecoveryConfig:
     # The path crosses unknown space optimistically; when every way tried turns out closed (the
     # goal lies behind a gap narrower than the robot, somewhere not yet seen) the remaining
     # distance only grows or flips between routes, and this ends the search in bounded time.
-    # Long enough for a detour of ~150 m back and around after a route closes (willow needs it).
-    goal_progress_timeout: float = 300.0
+    # Long: in willow some reachable goals need ~400 s of exploring after their closest approach.
+    goal_progress_timeout: float = 420.0
     goal_progress_distance: float = 1.0
 
     def __post_init__(self) -> None:

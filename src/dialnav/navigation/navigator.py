@@ -311,26 +311,34 @@ class Navigator:
         return True
 
     def _remember_closed(self, run: _Run, pose: Pose2D, costmap: Costmap) -> None:
-        """Note where the path in use has turned impassable, if the robot is near enough there
-        to trust what it sees (see :class:`~dialnav.navigation.config.PlannerConfig`)."""
+        """Note where a wall now crosses the path in use, if the robot is near enough there to
+        trust what it sees (see :class:`~dialnav.navigation.config.PlannerConfig`).
+
+        Only a wall across the path counts (a point of it nearer an obstacle than half the
+        robot's inscribed radius), not a passage that has merely narrowed below the lethal
+        clearance: a doorway about as wide as the robot flickers between the two, and is not
+        closed.
+        """
         if run.path is None:
             return
         rest = run.path.points[self._controller.reached_index :]
         far = np.hypot(rest[:, 0] - pose.x, rest[:, 1] - pose.y)
         # Beyond the robot's own footprint: a robot brushing a wall has no closed route.
-        ahead = (far > self.config.footprint.circumscribed_radius) & (
-            far <= self.config.planner.closed_range
-        )
-        if not ahead.any():
+        ahead = rest[
+            (far > self.config.footprint.circumscribed_radius)
+            & (far <= self.config.planner.closed_range)
+        ]
+        if not ahead.shape[0]:
             return
-        rows = np.floor((rest[ahead, 1] - costmap.origin_y) / costmap.resolution).astype(np.intp)
-        cols = np.floor((rest[ahead, 0] - costmap.origin_x) / costmap.resolution).astype(np.intp)
+        rows = np.floor((ahead[:, 1] - costmap.origin_y) / costmap.resolution).astype(np.intp)
+        cols = np.floor((ahead[:, 0] - costmap.origin_x) / costmap.resolution).astype(np.intp)
         height, width = costmap.shape
         inside = (rows >= 0) & (rows < height) & (cols >= 0) & (cols < width)
-        blocked = np.zeros(rows.shape, dtype=bool)
-        blocked[inside] = ~np.isfinite(costmap.cost[rows[inside], cols[inside]])
-        if blocked.any():
-            x, y = rest[ahead][int(np.argmax(blocked))]
+        clearance = np.full(rows.shape, np.inf)
+        clearance[inside] = costmap.distance[rows[inside], cols[inside]]
+        closest = int(np.argmin(clearance))
+        if clearance[closest] < 0.5 * costmap.inscribed_radius:
+            x, y = ahead[closest]
             run.closed.append((float(x), float(y)))
 
     def _recover(self, run: _Run, pose: Pose2D, obstacles: FloatArray, t: float, why: str) -> Twist:
