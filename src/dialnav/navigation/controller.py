@@ -27,6 +27,9 @@ _ANGLE_STEP = 0.1
 # footprint clears this much (m) of the arc: then the robot creeps on at twice this speed.
 _CREEP = 0.05
 _CREEP_REACH = 0.2
+# Padding (m) of that creep check: a map cell's centre lies up to half a cell (0.025 m) behind the
+# wall's face, and the SLAM pose is off by a few centimetres; unpadded, creeping grazed walls.
+_CREEP_PADDING = 0.04
 # Lookahead (m) tried when the arc to the usual lookahead point is blocked.
 _SHORT_LOOKAHEAD = 0.3
 # Farthest straight move (m) to find room to turn in, and its speed (m/s).
@@ -173,9 +176,11 @@ class PurePursuit:
         )
         speed = min(speed, math.sqrt(2.0 * brake * max(free - _ARC_STEP, 0.0)))
         if speed < _CREEP:
-            # Too close for the padded footprint: creep on if the true footprint clears the arc
-            # (the last centimetres to a goal near a wall, a tight doorway).
-            bare = self.checker.free_arc(obstacles, curvature, direction * _CREEP_REACH, 0.0, 0.02)
+            # Too close for the padded footprint: creep on if a slightly padded footprint clears
+            # the arc (the last centimetres to a goal near a wall, a tight doorway).
+            bare = self.checker.free_arc(
+                obstacles, curvature, direction * _CREEP_REACH, _CREEP_PADDING, 0.02
+            )
             if bare < _CREEP_REACH - 0.02:
                 return Control(Twist(), ControlStatus.BLOCKED)
             speed = 2.0 * _CREEP
