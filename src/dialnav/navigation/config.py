@@ -104,11 +104,22 @@ class PlannerConfig:
     switch_ratio: float = 1.0
     # A goal whose cell is impassable is served by the cheapest passable cell this close to it.
     goal_search_radius: float = 1.0
+    # Closed routes are remembered for the goal: where a wall crosses the path in use within
+    # closed_range of the robot (seen closed from near by, which is reliable), later plans for
+    # the same goal pay closed_cost per metre within closed_radius of that point. Without this
+    # a gap that looks open from afar (rays through it at grazing angles clear its cells) and
+    # closed from near by draws the robot back to it again and again.
+    closed_range: float = 3.0
+    closed_radius: float = 0.5
+    closed_cost: float = 200.0
 
     def __post_init__(self) -> None:
-        _require_positive(self, "replan_period", "switch_ratio")
-        if self.goal_search_radius < 0:
-            raise ConfigError("PlannerConfig.goal_search_radius must not be negative")
+        _require_positive(self, "replan_period", "switch_ratio", "closed_radius")
+        if self.goal_search_radius < 0 or self.closed_range < 0 or self.closed_cost < 0:
+            raise ConfigError(
+                "PlannerConfig.goal_search_radius, closed_range and closed_cost must not be "
+                "negative"
+            )
 
 
 @dataclass(frozen=True, slots=True)
@@ -182,6 +193,14 @@ class RecoveryConfig:
     max_recoveries: int = 6
     # ... or after this many consecutive plans that find no path.
     max_plan_failures: int = 3
+    # Exploring: give up (``blocked``) when the distance still to drive along the planned path
+    # has not fallen below its lowest value by goal_progress_distance in goal_progress_timeout.
+    # The path crosses unknown space optimistically; when every way tried turns out closed (the
+    # goal lies behind a gap narrower than the robot, somewhere not yet seen) the remaining
+    # distance only grows or flips between routes, and this ends the search in bounded time.
+    # Long: in willow some reachable goals need ~400 s of exploring after their closest approach.
+    goal_progress_timeout: float = 420.0
+    goal_progress_distance: float = 1.0
 
     def __post_init__(self) -> None:
         _require_positive(
@@ -194,6 +213,8 @@ class RecoveryConfig:
             "recovery_timeout",
             "max_recoveries",
             "max_plan_failures",
+            "goal_progress_timeout",
+            "goal_progress_distance",
         )
         if not self.behaviours:
             raise ConfigError("RecoveryConfig.behaviours must name at least one behaviour")

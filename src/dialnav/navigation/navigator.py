@@ -5,13 +5,15 @@ control rate until ``is_done()``, then ``result()``. A step replans on the lates
 period is up (or the way is blocked), follows the path with regulated pure pursuit, checks the
 swept footprint against the scan and the map, and runs recovery behaviours when the robot makes no
 progress. Every wait is bounded by simulated time: the goal's deadline, each recovery's deadline,
-and a bounded count of recoveries and failed plans, after which the result is ``blocked``.
+a bounded count of recoveries and failed plans, and a bounded time in which the path to the goal
+(through unknown space, optimistically) may go without getting shorter; after these the result is
+``blocked``: the goal is unreachable as far as the robot has seen.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -19,7 +21,7 @@ from dialnav.errors import NavigationError
 from dialnav.navigation.collision import FootprintChecker, grid_points, scan_points
 from dialnav.navigation.config import NavigatorConfig
 from dialnav.navigation.controller import ControlStatus, PurePursuit, heading_error
-from dialnav.navigation.costmap import build_costmap
+from dialnav.navigation.costmap import Costmap, build_costmap, penalize
 from dialnav.navigation.planner import MCPPlanner, Path, Planner, path_cost
 from dialnav.navigation.recovery import Recovery, start_recovery
 from dialnav.navigation.result import NavFeedback, NavPhase, NavResult, NavStatus
@@ -58,6 +60,9 @@ class _Run:
     remaining: float = math.inf
     failure: str = ""
     inexact_plans: int = 0  # consecutive plans that end short of an impassable goal
+    closest: float = math.inf  # m, the least distance still to drive along a path so far ...
+    closest_t: float = 0.0  # ... and when it last fell by the goal progress distance
+    closed: list[tuple[float, float]] = field(default_factory=list)  # routes seen closed (m)
 
 
 def _check_on_map(goal: Pose2D, grid: OccupancyGrid) -> None:
@@ -224,6 +229,15 @@ class Navigator:
                 return self._recover(run, pose, obstacles, t, "no path")
         assert run.path is not None
         run.remaining = self._controller.remaining(pose, run.path.points)
+        if run.remaining <= run.closest - rec.goal_progress_distance:
+            run.closest, run.closest_t = run.remaining, t
+        elif t - run.closest_t > rec.goal_progress_timeout:
+            return self._finish(
+                NavStatus.BLOCKED,
+                f"no way to the goal found: in {rec.goal_progress_timeout:.0f} s the path to it "
+                f"got no shorter than {run.closest:.1f} m (every route tried was closed)",
+                pose,
+            )
         if not run.path.exact_goal and run.remaining <= ctl.xy_tolerance:
             # As close as the map allows: give the next maps a few plans to open the goal up.
             if run.inexact_plans >= rec.max_plan_failures:
@@ -267,6 +281,12 @@ class Navigator:
             self.config.costmap,
             include=((pose.x, pose.y), (run.goal.x, run.goal.y)),
         )
+        self._remember_closed(run, pose, costmap)
+        if run.closed:
+            planner = self.config.planner
+            costmap = penalize(
+                costmap, np.asarray(run.closed), planner.closed_radius, planner.closed_cost
+            )
         path = self.planner.plan(costmap, (pose.x, pose.y), (run.goal.x, run.goal.y))
         if path is None:
             run.plan_failures += 1
@@ -289,6 +309,37 @@ class Navigator:
         run.path = path
         self._controller.reset()
         return True
+
+    def _remember_closed(self, run: _Run, pose: Pose2D, costmap: Costmap) -> None:
+        """Note where a wall now crosses the path in use, if the robot is near enough there to
+        trust what it sees (see :class:`~dialnav.navigation.config.PlannerConfig`).
+
+        Only a wall across the path counts (a point of it nearer an obstacle than half the
+        robot's inscribed radius), not a passage that has merely narrowed below the lethal
+        clearance: a doorway about as wide as the robot flickers between the two, and is not
+        closed.
+        """
+        if run.path is None:
+            return
+        rest = run.path.points[self._controller.reached_index :]
+        far = np.hypot(rest[:, 0] - pose.x, rest[:, 1] - pose.y)
+        # Beyond the robot's own footprint: a robot brushing a wall has no closed route.
+        ahead = rest[
+            (far > self.config.footprint.circumscribed_radius)
+            & (far <= self.config.planner.closed_range)
+        ]
+        if not ahead.shape[0]:
+            return
+        rows = np.floor((ahead[:, 1] - costmap.origin_y) / costmap.resolution).astype(np.intp)
+        cols = np.floor((ahead[:, 0] - costmap.origin_x) / costmap.resolution).astype(np.intp)
+        height, width = costmap.shape
+        inside = (rows >= 0) & (rows < height) & (cols >= 0) & (cols < width)
+        clearance = np.full(rows.shape, np.inf)
+        clearance[inside] = costmap.distance[rows[inside], cols[inside]]
+        closest = int(np.argmin(clearance))
+        if clearance[closest] < 0.5 * costmap.inscribed_radius:
+            x, y = ahead[closest]
+            run.closed.append((float(x), float(y)))
 
     def _recover(self, run: _Run, pose: Pose2D, obstacles: FloatArray, t: float, why: str) -> Twist:
         """Start the next recovery behaviour, or give up once they are spent."""
