@@ -16,8 +16,10 @@ trial automatically (paper Table VII) and writes report.json, report.md and one 
 trial's path (under paths/) into --out. A trial that crashes is a scored failure; Ctrl-C stops
 the run and writes what finished.
 
-suites: trials-office-test-v0 (3 held-out buildings x 13 trials), trials-real-v0 (real maps
-under --maps, skipped when absent)
+suites (measure on these): trials-office-test-v0 (3 held-out buildings x 13 trials),
+trials-real-v0 (real maps under --maps, skipped when absent); development suites (tune on these):
+trials-office-train-v0 and trials-office-train-rot-v0 (training-family buildings, upright and
+rotated)
 
 examples:
   dialnav eval trials --suite trials-office-test-v0 --workers 2 --out runs/trials-rule
