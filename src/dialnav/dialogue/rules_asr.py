@@ -194,6 +194,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "t"  # "at the feet junction"
     if w in {"eye", "dial"} and prev in _DETERMINER:
         return "aisle"
+    if w == "my" and nxt in {"your", "the"} and prev not in {"on", "to", "off", "after"}:
+        return "on"  # "the help desk my your right": "on" heard as "my"
     if w == "my":
         return "that" if prev == "after" else "the"  # "on my right", "after my" (after that)
     if w in {"of", "ill", "load"} and nxt == "it" and prev in _FOLLOW_LEAD:
@@ -248,6 +250,10 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "facing"  # "you'll be your it"
     if w == "want" and nxt != "to":
         return ""  # an inserted word: "it's on the want left"
+    if w == "tea" and (prev in {"the", "a", "at"} or nxt in {"junction", "intersection"}):
+        return "t"  # "at the tea, take a right"
+    if w == "it" and prev == "the" and nxt in _AT_PLACE:
+        return ""  # an inserted word: "at the it end of the hall"
     if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:
         return ""  # "at it the corner"
     return w

@@ -162,7 +162,7 @@ _JOINER = re.compile(
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
     r"\b(?:to (?:get|go) to the elevators?(?= \||$)"  # "to get to the elevator, go left"
-    r"|if i (?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
+    r"|if (?:\w+ )?(?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
     r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
     r"|o1 of all|to start with|to begin with|for starters"
     r"|(?<!thats )(?<!that is )as far as i know)\b"
