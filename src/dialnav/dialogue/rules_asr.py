@@ -238,8 +238,16 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "go"  # "broke with it", "i'll straight ahead"
     if w == "where" and prev in {"go", "walk", "head", "move"} and nxt in {"a", "about", "for"}:
         return "forward"  # "walk where a bit"
-    if w in {"type", "cord"} or (w == "car" and prev in _STRAY_IT_PREV | {"end"}):
-        return ""  # inserted words: "at type the end", "the end of car the corridor"
+    if w in {"type", "cord", "doctor"} or (w == "memory" and prev != "if"):
+        return ""  # inserted words: "at type the end", "walk past memory the right turn"
+    if w == "car" and prev in _STRAY_IT_PREV | {"end"}:
+        return ""  # an inserted word: "the end of car the corridor"
+    if w == "point" and prev in {"keep", "key"} and nxt in _STRAIGHTISH | {"straight", "going"}:
+        return "going"  # "keep point straight"
+    if w == "head" and prev == "go" and nxt in {"and", BOUNDARY}:
+        return "ahead"  # "go head and turn right": "go ahead and …" joins steps
+    if w == "tired" and prev in {"get", "come", "go", "got", "it"} and nxt in {"the", "a"}:
+        return "to"  # "when you get tired the end"
     if w in {"two", "zero"} and prev in {"to", "up"} and nxt in {"the", "your"} and after in _SIDES:
         return ""  # "go to two the left"
     if w == "ride" and prev in {"are", "is", "its", "be"} and nxt in {"in", "there", "at", "by"}:

@@ -165,6 +165,7 @@ _HEDGE = re.compile(
     r"|if (?:\w+ )?(?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
     r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
     r"|o1 of all|to start with|to begin with|for starters"
+    r"|(?:depending on |from )?(?:where|wherever) you are(?: (?:now|standing|right now))?"
     r"|(?<!thats )(?<!that is )as far as i know)\b"
 )
 _ORDINAL_FIX = re.compile(
