@@ -192,7 +192,7 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "it"  # "where at stops"
     if w in {"feet", "d"} and prev in {"the", "a", "these"}:
         return "t"  # "at the feet junction"
-    if w in {"eye", "dial"} and prev in _DETERMINER:
+    if w in {"eye", "dial"} and (prev in _DETERMINER or prev in _COUNTED):
         return "aisle"
     if w == "my" and nxt in {"your", "the"} and prev not in {"on", "to", "off", "after"}:
         return "on"  # "the help desk my your right": "on" heard as "my"

@@ -86,7 +86,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.MOVE,
         "pass",
         r"(?:dont|do not) (?:turn|take it|take that)|ignore (?:it|that|this|them)"
-        r"|(?:stay|keep|go|continue|head|keep going|keep walking) straight|go with it"
+        r"|(?:stay|keep|go|continue|head|keep going|keep walking)(?: it)? straight|go with it"
         r"|(?:walk|go|drive) (?:past|by) it|pass it|keep going|keep(?= \||$)"
         r"|carry on(?! (?:to |towards? )?(?:the |your )?(?:left|right))",
     ),
@@ -294,9 +294,9 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
         rf"{_BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
         rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
-        rf"|where (?:the )?(?:halls|hallways|corridors|passages|walkways|aisles|paths)"
+        rf"|(?:where )?(?:the )?(?:halls|hallways|corridors|passages|walkways|aisles|paths)"
         rf" (?:meet|cross|intersect|join)"
-        rf"|at (?:the |a |an )?(?:(?:o(?P<pi_n5>\d+)|next) )?opening"
+        rf"|at (?:the |a |an |that |this |its )?(?:(?:o(?P<pi_n5>\d+)|next) )?opening"
         rf"(?: {_ON_SIDE}(?P<pi_side10>left|right))?"
         rf"|(?:the |a |an |your )?(?:(?:o(?P<pi_n4>\d+)|next) )?opening"
         rf" {_ON_SIDE}(?P<pi_side9>left|right)"

@@ -45,7 +45,10 @@ def scan(words: str) -> list[Cue]:
         name = m.lastgroup
         if name is None:  # pragma: no cover - every alternative is a named group
             continue
-        cues.append(_cue(name, m))
+        cue = _cue(name, m)
+        if cue.kind is CueKind.BOUNDARY and cues and cues[-1].kind is CueKind.BOUNDARY:
+            continue  # a clause with no cue ("…, sorry, …") says nothing: one break
+        cues.append(cue)
     return cues
 
 
