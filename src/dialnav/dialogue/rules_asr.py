@@ -67,6 +67,7 @@ _RIDE_WORDS = _words("up down go get it ride take")
 _FLOOR_NEXT = _words("level floor the one two three four five six seven")
 _FLOOR_HEARD: Final = {"prima": "three", "karim": "two", "im": "five"}
 _ELEVATOR = _words("elevator elevators lift stairs")
+_USE_ELEVATOR = _words("find take use ride fake theres see")
 _GO_HEARD = _words("broke build know ill")
 _GO_NEXT = _words("straight left right down ahead forward past")
 _BEFORE_DEAD = _words("the a hall hallway corridor passage walkway aisle it")
@@ -164,7 +165,7 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "left"  # "there's an elevator to your what"
     if w == "light" and nxt in _SIDES:
         return ""  # an inserted word: "the opening on the light right"
-    if w == "light" and side_lead and nxt in {BOUNDARY, "side", "hand"}:
+    if w == "light" and side_lead and nxt in _SIDE_END:
         return "right"  # "it's on your light"
     if w == "fright":
         return "right" if prev != BOUNDARY else ""  # "turn fright"; a lone one opens a sentence
@@ -232,7 +233,7 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "fourth"  # "get to the before"
     if w == "half" and prev in {"step", "stepping", "get", "getting", "come", "coming"}:
         return "off"  # "stepping half"
-    if w in {"to", "for"} and prev in {"find", "take", "use", "ride"} and nxt in _ELEVATOR:
+    if w in {"to", "for"} and prev in _USE_ELEVATOR and nxt in _ELEVATOR:
         return "the"  # "find to elevator"
     if w in _GO_HEARD and prev not in {"you", "i", "dont"} and _go_follows(nxt, after):
         return "go"  # "broke with it", "i'll straight ahead"

@@ -225,6 +225,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
         rf"|(?:the )?(?:{_HALL}|it|that) (?:bends|curves|turns|curve|bend)"
         r"(?= \||$| follow| and| go| stay| youll| you| them| then| just| so| of it| ill| with)"
+        rf"|(?:(?:itll|it|will) )?(?:jogs?|(?<=will )(?:bend|curve))(?: around)?(?: to)?"
+        rf"(?: the| your| my)? (?P<eh_side3>left|right)"
         rf"|(?:the )?{_HALL} (?P<eh_side2>left|right)"
         rf"(?= (?:youll |you will |just )?(?:stay|follow))",
     ),
