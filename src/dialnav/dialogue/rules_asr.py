@@ -22,7 +22,7 @@ BOUNDARY: Final = "|"
 _ALWAYS: Final = {
     "straighter": "straight", "straighten": "straight", "trata": "straight",
     "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
-    "runway": "way", "rammel": "level", "re": "sorry",
+    "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "clean": "then",
 }  # fmt: skip
 
 
@@ -67,6 +67,11 @@ _RIDE_WORDS = _words("up down go get it ride take")
 _FLOOR_NEXT = _words("level floor the one two three four five six seven")
 _FLOOR_HEARD: Final = {"prima": "three", "karim": "two", "im": "five"}
 _ELEVATOR = _words("elevator elevators lift stairs")
+_TAKES_THEM = _words(
+    "take took ride use pass past passing skip ignore follow see of by all both between ask tell"
+    " find behind beside near"
+)
+_COMPARING = _words("more less other rather further farther longer bigger sooner later")
 _USE_ELEVATOR = _words("find take use ride fake theres see")
 _GO_HEARD = _words("broke build know ill")
 _GO_NEXT = _words("straight left right down ahead forward past")
@@ -259,6 +264,10 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "facing"  # "you'll be your it"
     if w == "want" and nxt != "to":
         return ""  # an inserted word: "it's on the want left"
+    if w == "them" and prev not in _TAKES_THEM and nxt not in {"down", "up", "to"}:
+        return "then"  # "so them it's on the left" (but "take them down", "pass them")
+    if w == "than" and prev not in _COMPARING:
+        return "then"  # "than turn left" (but "more than fifty feet")
     if w == "tea" and (prev in {"the", "a", "at"} or nxt in {"junction", "intersection"}):
         return "t"  # "at the tea, take a right"
     if w == "it" and prev == "the" and nxt in _AT_PLACE:

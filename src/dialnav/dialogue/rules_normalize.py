@@ -82,6 +82,7 @@ _BOUNDARY_WORDS = frozenset({"and", "then", "but", "instead", "afterwards", "als
 # Nouns a count can precede: "two hallways", "to halls" (ASR), "for doors" (ASR).
 _COUNT_NOUNS = _wordset(
     "hallways halls doors doorways intersections lefts rights corridors turns openings blocks "
+    "walkways aisles passages "
     "floors flights rooms offices junctions branches"
 )
 # Words before "right" that make it a direction ("turn right", "your right", "first right").
@@ -307,7 +308,7 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
     if w in {"to", "too"} and (nxt in _COUNT_NOUNS or (prev == "to" and w == "to")):
         return ["n2"]  # ASR "pass to hallways", "up to to"
     if w == "too":
-        return []
+        return ["to"] if nxt in {"the", "your", "a"} else []  # ASR "come too the end"
     if w == "for" and (nxt in _COUNT_NOUNS or prev in {"to", "floor"}):
         return ["n4"]
     if w == "won" and nxt in _COUNT_NOUNS:
@@ -327,13 +328,21 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["on"]  # ASR "the room mom the right"
     if w in {"rear", "ghost"} and nxt in {"left", "right", "straight", "ahead", "down"}:
         return ["veer" if w == "rear" else "go"]  # ASR "rear right", "ghost straight"
-    if w == "ride" and (prev in _DIRECTION_LEAD or prev in _CORRECTING) and nxt not in _RIDE_NEXT:
+    if (
+        w == "ride"
+        and (prev in _DIRECTION_LEAD or prev in _CORRECTING or _ordinal(prev))
+        and (nxt not in _RIDE_NEXT)
+    ):
         return ["right"]  # ASR "go ride from here"; "ride it up" stays
     if w == "laughed" and prev in _DIRECTION_LEAD:
         return ["left"]  # ASR "take a laughed"; "the teacher laughed" stays
     if w == "hand" and prev in {"left", "right"}:
         return []
     return [w]
+
+
+def _ordinal(word: str) -> bool:
+    return word[:1] == "o" and word[1:].isdigit()
 
 
 def _right(prev: str, nxt: str, after: str) -> list[str]:
