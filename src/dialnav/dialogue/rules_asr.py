@@ -270,6 +270,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "then"  # "than turn left" (but "more than fifty feet")
     if w == "tea" and (prev in {"the", "a", "at"} or nxt in {"junction", "intersection"}):
         return "t"  # "at the tea, take a right"
+    if (w == "it" and prev in {"up", "down"} and nxt == "to") or (w == "with" and prev == "the"):
+        return ""  # inserted words: "go down it to level one", "down to the with third floor"
     if w == "it" and prev == "the" and nxt in _AT_PLACE:
         return ""  # an inserted word: "at the it end of the hall"
     if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:

@@ -152,6 +152,12 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
     ("ot", CueKind.OFF_ELEVATOR, "when", r"(?:once|when|after) you (?:get|step) out"),
     ("ow", CueKind.OFF_ELEVATOR, "weak", r"(?:get|step) out"),
     (
+        "fe",
+        CueKind.IGNORE,
+        "",
+        rf"(?:find|look for|locate|search for) (?:an |the |a |one of the )?{_ELEVATOR}",
+    ),
+    (
         "ea",
         CueKind.ELEVATOR_AT,
         "to",

@@ -305,7 +305,7 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         if w == "second" and prev == "a" and nxt not in {"left", "right", "hallway", "door"}:
             return []  # "wait a second"
         return [f"o{_ORDINALS[w]}"]
-    if w in {"to", "too"} and (nxt in _COUNT_NOUNS or (prev == "to" and w == "to")):
+    if w in {"to", "too"} and (nxt in _COUNT_NOUNS or prev in {"to", "floor", "level"}):
         return ["n2"]  # ASR "pass to hallways", "up to to"
     if w == "too":
         return ["to"] if nxt in {"the", "your", "a"} else []  # ASR "come too the end"
