@@ -106,6 +106,28 @@ def test_repair(heard: str, meant: str) -> None:
             "you walked straight, you got a skip too always on your right",
             "[forward, int-R, forward, int-R, forward, ?]",
         ),
+        ("at the tea turn left", "[?, end, left, ?]"),
+        ("go right, the lounge is my your right, then turn left", "[right, int-L, left, ?]"),
+        ("turn left, if night remember right it's on the left", "[left, goal-L]"),
+        ("go straight, where that stops turn right", "[forward, end, right, ?]"),
+        ("turn right, it's down there head of you", "[right, goal-F]"),
+        ("turn left and you'll see it in for front of you", "[left, goal-F]"),
+        (
+            "at the corner go left, walk past memory the first right",
+            "[?, elbow, left, int-R, forward, ?]",
+        ),
+        ("at the first hallway on your right keep point straight", "[?, int-R, forward, ?]"),
+        ("when you get tired the end go left", "[?, end, left, ?]"),
+        (
+            "depending on where you are, at the first hall on the left turn left",
+            "[?, int-L, left, ?]",
+        ),
+        ("at the first eye on your left turn left", "[?, int-L, left, ?]"),
+        ("go straight and will jog right, it's on your left", "[forward, elbow, right, goal-L]"),
+        ("turn right, then skip assing first left", "[right, int-L, forward, ?]"),
+        ("turn left at the end clean take the next right", "[?, end, left, int-R, right, ?]"),
+        ("turn left so them it's on the right", "[left, goal-R]"),
+        ("find an elevator and go down to floor too", "[?, change-floor, ?]"),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:
@@ -119,6 +141,9 @@ def test_misheard_routes(text: str, plan: str) -> None:
         ("i wish i knew the way to the reading room", "[?]"),
         ("go straight from here, then turn back", "[forward, turn-around, ?]"),
         ("go turn around", "[turn-around, ?]"),
+        ("if memory serves turn left", "[left, ?]"),
+        ("it's more than fifty feet, then turn left", "[left, ?]"),
+        ("take them down to the lobby", "[?, change-floor, ?]"),
     ],
 )
 def test_what_is_no_route(text: str, plan: str) -> None:
