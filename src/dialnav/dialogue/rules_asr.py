@@ -228,7 +228,7 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "at"  # "half the end of the hall"
     if w in _ITS_HEARD and nxt in _ITS_HEARD[w]:
         return "is" if w in {"places", "as"} and prev != BOUNDARY else "its"  # "edit the door …"
-    if w in {"tired", "after"} and prev in _RIDE_WORDS and (nxt in _FLOOR_NEXT or nxt.isdigit()):
+    if w in {"tired", "after"} and prev in _RIDE_WORDS and _floor_follows(nxt, after):
         return "to"  # "ride it up tired level five"
     if w in _FLOOR_HEARD and prev in {"level", "floor"}:
         return _FLOOR_HEARD[w]  # "level prima" (three)
@@ -277,6 +277,13 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
     if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:
         return ""  # "at it the corner"
     return w
+
+
+def _floor_follows(nxt: str, after: str) -> bool:
+    """Whether a floor is named next: "level five", "three", "the fifth" (not "the kitchen")."""
+    if nxt == "the":
+        return _is_ordinal(after) or after in {"top", "ground", "lobby", "basement", "floor"}
+    return nxt in _FLOOR_NEXT or nxt.isdigit()
 
 
 def _go_follows(nxt: str, after: str) -> bool:
