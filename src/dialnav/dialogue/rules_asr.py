@@ -72,6 +72,11 @@ _TAKES_THEM = _words(
     " find behind beside near"
 )
 _COMPARING = _words("more less other rather further farther longer bigger sooner later")
+_LIGHT_LEAD = _words(
+    "turn swing hang hook make take bear veer go no sorry mean next first second third"
+)
+_LIGHT_NOUN = _words("switch switches fixture bulb on off is")
+_FOLLOWED = _words("curve corner bend hall hallway corridor passage walkway aisle")
 _USE_ELEVATOR = _words("find take use ride fake theres see")
 _GO_HEARD = _words("broke build know ill")
 _GO_NEXT = _words("straight left right down ahead forward past")
@@ -170,8 +175,14 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "left"  # "there's an elevator to your what"
     if w == "light" and nxt in _SIDES:
         return ""  # an inserted word: "the opening on the light right"
-    if w == "light" and side_lead and nxt in _SIDE_END:
-        return "right"  # "it's on your light"
+    if w == "light" and (
+        (side_lead and nxt in _SIDE_END) or (prev in _LIGHT_LEAD and nxt not in _LIGHT_NOUN)
+    ):
+        return "right"  # "it's on your light", "swing light", "left, no light"
+    if w == "with" and nxt in _SIDES and prev not in {"go", "along"}:
+        return ""  # an inserted word: "turn with right"
+    if w == "ill" and _followed_thing(nxt, after):
+        return "follow"  # "i'll it around", "i'll the curve"
     if w == "fright":
         return "right" if prev != BOUNDARY else ""  # "turn fright"; a lone one opens a sentence
     if w in _STRAIGHTISH and (prev in _BEFORE_STRAIGHT or nxt in _AFTER_STRAIGHT):
@@ -277,6 +288,13 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
     if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:
         return ""  # "at it the corner"
     return w
+
+
+def _followed_thing(nxt: str, after: str) -> bool:
+    """Whether "follow" fits before ``nxt`` ``after``: "follow it around", "follow the curve"."""
+    if nxt == "it":
+        return after in {"around", "round", BOUNDARY, "and", "to", "till", "until", "all"}
+    return nxt == "the" and after in _FOLLOWED
 
 
 def _floor_follows(nxt: str, after: str) -> bool:

@@ -365,7 +365,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "lt",
         CueKind.IGNORE,
         "",
-        rf"(?:theres|there is|there are) (?!(?:a |an |the |some )?(?:{_BRANCH}|opening|elevator|it\b))"
+        rf"(?:theres|there is|there are)"
+        rf" (?!(?:a |an |the |some )?(?:{_BRANCH}|opening|elevator|it\b))"
         rf"(?:a |an |the |some )?(?:(?!its |it |is |go )\w+ ){{0,5}}?{_ON_SIDE}"
         r"(?:left|right)(?: side)?"
         r"|(?:go|walk|pass|come|going) by (?:a |an |the |some )?\w+(?: \w+)?"
