@@ -77,6 +77,7 @@ _LIGHT_LEAD = _words(
 )
 _LIGHT_NOUN = _words("switch switches fixture bulb on off is")
 _FOLLOWED = _words("curve corner bend hall hallway corridor passage walkway aisle")
+_SIDE_KEEP = _words("far very left right")
 _USE_ELEVATOR = _words("find take use ride fake theres see")
 _GO_HEARD = _words("broke build know ill")
 _GO_NEXT = _words("straight left right down ahead forward past")
@@ -130,16 +131,27 @@ def repair(words: list[str]) -> list[str]:
             fixed = "corridor" if _BRANCH_LEAD.intersection(out[-4:]) else "door"
         else:
             branch = bool(_BRANCH_LEAD.intersection(out[-3:]))
-            fixed = _one(w, prev, nxt, after, side_lead=lead, branch_lead=branch)
+            before = out[-2] if len(out) > 1 else BOUNDARY
+            fixed = _one(w, prev, nxt, after, side_lead=lead, branch_lead=branch, out_before=before)
         out.extend(fixed.split())
     return out
 
 
-def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lead: bool) -> str:
+def _one(
+    w: str,
+    prev: str,
+    nxt: str,
+    after: str,
+    *,
+    side_lead: bool,
+    branch_lead: bool,
+    out_before: str = BOUNDARY,
+) -> str:
     """The repaired word ``w`` between ``prev`` (already repaired) and ``nxt``; ``""`` drops it.
 
     ``side_lead``: the words before ``w`` are the ones a side follows ("on your", "hang a");
-    ``branch_lead``: a verb that takes a branch came just before ("pass the …", "take the …").
+    ``branch_lead``: a verb that takes a branch came just before ("pass the …", "take the …");
+    ``out_before``: the repaired word before ``prev``.
     """
     if w in _ALWAYS:
         return _ALWAYS[w]
@@ -269,6 +281,13 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return ""  # "go to two the left"
     if w == "ride" and prev in {"are", "is", "its", "be"} and nxt in {"in", "there", "at", "by"}:
         return ""  # "the elevators are ride in front of you" (right, an intensifier)
+    if (
+        prev in {"your", "the"}
+        and out_before in {"on", "to"}
+        and nxt in _SIDES
+        and w not in _SIDE_KEEP
+    ):
+        return ""  # an inserted word: "the mailboxes on your i'll right"
     if prev == "on" and nxt == "your" and w not in _ON_KEEP:
         return ""  # an inserted word: "the first passage on doctor your left"
     if w == "your" and prev == "be" and nxt in {"it", "that", "turn", "go", BOUNDARY}:

@@ -209,7 +209,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: by)? (?:(?:the|a|an|your) ){{0,2}}(?:o1 )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
         rf"(?:(?P<ps_side>left|right) )?"
         rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
-        rf"(?: (?:on |to )?(?:your |the )?(?P<ps_side2>left|right)(?: side)?)?"
+        rf"(?: (?:(?:on|to) (?:(?!left|right)\w+ ){{0,2}}?|your |the )?(?P<ps_side2>left|right)"
+        rf"(?: side)?)?"
         rf"|(?:go |walk )?(?:past|pass) the (?:o1 |next )?{_ON_SIDE}(?P<ps_side4>left|right)"
         rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{_BRANCH}s?) (?:go by|pass)"
         rf"(?: {_ON_SIDE}(?P<ps_side3>left|right))?",
