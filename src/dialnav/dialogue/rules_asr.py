@@ -22,7 +22,8 @@ BOUNDARY: Final = "|"
 _ALWAYS: Final = {
     "straighter": "straight", "straighten": "straight", "trata": "straight",
     "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
-    "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "clean": "then",
+    "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "coroner": "corner",
+    "clean": "then",
 }  # fmt: skip
 
 
@@ -271,7 +272,11 @@ def _one(
         return ""  # inserted words: "at type the end", "walk past memory the right turn"
     if w == "car" and prev in _STRAY_IT_PREV | {"end"}:
         return ""  # an inserted word: "the end of car the corridor"
-    if w == "point" and prev in {"keep", "key"} and nxt in _STRAIGHTISH | {"straight", "going"}:
+    if (
+        w == "point"
+        and prev in {"keep", "key"}
+        and nxt in _STRAIGHTISH | {"straight", "going", "past"}
+    ):
         return "going"  # "keep point straight"
     if w == "head" and prev == "go" and nxt in {"and", BOUNDARY}:
         return "ahead"  # "go head and turn right": "go ahead and …" joins steps

@@ -206,7 +206,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "",
         rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after"
         rf"|count|counting|(?<!right )(?<!left )(?<!start )(?<!starting )by)"
-        rf"(?: by)? (?:(?:the|a|an|your) ){{0,2}}(?:o1 )?(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
+        rf"(?: by)? (?:(?:the|a|an|your|that|its) ){{0,2}}(?:o1 )?"
+        rf"(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
         rf"(?:(?P<ps_side>left|right) )?"
         rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
         rf"(?: (?:(?:on|to) (?:(?!left|right)\w+ ){{0,2}}?|your |the )?(?P<ps_side2>left|right)"
@@ -249,7 +250,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.PLACE,
         "around",
         rf"(?:turn |take |follow |following )?(?:around|round) (?:the |a |that )?"
-        rf"(?:corner|bend|curve)"
+        rf"(?:corner|bend|curve)s?"
         rf"(?: (?:to |on )?(?:the|your) (?P<pa_side>left|right))?"
         rf"|follow(?:ing)? (?:the|that|this) (?:curve|bend)"
         rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side4>left|right))?"

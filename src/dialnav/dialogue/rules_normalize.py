@@ -186,6 +186,8 @@ _WRAPPER = re.compile(
     r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
     r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|start|dont)\b)"
 )
+# "go the first right" (a dropped "by"): the branch is passed, not taken.
+_GO_BY = re.compile(r"\bgo (?=the (?:o\d+|next) (?:left|right)\b(?! turn))")
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
 
@@ -220,6 +222,7 @@ def normalize(text: str) -> str:
     s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub("", s)
+    s = _GO_BY.sub("go by ", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
     return s.strip(" |")
 
