@@ -78,6 +78,9 @@ _LIGHT_LEAD = _words(
 )
 _LIGHT_NOUN = _words("switch switches fixture bulb on off is")
 _FOLLOWED = _words("curve corner bend hall hallway corridor passage walkway aisle")
+_AHEAD_NEXT = _words(f"of {BOUNDARY} a the just")
+_STRAY_SHORT = _words("it i ill and with car want got my the a")
+_PASSING = _words("past pass passing skip by")
 _SIDE_KEEP = _words("far very left right")
 _USE_ELEVATOR = _words("find take use ride fake theres see")
 _GO_HEARD = _words("broke build know ill")
@@ -85,7 +88,8 @@ _GO_NEXT = _words("straight left right down ahead forward past")
 _BEFORE_DEAD = _words("the a hall hallway corridor passage walkway aisle it")
 _ITS_NEXT = _words("the a on in at straight")
 _ITS_HEARD: Final = {
-    "edit": _ITS_NEXT, "lets": _ITS_NEXT, "hard": _words("the a on"), "this": _words("the a"),
+    "edit": _ITS_NEXT, "lets": _ITS_NEXT, "hard": _words("the a on straight"),
+    "this": _words("the a"),
     "places": _words("the a on in"), "as": _words("in on"),
 }  # fmt: skip
 _AT_PLACE = _words("end t corner bend intersection junction next")
@@ -160,7 +164,7 @@ def _one(
         return "next"  # "take the left right": "next" heard as "left" (not "on the left right by")
     if w in _HALL_HEARD and prev == "the" and nxt in {"turns", "bends", "curves", "swings"}:
         return "hall"  # "the or turns, follow it"
-    if prev == "straight" and nxt == "ahead" and w not in {"its", "is", "it", "and", "then"}:
+    if prev == "straight" and nxt == "ahead" and w not in {"its", "is", "and", "then"}:
         return ""  # an inserted word: "the door straight with ahead"
     if w in _HALL_HEARD and prev in _COUNTED and nxt in {"on", "to"} and branch_lead:
         return "hall"  # "pass the swing on your left", "go past the in on your right"
@@ -170,8 +174,8 @@ def _one(
         return "the t"  # the "t" dropped: "at the take the right"
     if w == "if" and nxt == "the" and after in _TURN_VERBS | {"you", "that"}:
         return "at"  # "if the take a left"
-    if w == "head" and prev in {"its", "is", "straight", "dead"} and nxt in {"of", BOUNDARY}:
-        return "ahead"  # "it's head of you"
+    if w in {"head", "had"} and prev in {"its", "is", "straight", "dead"} and nxt in _AHEAD_NEXT:
+        return "ahead"  # "it's head of you", "it's had a little ways"
     if w == "left" and prev in {"after", "done"}:
         return "that"  # "once you've done left" (that)
     if w == "look" and (prev == "next" or _is_ordinal(prev)) and nxt not in _LOOK_NEXT:
@@ -192,6 +196,12 @@ def _one(
         (side_lead and nxt in _SIDE_END) or (prev in _LIGHT_LEAD and nxt not in _LIGHT_NOUN)
     ):
         return "right"  # "it's on your light", "swing light", "left, no light"
+    if w in _STRAY_SHORT and prev in _PASSING and nxt in {"the", "a", "an", "your"}:
+        return ""  # an inserted word: "walk past and the left turn", "keep going past i the first"
+    if w == "with" and prev in _PASSING and (nxt in {"first", "next"} or _is_ordinal(nxt)):
+        return "the"  # "go by with first left"
+    if w in _STRAY_SHORT and (prev == "next" or _is_ordinal(prev)) and nxt in _SIDES:
+        return ""  # an inserted word: "skip the first it left"
     if w == "with" and nxt in _SIDES and prev not in {"go", "along"}:
         return ""  # an inserted word: "turn with right"
     if w == "ill" and _followed_thing(nxt, after):

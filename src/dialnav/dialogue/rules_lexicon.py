@@ -421,7 +421,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|at the (?:very )?end(?: of \w+ \w+)?"
         r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you))"
         r"|(?<!hallway )(?<!hall )(?<!corridor )(?<!passage )(?<!walkway )(?<!aisle )(?<!path )"
-        r"in (?:\w+ )?front of(?: \w+)? you|dead ahead|directly ahead"
+        r"in (?:\w+ )?front (?:of|at)(?: \w+)? you|dead ahead|directly ahead"
         r"|(?<!hallway )(?<!hall )(?<!corridor )(?:a?head|had) (?:of|on) you\b"
         r"|straight in front|the (?:last|final) (?:door|room|office)(?: ahead)?(?= \||$)"
         rf"|(?:{_DOOR}|doors) (?:straight ahead|directly ahead|straight on|straight(?= \||$))"
