@@ -23,7 +23,7 @@ _ALWAYS: Final = {
     "straighter": "straight", "straighten": "straight", "trata": "straight",
     "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
     "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "coroner": "corner",
-    "clean": "then",
+    "clean": "then", "flour": "floor",
 }  # fmt: skip
 
 
@@ -264,6 +264,8 @@ def _one(
         return "is" if w in {"places", "as"} and prev != BOUNDARY else "its"  # "edit the door …"
     if w in {"tired", "after"} and prev in _RIDE_WORDS and _floor_follows(nxt, after):
         return "to"  # "ride it up tired level five"
+    if w == "flow" and (nxt in _FLOOR_NEXT or _is_number(nxt)):
+        return "floor"  # "go to flow four"
     if w in _FLOOR_HEARD and prev in {"level", "floor"}:
         return _FLOOR_HEARD[w]  # "level prima" (three)
     if w == "im" and prev == "to" and nxt in {BOUNDARY, "floor", "level"}:
@@ -341,6 +343,10 @@ def _floor_follows(nxt: str, after: str) -> bool:
 def _go_follows(nxt: str, after: str) -> bool:
     """Whether "go" fits before ``nxt`` ``after``: "go straight", "go with it", "go to your"."""
     return nxt in _GO_NEXT or (nxt, after) in {("with", "it"), ("to", "your"), ("to", "the")}
+
+
+def _is_number(word: str) -> bool:
+    return word[:1] == "n" and word[1:].isdigit()
 
 
 def _is_ordinal(word: str) -> bool:

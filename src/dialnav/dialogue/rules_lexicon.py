@@ -15,7 +15,7 @@ from dialnav.dialogue.rules_cues import CueKind
 
 __all__ = ["RULES"]
 
-_ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the |that )?(?:far |very )?"
+_ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the |that |a |its )?(?:far |very )?"
 # The same for a goal, with up to three misheard or stray words before the side ("on the i'm left",
 # "on new left"); a word that starts an instruction or names a side ends it.
 _ON_SIDE_HEARD = (
