@@ -298,11 +298,13 @@ def _one(
         return ""  # "go to two the left"
     if w == "ride" and prev in {"are", "is", "its", "be"} and nxt in {"in", "there", "at", "by"}:
         return ""  # "the elevators are ride in front of you" (right, an intensifier)
+    if w == "new" and prev in {"on", "to"} and nxt in _SIDES:
+        return "your"  # "go to new right"
     if (
         prev in {"your", "the"}
-        and out_before in {"on", "to"}
         and nxt in _SIDES
         and w not in _SIDE_KEEP
+        and (out_before in {"on", "to"} or w in _STRAY_SHORT)
     ):
         return ""  # an inserted word: "the mailboxes on your i'll right"
     if prev == "on" and nxt == "your" and w not in _ON_KEEP:

@@ -114,11 +114,12 @@ _DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
-    r"|(?:i |ive |i ve |night |or )?mean|i been)"  # (ASR: "i been", "night mean" for "i mean")
+    r"|(?:i |ive |i ve |night |or |eye )?mean|(?:i|eye) been)"  # (ASR: "i been", "night mean")
 )
 # The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
-    rf"\b(?:left|right|straight)(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+ (?:a |an |the )?"
+    rf"\b(?:left|right|straight)(?: it)?(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+"
+    r" (?:a |an |the )?"
     r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|it|are|hang|head) ){0,3}"
     r"(?:left|right|straight|turn around|around))"
 )
