@@ -81,6 +81,7 @@ _FOLLOWED = _words("curve corner bend hall hallway corridor passage walkway aisl
 _AHEAD_NEXT = _words(f"of {BOUNDARY} a the just")
 _STRAY_SHORT = _words("it i ill and with car want got my the a")
 _PASSING = _words("past pass passing skip by")
+_MY_KEEP = _words("on to off after in")
 _SIDE_KEEP = _words("far very left right")
 _USE_ELEVATOR = _words("find take use ride fake theres see")
 _GO_HEARD = _words("broke build know ill")
@@ -234,7 +235,9 @@ def _one(
         return "t"  # "at the feet junction"
     if w in {"eye", "dial"} and (prev in _DETERMINER or prev in _COUNTED):
         return "aisle"
-    if w == "my" and nxt in {"your", "the"} and prev not in {"on", "to", "off", "after"}:
+    if w == "after" and nxt in _TURN_VERBS:
+        return BOUNDARY  # "after (that) turn right": a dropped "that"
+    if w == "my" and nxt in {"your", "the", "you", "new", "a"} and prev not in _MY_KEEP:
         return "on"  # "the help desk my your right": "on" heard as "my"
     if w == "my":
         return "that" if prev == "after" else "the"  # "on my right", "after my" (after that)

@@ -101,7 +101,9 @@ _STRAY_AFTER = _wordset("t intersection junction crossing corner meters yards fe
 _RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
 _CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
-_ALRIGHT_BEFORE = _wordset("your the a to turn make take swing go head hang hook bear veer")
+_ALRIGHT_BEFORE = _wordset(
+    "your the a to turn make take swing go head hang hook bear veer going turning heading"
+)
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
     " walked proceed face"
@@ -328,7 +330,7 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return _right(prev, nxt, after)
     if w == "nose" and nxt in {"left", "right", "sorry", "wait", "the"}:
         return ["no"]  # ASR "right, nose left": "no, left"
-    if w == "mom" and nxt in {"the", "your", "you"}:
+    if w == "mom" and nxt in {"the", "your", "you", "a"}:
         return ["on"]  # ASR "the room mom the right"
     if w in {"rear", "ghost"} and nxt in {"left", "right", "straight", "ahead", "down"}:
         return ["veer" if w == "rear" else "go"]  # ASR "rear right", "ghost straight"
