@@ -116,7 +116,7 @@ _DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
-    r"|(?:i |ive |i ve |night |or |eye )?mean|(?:i|eye) been)"  # (ASR: "i been", "night mean")
+    r"|(?:i |ive |i ve |night |or |eye )?mean|(?:i|eye|ive) been)"  # (ASR: "i been", "night mean")
 )
 # The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
