@@ -128,6 +128,16 @@ def test_repair(heard: str, meant: str) -> None:
         ("turn left at the end clean take the next right", "[?, end, left, int-R, right, ?]"),
         ("turn left so them it's on the right", "[left, goal-R]"),
         ("find an elevator and go down to floor too", "[?, change-floor, ?]"),
+        ("hook a right, there's to elevator to your left", "[right, goal-L, change-floor, ?]"),
+        ("the hallway bends, i'll it around, it's on the left", "[?, elbow, either, goal-L]"),
+        ("hang a right, go past the opening on new right", "[right, int-R, forward, ?]"),
+        ("turn left, go the first right, it's straight ahead", "[left, int-R, forward, goal-F]"),
+        ("turn right then skip the first it left", "[right, int-L, forward, ?]"),
+        ("walk straight, it's had a little ways", "[forward, goal-F]"),
+        ("when you get to a walkway on a right stay straight", "[?, int-R, forward, ?]"),
+        ("go to flow four and when you get off turn left", "[?, change-floor, left, ?]"),
+        ("turn left eye mean right at the intersection", "[?, int-R, right, ?]"),
+        ("go down the hall after turn right at the next passage", "[forward, int-R, right, ?]"),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:
