@@ -235,6 +235,8 @@ def _one(
         return "t"  # "at the feet junction"
     if w in {"eye", "dial"} and (prev in _DETERMINER or prev in _COUNTED):
         return "aisle"
+    if w == "after" and prev in {"get", "off", "come"} and nxt in {"the", "a", "an"}:
+        return "to"  # "when you get after the hall on the left"
     if w == "after" and nxt in _TURN_VERBS:
         return BOUNDARY  # "after (that) turn right": a dropped "that"
     if w == "my" and nxt in {"your", "the", "you", "new", "a"} and prev not in _MY_KEEP:

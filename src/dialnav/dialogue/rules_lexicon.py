@@ -61,6 +61,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.UNSURE,
         "",
         r"(?:im|i am|i) (?:not|at) (?:\w+ )?(?:sure|certain|positive)|not (?:sure|certain)"
+        r"|(?:im|i am) not(?= (?:how|which|where)\b)"
         r"|(?:i )?(?:dont|do not|didnt) (?:\w+ )?(?:know|remember|recall)"
         r"(?: where (?:the |it )?(?:\w+ )?(?:is|are))?|no (?:idea|clue)"
         r"|i (?:forget|forgot)(?= \||$| the rest| where| how| which| what| after| it)"

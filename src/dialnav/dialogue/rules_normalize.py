@@ -101,6 +101,7 @@ _STRAY_AFTER = _wordset("t intersection junction crossing corner meters yards fe
 _RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
 _CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
+_GO_OPENING = _FILLERS | _wordset("sure at when once")  # after an opening "go"
 _ALRIGHT_BEFORE = _wordset(
     "your the a to turn make take swing go head hang hook bear veer going turning heading"
 )
@@ -170,6 +171,7 @@ _HEDGE = re.compile(
     r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
     r"|o1 of all|to start with|to begin with|for starters"
     r"|(?:depending on |from )?(?:where|wherever) you are(?: (?:now|standing|right now))?"
+    r"|(?:how )?to get out of here"
     r"|(?<!thats )(?<!that is )as far as i know)\b"
 )
 _ORDINAL_FIX = re.compile(
@@ -233,6 +235,8 @@ def normalize(text: str) -> str:
 def _map_words(raw: list[str]) -> list[str]:
     words: list[str] = []
     for n, w in enumerate(raw):
+        if n == 0 and w == "go" and len(raw) > 1 and raw[1] in _GO_OPENING:
+            continue  # "go okay, at the end …": "so" heard as "go"
         if w == "alright" and n and raw[n - 1] in _ALRIGHT_BEFORE:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
