@@ -4,7 +4,8 @@ Each rule is a regular expression over the canonical words of :mod:`rules_normal
 compiled into one alternation, tried left to right at each position, earlier rules first, so the
 table order is the priority ("turn around" before "turn", "to the left" before "to the …"). A rule
 names the :class:`CueKind` it yields and may capture ``side`` (left/right) and ``n`` (a count or
-ordinal) in groups named ``<rule>_side`` / ``<rule>_n`` (``<rule>_side2``, … when several).
+ordinal) in groups named ``<rule>_side`` / ``<rule>_n`` (``<rule>_side2``, … when several). The
+word classes the patterns use (hallways, doors, sides, verbs) are in :mod:`rules_words`.
 """
 
 from __future__ import annotations
@@ -12,46 +13,22 @@ from __future__ import annotations
 from typing import Final
 
 from dialnav.dialogue.rules_cues import CueKind
+from dialnav.dialogue.rules_words import (
+    ACTION,
+    BRANCH,
+    COPULA,
+    DOOR,
+    ELEVATOR,
+    FLOORISH,
+    HALL,
+    MOVE_VERB,
+    ON_SIDE,
+    ON_SIDE_HEARD,
+    STAIRS,
+    TURN_VERB,
+)
 
 __all__ = ["RULES"]
-
-_ON_SIDE = r"(?:on|to|off to|off) (?:your |you |the |that |a |its )?(?:far |very )?"
-# The same for a goal, with up to three misheard or stray words before the side ("on the i'm left",
-# "on new left"); a word that starts an instruction or names a side ends it.
-_ON_SIDE_HEARD = (
-    r"(?:on|to|off to|off) (?:(?!(?:go|goes|going|turn|turns|turned|turning|take|taking|walk"
-    r"|walking|head|heading|keep|make|making|hang|hook|swing|bear|veer|cut|start|ill|so|level"
-    r"|floor|left|right)\b)\w+ ){0,3}?"
-)
-_HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
-_BRANCH = (
-    r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch(?! off)"
-    r"|turnoff|side hall|side hallway|side corridor|passage|passageway|walkway|aisle)"
-)
-_DOOR = (
-    r"(?:doors?|doorway|room|office|entrance|opening|lab|classroom|suite|one|bathroom|restroom"
-    r"|kitchen|bedroom|closet|space|area|place|destination|conference room|cubicle|desk|bench)"
-)
-_COPULA = (
-    r"(?:its|it is|itll be|it will be|it should be|it would be|it going to be|it is going to be"
-    r"|youll (?:see|find) it|you will (?:see|find) it|youll see|you will see|should be|will be"
-    r"|would be|is|are|thats|which is)"
-)
-# Verbs that start a new instruction: a goal phrase ("it's … on your left") never spans one.
-_ACTION = r"(?:go|turn|take|walk|head|keep|ignore|skip|make|hang|follow)"
-_MOVE_VERB = (
-    r"(?:go|goes|going(?! to (?!the |a |an |your |that ))|walk|walking|walked|head|heading|drive"
-    r"|driving|move|moving|continue|continuing"
-    r"|proceed|travel|navigate|roll|pull|come(?! from)|follow|(?<!the )(?<!emergency )exit|leave"
-    r"|leaving|exiting|run|keep|cross|pass|enter|carry on)"
-)
-_TURN_VERB = (
-    r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|goes|head|keep|stay|stick|hug|going|heading"
-    r"|turning|walking|walk|taking|hanging|making|turned|branch off|peel off|turn off|face)"
-)
-_ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
-_STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"
-_FLOORISH = r"(?:o\d+|n\d+|top|ground|basement|lobby|next|main|upper|lower|other)"
 
 # (rule name, cue kind, flag, pattern). Order is priority at a given position.
 RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
@@ -79,8 +56,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.PASS,
         "",
         rf"(?:dont|do not|never) (?:turn|take|go)(?: at| down| into)? (?:the |a |your )?"
-        rf"(?:o1 |next )?(?:n(?P<pn_n>\d+) )?(?:(?P<pn_side>left|right)s?(?: {_BRANCH}s?| turn)?"
-        rf"|{_BRANCH} {_ON_SIDE}(?P<pn_side2>left|right))",
+        rf"(?:o1 |next )?(?:n(?P<pn_n>\d+) )?(?:(?P<pn_side>left|right)s?(?: {BRANCH}s?| turn)?"
+        rf"|{BRANCH} {ON_SIDE}(?P<pn_side2>left|right))",
     ),
     (
         "ip",
@@ -103,32 +80,32 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.IGNORE,
         "",
         rf"(?:past|by|next to|beside|near|across from|opposite|after|before) (?:the |a |an )?"
-        rf"(?:\w+ )?(?:{_ELEVATOR}|{_STAIRS})",
+        rf"(?:\w+ )?(?:{ELEVATOR}|{STAIRS})",
     ),
     (
         "rd",
         CueKind.RIDE,
         "",
         rf"(?:take|ride|use|get in|get on|get into|hop in|hop on|catch|board|jump in|climb)"
-        rf"(?: the| an| a| one of the| that| those)? (?:{_ELEVATOR}|{_STAIRS})"
-        rf"(?: (?:up|down))?(?: (?:to )?(?:the )?{_FLOORISH}(?: floor| level)?)?",
+        rf"(?: the| an| a| one of the| that| those)? (?:{ELEVATOR}|{STAIRS})"
+        rf"(?: (?:up|down))?(?: (?:to )?(?:the )?{FLOORISH}(?: floor| level)?)?",
     ),
     (
         "rs",
         CueKind.RIDE,
         "",
         rf"(?:(?:go|walk|head|come|run|climb|take it|ride it|take them|take that|it) )?(?:up|down)"
-        rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{_STAIRS}|floors?|levels?)"
+        rf" (?:the |a |one |some |n\d+ )?(?:flights? (?:of )?)?(?:{STAIRS}|floors?|levels?)"
         rf"|(?:(?:(?:go|head|walk|come|run) )?(?:up|down)stairs|(?:go|head|walk) stairs(?= to))"
         rf"(?: to (?:the )?(?:o\d+|n\d+)(?: floor| level)?)?"
         rf"|get (?:yourself )?(?:to )?(?:the )?(?:floor |level )?"
         rf"(?:o\d+|n\d+|basement|lobby|ground floor|top floor)"
-        rf"(?! {_DOOR}| {_HALL})"
+        rf"(?! {DOOR}| {HALL})"
         rf"|(?:(?:go|head|take it|ride it|take that|take them|it|come|ride) )?(?:up|down)"
         rf" (?:to )?(?:the )?"
-        rf"(?:floor |level )?(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {_HALL})"
+        rf"(?:floor |level )?(?:o\d+|n\d+|basement|lobby)(?: floor| level)?(?! {HALL})"
         rf"|(?:go|get|head|come)(?: up| down)? to the o\d+(?= \||$)"
-        rf"|(?:(?:go|head|get|come|take it|ride it) )?(?:up|down) (?:to )?(?:the )?{_FLOORISH}"
+        rf"|(?:(?:go|head|get|come|take it|ride it) )?(?:up|down) (?:to )?(?:the )?{FLOORISH}"
         rf" (?:floor|level)"
         rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
         rf"|(?:hop|get|step) (?:on|in)(?= \||$)"
@@ -142,12 +119,12 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.OFF_ELEVATOR,
         "strong",
         rf"(?:(?:once|when|after|as soon as) you )?(?:get|getting|step|stepping|come|coming)"
-        rf" off(?: (?:of )?(?:the )?{_ELEVATOR})?(?: (?:on|at) (?:n\d+|o\d+|the \w+ floor))?"
+        rf" off(?: (?:of )?(?:the )?{ELEVATOR})?(?: (?:on|at) (?:n\d+|o\d+|the \w+ floor))?"
         rf"|(?:once|when) you (?:are|get) (?:up|down) there|when the doors open"
-        rf"|(?:once|when) you are (?:off |out of )?the {_ELEVATOR}"
-        rf"|(?:come|coming|step|stepping|get|getting) out (?:of )?(?:the )?{_ELEVATOR}"
-        rf"|(?:get|step|come) out of (?:the )?{_ELEVATOR}|(?:exit|leave|leaving|exiting)"
-        rf" (?:the )?{_ELEVATOR}|out of the {_ELEVATOR}|off (?:of )?(?:the )?{_ELEVATOR}",
+        rf"|(?:once|when) you are (?:off |out of )?the {ELEVATOR}"
+        rf"|(?:come|coming|step|stepping|get|getting) out (?:of )?(?:the )?{ELEVATOR}"
+        rf"|(?:get|step|come) out of (?:the )?{ELEVATOR}|(?:exit|leave|leaving|exiting)"
+        rf" (?:the )?{ELEVATOR}|out of the {ELEVATOR}|off (?:of )?(?:the )?{ELEVATOR}",
     ),
     # "when you step out": of the elevator, said as the time of the next step, not as a movement
     ("ot", CueKind.OFF_ELEVATOR, "when", r"(?:once|when|after) you (?:get|step) out"),
@@ -156,21 +133,21 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "fe",
         CueKind.IGNORE,
         "",
-        rf"(?:find|look for|locate|search for) (?:an |the |a |one of the )?{_ELEVATOR}",
+        rf"(?:find|look for|locate|search for) (?:an |the |a |one of the )?{ELEVATOR}",
     ),
     (
         "ea",
         CueKind.ELEVATOR_AT,
         "to",
-        rf"(?:to|toward|towards|reach|get to) (?:the |an )?{_ELEVATOR}",
+        rf"(?:to|toward|towards|reach|get to) (?:the |an )?{ELEVATOR}",
     ),
     (
         "eb",
         CueKind.ELEVATOR_AT,
         "",
         rf"(?:theres an? |there is an? |youll see (?:the |an )?|you will see (?:the |an )?)?"
-        rf"(?:the )?{_ELEVATOR}(?: (?:is|are|will be|should be|ll be|re))?"
-        rf"|(?:the )?{_STAIRS} (?:is|are|will be|should be)",
+        rf"(?:the )?{ELEVATOR}(?: (?:is|are|will be|should be|ll be|re))?"
+        rf"|(?:the )?{STAIRS} (?:is|are|will be|should be)",
     ),
     (
         "ue",
@@ -210,34 +187,34 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: by)? (?:(?:the|a|an|your|that|its) ){{0,2}}(?:o1 )?"
         rf"(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
         rf"(?:(?P<ps_side>left|right) )?"
-        rf"(?P<ps_noun>{_BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
+        rf"(?P<ps_noun>{BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
         rf"(?: (?:(?:on|to) (?:(?!left|right)\w+ ){{0,2}}?|your |the )?(?P<ps_side2>left|right)"
         rf"(?: side)?)?"
-        rf"|(?:go |walk )?(?:past|pass) the (?:o1 |next )?{_ON_SIDE}(?P<ps_side4>left|right)"
-        rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{_BRANCH}s?) (?:go by|pass)"
-        rf"(?: {_ON_SIDE}(?P<ps_side3>left|right))?",
+        rf"|(?:go |walk )?(?:past|pass) the (?:o1 |next )?{ON_SIDE}(?P<ps_side4>left|right)"
+        rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{BRANCH}s?) (?:go by|pass)"
+        rf"(?: {ON_SIDE}(?P<ps_side3>left|right))?",
     ),
     (
         "pl",
         CueKind.MOVE,
         "",
         r"(?:pass|past|passing|go by|walk by|going by) (?:the |a |an |some )?(?:\w+ ){0,3}?"
-        rf"{_ON_SIDE}(?:left|right)(?: side)?",
+        rf"{ON_SIDE}(?:left|right)(?: side)?",
     ),
     (
         "eh",
         CueKind.ELBOW,
         "",
-        rf"(?:the )?(?:{_HALL}|it|itll|that|this)(?: {_HALL})? (?:kind of |sort of |then |up )?"
+        rf"(?:the )?(?:{HALL}|it|itll|that|this)(?: {HALL})? (?:kind of |sort of |then |up )?"
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
         rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
         rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
-        rf"|(?:the )?(?:{_HALL}|it|that) (?:bends|curves|turns|curve|bend)"
+        rf"|(?:the )?(?:{HALL}|it|that) (?:bends|curves|turns|curve|bend)"
         r"(?= \||$|(?: \w+){0,2}? (?:follow|of it|load|ill it|go with it)\b"
         r"| and| go| stay| youll| you| them| then| just| so| ill| with)"
         rf"|(?:(?:itll|it|will) )?(?:jogs?|(?<=will )(?:bend|curve))(?: around)?(?: to)?"
         rf"(?: the| your| my)? (?P<eh_side3>left|right)"
-        rf"|(?:the )?{_HALL} (?P<eh_side2>left|right)"
+        rf"|(?:the )?{HALL} (?P<eh_side2>left|right)"
         rf"(?= (?:youll |you will |just )?(?:stay|follow))",
     ),
     (
@@ -258,7 +235,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side4>left|right))?"
         rf"|(?:turn|take) (?:the|that|a) (?:corner|bend)"
         rf"(?: (?:to )?(?:the |your )?(?P<pa_side2>left|right))?"
-        rf"|(?:{_HALL}|it|that|at|for) (?:all the way )?a?round"
+        rf"|(?:{HALL}|it|that|at|for) (?:all the way )?a?round"
         rf"(?! (?:the |a )?(?:corner|bend|curve))"
         rf"(?: (?:to )?(?:the |your |a )?(?P<pa_side3>left|right))?"
         rf"|(?:all the way |the way )around(?! (?:the |a )?(?:corner|bend|curve))"
@@ -278,11 +255,11 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|all the way to"
         rf"|all the way down to|down to|up to) )?"
         rf"(?:(?:the |that |this |a )?(?:very )?(?:far )?ends?"
-        rf"(?: of (?:the |this |that )?{_HALL}s?)?|(?:a |the )?deadend"
+        rf"(?: of (?:the |this |that )?{HALL}s?)?|(?:a |the )?deadend"
         rf"|(?:a |the |its |that |this |(?<=at ))t(?: junction| intersection)?"
         rf"|t (?:junction|intersection)"
         rf"|(?:the |a )?fork)"
-        rf"|(?:where |until |till )?(?:it|the {_HALL}|(?<=where |until )(?:turn|go|for|that))"
+        rf"|(?:where |until |till )?(?:it|the {HALL}|(?<=where |until )(?:turn|go|for|that))"
         rf" (?:dead )?(?:ends|stops|splits|starts)|where (?:dead )?(?:ends|stops)"
         rf"|(?<=you )go any (?:further|farther)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out(?: of| \w+)?|hit the"
@@ -291,7 +268,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|all (?:the|that|a) way"
         rf"|cant(?: \w+){{0,2}}?(?= any (?:further|farther)| straight anymore)"
         rf"|all the (?:\w+ )?(?=down))"
-        rf"(?: {_HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
+        rf"(?: {HALL}s?| room| (?:back |far )?wall| you can| it goes| further| farther| down"
         rf"| any further| any farther| straight anymore| go straight anymore)?",
     ),
     (
@@ -304,22 +281,22 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: (?:on|to) (?:your|the) (?P<pi_side2>left|right))?"
         rf"|(?:(?P<pi_to2>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
-        rf"{_BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
-        rf"|(?:the |a |an )?{_BRANCH} {_ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
+        rf"{BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
+        rf"|(?:the |a |an )?{BRANCH} {ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
         rf"|(?:where )?(?:the )?(?:halls|hallways|corridors|passages|walkways|aisles|paths)"
         rf" (?:meet|cross|intersect|join)"
         rf"|at (?:the |a |an |that |this |its )?(?:(?:o(?P<pi_n5>\d+)|next) )?opening"
-        rf"(?: {_ON_SIDE}(?P<pi_side10>left|right))?"
+        rf"(?: {ON_SIDE}(?P<pi_side10>left|right))?"
         rf"|(?:the |a |an |your )?(?:(?:o(?P<pi_n4>\d+)|next) )?opening"
-        rf" {_ON_SIDE}(?P<pi_side9>left|right)"
+        rf" {ON_SIDE}(?P<pi_side9>left|right)"
         rf"(?= (?:\| )?(?:dont turn|keep going|stay straight|go straight|continue straight|carry on"
         rf"|ignore it|keep straight|go past it))"
         rf"|(?:at |to )?(?:the |a |an |your )?(?:(?:o(?P<pi_n3>\d+)|next) )?"
         rf"(?P<pi_side8>left|right) opening"
-        rf"|(?:(?:where|when|once) )?(?:theres |there is )?(?:a |the |another )?{_BRANCH}s?"
+        rf"|(?:(?:where|when|once) )?(?:theres |there is )?(?:a |the |another )?{BRANCH}s?"
         r" (?:goes off|goes(?: \w+)?|going|heading|leading|opens(?: up)?"
         rf"|branches off|comes in|appears|splits off|leads off|heads off)"
-        rf"(?: {_ON_SIDE}| off| into the)? ?"
+        rf"(?: {ON_SIDE}| off| into the)? ?"
         rf"(?P<pi_side7>left|right)",
     ),
     (
@@ -329,13 +306,13 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"(?:at|after|when you (?:reach|get to|see|come to)|once you (?:reach|pass|see|get to))"
         r" (?:the|a|an|that|this)"
         r" (?!end|corner|start|beginning|moment|(?:o\d+ |next )?(?:left|right)\b)"
-        rf"(?!(?:\w+ )?{_BRANCH}\b)(?:\w+ ){{0,2}}?\w+",
+        rf"(?!(?:\w+ )?{BRANCH}\b)(?:\w+ ){{0,2}}?\w+",
     ),
     (
         "tv",
         CueKind.TURN,
         "verb",
-        rf"{_TURN_VERB}(?: a| an| the| your| it| to the| to your| on the| off to the| over to the"
+        rf"{TURN_VERB}(?: a| an| the| your| it| to the| to your| on the| off to the| over to the"
         rf"| back to the| back to your| back| to| on your)?(?: o(?P<tv_n>\d+)| next| another)?"
         rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?! u turn)"
         rf"(?: turn| hand turn)?"
@@ -347,8 +324,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "verb",
         rf"(?:take|turn into|go into|go down|head down|duck into|pop into|cut into|slip into)"
         rf" (?:the |that |this |a )?"
-        rf"(?:o(?P<th_n>\d+) |next )?(?:{_BRANCH}|turn|turning|opening)"
-        rf" {_ON_SIDE}(?P<th_side>left|right)(?: side)?",
+        rf"(?:o(?P<th_n>\d+) |next )?(?:{BRANCH}|turn|turning|opening)"
+        rf" {ON_SIDE}(?P<th_side>left|right)(?: side)?",
     ),
     (
         "to",
@@ -362,7 +339,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ga",
         CueKind.GOAL,
         "",
-        rf"{_COPULA}(?: (?!{_ACTION}\b)\w+){{0,7}}? {_ON_SIDE_HEARD}"
+        rf"{COPULA}(?: (?!{ACTION}\b)\w+){{0,7}}? {ON_SIDE_HEARD}"
         r"(?P<ga_side>left|right)(?: side)?",
     ),
     (
@@ -370,15 +347,15 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.IGNORE,
         "",
         rf"(?:theres|there is|there are)"
-        rf" (?!(?:a |an |the |some )?(?:{_BRANCH}|opening|elevator|it\b))"
-        rf"(?:a |an |the |some )?(?:(?!its |it |is |go )\w+ ){{0,5}}?{_ON_SIDE}"
+        rf" (?!(?:a |an |the |some )?(?:{BRANCH}|opening|elevator|it\b))"
+        rf"(?:a |an |the |some )?(?:(?!its |it |is |go )\w+ ){{0,5}}?{ON_SIDE}"
         r"(?:left|right)(?: side)?"
         r"|(?:go|walk|pass|come|going) by (?:a |an |the |some )?\w+(?: \w+)?"
         # "you'll pass the restrooms": a landmark on the way, not a branch passed
-        rf"|(?:youll|you will|you) pass (?!(?:\w+ ){{0,2}}?(?:{_BRANCH}s?|openings?|lefts?|rights?"
-        rf"|turns?|it|them|that)\b)(?:(?:(?!{_ACTION}\b|its?\b|is\b)\w+ ){{0,5}}?{_ON_SIDE}"
-        rf"(?:left|right)(?: side)?|(?:a |an |the |some )?(?!{_ACTION}\b)\w+"
-        rf"(?: (?!{_ACTION}\b|so\b|its?\b|is\b|the\b|then\b)\w+)?)",
+        rf"|(?:youll|you will|you) pass (?!(?:\w+ ){{0,2}}?(?:{BRANCH}s?|openings?|lefts?|rights?"
+        rf"|turns?|it|them|that)\b)(?:(?:(?!{ACTION}\b|its?\b|is\b)\w+ ){{0,5}}?{ON_SIDE}"
+        rf"(?:left|right)(?: side)?|(?:a |an |the |some )?(?!{ACTION}\b)\w+"
+        rf"(?: (?!{ACTION}\b|so\b|its?\b|is\b|the\b|then\b)\w+)?)",
     ),
     (
         "gy",
@@ -391,20 +368,20 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gc",
         CueKind.GOAL,
         "",
-        rf"(?:(?:to|towards|toward|into|through) )?(?:the |your )?(?P<gc_side>left|right) {_DOOR}",
+        rf"(?:(?:to|towards|toward|into|through) )?(?:the |your )?(?P<gc_side>left|right) {DOOR}",
     ),
     (
         "tc",
         CueKind.TURN,
         "complement",
-        rf"(?:to|towards|toward) (?:the|your) (?P<tc_side>left|right)(?! {_DOOR})(?: side)?",
+        rf"(?:to|towards|toward) (?:the|your) (?P<tc_side>left|right)(?! {DOOR})(?: side)?",
     ),
     (
         "gb",
         CueKind.GOAL,
         "",
-        rf"{_DOOR}(?: \w+){{0,3}}? {_ON_SIDE_HEARD}(?P<gb_side>left|right)(?: side)?"
-        rf"|{_DOOR} (?:the|your) (?P<gb_side2>left|right)\b",
+        rf"{DOOR}(?: \w+){{0,3}}? {ON_SIDE_HEARD}(?P<gb_side>left|right)(?: side)?"
+        rf"|{DOOR} (?:the|your) (?P<gb_side2>left|right)\b",
     ),
     (
         "gd",
@@ -417,7 +394,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gf",
         CueKind.GOAL,
         "F",
-        rf"(?!are\b){_COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
+        rf"(?!are\b){COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
         r" (?:in front of you|in front"
         r"|ahead(?: of you)?|straight ahead|straight on|dead ahead|there"
         r"|at the (?:very )?end(?: of \w+ \w+)?"
@@ -426,8 +403,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"in (?:\w+ )?front (?:of|at)(?: \w+)? you|dead ahead|directly ahead"
         r"|(?<!hallway )(?<!hall )(?<!corridor )(?:a?head|had) (?:of|on) you\b"
         r"|straight in front|the (?:last|final) (?:door|room|office)(?: ahead)?(?= \||$)"
-        rf"|(?:{_DOOR}|doors) (?:straight ahead|directly ahead|straight on|straight(?= \||$))"
-        rf"|{_COPULA} straight(?= \||$)|(?:its|it is) the (?:double )?doors?(?= \||$)"
+        rf"|(?:{DOOR}|doors) (?:straight ahead|directly ahead|straight on|straight(?= \||$))"
+        rf"|{COPULA} straight(?= \||$)|(?:its|it is) the (?:double )?doors?(?= \||$)"
         r"|(?:will|youll|you will|you) be facing(?: that| it)?"
         r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
@@ -450,16 +427,16 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "weak",
         rf"(?:through|into|go in|step in|walk in|head in|enter|entering)"
         rf"(?: the| a| an| that| this| those)?(?: \w+){{0,2}}"
-        rf" {_DOOR}(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
+        rf" {DOOR}(?! (?:\w+ )?{ON_SIDE}(?:left|right))"
         rf"|(?<!next )(?<!close )(?<!way )(?:to|toward|towards|until|till|reach|get to|hit|up to)"
-        rf" (?:the|a|an|that|this) (?!left|right|elevator)\w+(?! (?:\w+ )?{_ON_SIDE}(?:left|right))"
+        rf" (?:the|a|an|that|this) (?!left|right|elevator)\w+(?! (?:\w+ )?{ON_SIDE}(?:left|right))"
         rf"|(?:until|till) you (?:reach|get to|see|hit|find|come to|arrive)",
     ),
     (
         "mv",
         CueKind.MOVE,
         "",
-        rf"{_MOVE_VERB}|straight|forward|ahead|upwards|onward|down (?:the|this|that) {_HALL}"
+        rf"{MOVE_VERB}|straight|forward|ahead|upwards|onward|down (?:the|this|that) {HALL}"
         rf"|down there|down a bit|down it|until|till",
     ),
 )
