@@ -102,6 +102,7 @@ _RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
 _CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
 _GO_OPENING = _FILLERS | _wordset("sure at when once")  # after an opening "go"
+_LANDMARK_NEXT = _wordset("the a an some")
 _ALRIGHT_BEFORE = _wordset(
     "your the a to turn make take swing go head hang hook bear veer going turning heading"
 )
@@ -237,7 +238,14 @@ def _map_words(raw: list[str]) -> list[str]:
     for n, w in enumerate(raw):
         if n == 0 and w == "go" and len(raw) > 1 and raw[1] in _GO_OPENING:
             continue  # "go okay, at the end …": "so" heard as "go"
-        if w == "alright" and n and raw[n - 1] in _ALRIGHT_BEFORE:
+        if (
+            w == "like"
+            and n
+            and raw[n - 1] == "right"
+            and " ".join(raw[n + 1 : n + 2]) in _LANDMARK_NEXT
+        ):
+            words.append("by")  # "right like the mailboxes": "by" heard as "like"
+        elif w == "alright" and n and raw[n - 1] in _ALRIGHT_BEFORE:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
             words.extend(_WORD_MAP.get(w, w).split())
