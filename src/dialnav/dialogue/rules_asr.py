@@ -98,7 +98,8 @@ _AT_PLACE = _words("end t corner bend intersection junction next")
 
 # Misrecognitions spread over several words.
 _PHRASES = re.compile(
-    r"\b(?:(?P<corridor>car with more)|(?P<ahead>a head)(?= of\b)|(?P<hang>hangar)|(?P<hook>hooker)"
+    r"\b(?:(?P<corridor>car with more)|(?P<ahead>a head(?= of\b)|(?<=straight )a head)"
+    r"|(?P<hang>hangar)|(?P<hook>hooker)"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
     r"|(?<=i )get (?:the|a) rest))\b"
 )

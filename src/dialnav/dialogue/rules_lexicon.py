@@ -403,13 +403,15 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"in (?:\w+ )?front (?:of|at)(?: \w+)? you|dead ahead|directly ahead"
         r"|(?<!hallway )(?<!hall )(?<!corridor )(?:a?head|had) (?:of|on) you\b"
         r"|straight in front|the (?:last|final) (?:door|room|office)(?: ahead)?(?= \||$)"
-        rf"|(?:{DOOR}|doors) (?:straight ahead|directly ahead|straight on|straight(?= \||$))"
+        rf"|(?:{DOOR}|doors) (?:it )?"
+        r"(?:straight ahead|directly ahead|straight on|straight(?= \||$))"
         rf"|{COPULA} straight(?= \||$)|(?:its|it is) the (?:double )?doors?(?= \||$)"
-        r"|(?:will|youll|you will|you) be facing(?: that| it)?"
+        r"|be facing(?: that| it)?(?= \||$)|(?:will|youll|you will|you) be facing(?: that| it)?"
         r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
         r"|(?:see|find) it (?:ahead|in front)|you made it"
         r"|(?:youll |you will )?(?:run|bump|walk|go|head)(?: right| straight)? into it"
+        r"|(?:run|bump)(?: right| straight)? into (?:at|that|the|for)(?= \||$)"
         r"|youll find it"
         r"|you will find it|youll see it|you will see it|(?:youll |you will )?be facing it",
     ),
