@@ -202,6 +202,10 @@ def _one(
         return ""  # an inserted word: "walk past and the left turn", "keep going past i the first"
     if w == "with" and prev in _PASSING and (nxt in {"first", "next"} or _is_ordinal(nxt)):
         return "the"  # "go by with first left"
+    if w in _STRAY_SHORT - {"a", "the"} and prev in _TURN_VERBS and nxt in _SIDES:
+        return ""  # an inserted word: "turn i'll left"
+    if w in _STRAY_SHORT and prev == "t" and nxt in {"junction", "intersection"}:
+        return ""  # an inserted word: "at the t it junction"
     if w in _STRAY_SHORT and (prev == "next" or _is_ordinal(prev)) and nxt in _SIDES:
         return ""  # an inserted word: "skip the first it left"
     if w == "with" and nxt in _SIDES and prev not in {"go", "along"}:

@@ -300,6 +300,13 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?P<pi_side7>left|right)",
     ),
     (
+        "ia",
+        CueKind.IGNORE,
+        "",
+        rf"(?:its|it is|itll be)(?: just| right)? (?:after|past|before|beyond) (?:the|a|an|some)"
+        rf"(?! (?:\w+ )?(?:{DOOR}|{BRANCH}|end|corner|o\d+|next|left|right)\b)(?: \w+){{1,2}}",
+    ),
+    (
         "lp",
         CueKind.PLACE,
         "landmark",
