@@ -264,7 +264,11 @@ def _one(
         return "u"  # "make a you turn"
     if w in {"never", "then"} and prev in _BEFORE_DEAD and nxt in {"end", "ends", "ahead"}:
         return "dead"  # "at the never end"
-    if w == "long" and nxt in {"the", "your"} and prev not in {"a", "all", "how", "so", "as"}:
+    if (
+        w == "long"
+        and nxt in {"the", "your", "you"}
+        and prev not in {"a", "all", "how", "so", "as"}
+    ):
         return "on"  # "the first room long the right"
     if w == "on" and prev == "front" and nxt in {"you", "the", "your"}:
         return "of"  # "right in front on you"
@@ -321,7 +325,9 @@ def _one(
         return ""  # an inserted word: "the first passage on doctor your left"
     if w == "your" and prev == "be" and nxt in {"it", "that", "turn", "go", BOUNDARY}:
         return "facing"  # "you'll be your it"
-    if w == "want" and nxt != "to":
+    if w == "white" and prev in _TURN_VERBS and nxt in {"left", "right", "alright"}:
+        return "a"  # "take white right"
+    if w == "want" and (nxt != "to" or prev in _TURN_VERBS):
         return ""  # an inserted word: "it's on the want left"
     if w == "them" and prev not in _TAKES_THEM and nxt not in {"down", "up", "to"}:
         return "then"  # "so them it's on the left" (but "take them down", "pass them")

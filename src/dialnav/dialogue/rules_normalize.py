@@ -118,7 +118,7 @@ _DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
-    r"|(?:i |ive |i ve |night |or |eye )?mean|(?:i|eye|ive) been)"  # (ASR: "i been", "night mean")
+    r"|(?:i |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been)"  # ASR: "i been" (I mean)
 )
 # The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
@@ -342,14 +342,16 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return _right(prev, nxt, after)
     if w == "nose" and nxt in {"left", "right", "sorry", "wait", "the"}:
         return ["no"]  # ASR "right, nose left": "no, left"
-    if w == "mom" and nxt in {"the", "your", "you", "a"}:
+    if w == "mom" and nxt in {"the", "your", "you", "a", "these"}:
         return ["on"]  # ASR "the room mom the right"
     if w in {"rear", "ghost"} and nxt in {"left", "right", "straight", "ahead", "down"}:
         return ["veer" if w == "rear" else "go"]  # ASR "rear right", "ghost straight"
     if (
         w == "ride"
         and (prev in _DIRECTION_LEAD or prev in _CORRECTING or _ordinal(prev))
-        and (nxt not in _RIDE_NEXT)
+        and (
+            nxt not in _RIDE_NEXT or (prev == "the" and nxt not in {"elevator", "up", "down", "to"})
+        )
     ):
         return ["right"]  # ASR "go ride from here"; "ride it up" stays
     if w == "laughed" and prev in _DIRECTION_LEAD:
