@@ -138,6 +138,17 @@ def test_repair(heard: str, meant: str) -> None:
         ("go to flow four and when you get off turn left", "[?, change-floor, left, ?]"),
         ("turn left eye mean right at the intersection", "[?, int-R, right, ?]"),
         ("go down the hall after turn right at the next passage", "[forward, int-R, right, ?]"),
+        ("go okay um at the end of the hall turn right", "[?, end, right, ?]"),
+        ("when you get after the hall on the left stay straight", "[?, int-L, forward, ?]"),
+        ("go straight, the hallway turns, i just follow it", "[forward, elbow, either, ?]"),
+        ("go straight ahead right like the mailboxes, it's on the left", "[forward, goal-L]"),
+        ("keep going and you'll run right into at", "[forward, goal-F]"),
+        (
+            "go to the end of the hall, turn left, it's after the trophy case",
+            "[forward, end, left, ?]",
+        ),
+        ("at the end of the hall turn i'll left", "[?, end, left, ?]"),
+        ("at the intersection take the ride", "[?, int-R, right, ?]"),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:
@@ -154,6 +165,8 @@ def test_misheard_routes(text: str, plan: str) -> None:
         ("if memory serves turn left", "[left, ?]"),
         ("it's more than fifty feet, then turn left", "[left, ?]"),
         ("take them down to the lobby", "[?, change-floor, ?]"),
+        ("turn right like the sign says", "[right, ?]"),
+        ("take the ride up to five", "[?, change-floor, ?]"),
     ],
 )
 def test_what_is_no_route(text: str, plan: str) -> None:
