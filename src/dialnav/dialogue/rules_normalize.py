@@ -118,11 +118,11 @@ _DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
-    r"|(?:i |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been)"  # ASR: "i been" (I mean)
+    r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been)"  # ASR: "i been"
 )
 # The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
-    rf"\b(?:left|right|straight)(?: it)?(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+"
+    rf"\b(?:left|right|straight)(?: it| go)?(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+"
     r" (?:a |an |the )?"
     r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|it|are|hang|head) ){0,3}"
     r"(?:left|right|straight|turn around|around))"
@@ -372,6 +372,8 @@ def _right(prev: str, nxt: str, after: str) -> list[str]:
         return []  # "right, at the corner go right", "right, after that, …" (a reply's opening)
     if prev in {"", BOUNDARY} and nxt == BOUNDARY and after in _DISCOURSE_AFTER:
         return []  # "… and right, skip the first right": a discourse marker between clauses
+    if nxt == "away" and prev not in _DIRECTION_LEAD:
+        return []  # "sorry, right away go down this hall": at once
     if prev in _CORRECTING or (prev[:1] == "o" and prev[1:].isdigit()):
         return ["right"]  # "I mean right there" (corrected), "the first right from there"
     if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
