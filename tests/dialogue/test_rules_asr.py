@@ -149,6 +149,9 @@ def test_repair(heard: str, meant: str) -> None:
         ),
         ("at the end of the hall turn i'll left", "[?, end, left, ?]"),
         ("at the intersection take the ride", "[?, int-R, right, ?]"),
+        ("oh sorry right away go down this hall", "[forward, ?]"),
+        ("go to the end and turn right i and mean left", "[forward, end, left, ?]"),
+        ("at the t take it right go no left", "[?, end, left, ?]"),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:
