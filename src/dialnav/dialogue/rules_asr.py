@@ -22,7 +22,8 @@ BOUNDARY: Final = "|"
 _ALWAYS: Final = {
     "straighter": "straight", "straighten": "straight", "trata": "straight",
     "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
-    "runway": "way", "rammel": "level", "re": "sorry",
+    "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "coroner": "corner",
+    "clean": "then", "flour": "floor",
 }  # fmt: skip
 
 
@@ -67,12 +68,29 @@ _RIDE_WORDS = _words("up down go get it ride take")
 _FLOOR_NEXT = _words("level floor the one two three four five six seven")
 _FLOOR_HEARD: Final = {"prima": "three", "karim": "two", "im": "five"}
 _ELEVATOR = _words("elevator elevators lift stairs")
+_TAKES_THEM = _words(
+    "take took ride use pass past passing skip ignore follow see of by all both between ask tell"
+    " find behind beside near"
+)
+_COMPARING = _words("more less other rather further farther longer bigger sooner later")
+_LIGHT_LEAD = _words(
+    "turn swing hang hook make take bear veer go no sorry mean next first second third"
+)
+_LIGHT_NOUN = _words("switch switches fixture bulb on off is")
+_FOLLOWED = _words("curve corner bend hall hallway corridor passage walkway aisle")
+_AHEAD_NEXT = _words(f"of {BOUNDARY} a the just")
+_STRAY_SHORT = _words("it i ill and with car want got my the a")
+_PASSING = _words("past pass passing skip by")
+_MY_KEEP = _words("on to off after in")
+_SIDE_KEEP = _words("far very left right")
+_USE_ELEVATOR = _words("find take use ride fake theres see")
 _GO_HEARD = _words("broke build know ill")
 _GO_NEXT = _words("straight left right down ahead forward past")
 _BEFORE_DEAD = _words("the a hall hallway corridor passage walkway aisle it")
 _ITS_NEXT = _words("the a on in at straight")
 _ITS_HEARD: Final = {
-    "edit": _ITS_NEXT, "lets": _ITS_NEXT, "hard": _words("the a on"), "this": _words("the a"),
+    "edit": _ITS_NEXT, "lets": _ITS_NEXT, "hard": _words("the a on straight"),
+    "this": _words("the a"),
     "places": _words("the a on in"), "as": _words("in on"),
 }  # fmt: skip
 _AT_PLACE = _words("end t corner bend intersection junction next")
@@ -80,7 +98,8 @@ _AT_PLACE = _words("end t corner bend intersection junction next")
 
 # Misrecognitions spread over several words.
 _PHRASES = re.compile(
-    r"\b(?:(?P<corridor>car with more)|(?P<ahead>a head)(?= of\b)|(?P<hang>hangar)|(?P<hook>hooker)"
+    r"\b(?:(?P<corridor>car with more)|(?P<ahead>a head(?= of\b)|(?<=straight )a head)"
+    r"|(?P<hang>hangar)|(?P<hook>hooker)"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
     r"|(?<=i )get (?:the|a) rest))\b"
 )
@@ -119,16 +138,27 @@ def repair(words: list[str]) -> list[str]:
             fixed = "corridor" if _BRANCH_LEAD.intersection(out[-4:]) else "door"
         else:
             branch = bool(_BRANCH_LEAD.intersection(out[-3:]))
-            fixed = _one(w, prev, nxt, after, side_lead=lead, branch_lead=branch)
+            before = out[-2] if len(out) > 1 else BOUNDARY
+            fixed = _one(w, prev, nxt, after, side_lead=lead, branch_lead=branch, out_before=before)
         out.extend(fixed.split())
     return out
 
 
-def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lead: bool) -> str:
+def _one(
+    w: str,
+    prev: str,
+    nxt: str,
+    after: str,
+    *,
+    side_lead: bool,
+    branch_lead: bool,
+    out_before: str = BOUNDARY,
+) -> str:
     """The repaired word ``w`` between ``prev`` (already repaired) and ``nxt``; ``""`` drops it.
 
     ``side_lead``: the words before ``w`` are the ones a side follows ("on your", "hang a");
-    ``branch_lead``: a verb that takes a branch came just before ("pass the …", "take the …").
+    ``branch_lead``: a verb that takes a branch came just before ("pass the …", "take the …");
+    ``out_before``: the repaired word before ``prev``.
     """
     if w in _ALWAYS:
         return _ALWAYS[w]
@@ -136,7 +166,7 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "next"  # "take the left right": "next" heard as "left" (not "on the left right by")
     if w in _HALL_HEARD and prev == "the" and nxt in {"turns", "bends", "curves", "swings"}:
         return "hall"  # "the or turns, follow it"
-    if prev == "straight" and nxt == "ahead" and w not in {"its", "is", "it", "and", "then"}:
+    if prev == "straight" and nxt == "ahead" and w not in {"its", "is", "and", "then"}:
         return ""  # an inserted word: "the door straight with ahead"
     if w in _HALL_HEARD and prev in _COUNTED and nxt in {"on", "to"} and branch_lead:
         return "hall"  # "pass the swing on your left", "go past the in on your right"
@@ -146,8 +176,8 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "the t"  # the "t" dropped: "at the take the right"
     if w == "if" and nxt == "the" and after in _TURN_VERBS | {"you", "that"}:
         return "at"  # "if the take a left"
-    if w == "head" and prev in {"its", "is", "straight", "dead"} and nxt in {"of", BOUNDARY}:
-        return "ahead"  # "it's head of you"
+    if w in {"head", "had"} and prev in {"its", "is", "straight", "dead"} and nxt in _AHEAD_NEXT:
+        return "ahead"  # "it's head of you", "it's had a little ways"
     if w == "left" and prev in {"after", "done"}:
         return "that"  # "once you've done left" (that)
     if w == "look" and (prev == "next" or _is_ordinal(prev)) and nxt not in _LOOK_NEXT:
@@ -164,8 +194,24 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "left"  # "there's an elevator to your what"
     if w == "light" and nxt in _SIDES:
         return ""  # an inserted word: "the opening on the light right"
-    if w == "light" and side_lead and nxt in {BOUNDARY, "side", "hand"}:
-        return "right"  # "it's on your light"
+    if w == "light" and (
+        (side_lead and nxt in _SIDE_END) or (prev in _LIGHT_LEAD and nxt not in _LIGHT_NOUN)
+    ):
+        return "right"  # "it's on your light", "swing light", "left, no light"
+    if w in _STRAY_SHORT and prev in _PASSING and nxt in {"the", "a", "an", "your"}:
+        return ""  # an inserted word: "walk past and the left turn", "keep going past i the first"
+    if w == "with" and prev in _PASSING and (nxt in {"first", "next"} or _is_ordinal(nxt)):
+        return "the"  # "go by with first left"
+    if w in _STRAY_SHORT - {"a", "the"} and prev in _TURN_VERBS and nxt in _SIDES:
+        return ""  # an inserted word: "turn i'll left"
+    if w in _STRAY_SHORT and prev == "t" and nxt in {"junction", "intersection"}:
+        return ""  # an inserted word: "at the t it junction"
+    if w in _STRAY_SHORT and (prev == "next" or _is_ordinal(prev)) and nxt in _SIDES:
+        return ""  # an inserted word: "skip the first it left"
+    if w == "with" and nxt in _SIDES and prev not in {"go", "along"}:
+        return ""  # an inserted word: "turn with right"
+    if w == "ill" and _followed_thing(nxt, after):
+        return "follow"  # "i'll it around", "i'll the curve"
     if w == "fright":
         return "right" if prev != BOUNDARY else ""  # "turn fright"; a lone one opens a sentence
     if w in _STRAIGHTISH and (prev in _BEFORE_STRAIGHT or nxt in _AFTER_STRAIGHT):
@@ -192,8 +238,14 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "it"  # "where at stops"
     if w in {"feet", "d"} and prev in {"the", "a", "these"}:
         return "t"  # "at the feet junction"
-    if w in {"eye", "dial"} and prev in _DETERMINER:
+    if w in {"eye", "dial"} and (prev in _DETERMINER or prev in _COUNTED):
         return "aisle"
+    if w == "after" and prev in {"get", "off", "come"} and nxt in {"the", "a", "an"}:
+        return "to"  # "when you get after the hall on the left"
+    if w == "after" and nxt in _TURN_VERBS:
+        return BOUNDARY  # "after (that) turn right": a dropped "that"
+    if w == "my" and nxt in {"your", "the", "you", "new", "a"} and prev not in _MY_KEEP:
+        return "on"  # "the help desk my your right": "on" heard as "my"
     if w == "my":
         return "that" if prev == "after" else "the"  # "on my right", "after my" (after that)
     if w in {"of", "ill", "load"} and nxt == "it" and prev in _FOLLOW_LEAD:
@@ -212,7 +264,11 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "u"  # "make a you turn"
     if w in {"never", "then"} and prev in _BEFORE_DEAD and nxt in {"end", "ends", "ahead"}:
         return "dead"  # "at the never end"
-    if w == "long" and nxt in {"the", "your"} and prev not in {"a", "all", "how", "so", "as"}:
+    if (
+        w == "long"
+        and nxt in {"the", "your", "you"}
+        and prev not in {"a", "all", "how", "so", "as"}
+    ):
         return "on"  # "the first room long the right"
     if w == "on" and prev == "front" and nxt in {"you", "the", "your"}:
         return "of"  # "right in front on you"
@@ -220,8 +276,10 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "at"  # "half the end of the hall"
     if w in _ITS_HEARD and nxt in _ITS_HEARD[w]:
         return "is" if w in {"places", "as"} and prev != BOUNDARY else "its"  # "edit the door …"
-    if w in {"tired", "after"} and prev in _RIDE_WORDS and (nxt in _FLOOR_NEXT or nxt.isdigit()):
+    if w in {"tired", "after"} and prev in _RIDE_WORDS and _floor_follows(nxt, after):
         return "to"  # "ride it up tired level five"
+    if w == "flow" and (nxt in _FLOOR_NEXT or _is_number(nxt)):
+        return "floor"  # "go to flow four"
     if w in _FLOOR_HEARD and prev in {"level", "floor"}:
         return _FLOOR_HEARD[w]  # "level prima" (three)
     if w == "im" and prev == "to" and nxt in {BOUNDARY, "floor", "level"}:
@@ -230,32 +288,83 @@ def _one(w: str, prev: str, nxt: str, after: str, *, side_lead: bool, branch_lea
         return "fourth"  # "get to the before"
     if w == "half" and prev in {"step", "stepping", "get", "getting", "come", "coming"}:
         return "off"  # "stepping half"
-    if w in {"to", "for"} and prev in {"find", "take", "use", "ride"} and nxt in _ELEVATOR:
+    if w in {"to", "for"} and prev in _USE_ELEVATOR and nxt in _ELEVATOR:
         return "the"  # "find to elevator"
     if w in _GO_HEARD and prev not in {"you", "i", "dont"} and _go_follows(nxt, after):
         return "go"  # "broke with it", "i'll straight ahead"
     if w == "where" and prev in {"go", "walk", "head", "move"} and nxt in {"a", "about", "for"}:
         return "forward"  # "walk where a bit"
-    if w in {"type", "cord"} or (w == "car" and prev in _STRAY_IT_PREV | {"end"}):
-        return ""  # inserted words: "at type the end", "the end of car the corridor"
+    if w in {"type", "cord", "doctor"} or (w == "memory" and prev != "if"):
+        return ""  # inserted words: "at type the end", "walk past memory the right turn"
+    if w == "car" and prev in _STRAY_IT_PREV | {"end"}:
+        return ""  # an inserted word: "the end of car the corridor"
+    if (
+        w == "point"
+        and prev in {"keep", "key"}
+        and nxt in _STRAIGHTISH | {"straight", "going", "past"}
+    ):
+        return "going"  # "keep point straight"
+    if w == "head" and prev == "go" and nxt in {"and", BOUNDARY}:
+        return "ahead"  # "go head and turn right": "go ahead and …" joins steps
+    if w == "tired" and prev in {"get", "come", "go", "got", "it"} and nxt in {"the", "a"}:
+        return "to"  # "when you get tired the end"
     if w in {"two", "zero"} and prev in {"to", "up"} and nxt in {"the", "your"} and after in _SIDES:
         return ""  # "go to two the left"
     if w == "ride" and prev in {"are", "is", "its", "be"} and nxt in {"in", "there", "at", "by"}:
         return ""  # "the elevators are ride in front of you" (right, an intensifier)
+    if w == "new" and prev in {"on", "to"} and nxt in _SIDES:
+        return "your"  # "go to new right"
+    if (
+        prev in {"your", "the"}
+        and nxt in _SIDES
+        and w not in _SIDE_KEEP
+        and (out_before in {"on", "to"} or w in _STRAY_SHORT)
+    ):
+        return ""  # an inserted word: "the mailboxes on your i'll right"
     if prev == "on" and nxt == "your" and w not in _ON_KEEP:
         return ""  # an inserted word: "the first passage on doctor your left"
     if w == "your" and prev == "be" and nxt in {"it", "that", "turn", "go", BOUNDARY}:
         return "facing"  # "you'll be your it"
-    if w == "want" and nxt != "to":
+    if w == "white" and prev in _TURN_VERBS and nxt in {"left", "right", "alright"}:
+        return "a"  # "take white right"
+    if w == "want" and (nxt != "to" or prev in _TURN_VERBS):
         return ""  # an inserted word: "it's on the want left"
+    if w == "them" and prev not in _TAKES_THEM and nxt not in {"down", "up", "to"}:
+        return "then"  # "so them it's on the left" (but "take them down", "pass them")
+    if w == "than" and prev not in _COMPARING:
+        return "then"  # "than turn left" (but "more than fifty feet")
+    if w == "tea" and (prev in {"the", "a", "at"} or nxt in {"junction", "intersection"}):
+        return "t"  # "at the tea, take a right"
+    if (w == "it" and prev in {"up", "down"} and nxt == "to") or (w == "with" and prev == "the"):
+        return ""  # inserted words: "go down it to level one", "down to the with third floor"
+    if w == "it" and prev == "the" and nxt in _AT_PLACE:
+        return ""  # an inserted word: "at the it end of the hall"
     if w == "it" and prev in _STRAY_IT_PREV and nxt in {"the", "a", "an", "your"}:
         return ""  # "at it the corner"
     return w
 
 
+def _followed_thing(nxt: str, after: str) -> bool:
+    """Whether "follow" fits before ``nxt`` ``after``: "follow it around", "follow the curve"."""
+    if nxt == "it":
+        return after in {"around", "round", BOUNDARY, "and", "to", "till", "until", "all"}
+    return nxt == "the" and after in _FOLLOWED
+
+
+def _floor_follows(nxt: str, after: str) -> bool:
+    """Whether a floor is named next: "level five", "three", "the fifth" (not "the kitchen")."""
+    if nxt == "the":
+        return _is_ordinal(after) or after in {"top", "ground", "lobby", "basement", "floor"}
+    return nxt in _FLOOR_NEXT or nxt.isdigit()
+
+
 def _go_follows(nxt: str, after: str) -> bool:
     """Whether "go" fits before ``nxt`` ``after``: "go straight", "go with it", "go to your"."""
     return nxt in _GO_NEXT or (nxt, after) in {("with", "it"), ("to", "your"), ("to", "the")}
+
+
+def _is_number(word: str) -> bool:
+    return word[:1] == "n" and word[1:].isdigit()
 
 
 def _is_ordinal(word: str) -> bool:

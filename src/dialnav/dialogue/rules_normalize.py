@@ -82,6 +82,7 @@ _BOUNDARY_WORDS = frozenset({"and", "then", "but", "instead", "afterwards", "als
 # Nouns a count can precede: "two hallways", "to halls" (ASR), "for doors" (ASR).
 _COUNT_NOUNS = _wordset(
     "hallways halls doors doorways intersections lefts rights corridors turns openings blocks "
+    "walkways aisles passages "
     "floors flights rooms offices junctions branches"
 )
 # Words before "right" that make it a direction ("turn right", "your right", "first right").
@@ -100,7 +101,11 @@ _STRAY_AFTER = _wordset("t intersection junction crossing corner meters yards fe
 _RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
 _CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
-_ALRIGHT_BEFORE = _wordset("your the a to turn make take swing go head hang hook bear veer")
+_GO_OPENING = _FILLERS | _wordset("sure at when once")  # after an opening "go"
+_LANDMARK_NEXT = _wordset("the a an some")
+_ALRIGHT_BEFORE = _wordset(
+    "your the a to turn make take swing go head hang hook bear veer going turning heading"
+)
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
     " walked proceed face"
@@ -113,11 +118,12 @@ _DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
-    r"|(?:i |ive |i ve |night |or )?mean|i been)"  # (ASR: "i been", "night mean" for "i mean")
+    r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been)"  # ASR: "i been"
 )
 # The corrected word and the markers go; the verb before it stays for the new word.
 _CORRECTION = re.compile(
-    rf"\b(?:left|right|straight)(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+ (?:a |an |the )?"
+    rf"\b(?:left|right|straight)(?: it| go)?(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+"
+    r" (?:a |an |the )?"
     r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|it|are|hang|head) ){0,3}"
     r"(?:left|right|straight|turn around|around))"
 )
@@ -162,9 +168,11 @@ _JOINER = re.compile(
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
     r"\b(?:to (?:get|go) to the elevators?(?= \||$)"  # "to get to the elevator, go left"
-    r"|if i (?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
+    r"|if (?:\w+ )?(?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
     r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
     r"|o1 of all|to start with|to begin with|for starters"
+    r"|(?:depending on |from )?(?:where|wherever) you are(?: (?:now|standing|right now))?"
+    r"|(?:how )?to get out of here"
     r"|(?<!thats )(?<!that is )as far as i know)\b"
 )
 _ORDINAL_FIX = re.compile(
@@ -184,6 +192,8 @@ _WRAPPER = re.compile(
     r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
     r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|start|dont)\b)"
 )
+# "go the first right" (a dropped "by"): the branch is passed, not taken.
+_GO_BY = re.compile(r"\bgo (?=the (?:o\d+|next) (?:left|right)\b(?! turn))")
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
 
@@ -218,6 +228,7 @@ def normalize(text: str) -> str:
     s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub("", s)
+    s = _GO_BY.sub("go by ", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
     return s.strip(" |")
 
@@ -225,7 +236,16 @@ def normalize(text: str) -> str:
 def _map_words(raw: list[str]) -> list[str]:
     words: list[str] = []
     for n, w in enumerate(raw):
-        if w == "alright" and n and raw[n - 1] in _ALRIGHT_BEFORE:
+        if n == 0 and w == "go" and len(raw) > 1 and raw[1] in _GO_OPENING:
+            continue  # "go okay, at the end …": "so" heard as "go"
+        if (
+            w == "like"
+            and n
+            and raw[n - 1] == "right"
+            and " ".join(raw[n + 1 : n + 2]) in _LANDMARK_NEXT
+        ):
+            words.append("by")  # "right like the mailboxes": "by" heard as "like"
+        elif w == "alright" and n and raw[n - 1] in _ALRIGHT_BEFORE:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
             words.extend(_WORD_MAP.get(w, w).split())
@@ -303,10 +323,10 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         if w == "second" and prev == "a" and nxt not in {"left", "right", "hallway", "door"}:
             return []  # "wait a second"
         return [f"o{_ORDINALS[w]}"]
-    if w in {"to", "too"} and (nxt in _COUNT_NOUNS or (prev == "to" and w == "to")):
+    if w in {"to", "too"} and (nxt in _COUNT_NOUNS or prev in {"to", "floor", "level"}):
         return ["n2"]  # ASR "pass to hallways", "up to to"
     if w == "too":
-        return []
+        return ["to"] if nxt in {"the", "your", "a"} else []  # ASR "come too the end"
     if w == "for" and (nxt in _COUNT_NOUNS or prev in {"to", "floor"}):
         return ["n4"]
     if w == "won" and nxt in _COUNT_NOUNS:
@@ -322,17 +342,27 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return _right(prev, nxt, after)
     if w == "nose" and nxt in {"left", "right", "sorry", "wait", "the"}:
         return ["no"]  # ASR "right, nose left": "no, left"
-    if w == "mom" and nxt in {"the", "your", "you"}:
+    if w == "mom" and nxt in {"the", "your", "you", "a", "these"}:
         return ["on"]  # ASR "the room mom the right"
     if w in {"rear", "ghost"} and nxt in {"left", "right", "straight", "ahead", "down"}:
         return ["veer" if w == "rear" else "go"]  # ASR "rear right", "ghost straight"
-    if w == "ride" and (prev in _DIRECTION_LEAD or prev in _CORRECTING) and nxt not in _RIDE_NEXT:
+    if (
+        w == "ride"
+        and (prev in _DIRECTION_LEAD or prev in _CORRECTING or _ordinal(prev))
+        and (
+            nxt not in _RIDE_NEXT or (prev == "the" and nxt not in {"elevator", "up", "down", "to"})
+        )
+    ):
         return ["right"]  # ASR "go ride from here"; "ride it up" stays
     if w == "laughed" and prev in _DIRECTION_LEAD:
         return ["left"]  # ASR "take a laughed"; "the teacher laughed" stays
     if w == "hand" and prev in {"left", "right"}:
         return []
     return [w]
+
+
+def _ordinal(word: str) -> bool:
+    return word[:1] == "o" and word[1:].isdigit()
 
 
 def _right(prev: str, nxt: str, after: str) -> list[str]:
@@ -342,6 +372,8 @@ def _right(prev: str, nxt: str, after: str) -> list[str]:
         return []  # "right, at the corner go right", "right, after that, …" (a reply's opening)
     if prev in {"", BOUNDARY} and nxt == BOUNDARY and after in _DISCOURSE_AFTER:
         return []  # "… and right, skip the first right": a discourse marker between clauses
+    if nxt == "away" and prev not in _DIRECTION_LEAD:
+        return []  # "sorry, right away go down this hall": at once
     if prev in _CORRECTING or (prev[:1] == "o" and prev[1:].isdigit()):
         return ["right"]  # "I mean right there" (corrected), "the first right from there"
     if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
