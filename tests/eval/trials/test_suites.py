@@ -61,6 +61,7 @@ def test_turn_counts_cycle_through_the_range(plus: Building):
 def test_registry():
     assert trial_suite_ids() == (
         "trials-office-test-v0",
+        "trials-office-train-ragged-v0",
         "trials-office-train-rot-v0",
         "trials-office-train-v0",
         "trials-real-v0",
@@ -120,3 +121,18 @@ def test_a_rotated_world_turns_its_floor_and_junctions():
     assert len(b.junctions) == len(a.junctions)
     assert all(b.is_free(j.x, j.y) for j in b.junctions)
     assert turned.to_json()["rotate_deg"] == 90.0
+
+
+def test_a_speckled_world_has_ragged_walls_and_the_same_hallways():
+    plain, ragged = WorldRef("office-train-v0", 4), WorldRef("office-train-v0", 4, speckle=0.3)
+    a, b = plain.load(), ragged.load()
+    assert b.name == f"{a.name}-speckle0.3"
+    grown = b.occupied_mask() & ~a.occupied_mask()
+    assert grown.any() and not (b.occupied_mask() < a.occupied_mask()).any()
+    assert b.free_area_m2 == pytest.approx(a.free_area_m2, rel=0.15)
+    assert b.free_area_m2 < a.free_area_m2
+    assert all(b.is_free(j.x, j.y) for j in b.junctions)
+    assert ragged.load().grid.data.tobytes() == b.grid.data.tobytes()  # seeded by the name
+    assert ragged.to_json()["speckle"] == 0.3
+    with pytest.raises(ConfigError, match="speckle"):
+        WorldRef("office-train-v0", 4, speckle=1.5).load()

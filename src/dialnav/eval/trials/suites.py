@@ -67,12 +67,14 @@ class WorldRef:
     """Where a trial's building comes from: building ``index`` of generated ``suite``, or the
     map_server YAML at ``map_path``; turned ``rotate_deg`` degrees counter-clockwise (so a
     development suite can have rotated floors like the test family's without using its
-    buildings)."""
+    buildings); with ``speckle`` > 0 that fraction of the free cells along the walls becomes
+    occupied, twice over (bumps up to two cells deep), so walls are as ragged as a real map's."""
 
     suite: str | None = None
     index: int = 0
     map_path: str | None = None
     rotate_deg: float = 0.0
+    speckle: float = 0.0
 
     def load(self) -> World:
         """The building (generated or read from disk)."""
@@ -82,7 +84,9 @@ class WorldRef:
             raise ConfigError("a WorldRef needs a suite id or a map path")
         else:
             world = make_world(self.suite, self.index)
-        return world if self.rotate_deg == 0.0 else _rotated(world, self.rotate_deg)
+        if self.rotate_deg != 0.0:
+            world = _rotated(world, self.rotate_deg)
+        return world if self.speckle == 0.0 else _speckled(world, self.speckle)
 
     def to_json(self) -> dict[str, object]:
         """JSON-ready fields."""
@@ -90,7 +94,27 @@ class WorldRef:
         out["map_path"] = self.map_path
         if self.rotate_deg:
             out["rotate_deg"] = self.rotate_deg
+        if self.speckle:
+            out["speckle"] = self.speckle
         return out
+
+
+def _speckled(world: World, fraction: float) -> World:
+    """``world`` with ragged walls: in two passes, each free cell touching an occupied one turns
+    occupied with probability ``fraction`` (seeded by the building's name)."""
+    if not 0.0 < fraction < 1.0:
+        raise ConfigError(f"speckle must be a fraction in (0, 1), got {fraction}")
+    ndimage = require("scipy.ndimage", "sim")
+    gen = np.random.default_rng(list(f"{world.name}/speckle".encode()))
+    data = world.grid.data.copy()
+    for _ in range(2):
+        occupied = data >= 65
+        edge = ndimage.binary_dilation(occupied) & (data == OccupancyGrid.FREE)
+        data[edge & (gen.random(data.shape) < fraction)] = 100
+    meta = {**world.meta, "speckle": fraction}
+    name = f"{world.name}-speckle{fraction:g}"
+    grid = OccupancyGrid(data, world.grid.resolution, world.grid.origin)
+    return World(name, grid, meta, world.junctions)
 
 
 def _rotated(world: World, degrees: float) -> World:
@@ -204,6 +228,19 @@ def _office_train_rotated(_maps: Path) -> tuple[WorldRef, ...]:
 REAL_MAPS = ("willow_garage/willow.yaml", "ut_gdc_floor2/gdc2.yaml")
 
 
+# Buildings 8-11 of the training family, rotated and with ragged walls: the development suite
+# for irregular floors (the real maps' speckled walls), tuned on instead of the held-out maps.
+_RAGGED_ROTATIONS = (-21.0, 9.0, 27.0, -6.0)
+_RAGGED_SPECKLE = 0.3
+
+
+def _office_train_ragged(_maps: Path) -> tuple[WorldRef, ...]:
+    return tuple(
+        WorldRef("office-train-v0", 8 + i, rotate_deg=deg, speckle=_RAGGED_SPECKLE)
+        for i, deg in enumerate(_RAGGED_ROTATIONS)
+    )
+
+
 def _real(maps: Path) -> tuple[WorldRef, ...]:
     return tuple(WorldRef(map_path=str(maps / m)) for m in REAL_MAPS if (maps / m).is_file())
 
@@ -226,6 +263,12 @@ TRIAL_SUITES: dict[str, TrialSuite] = {
             "trials-office-train-rot-v0",
             "development: 4 more office-train-v0 buildings (4-7) rotated 12-28 degrees x 13 trials",
             _office_train_rotated,
+        ),
+        TrialSuite(
+            "trials-office-train-ragged-v0",
+            "development: office-train-v0 buildings 8-11 rotated 6-27 degrees, walls speckled"
+            " (30% of wall-side cells, two passes) x 13 trials",
+            _office_train_ragged,
         ),
         TrialSuite(
             "trials-real-v0",
