@@ -175,3 +175,22 @@ def test_geometric_policy_drives_on_past_clutter() -> None:
     out = GeometricPolicy().predict(crop, Command.from_name("end_left"))
     assert out.status is Status.FORWARD
     assert out.goal_x > 3.0
+
+
+@pytest.mark.parametrize("x", [16.0, 16.3, 16.6])
+def test_geometric_policy_turns_at_a_t_whose_stem_runs_on_into_a_stub(x: float) -> None:
+    # The stem runs 2 m past the crossing hallway's centre: the robot drives on to the stub's
+    # end wall, and there the crossing hallway (now 1-1.6 m behind) is still the junction.
+    halls = [Hall(0, 0, 17.0, 0, 2.0), Hall(15, -10, 15, 10, 2.0)]
+    crop = crop_grid(draw_halls(halls), Pose2D(x, 0.0, 0.0), CFG)
+    out = GeometricPolicy().predict(crop, Command.from_name("end_left"))
+    assert out.status is Status.TRANSITION
+    assert out.goal_y > 4.0
+    assert out.goal_x == pytest.approx(15.0 - x, abs=0.3)
+
+
+@pytest.mark.parametrize("x", [16.0, 16.5, 17.0])
+def test_geometric_policy_forgets_a_branch_it_drove_past(x: float) -> None:
+    halls = [Hall(0, 0, 30, 0, 2.0), Hall(15, 0, 15, 10, 2.0)]
+    crop = crop_grid(draw_halls(halls), Pose2D(x, 0.0, 0.0), CFG)
+    assert GeometricPolicy().predict(crop, Command.from_name("int-L_left")).status is Status.FORWARD

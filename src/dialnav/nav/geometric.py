@@ -11,7 +11,9 @@ rays, as a person looking down a hallway would:
 - a *left* (or *right*) branch is a stretch of the hallway, at least ``min_width`` long, where
   free space reaches ``branch_depth`` past the wall line; it counts while its centre is between
   ``fire_behind`` behind and ``fire_ahead`` ahead of the robot, so the status turns to
-  ``transition`` at the junction, not metres before it, and a branch just passed is gone.
+  ``transition`` at the junction, not metres before it, and a branch just passed is gone; where
+  the hallway ends (no ``forward``) a branch up to ``end_behind`` behind still counts, since
+  nothing lies ahead that it could be confused with.
 
 A branch is classified by where it leaves the hallway rather than by the bearing of its goal, so a
 hallway bending round a corner is never read as ``forward``. The paper's rule
@@ -58,6 +60,8 @@ class GeometricConfig:
     branch_depth: float = 1.5  # free space past the wall line that makes a branch (not a recess)
     fire_ahead: float = 1.5  # a branch counts once its centre is this close ahead …
     fire_behind: float = 0.8  # … until it is this far behind
+    end_behind: float = 2.0  # … or this far where the hallway ends: a robot that drove on to
+    # the end wall (past a junction whose crossing hallway jogs) still stands at that junction
     scan_behind: float = 4.0  # openings are traced from this far behind (their full extent)
     lane_spacing: float = 0.1  # parallel forward probes across the hallway, this far apart
     passage: float = 0.6  # the narrowest band of probes that counts as the hallway going on
@@ -82,6 +86,7 @@ class GeometricConfig:
             "lane_spacing",
             "passage",
             "axis_sigma",
+            "end_behind",
         ):
             if not getattr(self, name) > 0:
                 raise ConfigError(f"{name} must be > 0, got {getattr(self, name)}")
@@ -170,8 +175,9 @@ class GeometricPolicy:
             goal = self._along(probe, vc, half, sign)
             if goal is not None:
                 out[direction] = goal
+        behind = cfg.fire_behind if Direction.FORWARD in out else cfg.end_behind
         for direction, sign in ((Direction.LEFT, 1.0), (Direction.RIGHT, -1.0)):
-            goal = self._branch(probe, vc, half, sign)
+            goal = self._branch(probe, vc, half, sign, behind)
             if goal is not None:
                 out[direction] = goal
         return out
@@ -213,10 +219,10 @@ class GeometricPolicy:
         return probe.to_robot(u, v)
 
     def _branch(
-        self, probe: _Probe, vc: float, half: float, sign: float
+        self, probe: _Probe, vc: float, half: float, sign: float, behind: float
     ) -> tuple[float, float] | None:
         """The goal down the nearest branch on one side (``sign`` +1 left, -1 right), if one
-        leaves the hallway at the robot."""
+        leaves the hallway at the robot (its centre at most ``behind`` metres behind it)."""
         cfg = self.config
         us = np.arange(-cfg.scan_behind, cfg.max_range + 1e-9, cfg.step)
         far = cfg.max_half_width + cfg.branch_depth + 1.0
@@ -227,7 +233,7 @@ class GeometricPolicy:
             if (stop - start) * cfg.step < cfg.min_width:
                 continue
             ub = float(0.5 * (us[start] + us[stop - 1]))
-            if not -cfg.fire_behind <= ub <= cfg.fire_ahead:
+            if not -behind <= ub <= cfg.fire_ahead:
                 continue
             if best is not None and abs(ub) >= abs(best[0]):
                 continue
