@@ -128,7 +128,8 @@ def test_a_speckled_world_has_ragged_walls_and_the_same_hallways():
     a, b = plain.load(), ragged.load()
     assert b.name == f"{a.name}-speckle0.3"
     grown = b.occupied_mask() & ~a.occupied_mask()
-    assert grown.any() and not (b.occupied_mask() < a.occupied_mask()).any()
+    assert grown.any()
+    assert not (b.occupied_mask() < a.occupied_mask()).any()  # walls only grow
     assert b.free_area_m2 == pytest.approx(a.free_area_m2, rel=0.15)
     assert b.free_area_m2 < a.free_area_m2
     assert all(b.is_free(j.x, j.y) for j in b.junctions)
