@@ -5,6 +5,8 @@ Each error names the bad value and what was expected, so a user reading one line
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 __all__ = [
     "ConfigError",
     "DataError",
@@ -16,6 +18,7 @@ __all__ = [
     "PlanError",
     "RobotError",
     "SpeechError",
+    "require_positive",
 ]
 
 
@@ -38,6 +41,15 @@ class PlanError(DialnavError, ValueError):
 
 class ConfigError(DialnavError, ValueError):
     """A configuration value out of range or of the wrong type."""
+
+
+def require_positive(config: object, names: Iterable[str], unit: str = "") -> None:
+    """Raise :class:`ConfigError` naming the first field of ``config`` in ``names`` not > 0."""
+    for name in names:
+        value = getattr(config, name)
+        if not value > 0:  # also rejects NaN
+            suffix = f" {unit}" if unit else ""
+            raise ConfigError(f"{type(config).__name__}.{name} must be > 0{suffix}, got {value!r}")
 
 
 class DataError(DialnavError):

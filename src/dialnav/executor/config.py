@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from dialnav.errors import ConfigError
+from dialnav.errors import ConfigError, require_positive
 
 __all__ = ["ExecutorConfig"]
 
@@ -39,17 +39,11 @@ class ExecutorConfig:
         for name in ("window", "confirm", "stuck_goals"):
             if getattr(self, name) < 1:
                 raise ConfigError(f"executor {name} must be ≥ 1, got {getattr(self, name)!r}")
-        for name in ("regoal_period", "turn_timeout", "finish_timeout", "deadline"):
-            if not getattr(self, name) > 0:
-                raise ConfigError(f"executor {name} must be > 0 s, got {getattr(self, name)!r}")
+        require_positive(self, ("regoal_period", "turn_timeout", "finish_timeout", "deadline"), "s")
         if self.regoal_distance < 0 or self.finish_distance < 0:
             raise ConfigError("executor distances must be ≥ 0 m")
-        for name in (
-            "turn_depth",
-            "final_depth",
-            "final_reach",
-            "turnaround_reach",
-            "turn_tolerance",
-        ):
-            if not getattr(self, name) > 0:
-                raise ConfigError(f"executor {name} must be > 0 m, got {getattr(self, name)!r}")
+        require_positive(
+            self,
+            ("turn_depth", "final_depth", "final_reach", "turnaround_reach", "turn_tolerance"),
+            "m",
+        )

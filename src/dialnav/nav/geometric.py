@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import numpy.typing as npt
 
-from dialnav.errors import ConfigError
+from dialnav.errors import ConfigError, require_positive
 from dialnav.nav.axis import hallway_axis
 from dialnav.nav.crop import CropConfig
 from dialnav.nav.output import NavOutput
@@ -79,17 +79,18 @@ class GeometricConfig:
             raise ConfigError(f"step must be in (0, 0.5] m, got {self.step}")
         if not 0.0 <= self.wall_percentile <= 100.0:
             raise ConfigError(f"wall_percentile must be in [0, 100], got {self.wall_percentile}")
-        for name in (
-            "min_width",
-            "branch_depth",
-            "max_half_width",
-            "lane_spacing",
-            "passage",
-            "axis_sigma",
-            "end_behind",
-        ):
-            if not getattr(self, name) > 0:
-                raise ConfigError(f"{name} must be > 0, got {getattr(self, name)}")
+        require_positive(
+            self,
+            (
+                "min_width",
+                "branch_depth",
+                "max_half_width",
+                "lane_spacing",
+                "passage",
+                "axis_sigma",
+                "end_behind",
+            ),
+        )
 
 
 def _runs(mask: npt.NDArray[np.bool_]) -> list[tuple[int, int]]:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from dialnav.errors import ConfigError
+from dialnav.errors import ConfigError, require_positive
 from dialnav.speech.audio import Audio
 
 __all__ = [
@@ -47,9 +47,7 @@ class VadConfig:
     noise_percentile: float = 10.0  # a file's noise floor: this percentile of frame energies
 
     def __post_init__(self) -> None:
-        for name in ("frame_ms", "min_speech_ms", "hangover_ms", "silence_timeout_s"):
-            if getattr(self, name) <= 0:
-                raise ConfigError(f"VadConfig.{name} must be > 0, got {getattr(self, name)}")
+        require_positive(self, ("frame_ms", "min_speech_ms", "hangover_ms", "silence_timeout_s"))
         if self.max_utterance_s <= self.min_speech_ms / 1000:
             raise ConfigError(f"VadConfig.max_utterance_s={self.max_utterance_s} is too short")
 
