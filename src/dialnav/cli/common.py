@@ -1,14 +1,18 @@
-"""Helpers shared by CLI commands: reading text arguments safely and printing JSON."""
+"""Helpers shared by CLI commands: reading text arguments safely, printing JSON, progress bars."""
 
 from __future__ import annotations
 
 import json
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from dialnav._atomic import write_atomic
 from dialnav.errors import DialnavError
+
+if TYPE_CHECKING:
+    from rich.console import Console
+    from rich.progress import Progress
 
 __all__ = [
     "MAX_INPUT_BYTES",
@@ -20,6 +24,27 @@ __all__ = [
 
 # Largest input read from stdin for one text argument.
 MAX_INPUT_BYTES = 1_000_000
+
+
+def task_progress(console: Console | None = None) -> Progress:
+    """The rich bar of a long job: task description, bar, done/total, elapsed and remaining."""
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    return Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TimeRemainingColumn(),
+        console=console,
+    )
 
 
 def read_text_arg(value: str, what: str) -> str:

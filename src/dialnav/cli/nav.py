@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from dialnav.cli.common import task_progress
 from dialnav.cli.registry import Runner, command
 from dialnav.errors import ConfigError
 
@@ -48,22 +49,7 @@ class _Bar:
     """A rich progress bar as the reporter of data builds, training and evaluation drives."""
 
     def __init__(self) -> None:
-        from rich.progress import (
-            BarColumn,
-            MofNCompleteColumn,
-            Progress,
-            TextColumn,
-            TimeElapsedColumn,
-            TimeRemainingColumn,
-        )
-
-        self.progress = Progress(
-            TextColumn("{task.description}"),
-            BarColumn(),
-            MofNCompleteColumn(),
-            TimeElapsedColumn(),
-            TimeRemainingColumn(),
-        )
+        self.progress = task_progress()
         self.task: Any = None
         self.losses: list[float] = []
         self.started = time.perf_counter()

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from dialnav.cli.common import task_progress
 from dialnav.cli.registry import Runner, command
 from dialnav.errors import DialnavError
 
@@ -43,14 +44,6 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
 
     def run(args: argparse.Namespace) -> int:
         from rich.console import Console
-        from rich.progress import (
-            BarColumn,
-            MofNCompleteColumn,
-            Progress,
-            TextColumn,
-            TimeElapsedColumn,
-            TimeRemainingColumn,
-        )
 
         from dialnav.train.parser import ParserTrainConfig, train_parser
 
@@ -64,14 +57,7 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
             max_samples=args.max_samples or base.max_samples,
         )
         console = Console(stderr=True)
-        columns = (
-            TextColumn("{task.description}"),
-            BarColumn(),
-            MofNCompleteColumn(),
-            TimeElapsedColumn(),
-            TimeRemainingColumn(),
-        )
-        with Progress(*columns, console=console) as bar:
+        with task_progress(console) as bar:
             tasks: dict[str, Any] = {}
 
             def progress(phase: str, done: int, total: int) -> None:
