@@ -37,6 +37,7 @@ __all__ = [
     "VOCAB",
     "NeuralParser",
     "NeuralParserConfig",
+    "TextEncoder",
     "encoder_text",
     "has_words",
 ]
@@ -74,10 +75,63 @@ class NeuralParserConfig:
     """Settings of the neural parser at run time."""
 
     max_tokens: int = MAX_INPUT_TOKENS  # transcript words read (SPEC §4); the rest is dropped
-    max_subwords: int = 96  # encoder input length (plan + transcript word pieces)
+    max_subwords: int = 128  # encoder input length (plan + transcript word pieces)
     max_plan: int = 40  # longest plan the decoder writes (concepts)
     threads: int = 1  # onnxruntime intra-op threads
     destination: str = "the destination"  # named in the follow-up question
+
+
+def open_session(path: Path, threads: int) -> Any:
+    """An onnxruntime CPU session for the model at ``path`` (``ModelError`` if unreadable)."""
+    ort = require("onnxruntime", "infer")
+    options = ort.SessionOptions()
+    options.intra_op_num_threads = threads
+    options.inter_op_num_threads = 1
+    try:
+        return ort.InferenceSession(str(path), options, providers=["CPUExecutionProvider"])
+    except Exception as err:  # onnxruntime raises its own types
+        raise ModelError(f"neural parser model {path} is corrupt: {err}") from err
+
+
+class TextEncoder:
+    """The frozen encoder: (current plan, transcript) → token states (1, T, H) float32.
+
+    Shared by the parser at run time and by training (which encodes its samples with this very
+    ONNX model, so the decoder learns on the states it will be given).
+    """
+
+    def __init__(self, session: Any, tokenizer: Any, max_subwords: int) -> None:
+        """Wrap an onnxruntime session and a ``tokenizers.Tokenizer`` (set to cut, not pad)."""
+        self.session, self.tokenizer, self.max_subwords = session, tokenizer, max_subwords
+        self.tokenizer.enable_truncation(max_subwords, strategy="only_second")
+        self.tokenizer.no_padding()
+
+    @classmethod
+    def load(cls, folder: Path, max_subwords: int, threads: int = 1) -> TextEncoder:
+        """The encoder of the artefact in ``folder`` (``encoder.onnx`` + ``tokenizer.json``)."""
+        tokenizers = require("tokenizers", "infer")
+        try:
+            tokenizer = tokenizers.Tokenizer.from_file(str(folder / "tokenizer.json"))
+        except Exception as err:  # tokenizers raises its own types
+            raise ModelError(f"cannot read {folder / 'tokenizer.json'}: {err}") from err
+        return cls(open_session(folder / "encoder.onnx", threads), tokenizer, max_subwords)
+
+    def encode(self, plan_in: Plan, text: str) -> np.ndarray:
+        """Token states of ``[CLS] plan [SEP] text [SEP]`` (text cut to fit, with a warning)."""
+        enc = self.tokenizer.encode(encoder_text(plan_in), text)
+        if enc.overflowing:
+            log.warning(
+                "transcript is longer than %d word pieces with its plan; the rest is dropped",
+                self.max_subwords,
+            )
+        ids = np.array([enc.ids], dtype=np.int64)
+        feeds = {
+            "input_ids": ids,
+            "attention_mask": np.ones_like(ids),
+            "token_type_ids": np.array([enc.type_ids], dtype=np.int64),
+        }
+        (memory,) = self.session.run(None, feeds)
+        return np.asarray(memory, dtype=np.float32)
 
 
 class NeuralParser:
@@ -97,10 +151,9 @@ class NeuralParser:
         config: NeuralParserConfig | None = None,
     ) -> None:
         """Wrap loaded parts: two onnxruntime sessions and a ``tokenizers.Tokenizer``."""
-        self.encoder, self.decoder, self.tokenizer = encoder, decoder, tokenizer
         self.config = config or NeuralParserConfig()
-        self.tokenizer.enable_truncation(self.config.max_subwords, strategy="only_second")
-        self.tokenizer.no_padding()
+        self.encoder = TextEncoder(encoder, tokenizer, self.config.max_subwords)
+        self.decoder = decoder
 
     @classmethod
     def load(
@@ -124,23 +177,10 @@ class NeuralParser:
                 f"{folder / 'parser.json'} is format {meta.get('format')!r} with another "
                 f"vocabulary; this dialnav reads {FORMAT!r}: retrain with `dialnav train parser`"
             )
-        ort = require("onnxruntime", "infer")
-        tokenizers = require("tokenizers", "infer")
         cfg = config or NeuralParserConfig(max_subwords=int(meta["max_subwords"]))
-        options = ort.SessionOptions()
-        options.intra_op_num_threads = cfg.threads
-        options.inter_op_num_threads = 1
-        try:
-            sessions = [
-                ort.InferenceSession(
-                    str(folder / name), options, providers=["CPUExecutionProvider"]
-                )
-                for name in ("encoder.onnx", "decoder.onnx")
-            ]
-            tokenizer = tokenizers.Tokenizer.from_file(str(folder / "tokenizer.json"))
-        except Exception as err:  # onnxruntime / tokenizers raise their own types
-            raise ModelError(f"neural parser artefact in {folder} is corrupt: {err}") from err
-        return cls(sessions[0], sessions[1], tokenizer, cfg)
+        encoder = TextEncoder.load(folder, cfg.max_subwords, cfg.threads)
+        decoder = open_session(folder / "decoder.onnx", cfg.threads)
+        return cls(encoder.session, decoder, encoder.tokenizer, cfg)
 
     def parse(self, plan_in: Plan, text: str) -> ParseResult:
         """The updated plan, category and follow-up question after ``text``."""
@@ -153,19 +193,7 @@ class NeuralParser:
 
     def read(self, plan_in: Plan, text: str) -> Plan:
         """The decoded plan for ``text`` in reply to ``plan_in`` (no truncation by words)."""
-        enc = self.tokenizer.encode(encoder_text(plan_in), text)
-        if enc.overflowing:
-            log.warning(
-                "transcript is longer than %d word pieces with its plan; the rest is dropped",
-                self.config.max_subwords,
-            )
-        ids = np.array([enc.ids], dtype=np.int64)
-        feeds = {
-            "input_ids": ids,
-            "attention_mask": np.ones_like(ids),
-            "token_type_ids": np.array([enc.type_ids], dtype=np.int64),
-        }
-        (memory,) = self.encoder.run(None, feeds)
+        memory = self.encoder.encode(plan_in, text)
         return self.decode(memory, plan_in, plan_in)
 
     def decode(self, memory: np.ndarray, plan_in: Plan, fallback: Plan) -> Plan:

@@ -27,7 +27,7 @@ import numpy as np
 from dialnav._optional import require
 from dialnav.data.dialogue.sample import Sample
 from dialnav.data.dialogue.shards import load_corpus, write_atomic
-from dialnav.dialogue.neural import BOS, FORMAT, VOCAB, encoder_text
+from dialnav.dialogue.neural import BOS, FORMAT, VOCAB, TextEncoder
 from dialnav.errors import ConfigError, DataError, ModelError
 from dialnav.train.parser_model import DecoderArgs, build_decoder, export_decoder, export_encoder
 
@@ -53,13 +53,12 @@ class ParserTrainConfig:
     """Training settings (defaults: the shipped model's run)."""
 
     folds: tuple[int, ...] = (0, 1, 2, 3)  # training folds; fold 4 is held out
-    max_samples: int = 10_000  # random subset of the training folds (the encoder is the cost)
-    max_subwords: int = 96  # encoder input length (plan + transcript word pieces)
+    max_samples: int | None = None  # random subset of the training folds (None: all)
+    max_subwords: int = 128  # encoder input length (plan + transcript word pieces)
     epochs: int = 8
     max_steps: int | None = None  # stop after this many optimiser steps (smoke runs)
     batch: int = 64
     lr: float = 1e-3
-    encode_batch: int = 64
     checkpoint_every: int = 200  # steps
     threads: int = 1  # torch CPU threads (more only spin on a shared machine)
     seed: int = 0
@@ -82,35 +81,22 @@ def _targets(sample: Sample) -> tuple[list[int], list[int]]:
 
 
 def encode_samples(
-    samples: Sequence[Sample], encoder_dir: Path, cfg: ParserTrainConfig, progress: Progress
+    samples: Sequence[Sample], folder: Path, cfg: ParserTrainConfig, progress: Progress
 ) -> list[Any]:
-    """Frozen-encoder token states of each sample, (T_i, H) float16 tensors, in input order."""
+    """Token states of each sample, (T_i, H) float16 tensors, in input order.
+
+    They come from the exported encoder in ``folder`` — the very ONNX model (int8 when
+    ``cfg.quantize``) the runtime reads — so the decoder trains on the states it will see, and
+    onnxruntime's int8 kernels run ~15x faster than the torch encoder on one CPU thread.
+    """
     torch = require("torch", "train")
-    transformers = require("transformers", "train")
-    tokenizers = require("tokenizers", "infer")
-    tok = tokenizers.Tokenizer.from_file(str(encoder_dir / "tokenizer.json"))
-    tok.enable_truncation(cfg.max_subwords, strategy="only_second")
-    tok.no_padding()
-    model = transformers.AutoModel.from_pretrained(str(encoder_dir), local_files_only=True).eval()
-    encs = [tok.encode(encoder_text(s.plan_in), s.text) for s in samples]
-    order = sorted(range(len(encs)), key=lambda i: len(encs[i].ids))
-    states: list[Any] = [None] * len(encs)
-    with torch.no_grad():
-        for start in range(0, len(order), cfg.encode_batch):
-            idx = order[start : start + cfg.encode_batch]
-            width = max(len(encs[i].ids) for i in idx)
-            ids = torch.zeros(len(idx), width, dtype=torch.long)
-            types = torch.zeros_like(ids)
-            mask = torch.zeros_like(ids)
-            for row, i in enumerate(idx):
-                n = len(encs[i].ids)
-                ids[row, :n] = torch.tensor(encs[i].ids)
-                types[row, :n] = torch.tensor(encs[i].type_ids)
-                mask[row, :n] = 1
-            hidden = model(input_ids=ids, attention_mask=mask, token_type_ids=types)
-            for row, i in enumerate(idx):
-                states[i] = hidden.last_hidden_state[row, : len(encs[i].ids)].half().clone()
-            progress("encode", min(start + cfg.encode_batch, len(order)), len(order))
+    encoder = TextEncoder.load(folder, cfg.max_subwords, cfg.threads)
+    states: list[Any] = []
+    for n, sample in enumerate(samples, 1):
+        memory = encoder.encode(sample.plan_in, sample.text)
+        states.append(torch.from_numpy(memory[0]).half())
+        if n % 256 == 0 or n == len(samples):
+            progress("encode", n, len(samples))
     return states
 
 
@@ -171,9 +157,11 @@ def train_parser(
         raise DataError(f"{corpus} holds no samples of folds {list(cfg.folds)}")
     random.Random(cfg.seed).shuffle(samples)
     samples = samples[: cfg.max_samples]
-    out.mkdir(parents=True, exist_ok=True)
+    (out / "model").mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
-    states = encode_samples(samples, encoder_dir, cfg, progress)
+    export_encoder(encoder_dir, out / "model" / "encoder.onnx", quantize=cfg.quantize)
+    shutil.copyfile(encoder_dir / "tokenizer.json", out / "model" / "tokenizer.json")
+    states = encode_samples(samples, out / "model", cfg, progress)
     encode_s = time.perf_counter() - started
     targets = [_targets(s) for s in samples]
     model = build_decoder(cfg.decoder)
@@ -241,7 +229,7 @@ def train_parser(
                 optim.step()
                 sched.step()
                 step += 1
-                losses.append(round(float(loss), 5))
+                losses.append(round(float(loss.detach()), 5))
                 progress("train", step, total)
                 if step % cfg.checkpoint_every == 0:
                     checkpoint()
@@ -255,18 +243,16 @@ def train_parser(
         "encode_seconds": round(encode_s, 1),
         "train_seconds": round(time.perf_counter() - started - encode_s, 1),
     }
-    export(model.eval(), out / "model", encoder_dir, cfg, record)
+    export(model.eval(), out / "model", cfg, record)
     return record
 
 
-def export(
-    model: Any, folder: Path, encoder_dir: Path, cfg: ParserTrainConfig, record: dict[str, Any]
-) -> None:
-    """Write the artefact :meth:`NeuralParser.load` reads into ``folder``."""
-    folder.mkdir(parents=True, exist_ok=True)
-    export_encoder(encoder_dir, folder / "encoder.onnx", quantize=cfg.quantize)
+def export(model: Any, folder: Path, cfg: ParserTrainConfig, record: dict[str, Any]) -> None:
+    """Complete the artefact :meth:`NeuralParser.load` reads in ``folder`` (its encoder is there).
+
+    ``parser.json`` is written last, so a folder without it is an unfinished run.
+    """
     export_decoder(model, folder / "decoder.onnx", quantize=cfg.quantize)
-    shutil.copyfile(encoder_dir / "tokenizer.json", folder / "tokenizer.json")
     meta = {
         "format": FORMAT,
         "vocab": list(VOCAB),
