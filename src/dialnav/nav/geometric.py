@@ -34,7 +34,7 @@ import numpy.typing as npt
 from dialnav.errors import ConfigError, require_positive
 from dialnav.nav.axis import hallway_axis
 from dialnav.nav.crop import CropConfig
-from dialnav.nav.output import NavOutput
+from dialnav.nav.output import NavOutput, Status
 from dialnav.nav.policy import check_crops, one_hot, register_policy
 from dialnav.nav.semantics import Direction, decide, turn_command
 from dialnav.plan import Command
@@ -66,6 +66,8 @@ class GeometricConfig:
     lane_spacing: float = 0.1  # parallel forward probes across the hallway, this far apart
     passage: float = 0.6  # the narrowest band of probes that counts as the hallway going on
     door_tolerance: float = 0.4  # a narrow band walled in at equal distances (±this) is a door
+    door_depth: float = 0.5  # … reaching this much farther than the wall it is in
+    open_margin: float = 0.3  # free space this far past a wall line is open (a junction's)
     axis_sigma: float = 3.0  # Gaussian weight radius of wall edges for the axis estimate
     occupied_blocks: float = 0.2  # a probe stops in a cell at least this occupied …
     unknown_blocks: float = 0.6  # … or at least this unknown
@@ -89,8 +91,15 @@ class GeometricConfig:
                 "passage",
                 "axis_sigma",
                 "end_behind",
+                "door_depth",
+                "open_margin",
             ),
         )
+
+
+# Lanes beside a narrow passage that are read for the wall it is in (a door's jambs, seen
+# obliquely, stop lanes nearer it at in-between distances).
+_JAMB_LANES = 3
 
 
 def _runs(mask: npt.NDArray[np.bool_]) -> list[tuple[int, int]]:
@@ -161,6 +170,13 @@ class GeometricPolicy:
 
     def goals(self, crop: F32Array) -> dict[Direction, tuple[float, float]]:
         """The goal (robot frame) of each direction available at the robot's position."""
+        return self._read(crop)[0]
+
+    def _read(
+        self, crop: F32Array
+    ) -> tuple[dict[Direction, tuple[float, float]], tuple[float, float] | None]:
+        """:meth:`goals`, and a goal on into the junction ahead when the hallway ends in one
+        (free space straight on that only leads to the junction's far wall)."""
         cfg = self.config
         probe = _Probe(crop, self.crop, cfg, hallway_axis(crop, self.crop, cfg.axis_sigma))
         # Wall lines beside the robot → centreline offset vc and half width.
@@ -172,21 +188,44 @@ class GeometricPolicy:
         wr = float(np.percentile(right, cfg.wall_percentile))
         vc, half = 0.5 * (wl - wr), 0.5 * (wl + wr)
         out: dict[Direction, tuple[float, float]] = {}
+        reach = {}  # free distance straight on along the hallway, per direction
         for direction, sign in ((Direction.FORWARD, 1.0), (Direction.BACKWARD, -1.0)):
-            goal = self._along(probe, vc, half, sign)
-            if goal is not None:
-                out[direction] = goal
-        behind = cfg.fire_behind if Direction.FORWARD in out else cfg.end_behind
+            found = self._along(probe, vc, half, sign)
+            if found is not None:
+                out[direction], reach[direction] = found
+        branches = self._branches(probe, vc, half, Direction.FORWARD in out)
+        ahead = reach.get(Direction.FORWARD, math.inf)
+        interior = None
+        if ahead < cfg.max_range + cfg.end_clearance and any(
+            closes + cfg.end_clearance >= ahead for _, closes in branches.values()
+        ):
+            # The free space ahead ends in the junction a branch leaves from: the wall seen
+            # ahead is the far side of a crossing hallway (or of a lobby), not the hallway
+            # going on. It ends here, and a branch a little behind still counts.
+            interior = out.pop(Direction.FORWARD)
+            branches = self._branches(probe, vc, half, False)
+        out.update({d: goal for d, (goal, _) in branches.items()})
+        return out, interior
+
+    def _branches(
+        self, probe: _Probe, vc: float, half: float, goes_on: bool
+    ) -> dict[Direction, tuple[tuple[float, float], float]]:
+        """Each side's branch at the robot: its goal and where the open space it leaves from
+        ends ahead (``u``, m). Where the hallway ``goes_on`` a branch counts until
+        ``fire_behind`` behind the robot, where it ends until ``end_behind``."""
+        behind = self.config.fire_behind if goes_on else self.config.end_behind
+        out = {}
         for direction, sign in ((Direction.LEFT, 1.0), (Direction.RIGHT, -1.0)):
-            goal = self._branch(probe, vc, half, sign, behind)
-            if goal is not None:
-                out[direction] = goal
+            found = self._branch(probe, vc, half, sign, behind)
+            if found is not None:
+                out[direction] = found
         return out
 
     def _along(
         self, probe: _Probe, vc: float, half: float, sign: float
-    ) -> tuple[float, float] | None:
-        """The goal straight along the hallway (``sign`` +1 ahead, -1 behind), if it goes on.
+    ) -> tuple[tuple[float, float], float] | None:
+        """The goal straight along the hallway (``sign`` +1 ahead, -1 behind), if it goes on,
+        and how far the free space runs that way (m).
 
         Parallel probes cross the hallway ``lane_spacing`` apart. The hallway goes on where a band
         of them ``passage`` wide runs on — past clutter, which narrows it from one side — unless
@@ -205,31 +244,43 @@ class GeometricPolicy:
         best = int(np.argmax(runs - 1e-3 * np.abs(mid)))  # ties: the band nearest the centre
         if runs[best] < need:
             return None
-        lo, hi = best, best + band - 1  # widen to every lane that runs on beside the band
-        while lo > 0 and reach[lo - 1] >= need:
+        # Widen to every lane beside the band that runs on about as far: a wall across the
+        # hallway beyond ``need`` (the far side of a wide crossing hallway) is no passage.
+        deep = max(need, float(runs[best]) - cfg.door_depth)
+        lo, hi = best, best + band - 1
+        while lo > 0 and reach[lo - 1] >= deep:
             lo -= 1
-        while hi < len(lanes) - 1 and reach[hi + 1] >= need:
+        while hi < len(lanes) - 1 and reach[hi + 1] >= deep:
             hi += 1
         if (hi - lo) * cfg.lane_spacing < cfg.min_width and lo > 0 and hi < len(lanes) - 1:
-            left, right = float(reach[lo - 1]), float(reach[hi + 1])
+            jamb = _JAMB_LANES  # the wall's own distance: lanes past a door's jambs
+            left, right = (
+                float(reach[max(lo - jamb, 0) : lo].min()),
+                float(reach[hi + 1 : hi + 1 + jamb].min()),
+            )
             if min(left, right) >= cfg.min_range and abs(left - right) <= cfg.door_tolerance:
                 return None
         u = sign * min(float(runs[best]) - cfg.end_clearance, cfg.max_range)
         v = vc + float(mid[best]) * cfg.lane_spacing
         v += probe.centre(u, v, 0.0, 1.0, 2.0 * half + 0.5)
-        return probe.to_robot(u, v)
+        return probe.to_robot(u, v), float(runs[best])
 
     def _branch(
         self, probe: _Probe, vc: float, half: float, sign: float, behind: float
-    ) -> tuple[float, float] | None:
+    ) -> tuple[tuple[float, float], float] | None:
         """The goal down the nearest branch on one side (``sign`` +1 left, -1 right), if one
-        leaves the hallway at the robot (its centre at most ``behind`` metres behind it)."""
+        leaves the hallway at the robot (its centre at most ``behind`` metres behind it), and
+        where the open space around its mouth ends ahead (``u``, m): past the branch's far
+        side for a plain hallway, the whole junction's or lobby's far wall otherwise."""
         cfg = self.config
         us = np.arange(-cfg.scan_behind, cfg.max_range + 1e-9, cfg.step)
         far = cfg.max_half_width + cfg.branch_depth + 1.0
         side = probe.reach(us, np.full_like(us, vc), 0.0, sign, far)
         wall = half  # the wall lines' distance from the centreline
-        best: tuple[float, float] | None = None
+        # Open beside the hallway: past its wall line, or (in open space, whose wall lines are
+        # capped) near the cap.
+        opened = side >= min(wall + cfg.open_margin, cfg.max_half_width - cfg.open_margin)
+        best: tuple[float, float, int] | None = None
         for start, stop in _runs(side >= wall + cfg.branch_depth):
             if (stop - start) * cfg.step < cfg.min_width:
                 continue
@@ -243,8 +294,13 @@ class GeometricPolicy:
             v = min(limit, depth - 0.6 if depth < far else math.inf)
             v = max(v, wall + 0.5)
             u = ub + probe.centre(ub, vc + sign * v, 1.0, 0.0, 2.0 * cfg.max_half_width)
-            best = (u, vc + sign * v)
-        return None if best is None else probe.to_robot(*best)
+            best = (u, vc + sign * v, stop)
+        if best is None:
+            return None
+        end = best[2]
+        while end < len(us) and opened[end]:
+            end += 1
+        return probe.to_robot(best[0], best[1]), float(us[end - 1])
 
     def predict(self, crop: F32Array, command: Command) -> NavOutput:
         """Goal and status for one crop and command."""
@@ -256,13 +312,19 @@ class GeometricPolicy:
         one_hot(commands)  # validates the commands before any work
         out: list[NavOutput] = []
         goals: dict[Direction, tuple[float, float]] = {}
+        interior: tuple[float, float] | None = None
         for i, (crop, command) in enumerate(zip(arr, commands, strict=True)):
             if i == 0 or not np.array_equal(crop, arr[i - 1]):  # one map, many commands: once
-                goals = self.goals(crop)
+                goals, interior = self._read(crop)
             kind, wanted = turn_command(command)
             seen = goals
             if kind == "elbow" and Direction.FORWARD not in goals:
                 # A corner with an opening on its other side still bends the way it is asked.
                 seen = {d: p for d, p in goals.items() if d in wanted or d is Direction.BACKWARD}
-            out.append(decide(command, seen))
+            decided = decide(command, seen)
+            if decided.status is Status.FAILURE and interior is not None:
+                # Not here (a jogged crossing's other side may lie further on): drive on into
+                # the junction, never out of the side the command did not ask for.
+                decided = NavOutput(*interior, Status.FORWARD)
+            out.append(decided)
         return out

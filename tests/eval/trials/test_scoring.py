@@ -4,17 +4,19 @@ import math
 
 import pytest
 from tests.eval.trials.conftest import NORTH, Building, FakeRun
+from tests.world.shapes import corridor_world
 
 from dialnav.eval.trials.scoring import (
     Outcome,
     crash_score,
     driving_distance,
+    hallway_start,
     score_run,
     usable_plan,
 )
 from dialnav.plan import Plan
 from dialnav.types import Pose2D
-from dialnav.world import execute_plan
+from dialnav.world import execute_plan, extract_topology
 
 START = Pose2D(15.0, 6.0, NORTH)  # in the T's stem, facing the crossing
 GOAL = (6.0, 15.6)  # a door in the west arm
@@ -59,11 +61,32 @@ def test_table_vii_outcomes(tee: Building, plan: str, pose: Pose2D, report: str,
 
 
 def test_navigation_error_is_the_driving_distance_to_the_goal_hallway_start(tee: Building):
+    # The west arm starts where it leaves the T's 2 m square, 1 m west of the junction centre.
     result = score(tee, TRUE, WEST)
-    assert result.nav_error_m == pytest.approx(2.5, abs=0.3)
+    assert result.nav_error_m == pytest.approx(1.5, abs=0.2)
+    assert score(tee, TRUE, Pose2D(14.0, 15.0, math.pi)).nav_error_m == pytest.approx(0, abs=0.2)
     far = score(tee, TRUE, START)
     assert far.nav_error_m is not None
-    assert far.nav_error_m == pytest.approx(9.0, abs=0.4)
+    assert far.nav_error_m == pytest.approx(math.hypot(1.0, 9.0), abs=0.4)
+
+
+@pytest.mark.parametrize(
+    ("width", "start_x"),
+    [(2.0, 14.0), (4.0, 13.0)],
+)
+def test_the_goal_hallway_starts_where_the_crossing_hallway_ends(width: float, start_x: float):
+    # A 2 m west arm off a north-south hallway ``width`` m wide: it starts at that hallway's
+    # west wall, not at the junction centre (x = 15).
+    w = width / 2
+    world = corridor_world([(15 - w, 3.0, 15 + w, 27.0), (3.0, 14.0, 15.0, 16.0)])
+    graph = extract_topology(world)
+    arm = graph.project(6.0, 15.0).edge
+    node = next(n for n in graph.nodes if math.hypot(n.x - 15.0, n.y - 15.0) < 1.0)
+    x, y = hallway_start(graph, world, arm, (node.x, node.y))
+    assert x == pytest.approx(start_x, abs=0.3)
+    assert y == pytest.approx(15.0, abs=0.3)
+    # An entry inside the hallway (a route with no turn starts there) is its own start.
+    assert hallway_start(graph, world, arm, (8.0, 15.0)) == (8.0, 15.0)
 
 
 @pytest.mark.parametrize(("report", "collisions"), [("done", 1), ("collision", 1), ("timeout", 0)])

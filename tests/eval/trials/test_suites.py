@@ -61,6 +61,7 @@ def test_turn_counts_cycle_through_the_range(plus: Building):
 def test_registry():
     assert trial_suite_ids() == (
         "trials-office-test-v0",
+        "trials-office-train-lobby-v0",
         "trials-office-train-ragged-v0",
         "trials-office-train-rot-v0",
         "trials-office-train-v0",
@@ -137,3 +138,29 @@ def test_a_speckled_world_has_ragged_walls_and_the_same_hallways():
     assert ragged.to_json()["speckle"] == 0.3
     with pytest.raises(ConfigError, match="speckle"):
         WorldRef("office-train-v0", 4, speckle=1.5).load()
+
+
+def test_a_variant_world_is_its_family_drawn_with_other_geometry():
+    lobby = (("lines", (3, 4)), ("lobbies", (2, 3)), ("lobby_size_m", (6.0, 9.0)))
+    plain, variant = WorldRef("office-train-v0", 12), WorldRef("office-train-v0", 12, variant=lobby)
+    a, b = plain.load(), variant.load()
+    assert b.name.startswith(f"{a.name}-var")
+    assert b.grid.data.tobytes() != a.grid.data.tobytes()
+    assert b.meta["suite"] == "office-train-v0"
+    assert b.meta["config"]["lobbies"] == [2, 3]  # type: ignore[index]
+    assert variant.load().grid.data.tobytes() == b.grid.data.tobytes()  # deterministic
+    assert variant.to_json()["variant"] == {
+        "lines": [3, 4],
+        "lobbies": [2, 3],
+        "lobby_size_m": [6.0, 9.0],
+    }
+    with pytest.raises(ConfigError, match="lobbys"):
+        WorldRef("office-train-v0", 12, variant=(("lobbys", (1, 1)),)).load()
+    with pytest.raises(ConfigError, match="office-nowhere-v0"):
+        WorldRef("office-nowhere-v0", 0, variant=lobby).load()
+
+
+def test_the_lobby_development_suite_uses_training_buildings_only():
+    refs = TRIAL_SUITES["trials-office-train-lobby-v0"].worlds(Path("unused"))
+    assert [(r.suite, r.index) for r in refs] == [("office-train-v0", i) for i in range(12, 16)]
+    assert all(dict(r.variant)["lobbies"] == (2, 3) for r in refs)

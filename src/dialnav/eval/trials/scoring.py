@@ -7,7 +7,9 @@
   graph and it reported ``cannot_follow``; any collision or timeout is a navigation failure;
 - the outcome is one of Table VII's four categories;
 - navigation error: driving distance on the true free space (minimum-cost path on the truth
-  grid) from where the robot stopped to the start of the goal hallway.
+  grid) from where the robot stopped to the start of the goal hallway
+  (:func:`hallway_start`: where the goal hallway leaves the junction it is entered at, not the
+  junction's centre, which lies in the crossing hallway, up to 2 m and more away in a wide one).
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ __all__ = [
     "TrialScore",
     "crash_score",
     "driving_distance",
+    "hallway_start",
     "in_hallway",
     "intended_outcome",
     "score_run",
@@ -44,6 +47,10 @@ IN_HALLWAY_MARGIN_M = 0.5
 # How far past the junction it turned at the robot must be to count as in the new hallway.
 PAST_JUNCTION_M = 0.5
 FAILURE_REPORTS = ("collision", "timeout")
+# An entry point this near a hallway's end junction is that junction, metres.
+ENTRY_AT_NODE_M = 0.05
+# A hallway has begun where its walls are this near its own half width, metres (raster slack).
+WALLS_TOLERANCE_M = 0.1
 
 
 class Outcome(enum.StrEnum):
@@ -178,6 +185,42 @@ def driving_distance(world: World, a: tuple[float, float], b: tuple[float, float
     return float(cum[cells[1]])
 
 
+def hallway_start(
+    graph: HallwayGraph, world: World, edge_id: int, entry: tuple[float, float]
+) -> tuple[float, float]:
+    """Where hallway ``edge_id`` starts for a robot entering it at ``entry`` (map frame, m).
+
+    ``entry`` at one of the hallway's end junctions: the first point along its centreline, going
+    away from that junction, with a wall on both sides within the hallway's half width (plus
+    :data:`WALLS_TOLERANCE_M`), i.e. where it leaves the junction's open square (or lobby).
+    ``entry`` anywhere else (a route that starts in the goal hallway): ``entry`` itself."""
+    edge = graph.edges[edge_id]
+    ends = [(graph.nodes[edge.a], False), (graph.nodes[edge.b], True)]
+    node, reverse = min(ends, key=lambda e: math.hypot(e[0].x - entry[0], e[0].y - entry[1]))
+    if math.hypot(node.x - entry[0], node.y - entry[1]) > ENTRY_AT_NODE_M:
+        return entry
+    free = world.free_mask()
+    reach = edge.width / 2 + WALLS_TOLERANCE_M
+    across = np.arange(0.0, reach + 1e-9, 0.5 * world.resolution)
+    for s in np.arange(0.0, edge.length, world.resolution):
+        at = edge.length - s if reverse else s
+        x, y = edge.point_at(at)
+        h = edge.heading_at(at)
+        walled = True
+        for side in (1.0, -1.0):
+            px = x - side * math.sin(h) * across
+            py = y + side * math.cos(h) * across
+            grid = world.grid  # cells as in OccupancyGrid.world_to_cell, for arrays
+            rows = np.floor((py - grid.origin.y) / grid.resolution).astype(np.intp)
+            cols = np.floor((px - grid.origin.x) / grid.resolution).astype(np.intp)
+            inside = (rows >= 0) & (rows < free.shape[0]) & (cols >= 0) & (cols < free.shape[1])
+            hit = ~inside | ~free[np.where(inside, rows, 0), np.where(inside, cols, 0)]
+            walled = walled and bool(hit.any())
+        if walled:
+            return float(x), float(y)
+    return entry
+
+
 def _nearest_free(
     world: World, free: np.ndarray, point: tuple[float, float], radius_m: float = 1.0
 ) -> tuple[int, int] | None:
@@ -253,7 +296,9 @@ def score_run(
             )
         if report != expected:
             reasons.append(f"navigation: the robot reported {report!r}, expected {expected!r}")
-    error = driving_distance(world, (pose.x, pose.y), goal_entry)
+    error = driving_distance(
+        world, (pose.x, pose.y), hallway_start(graph, world, goal_edge, goal_entry)
+    )
     return TrialScore(
         dialogue_success=dialogue,
         navigation_success=navigation,

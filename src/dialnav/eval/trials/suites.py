@@ -15,11 +15,13 @@ placement, the person draw or the worlds change.
 
 from __future__ import annotations
 
+import hashlib
 import math
 import random
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -30,6 +32,7 @@ from dialnav.eval.trials.person import HELD_OUT_SPEAKERS, PersonSpec, flippable
 from dialnav.plan import Plan
 from dialnav.types import FloatArray, OccupancyGrid, Pose2D
 from dialnav.world import (
+    SUITES,
     HallwayGraph,
     World,
     execute_plan,
@@ -68,13 +71,16 @@ class WorldRef:
     map_server YAML at ``map_path``; turned ``rotate_deg`` degrees counter-clockwise (so a
     development suite can have rotated floors like the test family's without using its
     buildings); with ``speckle`` > 0 that fraction of the free cells along the walls becomes
-    occupied, twice over (bumps up to two cells deep), so walls are as ragged as a real map's."""
+    occupied, twice over (bumps up to two cells deep), so walls are as ragged as a real map's.
+    ``variant`` overrides fields of the suite's :class:`~dialnav.world.BuildingConfig` (same
+    family seeds, other geometry: e.g. more lobbies), as ``(field, value)`` pairs."""
 
     suite: str | None = None
     index: int = 0
     map_path: str | None = None
     rotate_deg: float = 0.0
     speckle: float = 0.0
+    variant: tuple[tuple[str, object], ...] = ()
 
     def load(self) -> World:
         """The building (generated or read from disk)."""
@@ -82,6 +88,8 @@ class WorldRef:
             world = load_map(self.map_path)
         elif self.suite is None:
             raise ConfigError("a WorldRef needs a suite id or a map path")
+        elif self.variant:
+            world = _variant(self.suite, self.index, self.variant)
         else:
             world = make_world(self.suite, self.index)
         if self.rotate_deg != 0.0:
@@ -96,7 +104,25 @@ class WorldRef:
             out["rotate_deg"] = self.rotate_deg
         if self.speckle:
             out["speckle"] = self.speckle
+        if self.variant:
+            out["variant"] = {k: list(v) if isinstance(v, tuple) else v for k, v in self.variant}
         return out
+
+
+def _variant(suite_id: str, index: int, fields: tuple[tuple[str, object], ...]) -> World:
+    """Building ``index`` of generated suite ``suite_id`` drawn with some of its generator's
+    fields replaced (the same family seed, so still that family's building, not another's)."""
+    if suite_id not in SUITES:
+        make_world(suite_id, index)  # raises the registry's error naming the known suites
+    suite = SUITES[suite_id]
+    overrides: dict[str, Any] = dict(fields)  # BuildingConfig checks the values itself
+    try:
+        config = replace(suite.config, **overrides)
+    except TypeError as err:
+        raise ConfigError(f"bad generator override {dict(fields)} for {suite_id}: {err}") from err
+    world = replace(suite, config=config).world(index)
+    tag = hashlib.sha1(repr(fields).encode()).hexdigest()[:6]  # names the variant, stably
+    return replace(world, name=f"{world.name}-var{tag}", meta={**world.meta, "variant": tag})
 
 
 def _speckled(world: World, fraction: float) -> World:
@@ -241,6 +267,28 @@ def _office_train_ragged(_maps: Path) -> tuple[WorldRef, ...]:
     )
 
 
+# Buildings 12-15 of the training family drawn with more and larger lobbies, the full width
+# range of SPEC §5 and more open offices, rotated: the development suite for hubs (a hallway
+# ending in a lobby whose exits need not line up, a door across a hallway's end with a room
+# behind it), tuned on instead of the held-out floors.
+_LOBBY_VARIANT: tuple[tuple[str, object], ...] = (
+    ("lines", (3, 4)),  # lobbies sit on hubs (3-4 way nodes): a 2 x 2 lattice has none
+    ("lobbies", (2, 3)),
+    ("lobby_size_m", (6.0, 9.0)),
+    ("spacing_m", (11.0, 16.0)),
+    ("hall_width_m", (1.5, 4.0)),
+    ("door_open_prob", 0.5),
+)
+_LOBBY_ROTATIONS = (-14.0, 22.0, -26.0, 8.0)
+
+
+def _office_train_lobby(_maps: Path) -> tuple[WorldRef, ...]:
+    return tuple(
+        WorldRef("office-train-v0", 12 + i, rotate_deg=deg, variant=_LOBBY_VARIANT)
+        for i, deg in enumerate(_LOBBY_ROTATIONS)
+    )
+
+
 def _real(maps: Path) -> tuple[WorldRef, ...]:
     return tuple(WorldRef(map_path=str(maps / m)) for m in REAL_MAPS if (maps / m).is_file())
 
@@ -269,6 +317,12 @@ TRIAL_SUITES: dict[str, TrialSuite] = {
             "development: office-train-v0 buildings 8-11 rotated 6-27 degrees, walls speckled"
             " (30% of wall-side cells, two passes) x 13 trials",
             _office_train_ragged,
+        ),
+        TrialSuite(
+            "trials-office-train-lobby-v0",
+            "development: office-train-v0 buildings 12-15 (3-4 lines) with 2-3 lobbies of 6-9 m,"
+            " halls 1.5-4 m, half the offices open, rotated 8-26 degrees x 13 trials",
+            _office_train_lobby,
         ),
         TrialSuite(
             "trials-real-v0",
