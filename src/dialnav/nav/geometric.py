@@ -32,7 +32,7 @@ import numpy as np
 import numpy.typing as npt
 
 from dialnav.errors import ConfigError, require_positive
-from dialnav.nav.axis import hallway_axis
+from dialnav.nav.axis import HallwayFrame, hallway_axis
 from dialnav.nav.crop import CropConfig
 from dialnav.nav.output import NavOutput, Status
 from dialnav.nav.policy import check_crops, one_hot, register_policy
@@ -108,53 +108,6 @@ def _runs(mask: npt.NDArray[np.bool_]) -> list[tuple[int, int]]:
     return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True))
 
 
-class _Probe:
-    """Free-space probes in the hallway frame (``u`` along the axis, ``v`` to its left)."""
-
-    def __init__(self, crop: F32Array, config: CropConfig, cfg: GeometricConfig, axis: float):
-        self.cfg = cfg
-        self.size = config.size
-        self.crop = config
-        self.cos, self.sin = math.cos(axis), math.sin(axis)
-        self.blocked = ((crop[2] >= cfg.occupied_blocks) | (crop[0] >= cfg.unknown_blocks)).ravel()
-
-    def to_robot(self, u: float, v: float) -> tuple[float, float]:
-        """Robot-frame ``(x, y)`` of a hallway-frame point."""
-        return u * self.cos - v * self.sin, u * self.sin + v * self.cos
-
-    def is_blocked(self, u: F64Array, v: F64Array) -> npt.NDArray[np.bool_]:
-        """Whether each hallway-frame point is blocked (off the crop counts as blocked)."""
-        x = u * self.cos - v * self.sin
-        y = u * self.sin + v * self.cos
-        half = 0.5 * self.size  # crop cell of each point (see local_to_crop)
-        r = np.floor(half - x / self.crop.resolution).astype(np.intp)
-        c = np.floor(half - y / self.crop.resolution).astype(np.intp)
-        inside = (r >= 0) & (r < self.size) & (c >= 0) & (c < self.size)
-        out = np.ones(np.shape(u), dtype=bool)
-        out[inside] = self.blocked[r[inside] * self.size + c[inside]]
-        return out
-
-    def reach(
-        self, u0: npt.ArrayLike, v0: npt.ArrayLike, du: float, dv: float, far: float
-    ) -> F64Array:
-        """Free distance from each start point along unit direction ``(du, dv)``, capped at
-        ``far`` (``0`` when the start itself is blocked)."""
-        s = np.arange(0.0, far + 1e-9, self.cfg.step)
-        u = np.asarray(u0, dtype=np.float64)[:, None] + du * s[None, :]
-        v = np.asarray(v0, dtype=np.float64)[:, None] + dv * s[None, :]
-        hit = self.is_blocked(u, v)
-        first = np.where(hit.any(axis=1), hit.argmax(axis=1), len(s))
-        out: F64Array = np.where(first == len(s), far, s[np.maximum(first - 1, 0)])
-        return np.where(first == 0, 0.0, out)
-
-    def centre(self, u: float, v: float, du: float, dv: float, width: float) -> float:
-        """The midpoint offset of the free interval through ``(u, v)`` along ``±(du, dv)``;
-        ``0`` where that interval is wider than ``width`` (beside a branch there is no middle)."""
-        pos = self.reach(np.array([u]), np.array([v]), du, dv, width)[0]
-        neg = self.reach(np.array([u]), np.array([v]), -du, -dv, width)[0]
-        return 0.0 if pos + neg > width else 0.5 * (pos - neg)
-
-
 @register_policy("geometric")
 @dataclass(frozen=True)
 class GeometricPolicy:
@@ -178,15 +131,16 @@ class GeometricPolicy:
         """:meth:`goals`, and a goal on into the junction ahead when the hallway ends in one
         (free space straight on that only leads to the junction's far wall)."""
         cfg = self.config
-        probe = _Probe(crop, self.crop, cfg, hallway_axis(crop, self.crop, cfg.axis_sigma))
-        # Wall lines beside the robot → centreline offset vc and half width.
-        us = np.arange(-cfg.wall_window, cfg.wall_window + 1e-9, 2 * cfg.step)
-        zeros = np.zeros_like(us)
-        left = probe.reach(us, zeros, 0.0, 1.0, cfg.max_half_width)
-        right = probe.reach(us, zeros, 0.0, -1.0, cfg.max_half_width)
-        wl = float(np.percentile(left, cfg.wall_percentile))
-        wr = float(np.percentile(right, cfg.wall_percentile))
-        vc, half = 0.5 * (wl - wr), 0.5 * (wl + wr)
+        axis = hallway_axis(crop, self.crop, cfg.axis_sigma)
+        probe = HallwayFrame(
+            crop,
+            self.crop,
+            axis,
+            step=cfg.step,
+            occupied_blocks=cfg.occupied_blocks,
+            unknown_blocks=cfg.unknown_blocks,
+        )
+        vc, half = probe.wall_lines(cfg.wall_window, cfg.wall_percentile, cfg.max_half_width)
         out: dict[Direction, tuple[float, float]] = {}
         reach = {}  # free distance straight on along the hallway, per direction
         for direction, sign in ((Direction.FORWARD, 1.0), (Direction.BACKWARD, -1.0)):
@@ -208,7 +162,7 @@ class GeometricPolicy:
         return out, interior
 
     def _branches(
-        self, probe: _Probe, vc: float, half: float, goes_on: bool
+        self, probe: HallwayFrame, vc: float, half: float, goes_on: bool
     ) -> dict[Direction, tuple[tuple[float, float], float]]:
         """Each side's branch at the robot: its goal and where the open space it leaves from
         ends ahead (``u``, m). Where the hallway ``goes_on`` a branch counts until
@@ -222,7 +176,7 @@ class GeometricPolicy:
         return out
 
     def _along(
-        self, probe: _Probe, vc: float, half: float, sign: float
+        self, probe: HallwayFrame, vc: float, half: float, sign: float
     ) -> tuple[tuple[float, float], float] | None:
         """The goal straight along the hallway (``sign`` +1 ahead, -1 behind), if it goes on,
         and how far the free space runs that way (m).
@@ -266,7 +220,7 @@ class GeometricPolicy:
         return probe.to_robot(u, v), float(runs[best])
 
     def _branch(
-        self, probe: _Probe, vc: float, half: float, sign: float, behind: float
+        self, probe: HallwayFrame, vc: float, half: float, sign: float, behind: float
     ) -> tuple[tuple[float, float], float] | None:
         """The goal down the nearest branch on one side (``sign`` +1 left, -1 right), if one
         leaves the hallway at the robot (its centre at most ``behind`` metres behind it), and
