@@ -138,16 +138,20 @@ def test_failure_vote_first_drives_to_the_last_forward_goal(world: OccupancyGrid
     assert robot.ground_truth().x > voted_at.x + 1.0
 
 
-@pytest.mark.parametrize("depth", [0.9, 2.0])
-def test_last_turn_ends_its_depth_past_the_junction(world: OccupancyGrid, depth: float) -> None:
-    # The branch's goal is 3 m to the left: the junction is where its line crosses the hallway,
-    # and the last turn stops ``final_depth`` past it (the start of the goal hallway).
+@pytest.mark.parametrize(("depth", "stop_y"), [(0.5, 1.45), (0.9, 1.45), (2.0, 2.0)])
+def test_last_turn_ends_where_the_goal_hallway_starts(
+    world: OccupancyGrid, depth: float, stop_y: float
+) -> None:
+    # The branch's goal is 3 m to the left: the junction is where its line crosses the hallway
+    # (y = 0). The last turn stops at least ``final_depth`` past it, and not before the branch's
+    # walls begin on both sides (its mouth is the hallway's wall line, y = 1.25): the start of
+    # the goal hallway.
     result, robot, _ = drive(
         world, LeftBranchPolicy(), "[forward, int-L, left, goal-F]", final_depth=depth
     )
     assert result.report is RobotReport.DONE
     turned = result.log[0].end_pose
-    assert robot.ground_truth().y == pytest.approx(depth, abs=0.35)
+    assert robot.ground_truth().y == pytest.approx(stop_y, abs=0.35)
     assert 8.75 < turned.x < 11.25  # within the branch's mouth, not past it
 
 

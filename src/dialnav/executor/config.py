@@ -23,8 +23,9 @@ class ExecutorConfig:
     turn_retries: int = 2  # unreachable turn goals retried halfway nearer before giving up
     turn_depth: float = 2.5  # m past the junction a turn into a side branch ends, so the next
     # junction is still ahead and the one just left is behind
-    final_depth: float = 0.9  # m past the junction the last turn ends: the start of the goal
-    # hallway (the scoring's hallway starts 0.5 m past the junction centre)
+    final_depth: float = 0.9  # m past the junction the last turn ends at the least …
+    final_walls: float = 2.5  # m; … and once both walls are nearer than this: in the goal
+    # hallway proper, past the junction's open square (where the goal hallway starts)
     final_reach: float = 2.5  # m; a last transition straight on ends at most this far away
     turnaround_reach: float = 1.0  # m; a turn-around ends this far behind the robot
     turn_tolerance: float = 0.5  # m; a turn (not the last) ends this near its goal
@@ -44,6 +45,13 @@ class ExecutorConfig:
             raise ConfigError("executor distances must be ≥ 0 m")
         require_positive(
             self,
-            ("turn_depth", "final_depth", "final_reach", "turnaround_reach", "turn_tolerance"),
+            (
+                "turn_depth",
+                "final_depth",
+                "final_walls",
+                "final_reach",
+                "turnaround_reach",
+                "turn_tolerance",
+            ),
             "m",
         )

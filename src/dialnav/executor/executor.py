@@ -15,8 +15,9 @@ The confirming outputs are read at the heading the robot stopped at, so a robot 
 out of a turn does not change which way is "ahead" mid-vote. A turn ends just inside the new
 hallway (``turn_depth`` past the junction, where the goal's branch crosses the axis of the hallway
 the robot stopped in), so a junction soon after it is not driven past unseen; the last turn stops
-``final_depth`` past its junction, at the start of the goal hallway, and the robot may then drive
-on ``finish_distance`` metres along it.
+at least ``final_depth`` past its junction, where the goal hallway's walls begin on both sides
+(the start of the goal hallway), and the robot may then drive on ``finish_distance`` metres
+along it.
 """
 
 from __future__ import annotations
@@ -38,6 +39,7 @@ from dialnav.executor.result import (
     ExecutionResult,
 )
 from dialnav.nav import NavOutput, NavPolicy, Status, crop_grid, hallway_axis
+from dialnav.nav.axis import HallwayFrame
 from dialnav.navigation import Navigator, NavStatus
 from dialnav.plan import Command, CommandKind
 from dialnav.types import LaserScan, OccupancyGrid, Pose2D, Twist, wrap_angle
@@ -274,9 +276,11 @@ class CommandExecutor:
         goal = self._active_goal
         if self._stop_line is not None:
             # The last turn drives on toward a goal deeper in the hallway (a wide, smooth turn)
-            # and stops once it is far enough past the junction.
+            # and stops once it is far enough past the junction and has left the junction's
+            # open square (or lobby) for the goal hallway itself: walls on both sides.
             junction, depth = self._stop_line
-            done = junction.to_local(pose.x, pose.y)[0] >= depth
+            past = junction.to_local(pose.x, pose.y)[0] >= depth
+            done = past and self._walled_in(pose, grid, junction.yaw)
         else:
             done = goal is not None and pose.distance_to(goal) <= self.config.turn_tolerance
         if done:
@@ -317,6 +321,21 @@ class CommandExecutor:
         scale = min(1.0, remaining / max(math.hypot(gx, gy), 1e-6))
         return self._pursue(
             Pose2D(*pose.to_parent(gx * scale, gy * scale), vote.goal.yaw), pose, grid, scan, t
+        )
+
+    def _walled_in(self, pose: Pose2D, grid: OccupancyGrid, heading: float) -> bool:
+        """Whether the robot, facing ``heading`` (map frame, rad) down a hallway, has its walls
+        on both sides within ``final_walls``: inside the hallway, not in a junction beside it."""
+        facing = Pose2D(pose.x, pose.y, heading)
+        config = self.policy.crop_config
+        crop = crop_grid(grid, facing, config)
+        frame = HallwayFrame(crop, config, hallway_axis(crop, config))
+        us = np.array([-0.2, 0.0, 0.2])  # m along the hallway: a wall, not a door jamb
+        reach = self.config.final_walls + 0.5
+        return all(
+            float(frame.reach(us, np.zeros_like(us), 0.0, side, reach).max())
+            < self.config.final_walls
+            for side in (1.0, -1.0)
         )
 
     def _turn_goal(self, along: Pose2D, goal: Pose2D) -> tuple[Pose2D, tuple[Pose2D, float] | None]:
