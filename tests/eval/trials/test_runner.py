@@ -103,7 +103,8 @@ def test_a_trial_runs_scores_and_draws(tee: Building, tee_map: WorldRef, tmp_pat
     assert result.score.outcome in set(Outcome)
     if result.plan == result.spec.true_plan:
         assert result.score.complete_success
-        assert result.score.nav_error_m == pytest.approx(1.5, abs=0.4)
+        # 1.5 m into the west arm from the junction node; the arm starts 1 m from the node.
+        assert result.score.nav_error_m == pytest.approx(0.5, abs=0.2)
     pytest.importorskip("PIL")
     from PIL import Image
 
