@@ -12,7 +12,8 @@ import pytest
 from tests.nav.conftest import CFG
 
 from dialnav.data.nav.scene import Hall, draw_halls
-from dialnav.nav import GeometricPolicy, Status, crop_grid
+from dialnav.nav import GeometricPolicy, Status, crop_grid, hallway_axis
+from dialnav.nav.axis import HallwayFrame
 from dialnav.plan import Command
 from dialnav.types import OccupancyGrid, Pose2D
 
@@ -167,3 +168,28 @@ def test_seen_from_hides_what_lies_behind_walls() -> None:
     )
     assert seen.data[row0, col0] == 0
     assert math.isclose(float((seen.data >= 0).mean() <= (grid.data >= 0).mean()), 1.0)
+
+
+@pytest.mark.parametrize(("width", "offset"), [(2.0, 0.0), (2.0, 0.4), (3.6, -0.8)])
+def test_wall_lines_give_the_centreline_and_half_width(width: float, offset: float) -> None:
+    # The robot stands ``offset`` m left of the centreline, beside a 2 m branch on its left.
+    halls = [Hall(0, 0, 30, 0, width), Hall(15, 0, 15, 10, 2.0)]
+    crop = crop_grid(draw_halls(halls), Pose2D(15.0, offset, 0.0), CFG)
+    frame = HallwayFrame(crop, CFG, hallway_axis(crop, CFG))
+    vc, half = frame.wall_lines(window=1.5, percentile=25.0, cap=3.0)
+    assert vc == pytest.approx(-offset, abs=0.15)
+    assert half == pytest.approx(width / 2, abs=0.15)
+
+
+@pytest.mark.parametrize("view", [0, 1])
+def test_in_a_jogged_lobby_the_robot_drives_on_for_the_side_further_along(view: int) -> None:
+    # The right exit is beside the robot, the left one 1.2 m further on: `end, left` keeps
+    # driving into the lobby (never out of the right exit, never giving up here).
+    crop = crops(lobby_t(7.0, 1.2), Pose2D(13.5, 0.0, 0.0))[view]
+    policy = GeometricPolicy()
+    assert "right" in {str(d) for d in policy.goals(crop)}
+    out = policy.predict(crop, Command.from_name("end_left"))
+    assert out.status is Status.FORWARD
+    assert out.goal_x > 0.5
+    assert abs(out.goal_y) < 0.5
+    assert policy.predict(crop, Command.from_name("end_right")).status is Status.TRANSITION
