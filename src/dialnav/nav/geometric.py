@@ -7,7 +7,10 @@ rays, as a person looking down a hallway would:
 - the *wall lines* beside the robot (lateral rays, a low percentile over a short stretch so a
   branch beside the robot does not move them) give the hallway's centreline and half width;
 - *forward* (and *backward*) is available when free space runs on along the hallway far enough
-  for a goal with ``end_clearance`` beyond it; its goal sits on the centreline;
+  for a goal with ``end_clearance`` beyond it; its goal sits on the centreline. A passage
+  narrower than ``min_width`` through a wall across the hallway (``door_depth`` and more beyond
+  it) is a door, not the hallway going on; and free space ahead that ends at the far wall of the
+  open space a branch leaves from (a crossing hallway, a lobby) is that junction, not forward;
 - a *left* (or *right*) branch is a stretch of the hallway, at least ``min_width`` long, where
   free space reaches ``branch_depth`` past the wall line; it counts while its centre is between
   ``fire_behind`` behind and ``fire_ahead`` ahead of the robot, so the status turns to
@@ -19,7 +22,10 @@ A branch is classified by where it leaves the hallway rather than by the bearing
 hallway bending round a corner is never read as ``forward``. The paper's rule
 (:func:`dialnav.nav.semantics.decide`) then turns the available directions into a status; an
 ``elbow`` command also accepts a corner that shows an opening on the other side as well (a door or
-a recess at an elbow is common; a hallway that ends is never read as going on).
+a recess at an elbow is common; a hallway that ends is never read as going on). Inside a junction
+whose far wall is ahead, a command whose side is not there (yet: a jogged crossing's other half
+lies further on) drives on into the junction instead of failing; a turn is only ever to the side
+the command names.
 """
 
 from __future__ import annotations

@@ -1,14 +1,17 @@
 """Trial suites: versioned, reproducible lists of trials (building, start, goal, person).
 
 ``make_trials("trials-office-test-v0")`` places 13 trials in each of three held-out test
-buildings (39, like the paper's Table VII); ``trials-office-train-v0`` and
-``trials-office-train-rot-v0`` (four more training-family buildings, rotated as test floors are)
-are the development suites the executor and policies are tuned on, so the test suites stay
-measurements; ``trials-real-v0`` places trials on the real
+buildings (39, like the paper's Table VII); ``trials-office-train-v0``,
+``trials-office-train-rot-v0`` (four more training-family buildings, rotated as test floors are),
+``trials-office-train-ragged-v0`` (rotated, speckled walls) and ``trials-office-train-lobby-v0``
+(training-family buildings drawn with lobbies, wide halls and open offices) are the development
+suites the executor and policies are tuned on, so the test suites stay measurements;
+``trials-real-v0`` places trials on the real
 map_server maps under ``maps_dir`` (the shared ``willow_garage`` and ``ut_gdc_floor2`` maps) and is
 empty when they are absent. Starts lie on hallway centrelines facing along the hallway; goals
 are a door on one side of a hallway, reached with 1–4 turns, the goal hallway being the one the
-route's last turn enters (so "the start of the goal hallway" is that turn's junction). Every draw
+route's last turn enters (it is entered at that turn's junction; scoring measures to where the
+hallway leaves it). Every draw
 comes from a ``random.Random`` seeded by the suite id and building name. Bump the suffix when the
 placement, the person draw or the worlds change.
 """
