@@ -18,8 +18,9 @@ the run and writes what finished.
 
 suites (measure on these): trials-office-test-v0 (3 held-out buildings x 13 trials),
 trials-real-v0 (real maps under --maps, skipped when absent); development suites (tune on these):
-trials-office-train-v0, trials-office-train-rot-v0 and trials-office-train-ragged-v0
-(training-family buildings: upright, rotated, rotated with speckled walls)
+trials-office-train-v0, trials-office-train-rot-v0, trials-office-train-ragged-v0 and
+trials-office-train-lobby-v0 (training-family buildings: upright, rotated, rotated with speckled
+walls, redrawn with large lobbies and wide halls)
 
 examples:
   dialnav eval trials --suite trials-office-test-v0 --workers 2 --out runs/trials-rule
