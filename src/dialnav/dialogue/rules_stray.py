@@ -1,0 +1,98 @@
+"""Words a speech recogniser inserts into a route phrase, dropped where the phrase cannot take them.
+
+Whisper on synthetic speech inserts short words that carry no route information ("it", "and",
+"the", "i'll", "got", "with", "car", "light", …) into the middle of tight phrases: "past the it
+opening", "the corridor swings it left", "at and the end", "the hall i'll opens", "no car sorry
+right". Such a word splits the phrase the parser reads, or (for "and") breaks the clause in two.
+Each tight phrase is a pair of word classes that stand next to each other with nothing between
+them in speech — a determiner and the noun it names, a preposition and its determiner, a verb of
+moving and its direction, a hallway and what it does, two correction markers — so a stray word
+found between such a pair is dropped; everywhere else it is kept ("follow it around", "turn left
+and at the end", "the room with the red door").
+"""
+
+from __future__ import annotations
+
+from typing import Final
+
+__all__ = ["drop_strays"]
+
+
+def _words(text: str) -> frozenset[str]:
+    return frozenset(text.split())
+
+
+# Words the recogniser inserts (apostrophes are already gone: "i'll" is "ill").
+_STRAY: Final = _words("it and the a to for in with i im ill you them my got want car whole light")
+_DETERMINER = _words("the a an your this these")  # not "that", "its": "after that it (it's) right"
+_HALL = _words(
+    "hall halls hallway hallways corridor corridors passage passages walkway walkways aisle aisles"
+    " opening openings"
+)
+# What a determiner names on a route: "the [it] opening", "the [whole] t", "the [it] second".
+_NAMED = _HALL | _words(
+    "intersection junction crossing corner bend curve end t elevator elevators lift stairs first"
+    " second third fourth fifth next last left right other way door doors room office far very"
+)
+_PREPOSITION = _words("on at to past pass around into onto through toward towards passing skip")
+_SIDES = _words("left right")
+_MOVING = _words(
+    "go going goes turn turning stay keep bear veer swing swings bend bends curves jogs come coming"
+    " hang head heading get back take make"
+)  # not "follow": "follow it around" is the phrase itself
+_DIRECTION = _SIDES | _words("straight forward around round back ahead to")
+_HALL_DOES = _words("turns bends curves swings opens goes jogs veers splits ends on to")
+_PASSING = _words("pass past passing skip skipping by ignore")
+_MARKER = _words("no sorry wait oops actually nope")
+# Fixed compounds: "t junction", "u turn", "in front of", "be facing", "turn around".
+_COMPOUND: Final = {
+    "t": _words("junction intersection"),
+    "u": _words("turn"),
+    "front": _words("of"),
+    "be": _words("facing"),
+    "turn": _words("around round"),
+}
+
+
+def drop_strays(words: list[str]) -> list[str]:
+    """``words`` (lower-case, fillers gone) without the stray words inside tight phrases."""
+    out: list[str] = []
+    n = len(words)
+    for i, w in enumerate(words):
+        if w in _STRAY and out and i + 1 < n:
+            after = words[i + 2] if i + 2 < n else ""
+            if _tight(
+                w, out[-1], words[i + 1], after, passing=bool(_PASSING.intersection(out[-4:]))
+            ):
+                continue
+        out.append(w)
+    return out
+
+
+def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
+    """Whether ``prev`` and ``nxt`` (then ``after``) form a phrase that takes no word ``w``.
+
+    ``passing``: a verb of passing a branch came just before ("pass the hallway [it] on …").
+    """
+    if nxt in _COMPOUND.get(prev, ()):
+        return True
+    if w == "light" and nxt not in _SIDES:
+        return False  # "to your light next", "no light sorry": "right" misheard, not a stray
+    if w == "it" and nxt in {"around", "round"} and prev != "turn":
+        return False  # "go it around" is "follow it around"
+    if prev in _DETERMINER and nxt in _NAMED:
+        return True  # "past the it opening", "the a aisle"
+    article = w in _DETERMINER or w == "to"  # in "at the an end", "the bend to the left": a word
+    if prev in _PREPOSITION and nxt in _DETERMINER and not article:
+        return True  # "at and the end", "on i'll the left"
+    if (
+        prev in _MOVING
+        and not article
+        and (nxt in _DIRECTION or (nxt in {"a", "the"} and after in _SIDES))
+    ):
+        return True  # "the corridor swings it left", "stay i straight", "take it a right"
+    if prev in _HALL and nxt in _HALL_DOES:
+        # "the hall i'll opens"; "it" and "and" only for a branch passed: "at the next hallway
+        # it (it's) on the left", "into the walkway and on your right is the door"
+        return passing or w not in {"it", "and"}
+    return prev in _MARKER and (nxt in _MARKER or nxt in _SIDES)  # "no car sorry right"
