@@ -59,6 +59,8 @@ def drop_strays(words: list[str]) -> list[str]:
     out: list[str] = []
     n = len(words)
     for i, w in enumerate(words):
+        if w in _DETERMINER and out and out[-1] in _DETERMINER:
+            continue  # "to the an end", "the a aisle": one of them is a stray
         if w in _STRAY and out and i + 1 < n:
             after = words[i + 2] if i + 2 < n else ""
             if _tight(
@@ -81,13 +83,13 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
     if w == "it" and nxt in {"around", "round"} and prev != "turn":
         return False  # "go it around" is "follow it around"
     if prev in _DETERMINER and nxt in _NAMED:
-        return True  # "past the it opening", "the a aisle"
-    article = w in _DETERMINER or w == "to"  # in "at the an end", "the bend to the left": a word
-    if prev in _PREPOSITION and nxt in _DETERMINER and not article:
+        return True  # "past the it opening"
+    phrase_word = w in _DETERMINER or w == "to"  # "around to the left", "go the end" (to)
+    if prev in _PREPOSITION and nxt in _DETERMINER and not phrase_word:
         return True  # "at and the end", "on i'll the left"
     if (
         prev in _MOVING
-        and not article
+        and not phrase_word
         and (nxt in _DIRECTION or (nxt in {"a", "the"} and after in _SIDES))
     ):
         return True  # "the corridor swings it left", "stay i straight", "take it a right"
