@@ -46,6 +46,11 @@ _SIDE_END = _words(
     " where once it next no sorry wait i or err"
 )
 _FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should turns bends curves")
+_FOLLOW_THE_LEAD = _FOLLOW_LEAD - {"you"} | _words(
+    "so that there here steps feet meters yards know"
+)
+_FOR_THE_LEAD = _words("at past pass on around into skip")
+_NAMED_AFTER_FOR = _words("t end corner first second third next left right opening hall hallway")
 _ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to")
 _ASK_NEXT = _words("the a an two")
 _BRANCH_LEAD = _words(
@@ -53,8 +58,11 @@ _BRANCH_LEAD = _words(
 )
 _STRAY_IT_PREV = _words("at the to of past pass reach into")
 # What "it's" and "is" were heard as, and the words after them that make it so.
-_HALL_HEARD = _words("swing palm in little or we")  # what "hall", "opening", "corridor" became
+_HALL_HEARD = _words(
+    "swing palm in little or we whole"
+)  # what "hall", "opening", "corridor" became
 _HALL_WORDS = _words("hall hallway corridor passage walkway aisle opening")
+_HALL_ACTS = _words("turns bends curves swings opens")
 _COUNTED = _words("the a an next another first second third")
 _TURN_VERBS = _words("take turn go hang make swing hook head bear")
 _LOOK_NEXT = _words("to at for around out like your the left right")
@@ -62,6 +70,11 @@ _HEAD_NEXT = _words("straight down forward ahead up back past")
 _WHOLE_NEXT = _words("ahead the your left right follow and")
 _END_LEAD = _words("the a this that very far its an then and")
 _SIDES = _words("left right")
+# Words a direction follows ("head to the right", "the bend to your left", "look to your left").
+_TO_SIDE = _words(
+    "head heading go going turn turning look corner bend curve around be off out swing hang veer"
+    " bear it hall hallway corridor walkway passage aisle step"
+)
 _ON_KEEP = _words("the your a an my to top its it this that either both past pass by down up")
 _RIGHT_BY = _words("by in at next there here beside behind past after before near across around")
 _RIDE_WORDS = _words("up down go get it ride take")
@@ -164,7 +177,7 @@ def _one(
         return _ALWAYS[w]
     if w == "left" and prev in {"the", "your", "a"} and nxt == "right" and after not in _RIGHT_BY:
         return "next"  # "take the left right": "next" heard as "left" (not "on the left right by")
-    if w in _HALL_HEARD and prev == "the" and nxt in {"turns", "bends", "curves", "swings"}:
+    if w in _HALL_HEARD and prev in {"the", "a"} and nxt in _HALL_ACTS:
         return "hall"  # "the or turns, follow it"
     if prev == "straight" and nxt == "ahead" and w not in {"its", "is", "and", "then"}:
         return ""  # an inserted word: "the door straight with ahead"
@@ -248,6 +261,12 @@ def _one(
         return "on"  # "the help desk my your right": "on" heard as "my"
     if w == "my":
         return "that" if prev == "after" else "the"  # "on my right", "after my" (after that)
+    if w in {"of", "load"} and nxt == "the" and after in _FOLLOWED and prev in _FOLLOW_THE_LEAD:
+        return "follow"  # "so of the hallway around", "then load the curve"
+    if w == "are" and prev in {"no", "wait"} and nxt in _SIDES | {"i"}:
+        return "sorry"  # "left no are right"
+    if w == "for" and prev in _FOR_THE_LEAD and nxt in _NAMED_AFTER_FOR:
+        return "the"  # "at for t", "pass for first left"
     if w in {"of", "ill", "load"} and nxt == "it" and prev in _FOLLOW_LEAD:
         return "follow"  # "the hallway turns, just of it"
     if w == "key" and nxt in {"going", "walking", "straight", "on"}:
@@ -276,6 +295,8 @@ def _one(
         return "at"  # "half the end of the hall"
     if w in _ITS_HEARD and nxt in _ITS_HEARD[w]:
         return "is" if w in {"places", "as"} and prev != BOUNDARY else "its"  # "edit the door …"
+    if w in {"tired", "after"} and nxt in {"the", "your"} and after in _SIDES and prev in _TO_SIDE:
+        return "to"  # "head after the right", "go around the bend tired your left"
     if w in {"tired", "after"} and prev in _RIDE_WORDS and _floor_follows(nxt, after):
         return "to"  # "ride it up tired level five"
     if w == "flow" and (nxt in _FLOOR_NEXT or _is_number(nxt)):

@@ -191,7 +191,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: (?:(?:on|to) (?:(?!left|right)\w+ ){{0,2}}?|your |the )?(?P<ps_side2>left|right)"
         rf"(?: side)?)?"
         rf"|(?:go |walk )?(?:past|pass) the (?:o1 |next )?{ON_SIDE}(?P<ps_side4>left|right)"
-        rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{BRANCH}s?) (?:go by|pass)"
+        rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{BRANCH}s?)"
+        rf" (?:(?:go|going|goes|do)(?: by| like)?|pass)"
         rf"(?: {ON_SIDE}(?P<ps_side3>left|right))?",
     ),
     (

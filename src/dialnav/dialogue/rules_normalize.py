@@ -99,13 +99,16 @@ _INTENSIFIED = _wordset(
 # A bare "right" between a place or a distance and a new instruction is not a turn of its own.
 _NEW_INSTRUCTION = _wordset("take follow pass skip swing go turn hook hang head youll keep walk")
 _STRAY_AFTER = _wordset("t intersection junction crossing corner meters yards feet steps straight")
+_RIDE_LEAD = _DIRECTION_LEAD | _wordset("going turning heading look looking")
+_BENDS = _wordset("bends curves turns swings jogs veers hooks")
 _RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
 _CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
-_GO_OPENING = _FILLERS | _wordset("sure at when once")  # after an opening "go"
+_GO_OPENING = _FILLERS | _wordset("sure at when once i im")  # after an opening "go" ("oh")
 _LANDMARK_NEXT = _wordset("the a an some")
 _ALRIGHT_BEFORE = _wordset(
     "your the a to turn make take swing go head hang hook bear veer going turning heading"
+    " first second third fourth fifth next mean no sorry"
 )
 _DISCOURSE_VERB = _wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
@@ -246,6 +249,8 @@ def _map_words(raw: list[str]) -> list[str]:
             and " ".join(raw[n + 1 : n + 2]) in _LANDMARK_NEXT
         ):
             words.append("by")  # "right like the mailboxes": "by" heard as "like"
+        elif w in {"and", "so"} and _heads_off(raw[n + 1 : n + 4], words, opening=w == "and"):
+            words.append("head" if w == "and" else "go")  # "and right then …", "so to your left"
         elif w == "alright" and n and raw[n - 1] in _ALRIGHT_BEFORE:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
@@ -277,6 +282,22 @@ def _map_words(raw: list[str]) -> list[str]:
         out.extend(_map_one(w, prev, nxt, words[i + 2] if i + 2 < n else ""))
         i += 1
     return _join_numbers(_lift_after_the(_no_repeats(out)))
+
+
+def _heads_off(following: list[str], said: list[str], *, opening: bool) -> bool:
+    """Whether "and"/"so" before ``following`` is a misheard "head"/"go" setting off somewhere.
+
+    "and right then …" opening a reply, "step out and to the left" ("head to the left"); "so to
+    your left" anywhere ("go to your left"). Said after another word, "and right" is a bare turn.
+    """
+    to_side = following[:1] == ["to"] and following[1:2] in (["the"], ["your"])
+    to_side = to_side and following[2:3] in (["left"], ["right"])
+    if not opening:
+        return to_side
+    first = not said or said[-1] in {"out", "off"}
+    return first and (
+        to_side or following[:1] in (["left"], ["right"]) or following[:2] == ["down", "the"]
+    )
 
 
 # Words whose canonical form depends on them or their neighbours (see _map_one).
@@ -349,13 +370,13 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["veer" if w == "rear" else "go"]  # ASR "rear right", "ghost straight"
     if (
         w == "ride"
-        and (prev in _DIRECTION_LEAD or prev in _CORRECTING or _ordinal(prev))
+        and (prev in _RIDE_LEAD or prev in _CORRECTING or _ordinal(prev))
         and (
             nxt not in _RIDE_NEXT or (prev == "the" and nxt not in {"elevator", "up", "down", "to"})
         )
     ):
         return ["right"]  # ASR "go ride from here"; "ride it up" stays
-    if w == "laughed" and prev in _DIRECTION_LEAD:
+    if w == "laughed" and (prev in _DIRECTION_LEAD or prev in _BENDS or _ordinal(prev)):
         return ["left"]  # ASR "take a laughed"; "the teacher laughed" stays
     if w == "hand" and prev in {"left", "right"}:
         return []

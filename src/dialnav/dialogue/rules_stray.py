@@ -78,7 +78,7 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
     """
     if nxt in _COMPOUND.get(prev, ()):
         return True
-    if w == "light" and nxt not in _SIDES:
+    if w == "light" and nxt not in _DIRECTION:
         return False  # "to your light next", "no light sorry": "right" misheard, not a stray
     if w == "it" and nxt in {"around", "round"} and prev != "turn":
         return False  # "go it around" is "follow it around"
@@ -97,4 +97,6 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         # "the hall i'll opens"; "it" and "and" only for a branch passed: "at the next hallway
         # it (it's) on the left", "into the walkway and on your right is the door"
         return passing or w not in {"it", "and"}
+    if prev in _SIDES and nxt in _MARKER:
+        return True  # "left a no right" ("uh" heard as "a")
     return prev in _MARKER and (nxt in _MARKER or nxt in _SIDES)  # "no car sorry right"
