@@ -14,6 +14,8 @@ from __future__ import annotations
 import re
 from typing import Final
 
+from dialnav.dialogue.rules_glue import glue
+
 __all__ = ["repair"]
 
 BOUNDARY: Final = "|"
@@ -43,14 +45,9 @@ _SIDE_LEAD = _words(
 )  # or "a"/"the" after these
 _SIDE_END = _words(
     f"{BOUNDARY} side hand at from down into turn here after past is its there then and you when"
-    " where once it next no sorry wait i or err"
+    " where once it next no sorry wait i or err good just so okay hope"
 )
 _FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should turns bends curves")
-_FOLLOW_THE_LEAD = _FOLLOW_LEAD - {"you"} | _words(
-    "so that there here steps feet meters yards know"
-)
-_FOR_THE_LEAD = _words("at past pass on around into skip")
-_NAMED_AFTER_FOR = _words("t end corner first second third next left right opening hall hallway")
 _ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to")
 _ASK_NEXT = _words("the a an two")
 _BRANCH_LEAD = _words(
@@ -58,9 +55,7 @@ _BRANCH_LEAD = _words(
 )
 _STRAY_IT_PREV = _words("at the to of past pass reach into")
 # What "it's" and "is" were heard as, and the words after them that make it so.
-_HALL_HEARD = _words(
-    "swing palm in little or we whole"
-)  # what "hall", "opening", "corridor" became
+_HALL_HEARD = _words("swing palm in little or we whole")  # "hall", "opening", "corridor" misheard
 _HALL_WORDS = _words("hall hallway corridor passage walkway aisle opening")
 _HALL_ACTS = _words("turns bends curves swings opens")
 _COUNTED = _words("the a an next another first second third")
@@ -70,13 +65,9 @@ _HEAD_NEXT = _words("straight down forward ahead up back past")
 _WHOLE_NEXT = _words("ahead the your left right follow and")
 _END_LEAD = _words("the a this that very far its an then and")
 _SIDES = _words("left right")
-# Words a direction follows ("head to the right", "the bend to your left", "look to your left").
-_TO_SIDE = _words(
-    "head heading go going turn turning look corner bend curve around be off out swing hang veer"
-    " bear it hall hallway corridor walkway passage aisle step"
-)
 _ON_KEEP = _words("the your a an my to top its it this that either both past pass by down up")
 _RIGHT_BY = _words("by in at next there here beside behind past after before near across around")
+_OFF_LEAD = _words("step stepping get getting come coming set setting branch branches peel peels")
 _RIDE_WORDS = _words("up down go get it ride take")
 _FLOOR_NEXT = _words("level floor the one two three four five six seven")
 _FLOOR_HEARD: Final = {"prima": "three", "karim": "two", "im": "five"}
@@ -87,7 +78,8 @@ _TAKES_THEM = _words(
 )
 _COMPARING = _words("more less other rather further farther longer bigger sooner later")
 _LIGHT_LEAD = _words(
-    "turn swing hang hook make take bear veer go no sorry mean next first second third"
+    "turn swing hang hook make take bear veer go no sorry mean next first second third bends"
+    " curves turns swings jogs"
 )
 _LIGHT_NOUN = _words("switch switches fixture bulb on off is")
 _FOLLOWED = _words("curve corner bend hall hallway corridor passage walkway aisle")
@@ -152,7 +144,14 @@ def repair(words: list[str]) -> list[str]:
         else:
             branch = bool(_BRANCH_LEAD.intersection(out[-3:]))
             before = out[-2] if len(out) > 1 else BOUNDARY
-            fixed = _one(w, prev, nxt, after, side_lead=lead, branch_lead=branch, out_before=before)
+            glued = glue(w, prev, nxt, after)  # the small words first, then the route words
+            fixed = (
+                glued
+                if glued is not None
+                else _one(
+                    w, prev, nxt, after, side_lead=lead, branch_lead=branch, out_before=before
+                )
+            )
         out.extend(fixed.split())
     return out
 
@@ -261,12 +260,6 @@ def _one(
         return "on"  # "the help desk my your right": "on" heard as "my"
     if w == "my":
         return "that" if prev == "after" else "the"  # "on my right", "after my" (after that)
-    if w in {"of", "load"} and nxt == "the" and after in _FOLLOWED and prev in _FOLLOW_THE_LEAD:
-        return "follow"  # "so of the hallway around", "then load the curve"
-    if w == "are" and prev in {"no", "wait"} and nxt in _SIDES | {"i"}:
-        return "sorry"  # "left no are right"
-    if w == "for" and prev in _FOR_THE_LEAD and nxt in _NAMED_AFTER_FOR:
-        return "the"  # "at for t", "pass for first left"
     if w in {"of", "ill", "load"} and nxt == "it" and prev in _FOLLOW_LEAD:
         return "follow"  # "the hallway turns, just of it"
     if w == "key" and nxt in {"going", "walking", "straight", "on"}:
@@ -295,8 +288,6 @@ def _one(
         return "at"  # "half the end of the hall"
     if w in _ITS_HEARD and nxt in _ITS_HEARD[w]:
         return "is" if w in {"places", "as"} and prev != BOUNDARY else "its"  # "edit the door …"
-    if w in {"tired", "after"} and nxt in {"the", "your"} and after in _SIDES and prev in _TO_SIDE:
-        return "to"  # "head after the right", "go around the bend tired your left"
     if w in {"tired", "after"} and prev in _RIDE_WORDS and _floor_follows(nxt, after):
         return "to"  # "ride it up tired level five"
     if w == "flow" and (nxt in _FLOOR_NEXT or _is_number(nxt)):
@@ -307,7 +298,7 @@ def _one(
         return "five"  # "get to im"
     if w == "before" and prev == "the":
         return "fourth"  # "get to the before"
-    if w == "half" and prev in {"step", "stepping", "get", "getting", "come", "coming"}:
+    if w == "half" and prev in _OFF_LEAD:
         return "off"  # "stepping half"
     if w in {"to", "for"} and prev in _USE_ELEVATOR and nxt in _ELEVATOR:
         return "the"  # "find to elevator"
@@ -325,7 +316,7 @@ def _one(
         and nxt in _STRAIGHTISH | {"straight", "going", "past"}
     ):
         return "going"  # "keep point straight"
-    if w == "head" and prev == "go" and nxt in {"and", BOUNDARY}:
+    if w in {"head", "had"} and prev == "go" and nxt in {"and", BOUNDARY}:
         return "ahead"  # "go head and turn right": "go ahead and …" joins steps
     if w == "tired" and prev in {"get", "come", "go", "got", "it"} and nxt in {"the", "a"}:
         return "to"  # "when you get tired the end"

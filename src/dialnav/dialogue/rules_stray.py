@@ -38,10 +38,18 @@ _PREPOSITION = _words("on at to past pass around into onto through toward toward
 _SIDES = _words("left right")
 _MOVING = _words(
     "go going goes turn turning stay keep bear veer swing swings bend bends curves jogs come coming"
-    " hang head heading get back take make"
+    " hang head heading get back take make look pass past ignore skip"
 )  # not "follow": "follow it around" is the phrase itself
 _DIRECTION = _SIDES | _words("straight forward around round back ahead to")
-_HALL_DOES = _words("turns bends curves swings opens goes jogs veers splits ends on to")
+_HALL_DOES = _words("turns bends curves swings opens goes jogs veers splits ends around on to")
+_BEND = _words("corner bend curve")
+# What a verb takes after "the": "take it the second left", "take and the lift".
+_TAKEN = _SIDES | _words("first second third fourth fifth next last")
+_RIDDEN = _words("elevator lift stairs")
+_COUNT = _words("two three four five couple few")
+_COUNTED = _words(
+    "halls hallways corridors passages walkways aisles openings lefts rights doors intersections"
+)
 _PASSING = _words("pass past passing skip skipping by ignore")
 _MARKER = _words("no sorry wait oops actually nope")
 # Fixed compounds: "t junction", "u turn", "in front of", "be facing", "turn around".
@@ -49,6 +57,9 @@ _COMPOUND: Final = {
     "t": _words("junction intersection"),
     "u": _words("turn"),
     "front": _words("of"),
+    "once": _words("you youre your"),
+    "go": _words("any"),
+    "way": _words("left right around"),
     "be": _words("facing"),
     "turn": _words("around round"),
 }
@@ -77,26 +88,33 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
     ``passing``: a verb of passing a branch came just before ("pass the hallway [it] on …").
     """
     if nxt in _COMPOUND.get(prev, ()):
-        return True
+        return prev != "way" or w != "and"  # (but "on the way and left at the next opening")
     if w == "light" and nxt not in _DIRECTION:
         return False  # "to your light next", "no light sorry": "right" misheard, not a stray
-    if w == "it" and nxt in {"around", "round"} and prev != "turn":
-        return False  # "go it around" is "follow it around"
+    if w == "it" and ((nxt in {"around", "round"} and prev != "turn") or nxt == "to"):
+        return False  # "go it around" is "follow it around"; "take it to two"
     if prev in _DETERMINER and nxt in _NAMED:
         return True  # "past the it opening"
     phrase_word = w in _DETERMINER or w == "to"  # "around to the left", "go the end" (to)
-    if prev in _PREPOSITION and nxt in _DETERMINER and not phrase_word:
-        return True  # "at and the end", "on i'll the left"
+    if (
+        prev in _PREPOSITION
+        and (nxt in _DETERMINER or nxt in {"level", "floor"})
+        and not phrase_word
+    ):
+        return True  # "at and the end", "on i'll the left", "down to and level four"
     if (
         prev in _MOVING
         and not phrase_word
-        and (nxt in _DIRECTION or (nxt in {"a", "the"} and after in _SIDES))
+        and (nxt in _DIRECTION or (nxt in {"a", "the"} and after in _TAKEN))
     ):
-        return True  # "the corridor swings it left", "stay i straight", "take it a right"
-    if prev in _HALL and nxt in _HALL_DOES:
-        # "the hall i'll opens"; "it" and "and" only for a branch passed: "at the next hallway
-        # it (it's) on the left", "into the walkway and on your right is the door"
-        return passing or w not in {"it", "and"}
+        return True  # "the corridor swings it left", "stay i straight", "take it the first left"
+    if (prev in _PASSING or prev in _COUNT) and (nxt in _COUNT or nxt in _COUNTED) and w != "to":
+        return True  # "pass it two halls", "two it lefts"
+    if (prev in _HALL or prev in _BEND) and nxt in _HALL_DOES:
+        # "the hall i'll opens", "the corner and to the right"; before "on" a hallway's "it" and
+        # "and" are strays only for a branch passed: "at the next hallway it (it's) on the left",
+        # "into the walkway and on your right is the door"
+        return passing or nxt != "on" or w not in {"it", "and"}
     if prev in _SIDES and nxt in _MARKER:
         return True  # "left a no right" ("uh" heard as "a")
     return prev in _MARKER and (nxt in _MARKER or nxt in _SIDES)  # "no car sorry right"
