@@ -50,6 +50,7 @@ _COUNT = _words("two three four five couple few")
 _COUNTED = _words(
     "halls hallways corridors passages walkways aisles openings lefts rights doors intersections"
 )
+_TAKES_IT = _words("take ride follow bring")  # "take it to two": "it" is the elevator
 _PASSING = _words("pass past passing skip skipping by ignore")
 _MARKER = _words("no sorry wait oops actually nope")
 # Fixed compounds: "t junction", "u turn", "in front of", "be facing", "turn around".
@@ -91,7 +92,9 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return prev != "way" or w != "and"  # (but "on the way and left at the next opening")
     if w == "light" and nxt not in _DIRECTION:
         return False  # "to your light next", "no light sorry": "right" misheard, not a stray
-    if w == "it" and ((nxt in {"around", "round"} and prev != "turn") or nxt == "to"):
+    if w == "it" and (
+        (nxt in {"around", "round"} and prev != "turn") or (nxt == "to" and prev in _TAKES_IT)
+    ):
         return False  # "go it around" is "follow it around"; "take it to two"
     if prev in _DETERMINER and nxt in _NAMED:
         return True  # "past the it opening"
