@@ -45,10 +45,10 @@ _SIDE_LEAD = _words(
 )  # or "a"/"the" after these
 _SIDE_END = _words(
     f"{BOUNDARY} side hand at from down into turn here after past is its there then and you when"
-    " where once it next no sorry wait i or err good just so okay hope"
+    " where once it next no sorry wait i or err good just so okay hope out"
 )
 _FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should turns bends curves")
-_ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to")
+_ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to that")
 _ASK_NEXT = _words("the a an two")
 _BRANCH_LEAD = _words(
     "take pass past skip at turn into down by ignore miss follow along ill get reach see"
@@ -91,7 +91,7 @@ _SIDE_KEEP = _words("far very left right")
 _USE_ELEVATOR = _words("find take use ride fake theres see")
 _GO_HEARD = _words("broke build know ill")
 _GO_NEXT = _words("straight left right down ahead forward past")
-_BEFORE_DEAD = _words("the a hall hallway corridor passage walkway aisle it")
+_BEFORE_DEAD = _words("the a hall hallway corridor passage walkway aisle it is")
 _ITS_NEXT = _words("the a on in at straight")
 _ITS_HEARD: Final = {
     "edit": _ITS_NEXT, "lets": _ITS_NEXT, "hard": _words("the a on straight"),
@@ -104,13 +104,14 @@ _AT_PLACE = _words("end t corner bend intersection junction next")
 # Misrecognitions spread over several words.
 _PHRASES = re.compile(
     r"\b(?:(?P<corridor>car with more)|(?P<ahead>a head(?= of\b)|(?<=straight )a head)"
+    r"|(?P<corridors>karim or)"
     r"|(?P<hang>hangar)|(?P<hook>hooker)"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
     r"|(?<=i )get (?:the|a) rest))\b"
 )
 _PHRASE_FOR = {
-    "corridor": "corridor", "ahead": "ahead", "hang": "hang a", "hook": "hook a",
-    "passage": "passage", "forget": "i forget the rest",
+    "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
+    "hook": "hook a", "passage": "passage", "forget": "i forget the rest",
 }  # fmt: skip
 
 
@@ -177,7 +178,11 @@ def _one(
     if w == "left" and prev in {"the", "your", "a"} and nxt == "right" and after not in _RIGHT_BY:
         return "next"  # "take the left right": "next" heard as "left" (not "on the left right by")
     if w in _HALL_HEARD and prev in {"the", "a"} and nxt in _HALL_ACTS:
-        return "hall"  # "the or turns, follow it"
+        return "hall"
+    if w in _HALL_HEARD and prev == "the" and nxt in {"cross", "meet", "intersect"}:
+        return "halls"  # "where the palm cross"
+    if w in _HALL_HEARD and prev == "the" and out_before == "of" and nxt == BOUNDARY:
+        return "hall"  # "it's at the end of the palm"  # "the or turns, follow it"
     if prev == "straight" and nxt == "ahead" and w not in {"its", "is", "and", "then"}:
         return ""  # an inserted word: "the door straight with ahead"
     if w in _HALL_HEARD and prev in _COUNTED and nxt in {"on", "to"} and branch_lead:
@@ -274,7 +279,7 @@ def _one(
         return "veer" if w == "were" else "bear"
     if w in {"new", "you"} and nxt == "turn" and prev in {"a", "the", "make", "do", "an"}:
         return "u"  # "make a you turn"
-    if w in {"never", "then"} and prev in _BEFORE_DEAD and nxt in {"end", "ends", "ahead"}:
+    if w in {"never", "then"} and prev in _BEFORE_DEAD and nxt in {"end", "ends", "ahead", "had"}:
         return "dead"  # "at the never end"
     if (
         w == "long"

@@ -50,7 +50,10 @@ def correct(current: Plan, words: str, cues: list[Cue]) -> Plan | None:
     kinds = {cue.kind for cue in cues}
     weak = _WEAK.search(words) is not None
     first_around = (  # "sorry, turn around first" and nothing more: not an answer filling a hole
-        weak and CueKind.BACK in kinds and not kinds & _ROUTE and _START.search(words) is not None
+        (weak or current.is_complete)  # (a complete plan takes no answer: it is a correction)
+        and CueKind.BACK in kinds
+        and not kinds & _ROUTE
+        and _START.search(words) is not None
     )
     if tokens == [UNKNOWN] or not (
         _STRONG.search(words) or (current.is_complete and weak) or first_around

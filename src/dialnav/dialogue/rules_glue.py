@@ -48,6 +48,8 @@ _FOLLOW_LEAD = _words(
     f"{BOUNDARY} just please then and to should turns bends curves so that there here steps feet"
     " meters yards know"
 )
+_BENDING = _words("bends curves turns")
+_DESTINATION = _words("place room office lab door destination")
 _TURNED_NEXT = _words("back around round")
 _PLURAL_ORDINALS: Final = {"seconds": "second", "thirds": "third", "firsts": "first"}
 
@@ -72,6 +74,10 @@ def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "sorry"  # "left no are right"
     if w in {"at", "for"} and (prev == "ignore" or (prev == "ride" and nxt in {"up", "down"})):
         return "it"  # "ignore at", "ride at down"
+    if w == "for" and prev == "it" and nxt in _BENDING:
+        return "where it"  # "follow it for bends"
+    if w == "in" and prev in _DESTINATION and (nxt in {"my", "right", "left"} or after in _SIDES):
+        return "is"  # "the place in my new left", "the lab in right by the stairs"
     if w == "out" and nxt == "face" and prev in {BOUNDARY, "to", "an", "a", "do"}:
         return "about"  # "do an out face"
     if w == "turned" and (prev == "u" or nxt in _TURNED_NEXT):

@@ -15,6 +15,7 @@ from typing import Final
 from dialnav.dialogue.rules_cues import CueKind
 from dialnav.dialogue.rules_words import (
     ACTION,
+    BENDS,
     BRANCH,
     COPULA,
     DOOR,
@@ -347,7 +348,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ga",
         CueKind.GOAL,
         "",
-        rf"{COPULA}(?: (?!{ACTION}\b)\w+){{0,7}}? {ON_SIDE_HEARD}"
+        rf"{COPULA}(?: (?!{ACTION}\b|{BENDS}\b)\w+){{0,7}}? {ON_SIDE_HEARD}"
         r"(?P<ga_side>left|right)(?: side)?",
     ),
     (
@@ -413,7 +414,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|straight in front|the (?:last|final) (?:door|room|office)(?: ahead)?(?= \||$)"
         rf"|(?:{DOOR}|doors) (?:it )?"
         r"(?:straight ahead|directly ahead|straight on|straight(?= \||$))"
-        rf"|{COPULA} straight(?= \||$)|(?:its|it is) the (?:double )?doors?(?= \||$)"
+        rf"|{COPULA} straight(?= \||$)|(?:its|it is) (?:the|a) (?:double )?doors?(?= \||$)"
         r"|be facing(?: that| it)?(?= \||$)|(?:will|youll|you will|you) be facing(?: that| it)?"
         r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
         r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"

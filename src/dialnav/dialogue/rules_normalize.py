@@ -140,6 +140,7 @@ _MEANT = re.compile(
 _IT_IS = re.compile(
     r"(?:^|(?<=\| ))it (?=(?:straight|just|on|in|at|there|ahead|down|up|off)\b)"
     r"|\bit (?=(?:the|a) (?:\w+ ){0,3}?(?:door|doors|room|office|one)\b)"  # "it the door ahead"
+    r"|(?:(?<=left )|(?<=right ))it (?=(?:on|straight|just)\b)"  # "take a right it on the left"
     r"|\b(?:it|this) (?:the )?(?=straight ahead\b)"
 )
 # A clause break heard inside a phrase: "its the | double doors", "in | front of you".
@@ -167,7 +168,8 @@ _WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=
 _JOINER = re.compile(
     r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
     r"|(?:once|when) your there"
-    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?= \| \w)|^ahead(?= \|))\b"
+    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?= \| \w)|^ahead(?= \|)"
+    r"|(?:^|(?<=\| ))(?:im |i am )?going ahead(?= \| \w))\b"  # "I'm going ahead and turn …"
 )
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
@@ -194,7 +196,7 @@ _WRAPPER = re.compile(
     r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
     r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
-    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|start|dont)\b)"
+    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|past|start|dont|round)\b)"
 )
 # "go the first right" (a dropped "by"): the branch is passed, not taken.
 _GO_BY = re.compile(r"\bgo (?=the (?:o\d+|next) (?:left|right)\b(?! turn))")

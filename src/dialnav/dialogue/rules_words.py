@@ -9,6 +9,7 @@ from __future__ import annotations
 
 __all__ = [
     "ACTION",
+    "BENDS",
     "BRANCH",
     "COPULA",
     "DOOR",
@@ -46,6 +47,8 @@ COPULA = (
 )
 # Verbs that start a new instruction: a goal phrase ("it's … on your left") never spans one.
 ACTION = r"(?:go|turn|take|walk|head|keep|ignore|skip|make|hang|follow)"
+# What a hallway does: a goal phrase never spans one ("that's easy, the corridor bends left").
+BENDS = r"(?:bends|curves|turns|jogs|swings|veers)"
 MOVE_VERB = (
     r"(?:go|goes|going(?! to (?!the |a |an |your |that ))|walk|walking|walked|head|heading|drive"
     r"|driving|move|moving|continue|continuing"
