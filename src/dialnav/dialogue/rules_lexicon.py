@@ -389,7 +389,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "gb",
         CueKind.GOAL,
         "",
-        rf"{DOOR}(?: \w+){{0,3}}? {ON_SIDE_HEARD}(?P<gb_side>left|right)(?: side)?"
+        rf"{DOOR}(?: (?!{BENDS}\b)\w+){{0,3}}? {ON_SIDE_HEARD}(?P<gb_side>left|right)(?: side)?"
         rf"|{DOOR} (?:the|your) (?P<gb_side2>left|right)\b",
     ),
     (
