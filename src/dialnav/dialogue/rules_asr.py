@@ -25,7 +25,7 @@ _ALWAYS: Final = {
     "straighter": "straight", "straighten": "straight", "trata": "straight",
     "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
     "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "coroner": "corner",
-    "clean": "then", "flour": "floor",
+    "clean": "then", "flour": "floor", "ghost": "go", "isle": "aisle",
 }  # fmt: skip
 
 
@@ -247,7 +247,9 @@ def _one(
         return "head"  # "you'll want to end left at the next opening"
     if w == "ill" and prev in {"the", "a"}:
         return ""  # an inserted word: "at the ill t"
-    if w == "we" and prev == "the" and nxt in {"down", "to", "you", BOUNDARY}:
+    if w == "we" and (
+        prev == "other" or (prev == "the" and nxt in {"down", "to", "you", BOUNDARY})
+    ):
         return "way"  # "all the we down"
     if w == "wall" and nxt == "the" and after == "way":
         return "all"  # "take that wall the way to the end"

@@ -24,6 +24,7 @@ def _words(text: str) -> frozenset[str]:
 
 
 _SIDES = _words("left right")
+_YOUR = _words("the your you")
 # Words a direction follows ("head to the right", "the bend to your left", "look to your left").
 _TO_SIDE = _words(
     "head heading go going turn turning look corner bend curve around be off out swing hang veer"
@@ -49,6 +50,7 @@ _FOLLOW_LEAD = _words(
     " meters yards know"
 )
 _BENDING = _words("bends curves turns")
+_BENDING_ENDING = _BENDING | _words("stops ends splits")
 _DESTINATION = _words("place room office lab door destination")
 _TURNED_NEXT = _words("back around round")
 _PLURAL_ORDINALS: Final = {"seconds": "second", "thirds": "third", "firsts": "first"}
@@ -59,7 +61,7 @@ def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
 
     ``None`` when ``w`` is not a misheard glue word here (the caller then tries the route words).
     """
-    if w in {"tired", "after"} and nxt in {"the", "your"} and after in _SIDES and prev in _TO_SIDE:
+    if w in {"tired", "after"} and nxt in _YOUR and after in _SIDES and prev in _TO_SIDE:
         return "to"  # "head after the right", "go around the bend tired your left"
     if w in _THE_HEARD and prev in _THE_HEARD[w] and nxt in _THE_NOUN:
         return "the"  # "around these corner", "on a left", "at for t", "take with lift"
@@ -70,6 +72,14 @@ def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
             return "follow"  # "so of the hallway around", "then load the curve"
         if w == "go" and nxt == "the":
             return "follow"  # "go the curve": "follow" misheard ("go down the hall" keeps "down")
+    if w == "the" and nxt in _BENDING_ENDING and prev in {"where", "that", "as", "till", "until"}:
+        return "it"  # "where the bends"
+    if w == "it" and nxt == "be":
+        return "itll"  # "then it be on the left"
+    if w == "or" and prev == "as" and nxt == "know":
+        return "i"  # "that's as far as or know"
+    if w == "me" and prev in {"after", "scratch"}:
+        return "that"  # "after me turn left", "scratch me"
     if w == "are" and prev in {"no", "wait"} and nxt in _SIDES | {"i"}:
         return "sorry"  # "left no are right"
     if w in {"at", "for"} and (prev == "ignore" or (prev == "ride" and nxt in {"up", "down"})):

@@ -36,7 +36,9 @@ def _wordset(words: str) -> frozenset[str]:
 
 _CARDINALS = {
     "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
-    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "twenty": 20, "thirty": 30,
+    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
+    "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19,
+    "twenty": 20, "thirty": 30,
     "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90,
     "hundred": 100,
 }  # fmt: skip
@@ -106,6 +108,18 @@ _CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
 _GO_OPENING = _FILLERS | _wordset("sure at when once i im")  # after an opening "go" ("oh")
 _LANDMARK_NEXT = _wordset("the a an some")
+_A_SIDE = (["left"], ["right"])
+_ON_YOU = tuple(
+    [lead, on] for lead in ("is", "its", "be", "are", "turn", "go", "look") for on in ("on", "to")
+)
+# "… of you right (by) the fountain": a place said, then "right" before a landmark (not after a
+# bend: "follow the curve right, the lights are dim there").
+_BY_LEAD = _wordset("you left hallway hall corridor passage walkway aisle office room door")
+# Words after "right the": a route, so "right" is a turn ("then right the next hallway").
+_ROUTE_NOUN = _wordset(
+    "hall hallway corridor passage walkway aisle opening intersection junction end corner bend t"
+    " elevator elevators lift stairs next o1 o2 o3 o4 o5 way other side door doors room office"
+)
 _ALRIGHT_BEFORE = _wordset(
     "your the a to turn make take swing go head hang hook bear veer going turning heading"
     " first second third fourth fifth next mean no sorry"
@@ -253,6 +267,8 @@ def _map_words(raw: list[str]) -> list[str]:
             words.append("by")  # "right like the mailboxes": "by" heard as "like"
         elif w in {"and", "so"} and _heads_off(raw[n + 1 : n + 4], words, opening=w == "and"):
             words.append("head" if w == "and" else "go")  # "and right then …", "so to your left"
+        elif w == "you" and raw[n - 2 : n] in _ON_YOU and raw[n + 1 : n + 2] in _A_SIDE:
+            words.append("your")  # "it's on you right" (but "in front on you, right by …")
         elif w == "alright" and n and raw[n - 1] in _ALRIGHT_BEFORE:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
@@ -296,7 +312,7 @@ def _heads_off(following: list[str], said: list[str], *, opening: bool) -> bool:
     to_side = to_side and following[2:3] in (["left"], ["right"])
     if not opening:
         return to_side
-    first = not said or said[-1] in {"out", "off"}
+    first = not said or said[-1] in {"out", "off", "sure", "anything", "problem", "thing"}
     return first and (
         to_side or following[:1] in (["left"], ["right"]) or following[:2] == ["down", "the"]
     )
@@ -308,7 +324,7 @@ _CONTEXTUAL = (
     | _BOUNDARY_WORDS
     | set(_CARDINALS)
     | set(_ORDINALS)
-    | _wordset("to too for won lift right mom rear ghost ride laughed hand nose")
+    | _wordset("to too for won lift right mom rear ride laughed hand nose")
 )
 _BIGRAM_FIRST = frozenset(first for first, _ in (*_BIGRAM_MAP, *_FILLER_BIGRAMS))
 
@@ -368,8 +384,8 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["no"]  # ASR "right, nose left": "no, left"
     if w == "mom" and nxt in {"the", "your", "you", "a", "these"}:
         return ["on"]  # ASR "the room mom the right"
-    if w in {"rear", "ghost"} and nxt in {"left", "right", "straight", "ahead", "down"}:
-        return ["veer" if w == "rear" else "go"]  # ASR "rear right", "ghost straight"
+    if w == "rear" and nxt in {"left", "right", "straight", "ahead", "down"}:
+        return ["veer"]  # ASR "rear right"
     if (
         w == "ride"
         and (prev in _RIDE_LEAD or prev in _CORRECTING or _ordinal(prev))
@@ -404,6 +420,8 @@ def _right(prev: str, nxt: str, after: str) -> list[str]:
         return ["right"]  # ("scratch that, right after that": a direction)
     if nxt == "next" and after != "to":
         return ["right"]  # "skip the first right next …"; only "right next to" is emphasis
+    if nxt in _LANDMARK_NEXT and prev in _BY_LEAD and after not in _ROUTE_NOUN:
+        return []  # "it's ahead of you right the fountain": "right by", "by" lost
     if nxt in _INTENSIFIED and not (nxt in {"at", "after", "past", "on"} and after in {"the"}):
         return []  # "right in front of you", "right there"
     if nxt in {"at", "after", "past", "on"} and prev in {"is", "its", "be", "it", "thats"}:

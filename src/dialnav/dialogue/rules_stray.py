@@ -50,6 +50,7 @@ _COUNT = _words("two three four five couple few")
 _COUNTED = _words(
     "halls hallways corridors passages walkways aisles openings lefts rights doors intersections"
 )
+_UNITS = _words("feet foot meters metres yards steps")
 _TAKES_IT = _words("take ride follow bring")  # "take it to two": "it" is the elevator
 _PASSING = _words("pass past passing skip skipping by ignore")
 _MARKER = _words("no sorry wait oops actually nope")
@@ -61,6 +62,7 @@ _COMPOUND: Final = {
     "once": _words("you youre your"),
     "go": _words("any"),
     "way": _words("left right around"),
+    "after": _words("that"),
     "be": _words("facing"),
     "turn": _words("around round"),
 }
@@ -92,10 +94,13 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return prev != "way" or w != "and"  # (but "on the way and left at the next opening")
     if w == "light" and nxt not in _DIRECTION:
         return False  # "to your light next", "no light sorry": "right" misheard, not a stray
+    if nxt in _UNITS and prev not in _DETERMINER and prev not in _PREPOSITION:
+        return True  # "fifty the feet" (but "at the feet junction": the "t")
     if w == "it" and (
-        (nxt in {"around", "round"} and prev != "turn") or (nxt == "to" and prev in _TAKES_IT)
+        (nxt in {"around", "round"} and prev not in {"turn", "look"})
+        or (nxt == "to" and prev in _TAKES_IT)
     ):
-        return False  # "go it around" is "follow it around"; "take it to two"
+        return False  # "(follow) it around", "take it to two"
     if prev in _DETERMINER and nxt in _NAMED:
         return True  # "past the it opening"
     phrase_word = w in _DETERMINER or w == "to"  # "around to the left", "go the end" (to)
