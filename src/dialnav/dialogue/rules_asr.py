@@ -14,11 +14,11 @@ from __future__ import annotations
 import re
 from typing import Final
 
+from dialnav.dialogue.rules_cues import BOUNDARY
 from dialnav.dialogue.rules_glue import glue
 
 __all__ = ["repair"]
 
-BOUNDARY: Final = "|"
 
 # Misrecognitions with no other meaning in directions: always the route word.
 _ALWAYS: Final = {

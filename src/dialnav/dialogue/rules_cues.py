@@ -5,7 +5,9 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass
 
-__all__ = ["Cue", "CueKind"]
+__all__ = ["BOUNDARY", "Cue", "CueKind"]
+
+BOUNDARY = "|"  # the clause-break word of normalised text (punctuation, "and", "then", …)
 
 
 class CueKind(enum.Enum):

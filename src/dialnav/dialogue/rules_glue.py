@@ -14,9 +14,9 @@ from __future__ import annotations
 
 from typing import Final
 
-__all__ = ["glue"]
+from dialnav.dialogue.rules_cues import BOUNDARY
 
-BOUNDARY: Final = "|"
+__all__ = ["glue"]
 
 
 def _words(text: str) -> frozenset[str]:

@@ -12,14 +12,15 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from typing import Final
 
 from dialnav.dialogue.rules_asr import repair
+from dialnav.dialogue.rules_cues import BOUNDARY
+from dialnav.dialogue.rules_numbers import CARDINALS, ORDINALS, join_numbers
+from dialnav.dialogue.rules_right import CORRECTING, DIRECTION_LEAD, LANDMARK_NEXT, read_right
 from dialnav.dialogue.rules_stray import drop_strays
 
 __all__ = ["BOUNDARY", "normalize"]
 
-BOUNDARY: Final = "|"
 
 _TAG = re.compile(r"<[^<>]{0,40}>|\[[^\[\]]{0,40}\]")
 _APOSTROPHE = re.compile(r"['’‘`´]")
@@ -33,19 +34,6 @@ _OTHER = re.compile(r"[^a-z0-9| ]+")
 def _wordset(words: str) -> frozenset[str]:
     return frozenset(words.split())
 
-
-_CARDINALS = {
-    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
-    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
-    "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19,
-    "twenty": 20, "thirty": 30,
-    "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90,
-    "hundred": 100,
-}  # fmt: skip
-_ORDINALS = {
-    "first": 1, "second": 2, "third": 3, "fourth": 4, "forth": 4, "fifth": 5, "sixth": 6,
-    "seventh": 7, "eighth": 8, "ninth": 9, "tenth": 10,
-}  # fmt: skip
 
 # One-word fixes: ASR homophones, misspellings, split or glued words.
 _WORD_MAP = {
@@ -88,50 +76,18 @@ _COUNT_NOUNS = _wordset(
     "walkways aisles passages "
     "floors flights rooms offices junctions branches"
 )
-# Words before "right" that make it a direction ("turn right", "your right", "first right").
-_DIRECTION_LEAD = _wordset(
-    "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first that "
-    "next another hard sharp quick immediate immediately slight slightly back"
-)
-# Words after "right" that make it an intensifier ("right in front", "right at the end").
-_INTENSIFIED = _wordset(
-    "in there here away next beside behind outside inside across by past after before when as be "
-    "around at into through on off near ahead opposite up down over now from"
-)
-# A bare "right" between a place or a distance and a new instruction is not a turn of its own.
-_NEW_INSTRUCTION = _wordset("take follow pass skip swing go turn hook hang head youll keep walk")
-_STRAY_AFTER = _wordset("t intersection junction crossing corner meters yards feet steps straight")
-_RIDE_LEAD = _DIRECTION_LEAD | _wordset("going turning heading look looking")
+_RIDE_LEAD = DIRECTION_LEAD | _wordset("going turning heading look looking")
 _BENDS = _wordset("bends curves turns swings jogs veers hooks")
 _RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
-_CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
 _GO_OPENING = _FILLERS | _wordset("sure at when once i im")  # after an opening "go" ("oh")
-_LANDMARK_NEXT = _wordset("the a an some")
 _A_SIDE = (["left"], ["right"])
 _ON_YOU = tuple(
     [lead, on] for lead in ("is", "its", "be", "are", "turn", "go", "look") for on in ("on", "to")
 )
-# "… of you right (by) the fountain": a place said, then "right" before a landmark (not after a
-# bend: "follow the curve right, the lights are dim there").
-_BY_LEAD = _wordset("you left hallway hall corridor passage walkway aisle office room door")
-# Words after "right the": a route, so "right" is a turn ("then right the next hallway").
-_ROUTE_NOUN = _wordset(
-    "hall hallway corridor passage walkway aisle opening intersection junction end corner bend t"
-    " elevator elevators lift stairs next o1 o2 o3 o4 o5 way other side door doors room office"
-)
 _ALRIGHT_BEFORE = _wordset(
     "your the a to turn make take swing go head hang hook bear veer going turning heading"
     " first second third fourth fifth next mean no sorry"
-)
-_DISCOURSE_VERB = _wordset(
-    "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
-    " walked proceed face"
-)
-_DISCOURSE_AFTER = _DISCOURSE_VERB | _wordset("skip its youll you pass")
-_DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
-    f"{BOUNDARY} then first theyre there they sorry is its once next start to back straight look"
-    " starting hook swing bear veer it here youll you will itll"
 )
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
@@ -262,7 +218,7 @@ def _map_words(raw: list[str]) -> list[str]:
             w == "like"
             and n
             and raw[n - 1] == "right"
-            and " ".join(raw[n + 1 : n + 2]) in _LANDMARK_NEXT
+            and " ".join(raw[n + 1 : n + 2]) in LANDMARK_NEXT
         ):
             words.append("by")  # "right like the mailboxes": "by" heard as "like"
         elif w in {"and", "so"} and _heads_off(raw[n + 1 : n + 4], words, opening=w == "and"):
@@ -295,11 +251,11 @@ def _map_words(raw: list[str]) -> list[str]:
         prev = out[-1] if any(o != BOUNDARY for o in out[-3:]) else ""  # "" = the start
         if w == "right" and prev == BOUNDARY:  # "left, no, sorry, right"; "…, the other way, right"
             said = [o for o in out[-5:] if o != BOUNDARY][-2:]
-            if said and (said[-1] in _CORRECTING or " ".join(said) in _CORRECTING_PAIRS):
+            if said and (said[-1] in CORRECTING or " ".join(said) in _CORRECTING_PAIRS):
                 prev = "no"
         out.extend(_map_one(w, prev, nxt, words[i + 2] if i + 2 < n else ""))
         i += 1
-    return _join_numbers(_lift_after_the(_no_repeats(out)))
+    return join_numbers(_lift_after_the(_no_repeats(out)))
 
 
 def _heads_off(following: list[str], said: list[str], *, opening: bool) -> bool:
@@ -322,8 +278,8 @@ def _heads_off(following: list[str], said: list[str], *, opening: bool) -> bool:
 _CONTEXTUAL = (
     _FILLERS
     | _BOUNDARY_WORDS
-    | set(_CARDINALS)
-    | set(_ORDINALS)
+    | set(CARDINALS)
+    | set(ORDINALS)
     | _wordset("to too for won lift right mom rear ride laughed hand nose")
 )
 _BIGRAM_FIRST = frozenset(first for first, _ in (*_BIGRAM_MAP, *_FILLER_BIGRAMS))
@@ -357,12 +313,12 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["one"]  # "the next one", "the third one": a pronoun, not a count
     if w == "two" and nxt in {"the", "your", "a", "an", "level", "floor"}:
         return ["to"]  # ASR "go two the end"
-    if w in _CARDINALS:
-        return [f"n{_CARDINALS[w]}"]
-    if w in _ORDINALS:
+    if w in CARDINALS:
+        return [f"n{CARDINALS[w]}"]
+    if w in ORDINALS:
         if w == "second" and prev == "a" and nxt not in {"left", "right", "hallway", "door"}:
             return []  # "wait a second"
-        return [f"o{_ORDINALS[w]}"]
+        return [f"o{ORDINALS[w]}"]
     if w in {"to", "too"} and (nxt in _COUNT_NOUNS or prev in {"to", "floor", "level"}):
         return ["n2"]  # ASR "pass to hallways", "up to to"
     if w == "too":
@@ -379,7 +335,7 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         }  # fmt: skip
         return ["elevator" if elevator else "left"]
     if w == "right":
-        return _right(prev, nxt, after)
+        return read_right(prev, nxt, after)
     if w == "nose" and nxt in {"left", "right", "sorry", "wait", "the"}:
         return ["no"]  # ASR "right, nose left": "no, left"
     if w == "mom" and nxt in {"the", "your", "you", "a", "these"}:
@@ -388,13 +344,13 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         return ["veer"]  # ASR "rear right"
     if (
         w == "ride"
-        and (prev in _RIDE_LEAD or prev in _CORRECTING or _ordinal(prev))
+        and (prev in _RIDE_LEAD or prev in CORRECTING or _ordinal(prev))
         and (
             nxt not in _RIDE_NEXT or (prev == "the" and nxt not in {"elevator", "up", "down", "to"})
         )
     ):
         return ["right"]  # ASR "go ride from here"; "ride it up" stays
-    if w == "laughed" and (prev in _DIRECTION_LEAD or prev in _BENDS or _ordinal(prev)):
+    if w == "laughed" and (prev in DIRECTION_LEAD or prev in _BENDS or _ordinal(prev)):
         return ["left"]  # ASR "take a laughed"; "the teacher laughed" stays
     if w == "hand" and prev in {"left", "right"}:
         return []
@@ -403,55 +359,3 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
 
 def _ordinal(word: str) -> bool:
     return word[:1] == "o" and word[1:].isdigit()
-
-
-def _right(prev: str, nxt: str, after: str) -> list[str]:
-    if (prev == "" and nxt in _DISCOURSE_NEXT) or (prev == BOUNDARY and nxt in _DISCOURSE_VERB):
-        return []  # "right, take a left": a discourse marker
-    if prev == "" and (nxt == "at" or (nxt, after) == ("after", "that")):
-        return []  # "right, at the corner go right", "right, after that, …" (a reply's opening)
-    if prev in {"", BOUNDARY} and nxt == BOUNDARY and after in _DISCOURSE_AFTER:
-        return []  # "… and right, skip the first right": a discourse marker between clauses
-    if nxt == "away" and prev not in _DIRECTION_LEAD:
-        return []  # "sorry, right away go down this hall": at once
-    if prev in _CORRECTING or (prev[:1] == "o" and prev[1:].isdigit()):
-        return ["right"]  # "I mean right there" (corrected), "the first right from there"
-    if prev in _DIRECTION_LEAD or (nxt, after) == ("after", "that"):
-        return ["right"]  # ("scratch that, right after that": a direction)
-    if nxt == "next" and after != "to":
-        return ["right"]  # "skip the first right next …"; only "right next to" is emphasis
-    if nxt in _LANDMARK_NEXT and prev in _BY_LEAD and after not in _ROUTE_NOUN:
-        return []  # "it's ahead of you right the fountain": "right by", "by" lost
-    if nxt in _INTENSIFIED and not (nxt in {"at", "after", "past", "on"} and after in {"the"}):
-        return []  # "right in front of you", "right there"
-    if nxt in {"at", "after", "past", "on"} and prev in {"is", "its", "be", "it", "thats"}:
-        return []  # "it's right at the end"
-    if prev in {"thats", "is"} and nxt in {BOUNDARY, ""}:
-        return []  # "that's right"
-    if nxt in _NEW_INSTRUCTION and prev in _STRAY_AFTER:
-        return []  # a stray "right" (the recogniser inserts it): "at the t right take a right"
-    return ["right"]
-
-
-def _join_numbers(words: list[str]) -> list[str]:
-    """Join spelled-out compounds: "n1 n80" (one eighty) → n180, "n20 n1" → n21."""
-    out: list[str] = []
-    for w in words:
-        if out and w.startswith("n") and out[-1].startswith("n") and w[1:].isdigit():
-            a, b = out[-1][1:], w[1:]
-            if a.isdigit():
-                x, y = int(a), int(b)
-                if x == 1 and y in {80, 90}:
-                    out[-1] = f"n{100 + y}"
-                    continue
-                if x < 10 and y == 100:  # "one hundred"
-                    out[-1] = f"n{100 * x}"
-                    continue
-                if x % 100 == 0 and 0 < y < 100:  # "a hundred eighty"
-                    out[-1] = f"n{x + y}"
-                    continue
-                if x >= 20 and x % 10 == 0 and y < 10:
-                    out[-1] = f"n{x + y}"
-                    continue
-        out.append(w)
-    return out

@@ -1,0 +1,85 @@
+"""Reading the word "right": a direction, an intensifier, a discourse marker or a stray word.
+
+"right" is the most overloaded word in spoken directions: "turn right" and "the first right" (a
+direction), "right in front of you" and "right by the fountain" (an intensifier), "right, take a
+left" (a discourse marker opening a reply), "that's right" (agreement), and a word the recogniser
+inserts ("at the t right take a right"). Which one it is depends on the words around it.
+"""
+
+from __future__ import annotations
+
+from dialnav.dialogue.rules_cues import BOUNDARY
+
+__all__ = ["CORRECTING", "DIRECTION_LEAD", "LANDMARK_NEXT", "read_right"]
+
+
+def _wordset(words: str) -> frozenset[str]:
+    return frozenset(words.split())
+
+
+# Words before "right" that make it a direction ("turn right", "your right", "first right").
+DIRECTION_LEAD = _wordset(
+    "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first that "
+    "next another hard sharp quick immediate immediately slight slightly back"
+)
+# Words that take back what was just said ("left, no, right"): the word after them is meant.
+CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
+LANDMARK_NEXT = _wordset("the a an some")  # what opens a landmark: "right by the fountain"
+# Words after "right" that make it an intensifier ("right in front", "right at the end").
+_INTENSIFIED = _wordset(
+    "in there here away next beside behind outside inside across by past after before when as be "
+    "around at into through on off near ahead opposite up down over now from"
+)
+# A bare "right" between a place or a distance and a new instruction is not a turn of its own.
+_NEW_INSTRUCTION = _wordset("take follow pass skip swing go turn hook hang head youll keep walk")
+_STRAY_AFTER = _wordset("t intersection junction crossing corner meters yards feet steps straight")
+# "… of you right (by) the fountain": a place said, then "right" before a landmark (not after a
+# bend: "follow the curve right, the lights are dim there").
+_BY_LEAD = _wordset("you left hallway hall corridor passage walkway aisle office room door")
+# Words after "right the": a route, so "right" is a turn ("then right the next hallway").
+_ROUTE_NOUN = _wordset(
+    "hall hallway corridor passage walkway aisle opening intersection junction end corner bend t"
+    " elevator elevators lift stairs next o1 o2 o3 o4 o5 way other side door doors room office"
+)
+_DISCOURSE_VERB = _wordset(
+    "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
+    " walked proceed face"
+)
+_DISCOURSE_AFTER = _DISCOURSE_VERB | _wordset("skip its youll you pass")
+_DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
+    f"{BOUNDARY} then first theyre there they sorry is its once next start to back straight look"
+    " starting hook swing bear veer it here youll you will itll"
+)
+
+
+def read_right(prev: str, nxt: str, after: str) -> list[str]:
+    """``["right"]`` where "right" between ``prev`` (already read) and ``nxt`` ``after`` is a
+    direction, ``[]`` where it is a discourse marker, an intensifier or a stray word.
+
+    ``prev`` is ``""`` at the start of the reply and ``|`` after a clause break.
+    """
+    if (prev == "" and nxt in _DISCOURSE_NEXT) or (prev == BOUNDARY and nxt in _DISCOURSE_VERB):
+        return []  # "right, take a left": a discourse marker
+    if prev == "" and (nxt == "at" or (nxt, after) == ("after", "that")):
+        return []  # "right, at the corner go right", "right, after that, …" (a reply's opening)
+    if prev in {"", BOUNDARY} and nxt == BOUNDARY and after in _DISCOURSE_AFTER:
+        return []  # "… and right, skip the first right": a discourse marker between clauses
+    if nxt == "away" and prev not in DIRECTION_LEAD:
+        return []  # "sorry, right away go down this hall": at once
+    if prev in CORRECTING or (prev[:1] == "o" and prev[1:].isdigit()):
+        return ["right"]  # "I mean right there" (corrected), "the first right from there"
+    if prev in DIRECTION_LEAD or (nxt, after) == ("after", "that"):
+        return ["right"]  # ("scratch that, right after that": a direction)
+    if nxt == "next" and after != "to":
+        return ["right"]  # "skip the first right next …"; only "right next to" is emphasis
+    if nxt in LANDMARK_NEXT and prev in _BY_LEAD and after not in _ROUTE_NOUN:
+        return []  # "it's ahead of you right the fountain": "right by", "by" lost
+    if nxt in _INTENSIFIED and not (nxt in {"at", "after", "past", "on"} and after in {"the"}):
+        return []  # "right in front of you", "right there"
+    if nxt in {"at", "after", "past", "on"} and prev in {"is", "its", "be", "it", "thats"}:
+        return []  # "it's right at the end"
+    if prev in {"thats", "is"} and nxt in {BOUNDARY, ""}:
+        return []  # "that's right"
+    if nxt in _NEW_INSTRUCTION and prev in _STRAY_AFTER:
+        return []  # a stray "right" (the recogniser inserts it): "at the t right take a right"
+    return ["right"]
