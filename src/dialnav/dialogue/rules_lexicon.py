@@ -5,7 +5,8 @@ compiled into one alternation, tried left to right at each position, earlier rul
 table order is the priority ("turn around" before "turn", "to the left" before "to the …"). A rule
 names the :class:`CueKind` it yields and may capture ``side`` (left/right) and ``n`` (a count or
 ordinal) in groups named ``<rule>_side`` / ``<rule>_n`` (``<rule>_side2``, … when several). The
-word classes the patterns use (hallways, doors, sides, verbs) are in :mod:`rules_words`.
+word classes the patterns use (hallways, doors, sides, verbs) are in :mod:`rules_words`, the
+patterns of how a destination is said in :mod:`rules_goals`.
 """
 
 from __future__ import annotations
@@ -13,18 +14,24 @@ from __future__ import annotations
 from typing import Final
 
 from dialnav.dialogue.rules_cues import CueKind
+from dialnav.dialogue.rules_goals import (
+    GOAL_AHEAD,
+    GOAL_DOOR_SIDE,
+    GOAL_ITS_SIDE,
+    GOAL_ON_SIDE,
+    GOAL_SIDE_DOOR,
+    GOAL_SIDE_SAID,
+    GOAL_THROUGH,
+)
 from dialnav.dialogue.rules_words import (
     ACTION,
-    BENDS,
     BRANCH,
-    COPULA,
     DOOR,
     ELEVATOR,
     FLOORISH,
     HALL,
     MOVE_VERB,
     ON_SIDE,
-    ON_SIDE_HEARD,
     STAIRS,
     TURN_VERB,
 )
@@ -344,13 +351,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"(?: hard| sharp)?"
         r" (?P<to_side>left|right)(?: turn)?",
     ),
-    (
-        "ga",
-        CueKind.GOAL,
-        "",
-        rf"{COPULA}(?: (?!{ACTION}\b|{BENDS}\b)\w+){{0,7}}? {ON_SIDE_HEARD}"
-        r"(?P<ga_side>left|right)(?: side)?",
-    ),
+    ("ga", CueKind.GOAL, "", GOAL_SIDE_SAID),
     (
         "lt",
         CueKind.IGNORE,
@@ -366,64 +367,17 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:left|right)(?: side)?|(?:a |an |the |some )?(?!{ACTION}\b)\w+"
         rf"(?: (?!{ACTION}\b|so\b|its?\b|is\b|the\b|then\b)\w+)?)",
     ),
-    (
-        "gy",
-        CueKind.GOAL,
-        "",
-        r"(?:its|it is|itll be|it will be|will be) (?:on )?(?:your|you|the) (?P<gy_side>left|right)"
-        r"(?! turn| hall| hallway)|look (?:to |at )?(?:your |the )?(?P<gy_side2>left|right)",
-    ),
-    (
-        "gc",
-        CueKind.GOAL,
-        "",
-        rf"(?:(?:to|towards|toward|into|through) )?(?:the |your )?(?P<gc_side>left|right) {DOOR}",
-    ),
+    ("gy", CueKind.GOAL, "", GOAL_ITS_SIDE),
+    ("gc", CueKind.GOAL, "", GOAL_SIDE_DOOR),
     (
         "tc",
         CueKind.TURN,
         "complement",
         rf"(?:to|towards|toward) (?:the|your) (?P<tc_side>left|right)(?! {DOOR})(?: side)?",
     ),
-    (
-        "gb",
-        CueKind.GOAL,
-        "",
-        rf"{DOOR}(?: (?!{BENDS}\b)\w+){{0,3}}? {ON_SIDE_HEARD}(?P<gb_side>left|right)(?: side)?"
-        rf"|{DOOR} (?:the|your) (?P<gb_side2>left|right)\b",
-    ),
-    (
-        "gd",
-        CueKind.GOAL,
-        "weak",
-        r"on (?:your |the )?(?:far |very )?(?P<gd_side>left|right)(?! wall| side of)(?: side)?"
-        r"|(?:your|the) (?P<gd_side2>left|right) side(?! of)",
-    ),
-    (
-        "gf",
-        CueKind.GOAL,
-        "F",
-        rf"(?!are\b){COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
-        r" (?:in front of you|in front"
-        r"|ahead(?: of you)?|straight ahead|straight on|dead ahead|there"
-        r"|at the (?:very )?end(?: of \w+ \w+)?"
-        r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you))"
-        r"|(?<!hallway )(?<!hall )(?<!corridor )(?<!passage )(?<!walkway )(?<!aisle )(?<!path )"
-        r"in (?:\w+ )?front (?:of|at)(?: \w+)? you|dead ahead|directly ahead"
-        r"|(?<!hallway )(?<!hall )(?<!corridor )(?:a?head|had) (?:of|on) you\b"
-        r"|straight in front|the (?:last|final) (?:door|room|office)(?: ahead)?(?= \||$)"
-        rf"|(?:{DOOR}|doors) (?:it )?"
-        r"(?:straight ahead|directly ahead|straight on|straight(?= \||$))"
-        rf"|{COPULA} straight(?= \||$)|(?:its|it is) (?:the|a) (?:double )?doors?(?= \||$)"
-        r"|be facing(?: that| it)?(?= \||$)|(?:will|youll|you will|you) be facing(?: that| it)?"
-        r"|stop|halt|wait(?! \|)|park|you are there|youll be there|you will be there|youve arrived"
-        r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
-        r"|(?:see|find) it (?:ahead|in front)|you made it"
-        r"|(?:youll |you will )?(?:run|bump|walk|go|head)(?: right| straight)? into it"
-        r"|(?:run|bump)(?: right| straight)? into (?:at|that|the|for)(?= \||$)"
-        r"|youll find it"
-        r"|you will find it|youll see it|you will see it|(?:youll |you will )?be facing it",
-    ),
+    ("gb", CueKind.GOAL, "", GOAL_DOOR_SIDE),
+    ("gd", CueKind.GOAL, "weak", GOAL_ON_SIDE),
+    ("gf", CueKind.GOAL, "F", GOAL_AHEAD),
     (
         "tn",
         CueKind.TURN,
@@ -432,17 +386,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"(?! all the way| to| up| down| straight| around)|turn",
     ),
     ("tb", CueKind.TURN, "", r"(?P<tb_side>left|right)(?: turn)?"),
-    (
-        "gw",
-        CueKind.GOAL,
-        "weak",
-        rf"(?:through|into|go in|step in|walk in|head in|enter|entering)"
-        rf"(?: the| a| an| that| this| those)?(?: \w+){{0,2}}"
-        rf" {DOOR}(?! (?:\w+ )?{ON_SIDE}(?:left|right))"
-        rf"|(?<!next )(?<!close )(?<!way )(?:to|toward|towards|until|till|reach|get to|hit|up to)"
-        rf" (?:the|a|an|that|this) (?!left|right|elevator)\w+(?! (?:\w+ )?{ON_SIDE}(?:left|right))"
-        rf"|(?:until|till) you (?:reach|get to|see|hit|find|come to|arrive)",
-    ),
+    ("gw", CueKind.GOAL, "weak", GOAL_THROUGH),
     (
         "mv",
         CueKind.MOVE,
