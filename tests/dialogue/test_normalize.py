@@ -28,6 +28,15 @@ from dialnav.dialogue.rules_normalize import normalize
         ("you're gonna take the elevator", "take the elevator"),
         ("the T-junction", "the t junction"),
         ("🙂 \x00\x07 ", ""),
+        ("walk about fifteen feet, room three nineteen", "walk about n15 feet | room n3 n19"),
+        ("it's ahead of you right by the fountain", "its ahead of you by the fountain"),
+        ("it's ahead of you right the fountain", "its ahead of you the fountain"),  # "by" lost
+        ("follow the curve right the lights are dim", "follow the curve right the lights are dim"),
+        ("and right then go ahead", "head right | go ahead"),
+        ("step out and to the left", "step out head to the left"),
+        ("so to your left", "go to your left"),
+        ("take the next left and right at the end", "take the next left | right at the end"),
+        ("ghost straight down the isle", "go straight down the aisle"),
     ],
 )
 def test_normalize(text: str, words: str) -> None:

@@ -1,0 +1,82 @@
+"""Words the recogniser inserts: dropped inside tight phrases, kept where the phrase takes them."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from dialnav.dialogue import RuleParser
+from dialnav.dialogue.rules_stray import drop_strays
+from dialnav.plan import Plan
+
+
+@pytest.mark.parametrize(
+    ("heard", "meant"),
+    [
+        ("go past the it opening on your left", "go past the opening on your left"),
+        ("the corridor swings it left", "the corridor swings left"),
+        ("turn left at and the end", "turn left at the end"),
+        ("the hall ill opens on the right", "the hall opens on the right"),
+        ("pass the hallway it on your left", "pass the hallway on your left"),
+        ("left a no right", "left no right"),
+        ("no car sorry right", "no sorry right"),
+        ("take it the second left", "take the second left"),
+        ("pass it two halls", "pass two halls"),
+        ("go to the an end", "go to the end"),
+        ("about fifty the feet", "about fifty feet"),
+        ("at the t to junction", "at the t junction"),
+        ("make a u and turn", "make a u turn"),
+        ("follow the corner and to the right", "follow the corner to the right"),
+        # kept: the phrase takes the word
+        ("follow it around", "follow it around"),
+        ("go it around the corner", "go it around the corner"),
+        ("take it to two", "take it to two"),
+        ("at the next hallway it on the left", "at the next hallway it on the left"),
+        (
+            "into the walkway and on your right is the door",
+            "into the walkway and on your right is the door",
+        ),
+        ("follow the bend to the left", "follow the bend to the left"),
+        ("at the feet junction", "at the feet junction"),
+        ("to your light next", "to your light next"),
+        ("after that it right there", "after that it right there"),
+        ("turn left and at the end go right", "turn left and at the end go right"),
+    ],
+)
+def test_drop_strays(heard: str, meant: str) -> None:
+    assert " ".join(drop_strays(heard.split())) == meant
+
+
+_WORDS = st.sampled_from(
+    [
+        *("it", "and", "the", "a", "to", "left", "right", "go", "turn", "past", "pass", "on"),
+        *("at", "hall", "corridor", "opens", "two", "halls", "no", "sorry", "follow", "feet"),
+    ]
+)
+
+
+@given(st.lists(_WORDS, max_size=30))
+def test_drop_strays_only_drops(words: list[str]) -> None:
+    kept = drop_strays(words)
+    rest = iter(words)
+    assert all(w in rest for w in kept)  # a subsequence: nothing added, nothing reordered
+
+
+@pytest.mark.parametrize(
+    ("text", "plan"),
+    [
+        (
+            "go straight and keep on past the it opening on your left, it's on the right",
+            "[forward, int-L, forward, goal-R]",
+        ),
+        ("the hallway swings it left, follow it", "[?, elbow, left, ?]"),
+        ("turn right at and the end of the hall", "[?, end, right, ?]"),
+        (
+            "walk down the hall then take it the second right",
+            "[forward, int-R, forward, int-R, right, ?]",
+        ),
+    ],
+)
+def test_parse_with_strays(text: str, plan: str) -> None:
+    assert str(RuleParser().parse(Plan.unknown(), text).plan) == plan
