@@ -41,7 +41,7 @@ _AFTER_STRAIGHT = _words("ahead head had down on from for past through")
 _DETERMINER = _words("the this that")
 _SIDE_LEFT = _words("red rest progress")
 _SIDE_LEAD = _words(
-    "your to turn hang go take make on hard sharp past pass skip"
+    "your to turn hang go take make on hard sharp past pass skip around"
 )  # or "a"/"the" after these
 _SIDE_END = _words(
     f"{BOUNDARY} side hand at from down into turn here after past is its there then and you when"
