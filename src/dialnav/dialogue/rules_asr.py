@@ -98,7 +98,7 @@ _ITS_HEARD: Final = {
     "this": _words("the a"),
     "places": _words("the a on in"), "as": _words("in on"),
 }  # fmt: skip
-_AT_PLACE = _words("end t corner bend intersection junction next")
+_AT_PLACE = _words("end ends t corner bend intersection junction next")
 
 
 # Misrecognitions spread over several words.
