@@ -33,7 +33,7 @@ _TO_SIDE = _words(
 # Singular route nouns a "the" names: "around these corner", "at its first", "on with right".
 _THE_NOUN = _words(
     "t end corner bend curve first second third fourth fifth next left right opening hall hallway"
-    " corridor passage walkway aisle elevator lift wall other"
+    " corridor passage walkway aisle elevator lift wall other way"
 )
 _THE_HEARD: Final = {
     "these": _words("around to past at on into down take follow"),
@@ -41,6 +41,7 @@ _THE_HEARD: Final = {
     "with": _words("on past take at"),
     "for": _words("at past pass on around round into skip take to"),
     "a": _words("on to at off hit face into"),  # ("take a left" stays)
+    "that": _words("to at on past all"),  # ("take that right" stays)
 }
 # Verbs "you" comes before: "until the hit", "the way the came".
 _YOU_VERBS = _words("hit came reach cant can will should need have arrive")
@@ -80,6 +81,8 @@ def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "i"  # "that's as far as or know"
     if w == "me" and prev in {"after", "scratch"}:
         return "that"  # "after me turn left", "scratch me"
+    if w == "go" and prev in {"follow", "following"} and nxt in {"around", "round"}:
+        return "it"  # "follow go around"
     if w == "are" and prev in {"no", "wait"} and nxt in _SIDES | {"i"}:
         return "sorry"  # "left no are right"
     if w in {"at", "for"} and (prev == "ignore" or (prev == "ride" and nxt in {"up", "down"})):

@@ -76,8 +76,8 @@ _COUNT_NOUNS = _wordset(
     "walkways aisles passages "
     "floors flights rooms offices junctions branches"
 )
-_RIDE_LEAD = DIRECTION_LEAD | _wordset("going turning heading look looking")
 _BENDS = _wordset("bends curves turns swings jogs veers hooks")
+_RIDE_LEAD = DIRECTION_LEAD | _BENDS | _wordset("going turning heading look looking face")
 _RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
 _GO_OPENING = _FILLERS | _wordset("sure at when once i im")  # after an opening "go" ("oh")
@@ -350,7 +350,7 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
         )
     ):
         return ["right"]  # ASR "go ride from here"; "ride it up" stays
-    if w == "laughed" and (prev in DIRECTION_LEAD or prev in _BENDS or _ordinal(prev)):
+    if w == "laughed" and (prev in _RIDE_LEAD or prev in CORRECTING or _ordinal(prev)):
         return ["left"]  # ASR "take a laughed"; "the teacher laughed" stays
     if w == "hand" and prev in {"left", "right"}:
         return []

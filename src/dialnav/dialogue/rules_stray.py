@@ -23,6 +23,7 @@ def _words(text: str) -> frozenset[str]:
 
 
 # Words the recogniser inserts (apostrophes are already gone: "i'll" is "ill").
+_LIGHT_IS_RIGHT = _words("the a your to on swing hang hook make take bear veer turn")
 _STRAY: Final = _words("it and the a to for in with i im ill you them my got want car whole light")
 _DETERMINER = _words("the a an your this these")  # not "that", "its": "after that it (it's) right"
 _HALL = _words(
@@ -52,6 +53,7 @@ _COUNTED = _words(
 )
 _UNITS = _words("feet foot meters metres yards steps")
 _TAKES_IT = _words("take ride follow bring")  # "take it to two": "it" is the elevator
+_LIGHT_NEXT = _DIRECTION | _DETERMINER | _words("direction on")
 _PASSING = _words("pass past passing skip skipping by ignore")
 _MARKER = _words("no sorry wait oops actually nope")
 # Fixed compounds: "t junction", "u turn", "in front of", "be facing", "turn around".
@@ -92,8 +94,9 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
     """
     if nxt in _COMPOUND.get(prev, ()):
         return prev != "way" or w != "and"  # (but "on the way and left at the next opening")
-    if w == "light" and nxt not in _DIRECTION:
-        return False  # "to your light next", "no light sorry": "right" misheard, not a stray
+    if w == "light":  # a stray before a direction or a phrase ("go light around", "follow light
+        # the hall"); "right" misheard after a side's lead or elsewhere ("to your light next")
+        return nxt in _LIGHT_NEXT and prev not in _LIGHT_IS_RIGHT
     if nxt in _UNITS and prev not in _DETERMINER and prev not in _PREPOSITION:
         return True  # "fifty the feet" (but "at the feet junction": the "t")
     if w == "it" and (
