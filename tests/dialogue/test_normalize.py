@@ -37,6 +37,12 @@ from dialnav.dialogue.rules_normalize import normalize
         ("so to your left", "go to your left"),
         ("take the next left and right at the end", "take the next left | right at the end"),
         ("ghost straight down the isle", "go straight down the aisle"),
+        ("right right, so, turn right", "turn right"),
+        (
+            "go all the way down, then right, go past the opening",
+            "go all the way down | right | go past the opening",
+        ),
+        ("getting to the elevator, go right", "go right"),
     ],
 )
 def test_normalize(text: str, words: str) -> None:

@@ -79,6 +79,7 @@ _COUNT_NOUNS = _wordset(
 _BENDS = _wordset("bends curves turns swings jogs veers hooks")
 _RIDE_LEAD = DIRECTION_LEAD | _BENDS | _wordset("going turning heading look looking face")
 _RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
+_REACHED = _wordset("down end further farther anymore")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
 _GO_OPENING = _FILLERS | _wordset("sure at when once i im")  # after an opening "go" ("oh")
 _A_SIDE = (["left"], ["right"])
@@ -143,7 +144,7 @@ _JOINER = re.compile(
 )
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
-    r"\b(?:to (?:get|go) to the elevators?(?= \||$)"  # "to get to the elevator, go left"
+    r"\b(?:to (?:get|go) to the elevators?(?= \||$)|getting to the elevators?"  # "…, go left"
     r"|if (?:\w+ )?(?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
     r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
     r"|o1 of all|to start with|to begin with|for starters"
@@ -249,11 +250,18 @@ def _map_words(raw: list[str]) -> list[str]:
             i += 2
             continue
         prev = out[-1] if any(o != BOUNDARY for o in out[-3:]) else ""  # "" = the start
+        reached = (
+            False  # "right" after a clause that reached a place: "all the way down, then right"
+        )
         if w == "right" and prev == BOUNDARY:  # "left, no, sorry, right"; "…, the other way, right"
             said = [o for o in out[-5:] if o != BOUNDARY][-2:]
             if said and (said[-1] in CORRECTING or " ".join(said) in _CORRECTING_PAIRS):
                 prev = "no"
-        out.extend(_map_one(w, prev, nxt, words[i + 2] if i + 2 < n else ""))
+            reached = bool(said) and said[-1] in _REACHED
+        if w == "right":
+            out.extend(read_right(prev, nxt, words[i + 2] if i + 2 < n else "", reached=reached))
+        else:
+            out.extend(_map_one(w, prev, nxt))
         i += 1
     return join_numbers(_lift_after_the(_no_repeats(out)))
 
@@ -301,7 +309,7 @@ def _lift_after_the(words: list[str]) -> list[str]:
     return out
 
 
-def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
+def _map_one(w: str, prev: str, nxt: str) -> list[str]:
     """The canonical form of word ``w`` given its neighbours (prev is already mapped)."""
     if w in _FILLERS:
         return []
@@ -334,8 +342,6 @@ def _map_one(w: str, prev: str, nxt: str, after: str) -> list[str]:
             "up", "down", "to", "lobby", "is", "are", "doors",
         }  # fmt: skip
         return ["elevator" if elevator else "left"]
-    if w == "right":
-        return read_right(prev, nxt, after)
     if w == "nose" and nxt in {"left", "right", "sorry", "wait", "the"}:
         return ["no"]  # ASR "right, nose left": "no, left"
     if w == "mom" and nxt in {"the", "your", "you", "a", "these"}:

@@ -52,12 +52,17 @@ _DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
 )
 
 
-def read_right(prev: str, nxt: str, after: str) -> list[str]:
+def read_right(prev: str, nxt: str, after: str, *, reached: bool = False) -> list[str]:
     """``["right"]`` where "right" between ``prev`` (already read) and ``nxt`` ``after`` is a
     direction, ``[]`` where it is a discourse marker, an intensifier or a stray word.
 
-    ``prev`` is ``""`` at the start of the reply and ``|`` after a clause break.
+    ``prev`` is ``""`` at the start of the reply and ``|`` after a clause break; ``reached``: the
+    clause before the break reached a place ("go all the way down, then right": a turn).
     """
+    if prev == "" and nxt == "right":
+        return []  # "right right, so, turn right": agreement opening a reply
+    if reached:
+        return ["right"]
     if (prev == "" and nxt in _DISCOURSE_NEXT) or (prev == BOUNDARY and nxt in _DISCOURSE_VERB):
         return []  # "right, take a left": a discourse marker
     if prev == "" and (nxt == "at" or (nxt, after) == ("after", "that")):

@@ -17,6 +17,7 @@ _CORNER = re.compile(r"\b(?:corner|bend|curve)\b")
 _NEXT = re.compile(r"\b(?:next|another)\b")
 _ORDINAL = re.compile(r"\bo(\d+)\b")
 _IT = re.compile(r"(?:its|it|itll|youll see it|you will see it)\b")
+_BENDING = re.compile(r"\b(?:bends|curves)\b")  # "follow it where it bends": a bend of its own
 _ENDS_NOUN = re.compile(r"(?:the|that|this|a) (?:very )?(?:far )?ends")
 _HALL_WORD = re.compile(r"\b(?:hallway|hall|corridor|intersection)\b")
 # Whole words only; the guards sit outside the alternation so mid-word positions fail at once.
@@ -69,7 +70,7 @@ def _cue(name: str, m: re.Match[str]) -> Cue:
         return Cue(kind, side, n or 1)
     if kind is CueKind.PLACE:
         to = fields["to"]
-        if flag == "around" and not _CORNER.search(text):
+        if flag == "around" and not _CORNER.search(text) and not _BENDING.search(text):
             return Cue(kind, side, n, "around:it")  # "follow it around": maybe a bend just said
         if flag == "end" and to is None and _ENDS_NOUN.fullmatch(text):
             return Cue(CueKind.IGNORE)  # "counted the ends": a hallway has one end, not a place
