@@ -298,3 +298,25 @@ def test_route_word_salad_always_gives_a_valid_plan(words: list[str], plan_in: s
 def test_arbitrary_text_never_crashes(text: str) -> None:
     result = PARSER.parse(Plan.unknown(), text)
     assert result.category == Category(result.category)
+
+
+@pytest.mark.parametrize(
+    ("text", "plan"),
+    [
+        ("a stranger counted the ends twice", "[?]"),  # a hallway has one end
+        ("go straight, it's at the ends", "[forward, goal-F]"),
+        ("the hall bends right, follow it around", "[?, elbow, right, ?]"),
+        ("the hall bends right, follow it where it bends", "[?, elbow, right, elbow, either, ?]"),
+        ("hook a left turn around, it's on the right", "[left, turn-around, goal-R]"),
+        (
+            "head forward, skip the first left on your left is the room",
+            "[forward, int-L, forward, goal-L]",
+        ),
+        (
+            "go past the opening on your right is the door straight ahead",
+            "[forward, int-R, forward, goal-F]",
+        ),
+    ],
+)
+def test_unpunctuated_phrasing(text: str, plan: str) -> None:
+    assert str(PARSER.parse(Plan.unknown(), text).plan) == plan

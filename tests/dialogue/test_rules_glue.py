@@ -57,14 +57,6 @@ def test_glue_leaves_other_words(w: str, prev: str, nxt: str, after: str) -> Non
         ("[?]", "head after the right and it's on a left", "[right, goal-L]"),
         ("[?]", "you're going to round the corner to the left", "[?, elbow, left, ?]"),
         ("[?]", "make a right and follow the hall around the light", "[right, elbow, right, ?]"),
-        ("[?]", "a stranger counted the ends twice", "[?]"),  # a hallway has one end
-        ("[?]", "the hall bends right, follow it around", "[?, elbow, right, ?]"),
-        (
-            "[?]",
-            "the hall bends right, follow it where it bends",
-            "[?, elbow, right, elbow, either, ?]",
-        ),
-        ("[?]", "go straight, it's at the ends", "[forward, goal-F]"),
         (
             "[?]",
             "go down the hall and then so of the hallway around",

@@ -39,6 +39,10 @@ from dialnav.dialogue.rules_words import (
 __all__ = ["RULES"]
 
 # (rule name, cue kind, flag, pattern). Order is priority at a given position.
+# After a side: "… on your left is the room" names the goal, not the branch or landmark before it
+# (but in "past the opening on your right is the door straight ahead" the side is the opening's).
+NAMES_GOAL = rf"(?! (?:is|are) (?:it|the {DOOR})(?= \||$))"
+
 RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
     ("bd", CueKind.BOUNDARY, "", r"\|"),
     (
@@ -197,7 +201,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?P<ps_side>left|right) )?"
         rf"(?P<ps_noun>{BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
         rf"(?: (?:(?:on|to) (?:(?!left|right)\w+ ){{0,2}}?|your |the )?(?P<ps_side2>left|right)"
-        rf"(?: side)?)?"
+        rf"(?: side)?{NAMES_GOAL})?"
         rf"|(?:go |walk )?(?:past|pass) the (?:o1 |next )?{ON_SIDE}(?P<ps_side4>left|right)"
         rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{BRANCH}s?)"
         rf" (?:(?:go|going|goes|do)(?: by| like)?|pass)"
@@ -208,7 +212,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.MOVE,
         "",
         r"(?:pass|past|passing|go by|walk by|going by) (?:the |a |an |some )?(?:\w+ ){0,3}?"
-        rf"{ON_SIDE}(?:left|right)(?: side)?",
+        rf"{ON_SIDE}(?:left|right)(?: side)?{NAMES_GOAL}",
     ),
     (
         "eh",
@@ -287,7 +291,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?P<pi_to>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n>\d+)|next) )?(?:(?P<pi_side>left|right) )?"
         rf"(?:intersection|junction|crossing|crossroads|cross hall|four way|n4 way|branch(?! off))"
-        rf"(?: (?:on|to) (?:your|the) (?P<pi_side2>left|right))?"
+        rf"(?: (?:on|to) (?:your|the) (?P<pi_side2>left|right){NAMES_GOAL})?"
         rf"|(?:(?P<pi_to2>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
         rf"{BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
@@ -331,7 +335,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"{TURN_VERB}(?: a| an| the| your| it| to the| to your| on the| off to the| over to the"
         rf"| back to the| back to your| back| to| on your)?(?: o(?P<tv_n>\d+)| next| another)?"
         rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?! u turn)"
-        rf"(?: turn| hand turn)?"
+        rf"(?: turn(?! around| back| round)| hand turn)?"
         rf"(?: n90 degrees?)?",
     ),
     (
@@ -349,7 +353,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "",
         r"(?:(?:at|to) )?(?:the |your |a |an )?(?:o(?P<to_n>\d+)|next|another|immediate)"
         r"(?: hard| sharp)?"
-        r" (?P<to_side>left|right)(?: turn)?",
+        r" (?P<to_side>left|right)(?: turn(?! around| back| round))?",
     ),
     ("ga", CueKind.GOAL, "", GOAL_SIDE_SAID),
     (
@@ -385,7 +389,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"take (?:that|it|this|the next|the o(?P<tn_n>\d+))(?: one| n1)?"
         r"(?! all the way| to| up| down| straight| around)|turn",
     ),
-    ("tb", CueKind.TURN, "", r"(?P<tb_side>left|right)(?: turn)?"),
+    ("tb", CueKind.TURN, "", r"(?P<tb_side>left|right)(?: turn(?! around| back| round))?"),
     ("gw", CueKind.GOAL, "weak", GOAL_THROUGH),
     (
         "mv",
