@@ -389,7 +389,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"take (?:that|it|this|the next|the o(?P<tn_n>\d+))(?: one| n1)?"
         r"(?! all the way| to| up| down| straight| around)|turn",
     ),
-    ("tb", CueKind.TURN, "", r"(?P<tb_side>left|right)(?: turn(?! around| back| round))?"),
+    ("tb", CueKind.TURN, "", r"(?P<tb_side>left|right)(?: turn)?"),
     ("gw", CueKind.GOAL, "weak", GOAL_THROUGH),
     (
         "mv",
