@@ -116,7 +116,10 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
     if (
         prev in _MOVING
         and not phrase_word
-        and (nxt in _DIRECTION or (nxt in {"a", "the"} and after in _TAKEN))
+        and (
+            nxt in _DIRECTION
+            or (nxt in {"a", "the"} and (after in _TAKEN or (prev == "take" and after in _RIDDEN)))
+        )
     ):
         return True  # "the corridor swings it left", "stay i straight", "take it the first left"
     if (prev in _PASSING or prev in _COUNT) and (nxt in _COUNT or nxt in _COUNTED) and w != "to":
