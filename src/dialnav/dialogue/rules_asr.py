@@ -14,16 +14,18 @@ from __future__ import annotations
 import re
 from typing import Final
 
+from dialnav.dialogue.rules_cues import BOUNDARY
+from dialnav.dialogue.rules_glue import glue
+
 __all__ = ["repair"]
 
-BOUNDARY: Final = "|"
 
 # Misrecognitions with no other meaning in directions: always the route word.
 _ALWAYS: Final = {
     "straighter": "straight", "straighten": "straight", "trata": "straight",
     "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
     "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "coroner": "corner",
-    "clean": "then", "flour": "floor",
+    "clean": "then", "flour": "floor", "ghost": "go", "isle": "aisle",
 }  # fmt: skip
 
 
@@ -39,22 +41,23 @@ _AFTER_STRAIGHT = _words("ahead head had down on from for past through")
 _DETERMINER = _words("the this that")
 _SIDE_LEFT = _words("red rest progress")
 _SIDE_LEAD = _words(
-    "your to turn hang go take make on hard sharp past pass skip"
+    "your to turn hang go take make on hard sharp past pass skip around"
 )  # or "a"/"the" after these
 _SIDE_END = _words(
     f"{BOUNDARY} side hand at from down into turn here after past is its there then and you when"
-    " where once it next no sorry wait i or err"
+    " where once it next no sorry wait i or err good just so okay hope out"
 )
 _FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should turns bends curves")
-_ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to")
+_ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to that")
 _ASK_NEXT = _words("the a an two")
 _BRANCH_LEAD = _words(
     "take pass past skip at turn into down by ignore miss follow along ill get reach see"
 )
 _STRAY_IT_PREV = _words("at the to of past pass reach into")
 # What "it's" and "is" were heard as, and the words after them that make it so.
-_HALL_HEARD = _words("swing palm in little or we")  # what "hall", "opening", "corridor" became
+_HALL_HEARD = _words("swing palm in little or we whole")  # "hall", "opening", "corridor" misheard
 _HALL_WORDS = _words("hall hallway corridor passage walkway aisle opening")
+_HALL_ACTS = _words("turns bends curves swings opens")
 _COUNTED = _words("the a an next another first second third")
 _TURN_VERBS = _words("take turn go hang make swing hook head bear")
 _LOOK_NEXT = _words("to at for around out like your the left right")
@@ -64,6 +67,7 @@ _END_LEAD = _words("the a this that very far its an then and")
 _SIDES = _words("left right")
 _ON_KEEP = _words("the your a an my to top its it this that either both past pass by down up")
 _RIGHT_BY = _words("by in at next there here beside behind past after before near across around")
+_OFF_LEAD = _words("step stepping get getting come coming set setting branch branches peel peels")
 _RIDE_WORDS = _words("up down go get it ride take")
 _FLOOR_NEXT = _words("level floor the one two three four five six seven")
 _FLOOR_HEARD: Final = {"prima": "three", "karim": "two", "im": "five"}
@@ -74,7 +78,8 @@ _TAKES_THEM = _words(
 )
 _COMPARING = _words("more less other rather further farther longer bigger sooner later")
 _LIGHT_LEAD = _words(
-    "turn swing hang hook make take bear veer go no sorry mean next first second third"
+    "turn swing hang hook make take bear veer go no sorry mean next first second third bends"
+    " curves turns swings jogs"
 )
 _LIGHT_NOUN = _words("switch switches fixture bulb on off is")
 _FOLLOWED = _words("curve corner bend hall hallway corridor passage walkway aisle")
@@ -86,26 +91,27 @@ _SIDE_KEEP = _words("far very left right")
 _USE_ELEVATOR = _words("find take use ride fake theres see")
 _GO_HEARD = _words("broke build know ill")
 _GO_NEXT = _words("straight left right down ahead forward past")
-_BEFORE_DEAD = _words("the a hall hallway corridor passage walkway aisle it")
+_BEFORE_DEAD = _words("the a hall hallway corridor passage walkway aisle it is")
 _ITS_NEXT = _words("the a on in at straight")
 _ITS_HEARD: Final = {
     "edit": _ITS_NEXT, "lets": _ITS_NEXT, "hard": _words("the a on straight"),
     "this": _words("the a"),
     "places": _words("the a on in"), "as": _words("in on"),
 }  # fmt: skip
-_AT_PLACE = _words("end t corner bend intersection junction next")
+_AT_PLACE = _words("end ends t corner bend intersection junction next")
 
 
 # Misrecognitions spread over several words.
 _PHRASES = re.compile(
     r"\b(?:(?P<corridor>car with more)|(?P<ahead>a head(?= of\b)|(?<=straight )a head)"
+    r"|(?P<corridors>karim or)"
     r"|(?P<hang>hangar)|(?P<hook>hooker)"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
     r"|(?<=i )get (?:the|a) rest))\b"
 )
 _PHRASE_FOR = {
-    "corridor": "corridor", "ahead": "ahead", "hang": "hang a", "hook": "hook a",
-    "passage": "passage", "forget": "i forget the rest",
+    "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
+    "hook": "hook a", "passage": "passage", "forget": "i forget the rest",
 }  # fmt: skip
 
 
@@ -139,7 +145,14 @@ def repair(words: list[str]) -> list[str]:
         else:
             branch = bool(_BRANCH_LEAD.intersection(out[-3:]))
             before = out[-2] if len(out) > 1 else BOUNDARY
-            fixed = _one(w, prev, nxt, after, side_lead=lead, branch_lead=branch, out_before=before)
+            glued = glue(w, prev, nxt, after)  # the small words first, then the route words
+            fixed = (
+                glued
+                if glued is not None
+                else _one(
+                    w, prev, nxt, after, side_lead=lead, branch_lead=branch, out_before=before
+                )
+            )
         out.extend(fixed.split())
     return out
 
@@ -164,8 +177,12 @@ def _one(
         return _ALWAYS[w]
     if w == "left" and prev in {"the", "your", "a"} and nxt == "right" and after not in _RIGHT_BY:
         return "next"  # "take the left right": "next" heard as "left" (not "on the left right by")
-    if w in _HALL_HEARD and prev == "the" and nxt in {"turns", "bends", "curves", "swings"}:
-        return "hall"  # "the or turns, follow it"
+    if w in _HALL_HEARD and prev in {"the", "a"} and nxt in _HALL_ACTS:
+        return "hall"
+    if w in _HALL_HEARD and prev == "the" and nxt in {"cross", "meet", "intersect"}:
+        return "halls"  # "where the palm cross"
+    if w in _HALL_HEARD and prev == "the" and out_before == "of" and nxt == BOUNDARY:
+        return "hall"  # "it's at the end of the palm"  # "the or turns, follow it"
     if prev == "straight" and nxt == "ahead" and w not in {"its", "is", "and", "then"}:
         return ""  # an inserted word: "the door straight with ahead"
     if w in _HALL_HEARD and prev in _COUNTED and nxt in {"on", "to"} and branch_lead:
@@ -230,7 +247,9 @@ def _one(
         return "head"  # "you'll want to end left at the next opening"
     if w == "ill" and prev in {"the", "a"}:
         return ""  # an inserted word: "at the ill t"
-    if w == "we" and prev == "the" and nxt in {"down", "to", "you", BOUNDARY}:
+    if w == "we" and (
+        prev == "other" or (prev == "the" and nxt in {"down", "to", "you", BOUNDARY})
+    ):
         return "way"  # "all the we down"
     if w == "wall" and nxt == "the" and after == "way":
         return "all"  # "take that wall the way to the end"
@@ -262,7 +281,7 @@ def _one(
         return "veer" if w == "were" else "bear"
     if w in {"new", "you"} and nxt == "turn" and prev in {"a", "the", "make", "do", "an"}:
         return "u"  # "make a you turn"
-    if w in {"never", "then"} and prev in _BEFORE_DEAD and nxt in {"end", "ends", "ahead"}:
+    if w in {"never", "then"} and prev in _BEFORE_DEAD and nxt in {"end", "ends", "ahead", "had"}:
         return "dead"  # "at the never end"
     if (
         w == "long"
@@ -286,7 +305,7 @@ def _one(
         return "five"  # "get to im"
     if w == "before" and prev == "the":
         return "fourth"  # "get to the before"
-    if w == "half" and prev in {"step", "stepping", "get", "getting", "come", "coming"}:
+    if w == "half" and prev in _OFF_LEAD:
         return "off"  # "stepping half"
     if w in {"to", "for"} and prev in _USE_ELEVATOR and nxt in _ELEVATOR:
         return "the"  # "find to elevator"
@@ -304,7 +323,7 @@ def _one(
         and nxt in _STRAIGHTISH | {"straight", "going", "past"}
     ):
         return "going"  # "keep point straight"
-    if w == "head" and prev == "go" and nxt in {"and", BOUNDARY}:
+    if w in {"head", "had"} and prev == "go" and nxt in {"and", BOUNDARY}:
         return "ahead"  # "go head and turn right": "go ahead and …" joins steps
     if w == "tired" and prev in {"get", "come", "go", "got", "it"} and nxt in {"the", "a"}:
         return "to"  # "when you get tired the end"
