@@ -10,6 +10,7 @@ import pytest
 
 from dialnav.cli.main import main
 from dialnav.data.nav import TrueMapSource, drawn_scene, record_scene
+from dialnav.errors import ConfigError
 from dialnav.eval.nav import Drive, Predictions, _majority, evaluate, markdown, score
 from dialnav.eval.nav_run import run_eval
 from dialnav.nav import make_policy
@@ -115,3 +116,37 @@ def test_cli_refuses_training_buildings_and_reports_missing_models(tmp_path: Pat
     assert main(["eval", "nav", "--suite", "office-train-v0", "--out", str(tmp_path)]) == 2
     args = ["eval", "nav", "--policy", "cnn", "--model", str(tmp_path / "no.onnx")]
     assert main([*args, "--out", str(tmp_path)]) == 2
+
+
+def test_errors_are_broken_down_by_junction_kind_and_command_status(tee: Drive) -> None:
+    wrong = perfect(tee)
+    dead = np.asarray(tee.kinds)[tee.recording.junction] == "dead-end"
+    wrong.status[dead & (tee.recording.junction_dist <= 2.0)] = 0  # wrong only at dead ends
+    rep = score([tee.recording], [wrong], [tee.kinds])
+    kinds = rep["per_junction_kind"]
+    assert set(kinds) == {"T", "dead-end"}
+    assert kinds["T"]["accuracy"] == 1.0
+    assert kinds["dead-end"]["failure"] == 0.0
+    assert kinds["dead-end"]["forward"] == 1.0
+    by = rep["per_command_status_decision"]["elbow_left"]
+    assert by["forward"] == 1.0
+    assert by["failure"] < 1.0
+
+
+def test_validation_drives_are_the_held_out_shards_of_a_dataset(tmp_path: Path) -> None:
+    from dialnav.data.nav import NavDataConfig, build_dataset
+    from dialnav.eval.nav_run import validation_drives
+
+    build_dataset(tmp_path, NavDataConfig(suite="drawn-v0", buildings=4, source="true"))
+    drives = validation_drives(tmp_path, val_every=2)
+    assert [d.name for d in drives] == ["drawn-elbow", "drawn-loop"]
+    for d in drives:
+        near = d.recording.junction_dist < 0.3
+        assert near.any()
+        assert set(np.asarray(d.kinds)[d.recording.junction[near]]) <= {
+            "elbow",
+            "T",
+            "dead-end",
+        }
+    with pytest.raises(ConfigError):
+        validation_drives(tmp_path, val_every=9)

@@ -166,12 +166,13 @@ def score(
     goal_true = np.concatenate([r.goals for r in recs])
     goal_pred = np.concatenate([p.goals for p in preds])
     dist = np.concatenate([r.junction_dist for r in recs])[:, None].repeat(truth.shape[1], axis=1)
-    dead = np.concatenate(
+    kind = np.concatenate(
         [
-            np.asarray([k[j] == "dead-end" if j >= 0 else False for j in r.junction])
+            np.asarray([k[j] if j >= 0 else "" for j in r.junction], dtype=object)
             for r, k in zip(recs, kinds, strict=True)
         ]
     )[:, None].repeat(truth.shape[1], axis=1)
+    dead = kind == "dead-end"
     at_int = dist <= cfg.near
     mid = dist >= cfg.mid
     decision = at_int | mid
@@ -213,6 +214,26 @@ def score(
                 "decision_accuracy": _acc(pred[decision[:, i], i], truth[decision[:, i], i]),
             }
             for i, name in enumerate(COMMAND_NAMES)
+        },
+        "per_command_status_decision": {
+            name: {
+                str(s): _acc(pred[sel, i], truth[sel, i])
+                for k, s in enumerate(STATUSES)
+                for sel in [decision[:, i] & (truth[:, i] == k)]
+            }
+            for i, name in enumerate(COMMAND_NAMES)
+        },
+        "per_junction_kind": {
+            str(k): {
+                "accuracy": _acc(pred[sel], truth[sel]),
+                "n": int(sel.sum()),
+                **{
+                    str(s): _acc(pred[sel & (truth == j)], truth[sel & (truth == j)])
+                    for j, s in enumerate(STATUSES)
+                },
+            }
+            for k in sorted({str(k) for k in kind[at_int].ravel()})
+            for sel in [at_int & (kind == k)]
         },
         "per_true_status": {
             str(s): {
@@ -350,9 +371,34 @@ def markdown(report: dict[str, Any]) -> str:
             lines += [
                 "    " + "  ".join(f"{n:7d}" for n in row) for row in g["confusion"]["counts"]
             ]
-            lines += ["", "| command | accuracy | at decision points |", "|---|---|---|"]
+            names = [str(s) for s in STATUSES]
+            lines += [
+                "",
+                "| command | accuracy | at decision points | "
+                + " | ".join(f"{n} (decision)" for n in names)
+                + " |",
+                "|---|---|---|" + "---|" * len(names),
+            ]
             for c, v in g["per_command"].items():
-                lines.append(f"| {c} | {_fmt(v['accuracy'])} | {_fmt(v['decision_accuracy'])} |")
+                by = g["per_command_status_decision"][c]
+                lines.append(
+                    f"| {c} | {_fmt(v['accuracy'])} | {_fmt(v['decision_accuracy'])} | "
+                    + " | ".join(_fmt(by[n]) for n in names)
+                    + " |"
+                )
+            lines += [
+                "",
+                f"within {report['config']['near']:g} m of a junction, by its kind:",
+                "",
+                "| junction | samples | accuracy | " + " | ".join(names) + " |",
+                "|---|---|---|" + "---|" * len(names),
+            ]
+            for k, v in g["per_junction_kind"].items():
+                lines.append(
+                    f"| {k} | {v['n']} | {_fmt(v['accuracy'])} | "
+                    + " | ".join(_fmt(v[n]) for n in names)
+                    + " |"
+                )
             t = g["transition_fire_m"]
             lines += [
                 "",

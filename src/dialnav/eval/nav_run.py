@@ -12,11 +12,12 @@ from typing import Any
 
 import numpy as np
 
+from dialnav.data.nav.build import NavDataConfig, scene_specs
 from dialnav.data.nav.drive import SOURCES, DriveConfig, route_poses
 from dialnav.data.nav.labels import LabelConfig
 from dialnav.data.nav.record import Recording, record_scene
 from dialnav.data.nav.scene import DriveScene
-from dialnav.data.nav.shards import atomic_write, load_shard, write_shard
+from dialnav.data.nav.shards import atomic_write, load_manifest, load_shard, write_shard
 from dialnav.data.nav.worlds import map_scene, suite_specs
 from dialnav.errors import ConfigError, ModelError
 from dialnav.eval.nav import (
@@ -32,7 +33,7 @@ from dialnav.nav.output import STATUSES
 from dialnav.nav.policy import POLICIES, NavPolicy, make_policy
 from dialnav.plan.commands import COMMAND_NAMES
 
-__all__ = ["pick_examples", "record_drives", "run_eval"]
+__all__ = ["pick_examples", "record_drives", "run_eval", "validation_drives"]
 
 
 def record_drives(
@@ -71,6 +72,37 @@ def record_drives(
         if cache is not None:
             entry = write_shard(cache, key, rec, {"kinds": list(scene.kinds)})
             atomic_write(cache / f"{key}.json", json.dumps(entry).encode())
+    return drives
+
+
+def validation_drives(data_dir: Path, val_every: int = 6) -> list[Drive]:
+    """The validation buildings of a training dataset (every ``val_every``-th shard, the split
+    ``dialnav train nav`` holds out) as drives, their junction kinds from the rebuilt scenes —
+    a training-family check that never touches a test building."""
+    doc = load_manifest(data_dir)
+    cfg = doc["config"]
+    specs = {
+        name: make
+        for name, _, make in scene_specs(NavDataConfig(cfg["suite"], cfg["buildings"], cfg["seed"]))
+    }
+    drives = []
+    for i, entry in enumerate(doc["shards"]):
+        if i % val_every != val_every - 1 or entry["name"] not in specs:
+            continue
+        arrays = load_shard(data_dir, entry)
+        scene = specs[entry["name"]]()
+        # Nearest junction again, from the rebuilt scene (a dataset made by older topology code
+        # numbered its junctions differently).
+        pts = scene.junctions.reshape(-1, 2)
+        d = np.hypot(
+            arrays["true_pose"][:, None, 0] - pts[None, :, 0],
+            arrays["true_pose"][:, None, 1] - pts[None, :, 1],
+        )
+        arrays["junction"] = d.argmin(axis=1).astype(np.int16)
+        arrays["junction_dist"] = d.min(axis=1).astype(np.float32)
+        drives.append(Drive(entry["name"], "validation", scene.kinds, Recording(**arrays)))
+    if not drives:
+        raise ConfigError(f"{data_dir} has no validation shards (every {val_every}th)")
     return drives
 
 

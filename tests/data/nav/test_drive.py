@@ -66,3 +66,18 @@ def test_slam_recording_follows_the_route_and_estimates_the_pose() -> None:
     assert np.median(err) < 0.3  # SLAM's map frame is the start's odometry frame
     assert rec.odometer[-1] > 30.0
     assert (rec.status == 1).any()
+
+
+def test_slam_drive_turns_back_short_of_tight_tips_and_rejoins_past_a_block() -> None:
+    from dialnav.data.nav.slam import _rejoin, _roomy
+
+    scene = drawn_scene("elbow")  # a 1.8 m hallway: 0.9 m of room on the centreline
+    kept = _roomy(scene, 0.7)
+    assert 2 <= len(kept) <= len(scene.route)
+    assert np.allclose(_roomy(scene, 0.5), scene.route)
+    assert len(_roomy(scene, 5.0)) == len(scene.route)  # nothing roomy enough: keep the route
+    # A spur out and back: blocked on the way out, the robot goes on where the route returns.
+    out_back = [(float(x), 0.0) for x in range(6)] + [(float(x), 0.0) for x in range(4, -1, -1)]
+    here = Pose2D(1.0, 0.0, 0.0)
+    assert _rejoin(out_back, 2, here) == out_back.index((2.0, 0.0), 6)  # back within 1 m
+    assert _rejoin([(0.0, 0.0), (5.0, 0.0), (9.0, 0.0)], 0, here) == 1  # no way back: next

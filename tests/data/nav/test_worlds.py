@@ -51,3 +51,42 @@ def test_real_maps_become_scenes(path: str) -> None:
     scene = map_scene(yaml_path)
     assert len(scene.route) > 10
     assert len(scene.kinds) > 5
+
+
+def test_varied_floors_are_training_floors_turned_ragged_or_wide() -> None:
+    from dialnav.data.nav.worlds import WIDE_TRAIN, Variation, varied_specs
+
+    specs = varied_specs(40, seed=3)
+    assert varied_specs(40, seed=3)[0][0] == specs[0][0]  # deterministic
+    facts = [f for _, f, _ in specs]
+    assert {f["suite"] for f in facts} == {"office-train-v0", WIDE_TRAIN.id}
+    assert all(f["index"] >= Variation().skip_below for f in facts)  # not the dev trial floors
+    assert all(abs(f["rotate_deg"]) <= 45.0 for f in facts)
+    assert any(f["rotate_deg"] == 0.0 for f in facts)
+    assert any(f["speckle"] > 0 for f in facts)
+    pairs = [(f["suite"], f["index"]) for f in facts]
+    assert len(set(pairs)) == len(pairs)
+    assert WIDE_TRAIN.config.hall_width_m == (1.5, 4.0)
+
+
+def test_a_turned_ragged_floor_is_a_drivable_scene() -> None:
+    from dialnav.data.nav.worlds import _varied_scene
+
+    upright = _varied_scene("office-train-v0", 20, 0.0, 0.0)
+    turned = _varied_scene("office-train-v0", 20, 30.0, 0.3)
+    assert turned.grid.data.shape != upright.grid.data.shape  # the grid grew to hold the turn
+    assert len(turned.kinds) == len(upright.kinds)
+    length = [np.hypot(*np.diff(s.route, axis=0).T).sum() for s in (upright, turned)]
+    assert length[1] == pytest.approx(length[0], rel=0.15)
+    # The turned route runs at ±30° to the grid: its longest legs are not axis-aligned.
+    legs = np.diff(turned.route, axis=0)
+    heading = np.degrees(np.arctan2(legs[:, 1], legs[:, 0])) % 90.0
+    assert np.median(heading) == pytest.approx(30.0, abs=3.0)
+
+
+def test_training_suites_refuse_test_buildings() -> None:
+    from dialnav.data.nav.build import NavDataConfig, scene_specs
+
+    names = [n for n, _, _ in scene_specs(NavDataConfig("office-train-varied-v0", 6))]
+    assert len(names) == 6
+    assert not any("test" in n for n in names)

@@ -26,7 +26,7 @@ from dialnav.data.nav.shards import (
     write_manifest,
     write_shard,
 )
-from dialnav.data.nav.worlds import suite_specs
+from dialnav.data.nav.worlds import suite_specs, varied_specs
 from dialnav.errors import ConfigError, DataError
 from dialnav.nav.output import STATUSES
 from dialnav.plan.commands import COMMAND_NAMES
@@ -49,6 +49,8 @@ def _drawn(n: int, seed: int) -> list[SceneSpec]:
 SCENE_SUITES["drawn-v0"] = _drawn
 for _suite in WORLD_SUITES:
     SCENE_SUITES[_suite] = partial(suite_specs, _suite)
+# Training floors turned against the grid, some ragged, some wider (see worlds.Variation).
+SCENE_SUITES["office-train-varied-v0"] = varied_specs
 
 
 @dataclass(frozen=True, slots=True)
