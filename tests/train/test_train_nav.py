@@ -10,7 +10,19 @@ import numpy as np
 import pytest
 
 from dialnav.cli.main import main
-from dialnav.data.nav import STORE_CROP, NavDataConfig, build_dataset, drawn_scene, encode_crops
+from dialnav.data.nav import (
+    STORE_CROP,
+    DriveScene,
+    Hall,
+    NavDataConfig,
+    TrueMapSource,
+    build_dataset,
+    decode_crops,
+    draw_halls,
+    drawn_scene,
+    encode_crops,
+    record_scene,
+)
 from dialnav.errors import ModelError
 from dialnav.nav import CnnPolicy, CropConfig, check_policy, crop_grid
 from dialnav.types import Pose2D
@@ -20,8 +32,10 @@ pytest.importorskip("onnx")
 pytest.importorskip("onnxruntime")
 
 from dialnav.train.nav import (  # noqa: E402 - after the skips
+    MIRROR,
     TrainConfig,
     _cut,
+    _mirror,
     _move_goals,
     load_checkpoint,
     train_nav,
@@ -103,3 +117,30 @@ def test_cli_trains(tiny_data: Path, tmp_path: Path, capsys: pytest.CaptureFixtu
     assert "best epoch 1" in capsys.readouterr().out
     assert json.loads((tmp_path / "summary.json").read_text())["step"] == 2
     assert main(["train", "nav", "--data", str(tmp_path / "none"), "--out", str(tmp_path)]) == 2
+
+
+def _elbow(side: float) -> DriveScene:
+    """The drawn elbow turning left (``side`` 1) or its mirror image, turning right (-1)."""
+    halls = [Hall(0, 0, 12, 0, 1.8), Hall(12, 0, 12, 10 * side, 1.8)]
+    route = np.array([(1, 0), (12, 0), (12, 9 * side), (12, 0), (1, 0)], dtype=np.float64)
+    return DriveScene("elbow", draw_halls(halls), route, np.zeros((0, 2)), ())
+
+
+def test_mirrored_maps_carry_the_labels_of_the_mirror_world() -> None:
+    left, right = (record_scene(_elbow(s), TrueMapSource()) for s in (1.0, -1.0))
+    assert len(left) == len(right)
+    assert (left.status != right.status).any()  # the two worlds disagree on left/right commands
+    crops, goals, status = _mirror(
+        torch,
+        torch.from_numpy(decode_crops(left.crops)),
+        torch.from_numpy(left.goals),
+        torch.from_numpy(left.status.astype(np.int64)),
+        torch.ones(len(left), dtype=torch.bool),
+    )
+    assert np.abs(crops.numpy() - decode_crops(right.crops)).mean() < 0.03
+    assert (status.numpy() == right.status).mean() > 0.99  # a few frames at sector edges
+    same = status.numpy() == right.status
+    err = np.hypot(*(goals.numpy() - right.goals)[same].T)
+    assert (err < 0.2).mean() > 0.98  # (a few goals are ties between positions, picked apart)
+    assert sorted(MIRROR) == list(range(10))
+    assert all(MIRROR[MIRROR[i]] == i for i in range(10))

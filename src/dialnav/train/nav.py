@@ -30,6 +30,7 @@ from dialnav.data.nav.record import STORE_CROP, decode_crops
 from dialnav.data.nav.shards import atomic_write, iter_shards, load_manifest, manifest_hash
 from dialnav.errors import ConfigError, DataError, ModelError
 from dialnav.nav.crop import CropConfig
+from dialnav.plan.commands import COMMAND_NAMES
 from dialnav.train.nav_export import export_model, export_onnx
 from dialnav.train.nav_model import (
     CHECKPOINT_FORMAT,
@@ -60,8 +61,11 @@ class TrainConfig:
     lr: float = 2e-3  # AdamW, cosine-decayed to 5% over the run
     weight_decay: float = 1e-4
     goal_weight: float = 0.5  # goal MSE (m²) weight beside the status cross-entropy
-    max_rotation_deg: float = 12.0  # augmentation: yaw error of the robot
-    max_shift_m: float = 0.35  # augmentation: sideways offset from the hallway centre
+    # Augmentation: yaw error of the robot (larger turns would move directions across the
+    # label sectors; turned floors come from the data, office-train-varied-v0) …
+    max_rotation_deg: float = 15.0
+    max_shift_m: float = 0.5  # … and sideways offset from the hallway centre (halls to 4 m)
+    mirror: float = 0.5  # share of maps mirrored left ↔ right (commands swapped to match)
     val_every: int = 6  # every n-th building (by shard order) is held out for validation
     frame_stride: int = 2  # use every n-th recorded frame (10 Hz frames are near-duplicates)
     threads: int = 1  # torch intra-op threads (more spin-wait badly on a busy machine)
@@ -69,6 +73,8 @@ class TrainConfig:
     max_steps: int = 0  # stop after this many batches in all (0: no limit; smoke runs)
 
     def __post_init__(self) -> None:
+        if not 0.0 <= self.mirror <= 1.0:
+            raise ConfigError(f"mirror must be a share in [0, 1], got {self.mirror}")
         if self.epochs < 1 or self.batch_maps < 1 or self.val_every < 2 or self.frame_stride < 1:
             raise ConfigError(
                 "epochs, batch_maps, frame_stride must be ≥ 1 and val_every ≥ 2, got "
@@ -153,6 +159,27 @@ def _move_goals(torch: Any, goals: Any, status: Any, rot: Any, shift: Any) -> An
     return torch.where((status == 2)[..., None], torch.zeros_like(moved), moved)
 
 
+def _mirrored_name(name: str) -> str:
+    for a, b in (("left", "right"), ("int-L", "int-R")):
+        name = name.replace(a, "\0").replace(b, a).replace("\0", b)
+    return name
+
+
+# MIRROR[i]: the command that command i becomes in the mirror image (left ↔ right).
+MIRROR = tuple(COMMAND_NAMES.index(_mirrored_name(n)) for n in COMMAND_NAMES)
+
+
+def _mirror(torch: Any, crops: Any, goals: Any, status: Any, flip: Any) -> tuple[Any, Any, Any]:
+    """Maps ``flip`` (bool ``(B,)``) mirrored left ↔ right: crop columns reversed (columns run
+    along -y), goal y negated, each command's labels taken from its mirror command."""
+    order = torch.tensor(MIRROR)
+    crops = torch.where(flip[:, None, None, None], crops.flip(-1), crops)
+    mirrored = goals[:, order] * torch.tensor([1.0, -1.0])
+    goals = torch.where(flip[:, None, None], mirrored, goals)
+    status = torch.where(flip[:, None], status[:, order], status)
+    return crops, goals, status
+
+
 def _batch(
     torch: Any,
     split: _Split,
@@ -174,11 +201,12 @@ def _batch(
         shift = torch.from_numpy(gen.uniform(-1, 1, n).astype(np.float32) * augment.max_shift_m)
     else:
         rot = shift = torch.zeros(n)
-    return (
-        _cut(torch, stored, out, rot, shift),
-        _move_goals(torch, goals, status, rot, shift),
-        status,
-    )
+    crops = _cut(torch, stored, out, rot, shift)
+    goals = _move_goals(torch, goals, status, rot, shift)
+    if augment is not None and augment.mirror:
+        flip = torch.from_numpy(gen.random(n) < augment.mirror)
+        return _mirror(torch, crops, goals, status, flip)
+    return crops, goals, status
 
 
 def _run(torch: Any, model: Any, crops: Any) -> tuple[Any, Any]:
