@@ -38,6 +38,7 @@ from dialnav.train.nav import (  # noqa: E402 - after the skips
     _mirror,
     _move_goals,
     load_checkpoint,
+    status_weights,
     train_nav,
 )
 
@@ -144,3 +145,19 @@ def test_mirrored_maps_carry_the_labels_of_the_mirror_world() -> None:
     assert (err < 0.2).mean() > 0.98  # (a few goals are ties between positions, picked apart)
     assert sorted(MIRROR) == list(range(10))
     assert all(MIRROR[MIRROR[i]] == i for i in range(10))
+
+
+def test_status_weights_favour_each_commands_rare_statuses() -> None:
+    status = np.zeros((100, 10), dtype=np.int64)
+    status[:2, 0] = 1  # end_left: 2 transitions, 18 failures, 80 forward
+    status[2:20, 0] = 2
+    status[:50, 6] = 1  # int-B_backward: half transitions
+    w = status_weights(status, mirrored=False)
+    assert w.shape == (10, 3)
+    assert w[0, 1] > w[0, 2] > w[0, 0]  # the rarer, the heavier — per command
+    assert w[0, 1] == pytest.approx(np.sqrt(100 / (3 * 2)))
+    assert w[6, 0] == pytest.approx(w[6, 1])
+    assert status_weights(status, mirrored=False, cap=3.0)[1].max() == 3.0  # never seen: capped
+    both = status_weights(status, mirrored=True)  # end_left and end_right share their counts
+    assert both[0].tolist() == both[1].tolist()
+    assert both[0, 1] == pytest.approx(np.sqrt(200 / (3 * 2)))

@@ -2,9 +2,10 @@
 
 The network: 4 convolutions on the crop, their features concatenated with the one-hot command,
 2 fully-connected layers, then two heads — goal ``(x, y)`` regression and 3-way status. Loss:
-status cross-entropy weighted by inverse class frequency + ``goal_weight`` × goal MSE. Training
-crops are cut from larger stored crops after a random rotation and sideways shift (the paper's
-augmentation); the goal labels move with them. The convolutions run once per map and are shared
+status cross-entropy weighted per command × status (:func:`status_weights`) + ``goal_weight`` ×
+goal MSE. Training crops are cut from larger stored crops after a random rotation and sideways
+shift (the paper's augmentation), and half of them mirrored left ↔ right; the labels move with
+them. The convolutions run once per map and are shared
 by all ten commands paired with it.
 
 Checkpoints (``checkpoint.pt`` every epoch, ``best.pt`` on the best validation score) carry the
@@ -48,6 +49,7 @@ __all__ = [
     "export_model",
     "export_onnx",
     "load_checkpoint",
+    "status_weights",
     "train_nav",
 ]
 
@@ -129,6 +131,26 @@ def _load(data_dir: Path, doc: dict[str, Any], cfg: TrainConfig) -> tuple[_Split
         )
 
     return join(parts[False]), join(parts[True])
+
+
+def status_weights(
+    status: npt.NDArray[np.int64], *, mirrored: bool, cap: float = 10.0
+) -> npt.NDArray[np.float32]:
+    """Cross-entropy weight ``(10, 3)`` of each command × status: the square root of its inverse
+    frequency among that command's samples, capped at ``cap``.
+
+    Per command, not overall: an ``end_left`` transition is rarer than its failures (an end
+    with a branch is seen only in the last metres before the wall), though failures are the
+    rarest status overall; one weight per status would teach end and elbow commands to say
+    failure. With ``mirrored`` training, a command and its mirror image share their counts.
+    """
+    counts = np.stack(
+        [np.bincount(status[:, c], minlength=3) for c in range(status.shape[1])]
+    ).astype(np.float64)
+    if mirrored:
+        counts = 0.5 * (counts + counts[list(MIRROR)])
+    share = np.maximum(counts, 1.0) / counts.sum(axis=1, keepdims=True)
+    return np.asarray(np.minimum(np.sqrt(1.0 / (3.0 * share)), cap), dtype=np.float32)
 
 
 def _cut(torch: Any, stored: Any, out: CropConfig, rot: Any, shift: Any) -> Any:
@@ -283,8 +305,7 @@ def train_nav(
     sched = torch.optim.lr_scheduler.LambdaLR(
         opt, lambda k: 0.05 + 0.95 * 0.5 * (1 + math.cos(math.pi * min(k, total) / total))
     )
-    counts = np.bincount(train.status.ravel(), minlength=3).astype(np.float64)
-    weights = torch.tensor(counts.sum() / np.maximum(counts, 1.0) / 3.0, dtype=torch.float32)
+    weights = torch.from_numpy(status_weights(train.status, mirrored=cfg.mirror > 0))
     state: dict[str, Any] = {
         "format": CHECKPOINT_FORMAT,
         "model_args": asdict(args),
@@ -323,9 +344,13 @@ def train_nav(
             idx = order[k * cfg.batch_maps : (k + 1) * cfg.batch_maps]
             crops, goals, status = _batch(torch, train, idx, out=crop_out, augment=cfg, gen=gen)
             goal, logits = _run(torch, model, crops)
-            ce = torch.nn.functional.cross_entropy(
-                logits.reshape(-1, 3), status.reshape(-1), weight=weights
-            )
+            w = weights[torch.arange(N_COMMANDS), status]  # (B, 10): each sample's weight
+            ce = (
+                torch.nn.functional.cross_entropy(
+                    logits.reshape(-1, 3), status.reshape(-1), reduction="none"
+                )
+                * w.reshape(-1)
+            ).sum() / w.sum()
             mse = torch.nn.functional.mse_loss(goal, goals)
             loss = ce + cfg.goal_weight * mse
             opt.zero_grad(set_to_none=True)
