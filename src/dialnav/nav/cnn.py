@@ -32,7 +32,7 @@ F32Array = npt.NDArray[np.float32]
 MODEL_FORMAT = "dialnav-nav-cnn-v1"
 
 # The shipped weights, in a source checkout.
-DEFAULT_MODEL = Path(__file__).resolve().parents[1] / "assets/models/nav/nav-cnn-v1.onnx"
+DEFAULT_MODEL = Path(__file__).resolve().parents[1] / "assets/models/nav/nav-cnn-v2.onnx"
 
 
 def model_metadata(crop: CropConfig, extra: dict[str, Any] | None = None) -> dict[str, str]:
