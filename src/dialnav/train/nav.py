@@ -2,9 +2,10 @@
 
 The network: 4 convolutions on the crop, their features concatenated with the one-hot command,
 2 fully-connected layers, then two heads — goal ``(x, y)`` regression and 3-way status. Loss:
-status cross-entropy weighted by inverse class frequency + ``goal_weight`` × goal MSE. Training
-crops are cut from larger stored crops after a random rotation and sideways shift (the paper's
-augmentation); the goal labels move with them. The convolutions run once per map and are shared
+status cross-entropy weighted per command × status (:func:`status_weights`) + ``goal_weight`` ×
+goal MSE. Training crops are cut from larger stored crops after a random rotation and sideways
+shift (the paper's augmentation), and half of them mirrored left ↔ right; the labels move with
+them. The convolutions run once per map and are shared
 by all ten commands paired with it.
 
 Checkpoints (``checkpoint.pt`` every epoch, ``best.pt`` on the best validation score) carry the
@@ -30,6 +31,7 @@ from dialnav.data.nav.record import STORE_CROP, decode_crops
 from dialnav.data.nav.shards import atomic_write, iter_shards, load_manifest, manifest_hash
 from dialnav.errors import ConfigError, DataError, ModelError
 from dialnav.nav.crop import CropConfig
+from dialnav.plan.commands import COMMAND_NAMES
 from dialnav.train.nav_export import export_model, export_onnx
 from dialnav.train.nav_model import (
     CHECKPOINT_FORMAT,
@@ -47,6 +49,7 @@ __all__ = [
     "export_model",
     "export_onnx",
     "load_checkpoint",
+    "status_weights",
     "train_nav",
 ]
 
@@ -60,8 +63,11 @@ class TrainConfig:
     lr: float = 2e-3  # AdamW, cosine-decayed to 5% over the run
     weight_decay: float = 1e-4
     goal_weight: float = 0.5  # goal MSE (m²) weight beside the status cross-entropy
-    max_rotation_deg: float = 12.0  # augmentation: yaw error of the robot
-    max_shift_m: float = 0.35  # augmentation: sideways offset from the hallway centre
+    # Augmentation: yaw error of the robot (larger turns would move directions across the
+    # label sectors; turned floors come from the data, office-train-varied-v0) …
+    max_rotation_deg: float = 15.0
+    max_shift_m: float = 0.5  # … and sideways offset from the hallway centre (halls to 4 m)
+    mirror: float = 0.5  # share of maps mirrored left ↔ right (commands swapped to match)
     val_every: int = 6  # every n-th building (by shard order) is held out for validation
     frame_stride: int = 2  # use every n-th recorded frame (10 Hz frames are near-duplicates)
     threads: int = 1  # torch intra-op threads (more spin-wait badly on a busy machine)
@@ -69,6 +75,8 @@ class TrainConfig:
     max_steps: int = 0  # stop after this many batches in all (0: no limit; smoke runs)
 
     def __post_init__(self) -> None:
+        if not 0.0 <= self.mirror <= 1.0:
+            raise ConfigError(f"mirror must be a share in [0, 1], got {self.mirror}")
         if self.epochs < 1 or self.batch_maps < 1 or self.val_every < 2 or self.frame_stride < 1:
             raise ConfigError(
                 "epochs, batch_maps, frame_stride must be ≥ 1 and val_every ≥ 2, got "
@@ -125,6 +133,26 @@ def _load(data_dir: Path, doc: dict[str, Any], cfg: TrainConfig) -> tuple[_Split
     return join(parts[False]), join(parts[True])
 
 
+def status_weights(
+    status: npt.NDArray[np.int64], *, mirrored: bool, cap: float = 10.0
+) -> npt.NDArray[np.float32]:
+    """Cross-entropy weight ``(10, 3)`` of each command × status: the square root of its inverse
+    frequency among that command's samples, capped at ``cap``.
+
+    Per command, not overall: an ``end_left`` transition is rarer than its failures (an end
+    with a branch is seen only in the last metres before the wall), though failures are the
+    rarest status overall; one weight per status would teach end and elbow commands to say
+    failure. With ``mirrored`` training, a command and its mirror image share their counts.
+    """
+    counts = np.stack(
+        [np.bincount(status[:, c], minlength=3) for c in range(status.shape[1])]
+    ).astype(np.float64)
+    if mirrored:
+        counts = 0.5 * (counts + counts[list(MIRROR)])
+    share = np.maximum(counts, 1.0) / counts.sum(axis=1, keepdims=True)
+    return np.asarray(np.minimum(np.sqrt(1.0 / (3.0 * share)), cap), dtype=np.float32)
+
+
 def _cut(torch: Any, stored: Any, out: CropConfig, rot: Any, shift: Any) -> Any:
     """Crops ``(B, 3, S, S)`` cut from stored crops for robots rotated by ``rot`` (rad) and shifted
     sideways by ``shift`` (m) from the stored pose; bilinear resampling."""
@@ -153,6 +181,27 @@ def _move_goals(torch: Any, goals: Any, status: Any, rot: Any, shift: Any) -> An
     return torch.where((status == 2)[..., None], torch.zeros_like(moved), moved)
 
 
+def _mirrored_name(name: str) -> str:
+    for a, b in (("left", "right"), ("int-L", "int-R")):
+        name = name.replace(a, "\0").replace(b, a).replace("\0", b)
+    return name
+
+
+# MIRROR[i]: the command that command i becomes in the mirror image (left ↔ right).
+MIRROR = tuple(COMMAND_NAMES.index(_mirrored_name(n)) for n in COMMAND_NAMES)
+
+
+def _mirror(torch: Any, crops: Any, goals: Any, status: Any, flip: Any) -> tuple[Any, Any, Any]:
+    """Maps ``flip`` (bool ``(B,)``) mirrored left ↔ right: crop columns reversed (columns run
+    along -y), goal y negated, each command's labels taken from its mirror command."""
+    order = torch.tensor(MIRROR)
+    crops = torch.where(flip[:, None, None, None], crops.flip(-1), crops)
+    mirrored = goals[:, order] * torch.tensor([1.0, -1.0])
+    goals = torch.where(flip[:, None, None], mirrored, goals)
+    status = torch.where(flip[:, None], status[:, order], status)
+    return crops, goals, status
+
+
 def _batch(
     torch: Any,
     split: _Split,
@@ -174,11 +223,12 @@ def _batch(
         shift = torch.from_numpy(gen.uniform(-1, 1, n).astype(np.float32) * augment.max_shift_m)
     else:
         rot = shift = torch.zeros(n)
-    return (
-        _cut(torch, stored, out, rot, shift),
-        _move_goals(torch, goals, status, rot, shift),
-        status,
-    )
+    crops = _cut(torch, stored, out, rot, shift)
+    goals = _move_goals(torch, goals, status, rot, shift)
+    if augment is not None and augment.mirror:
+        flip = torch.from_numpy(gen.random(n) < augment.mirror)
+        return _mirror(torch, crops, goals, status, flip)
+    return crops, goals, status
 
 
 def _run(torch: Any, model: Any, crops: Any) -> tuple[Any, Any]:
@@ -255,8 +305,7 @@ def train_nav(
     sched = torch.optim.lr_scheduler.LambdaLR(
         opt, lambda k: 0.05 + 0.95 * 0.5 * (1 + math.cos(math.pi * min(k, total) / total))
     )
-    counts = np.bincount(train.status.ravel(), minlength=3).astype(np.float64)
-    weights = torch.tensor(counts.sum() / np.maximum(counts, 1.0) / 3.0, dtype=torch.float32)
+    weights = torch.from_numpy(status_weights(train.status, mirrored=cfg.mirror > 0))
     state: dict[str, Any] = {
         "format": CHECKPOINT_FORMAT,
         "model_args": asdict(args),
@@ -295,9 +344,13 @@ def train_nav(
             idx = order[k * cfg.batch_maps : (k + 1) * cfg.batch_maps]
             crops, goals, status = _batch(torch, train, idx, out=crop_out, augment=cfg, gen=gen)
             goal, logits = _run(torch, model, crops)
-            ce = torch.nn.functional.cross_entropy(
-                logits.reshape(-1, 3), status.reshape(-1), weight=weights
-            )
+            w = weights[torch.arange(N_COMMANDS), status]  # (B, 10): each sample's weight
+            ce = (
+                torch.nn.functional.cross_entropy(
+                    logits.reshape(-1, 3), status.reshape(-1), reduction="none"
+                )
+                * w.reshape(-1)
+            ).sum() / w.sum()
             mse = torch.nn.functional.mse_loss(goal, goals)
             loss = ce + cfg.goal_weight * mse
             opt.zero_grad(set_to_none=True)
