@@ -92,10 +92,10 @@ def test_smoke_training_checkpoints_exports_and_resumes(tiny_data: Path, tmp_pat
         "channels"
     ] == (16, 32, 48, 64)
     assert 0.0 <= state["best"]["status_accuracy"] <= 1.0
-    policy = CnnPolicy.load(tmp_path / "nav-cnn-v1.onnx")
+    policy = CnnPolicy.load(tmp_path / "nav-cnn.onnx")
     check_policy(policy)
     assert policy.info["data_manifest_hash"] == summary["data"]["manifest_hash"]
-    assert (tmp_path / "nav-cnn-v1.onnx").stat().st_size < 5_000_000
+    assert (tmp_path / "nav-cnn.onnx").stat().st_size < 5_000_000
     # Resume: two more steps continue from step 3 in a second epoch.
     more = train_nav(
         tiny_data, tmp_path, TrainConfig(epochs=2, batch_maps=16, max_steps=5, threads=1)

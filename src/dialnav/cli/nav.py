@@ -27,7 +27,7 @@ examples:
 
 TRAIN_DESCRIPTION = """\
 Train the navigation CNN on a `dialnav data nav` dataset; checkpoints every epoch in --out
-(resumes from them), then exports nav-cnn-v1.onnx and summary.json.
+(resumes from them), then exports nav-cnn.onnx and summary.json.
 
 examples:
   dialnav train nav --data data/nav --out runs/nav --epochs 5 --stride 2
@@ -144,7 +144,7 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--seed", type=int, default=0)
 
     def run(args: argparse.Namespace) -> int:
-        from dialnav.train.nav import TrainConfig, train_nav
+        from dialnav.train.nav import EXPORT_NAME, TrainConfig, train_nav
 
         cfg = TrainConfig(
             epochs=args.epochs,
@@ -162,7 +162,7 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
             f"best epoch {best['epoch']}: status accuracy {best['status_accuracy']:.4f}, "
             f"failure recall {best['failure_recall']:.4f}, median goal error "
             f"{best['goal_median_m']:.3f} m; trained {summary['train_seconds']:.0f} s; "
-            f"model {args.out / 'nav-cnn-v1.onnx'}"
+            f"model {args.out / EXPORT_NAME}"
         )
         return 0
 

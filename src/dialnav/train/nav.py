@@ -10,7 +10,7 @@ by all ten commands paired with it.
 
 Checkpoints (``checkpoint.pt`` every epoch, ``best.pt`` on the best validation score) carry the
 model arguments, training config, data manifest hash and metrics, so training resumes from one
-and the ONNX export (``nav-cnn-v1.onnx``) is built from one alone.
+and the ONNX export (:data:`EXPORT_NAME`) is built from one alone.
 """
 
 from __future__ import annotations
@@ -43,6 +43,7 @@ from dialnav.train.nav_model import (
 
 __all__ = [
     "CHECKPOINT_FORMAT",
+    "EXPORT_NAME",
     "ModelArgs",
     "TrainConfig",
     "build_model",
@@ -52,6 +53,8 @@ __all__ = [
     "status_weights",
     "train_nav",
 ]
+
+EXPORT_NAME = "nav-cnn.onnx"  # the trained network in the run folder (copy it to the assets)
 
 
 @dataclass(frozen=True, slots=True)
@@ -374,7 +377,7 @@ def train_nav(
         _save(torch, ckpt, state)
         if reporter is not None:
             reporter.validated(state["epoch"], metrics)
-    export_onnx(out / "best.pt", out / "nav-cnn-v1.onnx")
+    export_onnx(out / "best.pt", out / EXPORT_NAME)
     summary = {
         k: state[k]
         for k in ("model_args", "config", "data", "history", "best", "train_seconds", "step")

@@ -23,6 +23,7 @@ from dialnav.types import FloatArray, Pose2D
 from dialnav.world import HallwayGraph, World, coverage_route, load_map, make_world
 from dialnav.world.suites import SUITES, Suite
 from dialnav.world.topology import extract_topology
+from dialnav.world.variants import rotated, speckled
 
 __all__ = [
     "WIDE_TRAIN",
@@ -128,13 +129,10 @@ class Variation:
 
 
 def _varied_scene(suite: str, index: int, rotate_deg: float, speckle: float) -> DriveScene:
-    # Rotation and speckle exactly as the development trial suites make them (WorldRef.load).
-    from dialnav.eval.trials.suites import _rotated, _speckled
-
     world = WIDE_TRAIN.world(index) if suite == WIDE_TRAIN.id else make_world(suite, index)
     if rotate_deg:
-        world = _rotated(world, rotate_deg)
-    return scene_from_world(_speckled(world, speckle) if speckle else world)
+        world = rotated(world, rotate_deg)
+    return scene_from_world(speckled(world, speckle) if speckle else world)
 
 
 def varied_specs(

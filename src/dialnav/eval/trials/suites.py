@@ -33,7 +33,7 @@ from dialnav.data.dialogue.names import destination as destination_name
 from dialnav.errors import ConfigError, DialnavError
 from dialnav.eval.trials.person import HELD_OUT_SPEAKERS, PersonSpec, flippable
 from dialnav.plan import Plan
-from dialnav.types import FloatArray, OccupancyGrid, Pose2D
+from dialnav.types import FloatArray, Pose2D
 from dialnav.world import (
     SUITES,
     HallwayGraph,
@@ -46,8 +46,7 @@ from dialnav.world import (
     sample_goal,
     sample_start,
 )
-from dialnav.world.generator import rotate_grid
-from dialnav.world.world import Junction
+from dialnav.world.variants import rotated, speckled
 
 __all__ = [
     "DEFAULT_MAPS_DIR",
@@ -96,8 +95,8 @@ class WorldRef:
         else:
             world = make_world(self.suite, self.index)
         if self.rotate_deg != 0.0:
-            world = _rotated(world, self.rotate_deg)
-        return world if self.speckle == 0.0 else _speckled(world, self.speckle)
+            world = rotated(world, self.rotate_deg)
+        return world if self.speckle == 0.0 else speckled(world, self.speckle)
 
     def to_json(self) -> dict[str, object]:
         """JSON-ready fields."""
@@ -126,40 +125,6 @@ def _variant(suite_id: str, index: int, fields: tuple[tuple[str, object], ...]) 
     world = replace(suite, config=config).world(index)
     tag = hashlib.sha1(repr(fields).encode()).hexdigest()[:6]  # names the variant, stably
     return replace(world, name=f"{world.name}-var{tag}", meta={**world.meta, "variant": tag})
-
-
-def _speckled(world: World, fraction: float) -> World:
-    """``world`` with ragged walls: in two passes, each free cell touching an occupied one turns
-    occupied with probability ``fraction`` (seeded by the building's name)."""
-    if not 0.0 < fraction < 1.0:
-        raise ConfigError(f"speckle must be a fraction in (0, 1), got {fraction}")
-    ndimage = require("scipy.ndimage", "sim")
-    gen = np.random.default_rng(list(f"{world.name}/speckle".encode()))
-    data = world.grid.data.copy()
-    for _ in range(2):
-        occupied = data >= 65
-        edge = ndimage.binary_dilation(occupied) & (data == OccupancyGrid.FREE)
-        data[edge & (gen.random(data.shape) < fraction)] = 100
-    meta = {**world.meta, "speckle": fraction}
-    name = f"{world.name}-speckle{fraction:g}"
-    grid = OccupancyGrid(data, world.grid.resolution, world.grid.origin)
-    return World(name, grid, meta, world.junctions)
-
-
-def _rotated(world: World, degrees: float) -> World:
-    """``world`` turned counter-clockwise about its centre (the grid grows; new cells unknown)."""
-    grid = world.grid
-    if grid.origin.yaw != 0.0:
-        raise ConfigError(f"{world.name}: cannot rotate a map whose origin has a yaw")
-    pts = [(j.x - grid.origin.x, j.y - grid.origin.y) for j in world.junctions]
-    data, moved = rotate_grid(grid.data, math.radians(degrees), pts, grid.resolution)
-    junctions = tuple(
-        Junction(x + grid.origin.x, y + grid.origin.y, j.kind)
-        for (x, y), j in zip(moved, world.junctions, strict=True)
-    )
-    meta = {**world.meta, "rotated_deg": degrees}
-    name = f"{world.name}-rot{degrees:+g}"
-    return World(name, OccupancyGrid(data, grid.resolution, grid.origin), meta, junctions)
 
 
 @dataclass(frozen=True, slots=True)
