@@ -3,7 +3,8 @@
 A wall splits the world; its one real opening is in the north. A gap in the south is closed, but
 the map shows it open whenever the robot is far from it (SLAM cells at a gap seen at grazing
 angles from afar flicker to free), so a navigator without memory turns back to the gap each time
-it leaves it.
+it leaves it. Two things stop that, each enough alone: the memory, and the damping of route
+switches made again and again in one place (``PlannerConfig.dither_ratio``).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from dialnav.navigation import (
     Navigator,
     NavigatorConfig,
     NavStatus,
+    PlannerConfig,
     build_costmap,
     penalize,
 )
@@ -58,22 +60,27 @@ def run(navigator: Navigator, timeout: float) -> tuple[NavStatus, int]:
     return result.status, collisions
 
 
-def with_closed_cost(cost: float) -> Navigator:
+def navigator(closed_cost: float, dither_ratio: float) -> Navigator:
     cfg = NavigatorConfig()
-    return Navigator(
-        dataclasses.replace(cfg, planner=dataclasses.replace(cfg.planner, closed_cost=cost))
-    )
+    planner = dataclasses.replace(cfg.planner, closed_cost=closed_cost, dither_ratio=dither_ratio)
+    return Navigator(dataclasses.replace(cfg, planner=planner))
 
 
-def test_a_gap_seen_closed_near_by_stops_drawing_the_robot_back():
-    status, collisions = run(Navigator(), timeout=120.0)
+@pytest.mark.parametrize(
+    ("closed_cost", "dither_ratio"),
+    [(PlannerConfig().closed_cost, PlannerConfig().dither_ratio), (200.0, 1.0), (0.0, 0.85)],
+    ids=["defaults", "memory-only", "damping-only"],
+)
+def test_a_flickering_closed_gap_stops_drawing_the_robot_back(closed_cost, dither_ratio):
+    status, collisions = run(navigator(closed_cost, dither_ratio), timeout=120.0)
     assert status is NavStatus.REACHED
     assert collisions == 0
 
 
-def test_without_the_memory_the_robot_dithers_at_the_flickering_gap():
-    """The control: with closed routes free again, the same drive never gets through."""
-    status, collisions = run(with_closed_cost(0.0), timeout=120.0)
+def test_without_memory_or_damping_the_robot_dithers_at_the_flickering_gap():
+    """The control: with closed routes free again and every cheaper route taken at once, the
+    same drive never gets through."""
+    status, collisions = run(navigator(0.0, 1.0), timeout=120.0)
     assert status is not NavStatus.REACHED
     assert collisions == 0
 

@@ -23,15 +23,20 @@ def hallway(width: float, length: float = 10.0) -> OccupancyGrid:
     return OccupancyGrid(data, RES, Pose2D(0.0, 0.0))
 
 
-def test_cells_within_the_lethal_radius_are_impassable():
+def test_cells_within_the_lethal_radius_are_tight_or_impassable():
     grid = hallway(3.0)
-    cm = build_costmap(grid, Footprint(), CostmapConfig())
+    cfg = CostmapConfig()
+    cm = build_costmap(grid, Footprint(), cfg)
     assert cm.resolution == pytest.approx(0.1)
-    lethal = Footprint().inscribed_radius + CostmapConfig().lethal_margin
+    lethal = Footprint().inscribed_radius + cfg.lethal_margin
     assert cm.lethal_radius == pytest.approx(lethal)
     finite = np.isfinite(cm.cost)
-    assert not finite[cm.distance < lethal].any()
-    assert finite[cm.distance >= lethal].all()
+    assert not finite[cm.distance < cfg.tight_clearance].any()
+    assert finite[cm.distance >= cfg.tight_clearance].all()
+    tight = (cm.distance >= cfg.tight_clearance) & (cm.distance < lethal)
+    assert tight.any()
+    assert (cm.cost[tight] >= cfg.free_cost + cfg.tight_cost).all()
+    assert (cm.cost[cm.distance >= lethal] < cfg.free_cost + cfg.tight_cost).all()
     # Cost falls from the walls to the middle of the hallway.
     col = cm.shape[1] // 2
     profile = cm.cost[:, col]
@@ -84,6 +89,33 @@ def test_every_path_cell_is_clear_of_walls(width):
     assert path is not None
     cells = np.array([cm.world_to_cell(x, y) for x, y in path.points])
     assert (cm.distance[cells[:, 0], cells[:, 1]] >= cm.lethal_radius).all()
+
+
+def two_ways(gap: float) -> OccupancyGrid:
+    """A 10 x 20 m room split at x = 5 m by a wall with a ``gap`` m wide doorway at y = 3 m and
+    a 2 m wide opening at its far end (y = 18..20 m)."""
+    data = np.zeros((round(20.0 / RES), round(10.0 / RES)), np.int8)
+    data[:2, :] = data[-2:, :] = data[:, :2] = data[:, -2:] = 100
+    data[: round(18.0 / RES), 98:102] = 100
+    lo, hi = round((3.0 - gap / 2) / RES), round((3.0 + gap / 2) / RES)
+    data[lo:hi, 98:102] = 0
+    return OccupancyGrid(data, RES, Pose2D(0.0, 0.0))
+
+
+@pytest.mark.parametrize(("gap", "through"), [(0.8, True), (0.55, False)])
+def test_a_tight_doorway_is_taken_only_when_the_robot_fits(gap, through):
+    """A doorway narrower than the lethal zone (as a 1 m door looks on a SLAM map) is still
+    passable, so the planner goes through it rather than far round; a gap narrower than the
+    robot stays closed."""
+    grid = two_ways(gap)
+    cm = build_costmap(grid, Footprint(), CostmapConfig())
+    door = cm.world_to_cell(5.0, 3.0)
+    assert cm.distance[door] < cm.lethal_radius
+    path = MCPPlanner().plan(cm, (2.0, 3.0), (8.0, 3.0))
+    assert path is not None
+    assert (path.length < 8.0) is through
+    if not through:
+        assert path.points[:, 1].max() > 18.0  # round by the far opening
 
 
 def test_no_path_through_a_wall():
@@ -140,10 +172,12 @@ def test_footprint_radii():
     assert fp.circumscribed_radius == pytest.approx(math.hypot(0.5, 0.35))
 
 
-def test_goal_in_the_inflation_where_the_robot_fits_is_reached_exactly():
-    cm = build_costmap(hallway(3.0), Footprint(), CostmapConfig())
+@pytest.mark.parametrize("tight", [CostmapConfig().tight_clearance, 0.5])
+def test_goal_in_the_inflation_where_the_robot_fits_is_reached_exactly(tight):
+    """Reached whether the goal's cell is tight (the default) or impassable (no tight tier)."""
+    cm = build_costmap(hallway(3.0), Footprint(), CostmapConfig(tight_clearance=tight))
     goal = (8.0, 0.1 + Footprint().inscribed_radius + 0.03)  # 3 cm more than half the width
-    assert math.isinf(cm.cost[cm.world_to_cell(*goal)])
+    assert math.isinf(cm.cost[cm.world_to_cell(*goal)]) is (tight > 0.4)
     path = MCPPlanner().plan(cm, (1.0, 1.6), goal)
     assert path is not None
     assert path.exact_goal

@@ -65,8 +65,17 @@ class CostmapConfig:
     resolution: float = 0.1
     # Cells with occupancy >= this (percent) are obstacles (map_server's occupied_thresh 0.65).
     occupied_threshold: int = 65
-    # Extra clearance added to the inscribed radius for the impassable (lethal) zone.
+    # Extra clearance added to the inscribed radius for the lethal zone, which paths avoid ...
     lethal_margin: float = 0.05
+    # ... unless there is no cheaper way: cells with at least this clearance (m) stay passable at
+    # tight_cost extra per metre; only cells nearer obstacles are impassable. The costmap errs
+    # towards walls (a pooled block with one wall cell is all wall, and SLAM marks the free-side
+    # cell of a surface hit by noisy beams), so a 1.0 m passage for a 0.67 m robot measures
+    # 0.35-0.40 m at its centre, inside the lethal zone: without this tier the robot explores
+    # for minutes around passages it fits through. The controller's footprint checks decide
+    # whether it really fits; a gap narrower than the robot stays below this clearance.
+    tight_clearance: float = 0.28
+    tight_cost: float = 30.0
     # Obstacle cost beyond the lethal zone: weight * exp(-decay * (d - lethal radius)) ...
     inflation_weight: float = 12.0
     inflation_decay: float = 1.8  # 1/m
@@ -86,8 +95,14 @@ class CostmapConfig:
             raise ConfigError(
                 f"CostmapConfig.occupied_threshold must be in 1..100, got {self.occupied_threshold}"
             )
-        if self.lethal_margin < 0 or self.inflation_weight < 0 or self.crop_margin < 0:
-            raise ConfigError("CostmapConfig margins and weights must not be negative")
+        if (
+            self.lethal_margin < 0
+            or self.inflation_weight < 0
+            or self.crop_margin < 0
+            or self.tight_clearance < 0
+            or self.tight_cost < 0
+        ):
+            raise ConfigError("CostmapConfig margins, clearances and weights must not be negative")
 
 
 @dataclass(frozen=True, slots=True)
@@ -102,6 +117,15 @@ class PlannerConfig:
     # (goals that move every second make the old path stale), so the default only drops a
     # path for a cheaper one.
     switch_ratio: float = 1.0
+    # Dithering: a switch to another route (one leaving the current path by more than
+    # route_gap m on average over its first route_probe m) made within dither_distance of where
+    # the last such switch was made multiplies the ratio the next new route must beat by
+    # dither_ratio. A robot turning in place between two routes of about equal cost (a gap far
+    # ahead flickering open and closed in the map) otherwise turns back and forth for minutes.
+    dither_ratio: float = 0.85
+    dither_distance: float = 1.5
+    route_gap: float = 1.0
+    route_probe: float = 4.0
     # A goal whose cell is impassable is served by the cheapest passable cell this close to it.
     goal_search_radius: float = 1.0
     # Closed routes are remembered for the goal: where a wall crosses the path in use within
@@ -114,7 +138,16 @@ class PlannerConfig:
     closed_cost: float = 200.0
 
     def __post_init__(self) -> None:
-        _require_positive(self, "replan_period", "switch_ratio", "closed_radius")
+        _require_positive(
+            self,
+            "replan_period",
+            "switch_ratio",
+            "closed_radius",
+            "dither_ratio",
+            "dither_distance",
+            "route_gap",
+            "route_probe",
+        )
         if self.goal_search_radius < 0 or self.closed_range < 0 or self.closed_cost < 0:
             raise ConfigError(
                 "PlannerConfig.goal_search_radius, closed_range and closed_cost must not be "

@@ -3,10 +3,11 @@
 The grid is cropped to what matters (known space plus the points the caller names) and pooled to
 the planning resolution (a block with an obstacle cell is an obstacle block), clearance is measured
 from each block's centre to the near edge of the nearest obstacle block, and every cell gets a
-cost: impassable (``inf``) on obstacles and within the robot's inscribed radius
-plus a margin of them, a decaying inflation cost beyond that (so paths keep to hallway centres), and
-a base cost that is higher for unknown space than for free space (paths may cross unknown space, at
-a premium).
+cost: impassable (``inf``) on obstacles and near them (closer than the least clearance a path may
+have), a steep premium in the rest of the lethal zone (within the robot's inscribed radius plus a
+margin: a tight passage, taken only when there is no cheaper way), a decaying inflation cost beyond
+that (so paths keep to hallway centres), and a base cost that is higher for unknown space than for
+free space (paths may cross unknown space, at a premium).
 """
 
 from __future__ import annotations
@@ -45,7 +46,7 @@ class Costmap:
     resolution: float
     origin_x: float
     origin_y: float
-    lethal_radius: float
+    lethal_radius: float  # clearance (m) below which a cell is tight (costly) or impassable
     inscribed_radius: float  # the robot's: a centre nearer an obstacle than this is a collision
     # Cost given to impassable inflation cells around the start, so a robot that stands too close
     # to a wall can still plan its way out (never to obstacle cells themselves).
@@ -159,7 +160,8 @@ def build_costmap(
     cost[inflated] += config.inflation_weight * np.exp(
         -config.inflation_decay * np.maximum(distance[inflated] - lethal, 0.0)
     )
-    cost[distance < lethal] = np.inf
+    cost[distance < lethal] += config.tight_cost
+    cost[distance < min(config.tight_clearance, lethal)] = np.inf
     return Costmap(
         cost=cost,
         distance=distance,
@@ -169,7 +171,7 @@ def build_costmap(
         origin_y=grid.origin.y + r0 * grid.resolution,
         lethal_radius=lethal,
         inscribed_radius=footprint.inscribed_radius,
-        escape_cost=config.unknown_cost + 2.0 * config.inflation_weight,
+        escape_cost=config.unknown_cost + 2.0 * config.inflation_weight + config.tight_cost,
     )
 
 

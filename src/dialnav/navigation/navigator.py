@@ -63,6 +63,9 @@ class _Run:
     closest: float = math.inf  # m, the least distance still to drive along a path so far ...
     closest_t: float = 0.0  # ... and when it last fell by the goal progress distance
     closed: list[tuple[float, float]] = field(default_factory=list)  # routes seen closed (m)
+    costmap: Costmap | None = None  # the last plan's (before closed routes were penalized)
+    route_pose: Pose2D | None = None  # where the robot last switched to another route ...
+    dithers: int = 0  # ... and how many switches in a row were made near the one before
 
 
 def _check_on_map(goal: Pose2D, grid: OccupancyGrid) -> None:
@@ -74,6 +77,19 @@ def _check_on_map(goal: Pose2D, grid: OccupancyGrid) -> None:
             f"goal ({goal.x:.2f}, {goal.y:.2f}) is off the map, which spans "
             f"x {grid.origin.x:.2f}..{x1:.2f} and y {grid.origin.y:.2f}..{y1:.2f} m"
         )
+
+
+def _leaves(new: FloatArray, old: FloatArray, probe: float, gap: float) -> bool:
+    """Whether the polyline ``new`` (``(N, 2)``) strays from ``old`` by more than ``gap`` m on
+    average over its first ``probe`` m: another route, not the same one replanned."""
+    steps = np.hypot(*np.diff(new, axis=0).T)
+    head = new[: 1 + int(np.searchsorted(np.cumsum(steps), probe))]
+    if not old.shape[0]:
+        return True
+    stride = max(1, old.shape[0] // 400)  # a few hundred points of the old path are plenty
+    ref = old[::stride]
+    near = np.hypot(head[:, None, 0] - ref[None, :, 0], head[:, None, 1] - ref[None, :, 1])
+    return float(near.min(axis=1).mean()) > gap
 
 
 class Navigator:
@@ -281,7 +297,8 @@ class Navigator:
             self.config.costmap,
             include=((pose.x, pose.y), (run.goal.x, run.goal.y)),
         )
-        self._remember_closed(run, pose, costmap)
+        run.costmap = costmap
+        self._remember_closed(run, pose, costmap, 0.5 * costmap.inscribed_radius)
         if run.closed:
             planner = self.config.planner
             costmap = penalize(
@@ -301,23 +318,34 @@ class Navigator:
             run.first_path_length = path.length
         run.plan_failures = 0
         run.inexact_plans = 0 if path.exact_goal else run.inexact_plans + 1
-        if not forced and run.path is not None and run.path.exact_goal == path.exact_goal:
+        planner = self.config.planner
+        if run.path is not None:
             rest = run.path.points[self._controller.reached_index :]
-            current = path_cost(costmap, np.vstack(([pose.x, pose.y], rest)))
-            if path_cost(costmap, path.points) > self.config.planner.switch_ratio * current:
-                return True  # keep the current path: it is still passable and not much worse
+            if not forced and run.path.exact_goal == path.exact_goal:
+                current = path_cost(costmap, np.vstack(([pose.x, pose.y], rest)))
+                ratio = planner.switch_ratio * planner.dither_ratio**run.dithers
+                if path_cost(costmap, path.points) > ratio * current:
+                    return True  # keep the current path: it is still passable and not much worse
+            if _leaves(path.points, rest, planner.route_probe, planner.route_gap):
+                near = (
+                    run.route_pose is not None
+                    and pose.distance_to(run.route_pose) < planner.dither_distance
+                )
+                run.dithers = run.dithers + 1 if near else 0
+                run.route_pose = pose
         run.path = path
         self._controller.reset()
         return True
 
-    def _remember_closed(self, run: _Run, pose: Pose2D, costmap: Costmap) -> None:
-        """Note where a wall now crosses the path in use, if the robot is near enough there to
-        trust what it sees (see :class:`~dialnav.navigation.config.PlannerConfig`).
+    def _remember_closed(self, run: _Run, pose: Pose2D, costmap: Costmap, below: float) -> None:
+        """Note where the path in use comes nearer an obstacle than ``below`` (m) in front of
+        the robot, near enough there to trust what it sees (see
+        :class:`~dialnav.navigation.config.PlannerConfig`).
 
-        Only a wall across the path counts (a point of it nearer an obstacle than half the
-        robot's inscribed radius), not a passage that has merely narrowed below the lethal
-        clearance: a doorway about as wide as the robot flickers between the two, and is not
-        closed.
+        While planning, only a wall across the path counts (``below`` half the robot's inscribed
+        radius), not a passage that has merely narrowed below the lethal clearance: a doorway
+        about as wide as the robot flickers between the two, and is not closed. A tight passage
+        (below the lethal clearance) counts once the robot has stuck in front of it.
         """
         if run.path is None:
             return
@@ -337,7 +365,7 @@ class Navigator:
         clearance = np.full(rows.shape, np.inf)
         clearance[inside] = costmap.distance[rows[inside], cols[inside]]
         closest = int(np.argmin(clearance))
-        if clearance[closest] < 0.5 * costmap.inscribed_radius:
+        if clearance[closest] < below:
             x, y = ahead[closest]
             run.closed.append((float(x), float(y)))
 
@@ -348,6 +376,9 @@ class Navigator:
             return self._finish(
                 NavStatus.BLOCKED, f"{why} after {run.stuck_recoveries} recoveries", pose
             )
+        if run.costmap is not None:
+            # Stuck before a tight passage: the robot does not fit there; try other ways.
+            self._remember_closed(run, pose, run.costmap, run.costmap.lethal_radius)
         name = rec.behaviours[run.recoveries % len(rec.behaviours)]
         run.recoveries += 1
         run.stuck_recoveries += 1
