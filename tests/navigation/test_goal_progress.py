@@ -56,9 +56,11 @@ def run(navigator: Navigator, timeout: float) -> tuple[NavStatus, str, float, in
     return result.status, result.reason, result.elapsed, collisions
 
 
-def navigator(progress_timeout: float) -> Navigator:
+def navigator(progress_timeout: float, at_deadline: float = 240.0) -> Navigator:
     cfg = NavigatorConfig()
-    recovery = dataclasses.replace(cfg.recovery, goal_progress_timeout=progress_timeout)
+    recovery = dataclasses.replace(
+        cfg.recovery, goal_progress_timeout=progress_timeout, goal_progress_at_deadline=at_deadline
+    )
     return Navigator(dataclasses.replace(cfg, recovery=recovery))
 
 
@@ -77,4 +79,14 @@ def test_without_the_progress_check_the_same_drive_runs_to_its_deadline():
     status, _, elapsed, collisions = run(navigator(1e9), timeout=60.0)
     assert status is NavStatus.TIMED_OUT
     assert elapsed == pytest.approx(60.0, abs=0.11)
+    assert collisions == 0
+
+
+def test_a_search_stalled_long_enough_at_the_deadline_ends_blocked():
+    """With the progress timeout out of reach, a deadline that finds the path no shorter for
+    longer than goal_progress_at_deadline reports blocked, not timed out."""
+    status, reason, elapsed, collisions = run(navigator(1e9, at_deadline=30.0), timeout=120.0)
+    assert status is NavStatus.BLOCKED
+    assert "by the deadline" in reason
+    assert elapsed == pytest.approx(120.0, abs=0.11)
     assert collisions == 0

@@ -231,8 +231,12 @@ class RecoveryConfig:
     # The path crosses unknown space optimistically; when every way tried turns out closed (the
     # goal lies behind a gap narrower than the robot, somewhere not yet seen) the remaining
     # distance only grows or flips between routes, and this ends the search in bounded time.
-    # Long: in willow some reachable goals need ~400 s of exploring after their closest approach.
-    goal_progress_timeout: float = 420.0
+    # Long: in willow a reachable goal 12 m away as the crow flies can need an 80 m route found
+    # by exploring, 400-500 s after the closest approach (the straight line at the start).
+    goal_progress_timeout: float = 540.0
+    # At the deadline, a goal whose path has got no shorter for at least this long is reported
+    # ``blocked`` (no way found), not ``timed_out`` (still getting closer when time ran out).
+    goal_progress_at_deadline: float = 240.0
     goal_progress_distance: float = 1.0
 
     def __post_init__(self) -> None:
@@ -247,6 +251,7 @@ class RecoveryConfig:
             "max_recoveries",
             "max_plan_failures",
             "goal_progress_timeout",
+            "goal_progress_at_deadline",
             "goal_progress_distance",
         )
         if not self.behaviours:

@@ -206,6 +206,14 @@ class Navigator:
         assert run.progress_pose is not None
         gap = pose.distance_to(run.goal)
         if t - run.start_t >= run.timeout:
+            stalled = t - run.closest_t
+            if math.isfinite(run.closest) and stalled >= rec.goal_progress_at_deadline:
+                return self._finish(
+                    NavStatus.BLOCKED,
+                    f"no way to the goal found by the deadline of {run.timeout:.0f} s: in the "
+                    f"last {stalled:.0f} s the path to it got no shorter than {run.closest:.1f} m",
+                    pose,
+                )
             return self._finish(
                 NavStatus.TIMED_OUT,
                 f"deadline of {run.timeout:.0f} s passed {gap:.2f} m from the goal",
