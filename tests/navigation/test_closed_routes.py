@@ -37,20 +37,22 @@ def truth() -> np.ndarray:
     return occ
 
 
-def shown(pose: Pose2D, t: float) -> OccupancyGrid:
-    """The truth, with the gap (y in [1.5, 3.5]) free while the robot is far from it."""
+def shown(pose: Pose2D, t: float, slit: float) -> OccupancyGrid:
+    """The truth, with the gap (y in [1.5, 3.5]) free while the robot is far from it, and from
+    near by closed but for a ``slit`` m wide in its middle (narrower than the robot)."""
     data = np.where(truth(), 100, 0).astype(np.int8)
-    if math.dist((pose.x, pose.y), GAP) > NEAR:
-        data[round(1.5 / RES) : round(3.5 / RES), round(10.0 / RES) : round(10.2 / RES)] = 0
+    half = 1.0 if math.dist((pose.x, pose.y), GAP) > NEAR else slit / 2
+    rows = slice(round((GAP[1] - half) / RES), round((GAP[1] + half) / RES))
+    data[rows, round(10.0 / RES) : round(10.2 / RES)] = 0
     return OccupancyGrid(data, RES, Pose2D(0.0, 0.0), stamp=t)
 
 
-def run(navigator: Navigator, timeout: float) -> tuple[NavStatus, int]:
+def run(navigator: Navigator, timeout: float, slit: float = 0.0) -> tuple[NavStatus, int]:
     world = FakeWorld(truth(), reveal=False)
     navigator.go_to(Pose2D(17.0, 2.5), timeout=timeout)
     pose, vel, t, collisions = Pose2D(3.0, 2.5, 0.0), Twist(), 0.0, 0
     while not navigator.is_done():
-        cmd = navigator.step(pose, shown(pose, t), world.scan(pose, t), t)
+        cmd = navigator.step(pose, shown(pose, t, slit), world.scan(pose, t), t)
         for _ in range(5):
             pose, vel = unicycle(pose, vel, cmd, 0.02)
             collisions += world.collides(pose, navigator.config.footprint)
@@ -71,8 +73,9 @@ def navigator(closed_cost: float, dither_ratio: float) -> Navigator:
     [(PlannerConfig().closed_cost, PlannerConfig().dither_ratio), (200.0, 1.0), (0.0, 0.85)],
     ids=["defaults", "memory-only", "damping-only"],
 )
-def test_a_flickering_closed_gap_stops_drawing_the_robot_back(closed_cost, dither_ratio):
-    status, collisions = run(navigator(closed_cost, dither_ratio), timeout=120.0)
+@pytest.mark.parametrize("slit", [0.0, 0.5])
+def test_a_flickering_closed_gap_stops_drawing_the_robot_back(closed_cost, dither_ratio, slit):
+    status, collisions = run(navigator(closed_cost, dither_ratio), timeout=120.0, slit=slit)
     assert status is NavStatus.REACHED
     assert collisions == 0
 

@@ -73,7 +73,8 @@ class CostmapConfig:
     # cell of a surface hit by noisy beams), so a 1.0 m passage for a 0.67 m robot measures
     # 0.35-0.40 m at its centre, inside the lethal zone: without this tier the robot explores
     # for minutes around passages it fits through. The controller's footprint checks decide
-    # whether it really fits; a gap narrower than the robot stays below this clearance.
+    # whether it really fits. On the 0.1 m planning grid a gap of 6 free blocks (0.6 m, narrower
+    # than the robot) measures at most 0.25 m and stays impassable; 7 blocks measure 0.35 m.
     tight_clearance: float = 0.28
     tight_cost: float = 30.0
     # Obstacle cost beyond the lethal zone: weight * exp(-decay * (d - lethal radius)) ...
@@ -128,7 +129,8 @@ class PlannerConfig:
     route_probe: float = 4.0
     # A goal whose cell is impassable is served by the cheapest passable cell this close to it.
     goal_search_radius: float = 1.0
-    # Closed routes are remembered for the goal: where a wall crosses the path in use within
+    # Closed routes are remembered for the goal: where the path in use now crosses impassable
+    # cells (a wall, or a gap narrower than the robot) within
     # closed_range of the robot (seen closed from near by, which is reliable), later plans for
     # the same goal pay closed_cost per metre within closed_radius of that point. Without this
     # a gap that looks open from afar (rays through it at grazing angles clear its cells) and

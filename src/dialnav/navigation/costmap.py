@@ -47,6 +47,7 @@ class Costmap:
     origin_x: float
     origin_y: float
     lethal_radius: float  # clearance (m) below which a cell is tight (costly) or impassable
+    passable_radius: float  # clearance (m) below which a cell is impassable
     inscribed_radius: float  # the robot's: a centre nearer an obstacle than this is a collision
     # Cost given to impassable inflation cells around the start, so a robot that stands too close
     # to a wall can still plan its way out (never to obstacle cells themselves).
@@ -161,7 +162,8 @@ def build_costmap(
         -config.inflation_decay * np.maximum(distance[inflated] - lethal, 0.0)
     )
     cost[distance < lethal] += config.tight_cost
-    cost[distance < min(config.tight_clearance, lethal)] = np.inf
+    passable = min(config.tight_clearance, lethal)
+    cost[distance < passable] = np.inf
     return Costmap(
         cost=cost,
         distance=distance,
@@ -170,6 +172,7 @@ def build_costmap(
         origin_x=grid.origin.x + c0 * grid.resolution,
         origin_y=grid.origin.y + r0 * grid.resolution,
         lethal_radius=lethal,
+        passable_radius=passable,
         inscribed_radius=footprint.inscribed_radius,
         escape_cost=config.unknown_cost + 2.0 * config.inflation_weight + config.tight_cost,
     )

@@ -306,7 +306,7 @@ class Navigator:
             include=((pose.x, pose.y), (run.goal.x, run.goal.y)),
         )
         run.costmap = costmap
-        self._remember_closed(run, pose, costmap, 0.5 * costmap.inscribed_radius)
+        self._remember_closed(run, pose, costmap, costmap.passable_radius)
         if run.closed:
             planner = self.config.planner
             costmap = penalize(
@@ -350,9 +350,10 @@ class Navigator:
         the robot, near enough there to trust what it sees (see
         :class:`~dialnav.navigation.config.PlannerConfig`).
 
-        While planning, only a wall across the path counts (``below`` half the robot's inscribed
-        radius), not a passage that has merely narrowed below the lethal clearance: a doorway
-        about as wide as the robot flickers between the two, and is not closed. A tight passage
+        While planning, a path that now crosses impassable cells counts (``below`` the least
+        clearance a path may have: a wall across it, or a gap narrower than the robot that looked
+        wider from afar), not one that has merely narrowed to a tight passage: a doorway about as
+        wide as the robot flickers between wide and tight, and is not closed. A tight passage
         (below the lethal clearance) counts once the robot has stuck in front of it.
         """
         if run.path is None:
