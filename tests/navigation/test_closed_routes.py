@@ -3,7 +3,8 @@
 A wall splits the world; its one real opening is in the north. A gap in the south is closed, but
 the map shows it open whenever the robot is far from it (SLAM cells at a gap seen at grazing
 angles from afar flicker to free), so a navigator without memory turns back to the gap each time
-it leaves it.
+it leaves it. Two things stop that, each enough alone: the memory, and the damping of route
+switches made again and again in one place (``PlannerConfig.dither_ratio``).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from dialnav.navigation import (
     Navigator,
     NavigatorConfig,
     NavStatus,
+    PlannerConfig,
     build_costmap,
     penalize,
 )
@@ -35,20 +37,22 @@ def truth() -> np.ndarray:
     return occ
 
 
-def shown(pose: Pose2D, t: float) -> OccupancyGrid:
-    """The truth, with the gap (y in [1.5, 3.5]) free while the robot is far from it."""
+def shown(pose: Pose2D, t: float, slit: float) -> OccupancyGrid:
+    """The truth, with the gap (y in [1.5, 3.5]) free while the robot is far from it, and from
+    near by closed but for a ``slit`` m wide in its middle (narrower than the robot)."""
     data = np.where(truth(), 100, 0).astype(np.int8)
-    if math.dist((pose.x, pose.y), GAP) > NEAR:
-        data[round(1.5 / RES) : round(3.5 / RES), round(10.0 / RES) : round(10.2 / RES)] = 0
+    half = 1.0 if math.dist((pose.x, pose.y), GAP) > NEAR else slit / 2
+    rows = slice(round((GAP[1] - half) / RES), round((GAP[1] + half) / RES))
+    data[rows, round(10.0 / RES) : round(10.2 / RES)] = 0
     return OccupancyGrid(data, RES, Pose2D(0.0, 0.0), stamp=t)
 
 
-def run(navigator: Navigator, timeout: float) -> tuple[NavStatus, int]:
+def run(navigator: Navigator, timeout: float, slit: float = 0.0) -> tuple[NavStatus, int]:
     world = FakeWorld(truth(), reveal=False)
     navigator.go_to(Pose2D(17.0, 2.5), timeout=timeout)
     pose, vel, t, collisions = Pose2D(3.0, 2.5, 0.0), Twist(), 0.0, 0
     while not navigator.is_done():
-        cmd = navigator.step(pose, shown(pose, t), world.scan(pose, t), t)
+        cmd = navigator.step(pose, shown(pose, t, slit), world.scan(pose, t), t)
         for _ in range(5):
             pose, vel = unicycle(pose, vel, cmd, 0.02)
             collisions += world.collides(pose, navigator.config.footprint)
@@ -58,22 +62,28 @@ def run(navigator: Navigator, timeout: float) -> tuple[NavStatus, int]:
     return result.status, collisions
 
 
-def with_closed_cost(cost: float) -> Navigator:
+def navigator(closed_cost: float, dither_ratio: float) -> Navigator:
     cfg = NavigatorConfig()
-    return Navigator(
-        dataclasses.replace(cfg, planner=dataclasses.replace(cfg.planner, closed_cost=cost))
-    )
+    planner = dataclasses.replace(cfg.planner, closed_cost=closed_cost, dither_ratio=dither_ratio)
+    return Navigator(dataclasses.replace(cfg, planner=planner))
 
 
-def test_a_gap_seen_closed_near_by_stops_drawing_the_robot_back():
-    status, collisions = run(Navigator(), timeout=120.0)
+@pytest.mark.parametrize(
+    ("closed_cost", "dither_ratio"),
+    [(PlannerConfig().closed_cost, PlannerConfig().dither_ratio), (200.0, 1.0), (0.0, 0.85)],
+    ids=["defaults", "memory-only", "damping-only"],
+)
+@pytest.mark.parametrize("slit", [0.0, 0.5])
+def test_a_flickering_closed_gap_stops_drawing_the_robot_back(closed_cost, dither_ratio, slit):
+    status, collisions = run(navigator(closed_cost, dither_ratio), timeout=120.0, slit=slit)
     assert status is NavStatus.REACHED
     assert collisions == 0
 
 
-def test_without_the_memory_the_robot_dithers_at_the_flickering_gap():
-    """The control: with closed routes free again, the same drive never gets through."""
-    status, collisions = run(with_closed_cost(0.0), timeout=120.0)
+def test_without_memory_or_damping_the_robot_dithers_at_the_flickering_gap():
+    """The control: with closed routes free again and every cheaper route taken at once, the
+    same drive never gets through."""
+    status, collisions = run(navigator(0.0, 1.0), timeout=120.0)
     assert status is not NavStatus.REACHED
     assert collisions == 0
 
