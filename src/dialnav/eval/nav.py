@@ -329,6 +329,15 @@ def _fmt(value: Any, pct: bool = True) -> str:
     return f"{100 * value:.1f}%" if pct else f"{value:.2f}"
 
 
+def _table(header: list[str], rows: list[list[str]]) -> list[str]:
+    """Markdown table lines: the header, its rule, one line per row."""
+    return [
+        "| " + " | ".join(header) + " |",
+        "|" + "---|" * len(header),
+        *("| " + " | ".join(row) + " |" for row in rows),
+    ]
+
+
 def markdown(report: dict[str, Any]) -> str:
     """The evaluation report as Markdown: a comparison table per group, then details."""
     lines = ["# Navigation policy evaluation", ""]
@@ -349,16 +358,14 @@ def markdown(report: dict[str, Any]) -> str:
     policies = list(report["policies"])
     groups = sorted({g for p in report["policies"].values() for g in p["groups"]})
     for group in groups:
-        lines += [
-            "",
-            f"## {group}",
-            "",
-            "| metric | " + " | ".join(policies) + " |",
-            "|---|" + "---|" * len(policies),
-        ]
-        for label, key, pct in rows:
-            cells = [_fmt(report["policies"][p]["groups"][group][key], pct) for p in policies]
-            lines.append(f"| {label} | " + " | ".join(cells) + " |")
+        lines += ["", f"## {group}", ""]
+        lines += _table(
+            ["metric", *policies],
+            [
+                [label, *(_fmt(report["policies"][p]["groups"][group][key], pct) for p in policies)]
+                for label, key, pct in rows
+            ],
+        )
         for p in policies:
             g = report["policies"][p]["groups"][group]
             lines += [
@@ -372,33 +379,24 @@ def markdown(report: dict[str, Any]) -> str:
                 "    " + "  ".join(f"{n:7d}" for n in row) for row in g["confusion"]["counts"]
             ]
             names = [str(s) for s in STATUSES]
-            lines += [
-                "",
-                "| command | accuracy | at decision points | "
-                + " | ".join(f"{n} (decision)" for n in names)
-                + " |",
-                "|---|---|---|" + "---|" * len(names),
-            ]
-            for c, v in g["per_command"].items():
-                by = g["per_command_status_decision"][c]
-                lines.append(
-                    f"| {c} | {_fmt(v['accuracy'])} | {_fmt(v['decision_accuracy'])} | "
-                    + " | ".join(_fmt(by[n]) for n in names)
-                    + " |"
-                )
-            lines += [
-                "",
-                f"within {report['config']['near']:g} m of a junction, by its kind:",
-                "",
-                "| junction | samples | accuracy | " + " | ".join(names) + " |",
-                "|---|---|---|" + "---|" * len(names),
-            ]
-            for k, v in g["per_junction_kind"].items():
-                lines.append(
-                    f"| {k} | {v['n']} | {_fmt(v['accuracy'])} | "
-                    + " | ".join(_fmt(v[n]) for n in names)
-                    + " |"
-                )
+            by = g["per_command_status_decision"]
+            lines.append("")
+            lines += _table(
+                ["command", "accuracy", "at decision points", *(f"{n} (decision)" for n in names)],
+                [
+                    [c, _fmt(v["accuracy"]), _fmt(v["decision_accuracy"])]
+                    + [_fmt(by[c][n]) for n in names]
+                    for c, v in g["per_command"].items()
+                ],
+            )
+            lines += ["", f"within {report['config']['near']:g} m of a junction, by its kind:", ""]
+            lines += _table(
+                ["junction", "samples", "accuracy", *names],
+                [
+                    [k, str(v["n"]), _fmt(v["accuracy"]), *(_fmt(v[n]) for n in names)]
+                    for k, v in g["per_junction_kind"].items()
+                ],
+            )
             t = g["transition_fire_m"]
             lines += [
                 "",
