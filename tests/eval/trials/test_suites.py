@@ -66,6 +66,7 @@ def test_registry():
         "trials-office-train-rot-v0",
         "trials-office-train-v0",
         "trials-real-v0",
+        "trials-real-willow-dev-v0",
     )
     office = TRIAL_SUITES["trials-office-test-v0"]
     refs = office.worlds(Path("unused"))
@@ -91,6 +92,20 @@ def test_real_suite_finds_the_shared_maps():
         pytest.skip(f"real maps not present under {MAPS}")
     refs = TRIAL_SUITES["trials-real-v0"].worlds(MAPS)
     assert [Path(r.map_path or "").name for r in refs] == ["willow.yaml", "gdc2.yaml"]
+
+
+def test_real_dev_suite_holds_only_willow_and_other_trials():
+    # The development suite must not reach the held-out real building.
+    refs = TRIAL_SUITES["trials-real-willow-dev-v0"].worlds(MAPS)
+    assert all(Path(r.map_path or "").name == "willow.yaml" for r in refs)
+    assert make_trials("trials-real-willow-dev-v0", Path("/nonexistent")) == ()
+    if not (MAPS / "willow_garage/willow.yaml").is_file():
+        pytest.skip(f"real maps not present under {MAPS}")
+    dev = make_trials("trials-real-willow-dev-v0", MAPS)
+    real = make_trials("trials-real-v0", MAPS)
+    assert len(dev) == 26
+    assert {t.building for t in dev} == {"willow"}
+    assert not {(t.start, t.goal) for t in dev} & {(t.start, t.goal) for t in real}
 
 
 @pytest.mark.parametrize("kwargs", [{"turns": (3, 1)}, {"trials": 0}, {"knows": (0.5, 0.5, 0.5)}])

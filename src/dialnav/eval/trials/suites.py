@@ -6,6 +6,8 @@ buildings (39, like the paper's Table VII); ``trials-office-train-v0``,
 ``trials-office-train-ragged-v0`` (rotated, speckled walls) and ``trials-office-train-lobby-v0``
 (training-family buildings drawn with lobbies, wide halls and open offices) are the development
 suites the executor and policies are tuned on, so the test suites stay measurements;
+``trials-real-willow-dev-v0`` is the development suite for real geometry: other trials on the
+Willow Garage map only, so that ``ut_gdc_floor2`` stays a held-out real building;
 ``trials-real-v0`` places trials on the real
 map_server maps under ``maps_dir`` (the shared ``willow_garage`` and ``ut_gdc_floor2`` maps) and is
 empty when they are absent. Starts lie on hallway centrelines facing along the hallway; goals
@@ -261,6 +263,15 @@ def _real(maps: Path) -> tuple[WorldRef, ...]:
     return tuple(WorldRef(map_path=str(maps / m)) for m in REAL_MAPS if (maps / m).is_file())
 
 
+# The real building tuned on: trials-real-willow-dev-v0 places other trials there (its own
+# seed), so real-map geometry is developed on while the other real map stays held out.
+DEV_REAL_MAP = REAL_MAPS[0]
+
+
+def _real_dev(maps: Path) -> tuple[WorldRef, ...]:
+    return tuple(WorldRef(map_path=str(maps / m)) for m in (DEV_REAL_MAP,) if (maps / m).is_file())
+
+
 TRIAL_SUITES: dict[str, TrialSuite] = {
     s.id: s
     for s in (
@@ -296,6 +307,13 @@ TRIAL_SUITES: dict[str, TrialSuite] = {
             "trials-real-v0",
             "13 trials on each real map present (Willow Garage, UT GDC floor 2), 1-4 turns",
             _real,
+        ),
+        TrialSuite(
+            "trials-real-willow-dev-v0",
+            "development: 26 trials on the Willow Garage real map only (other starts, goals and"
+            " persons than trials-real-v0's), 1-4 turns; UT GDC floor 2 stays held out",
+            _real_dev,
+            PlacementConfig(trials=26, mistakes=2),
         ),
     )
 }
