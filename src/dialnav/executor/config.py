@@ -28,6 +28,8 @@ class ExecutorConfig:
     # hallway proper, past the junction's open square (where the goal hallway starts)
     final_reach: float = 2.5  # m; a last transition straight on ends at most this far away
     turnaround_reach: float = 1.0  # m; a turn-around ends this far behind the robot
+    turnaround_wait: float = 5.0  # s there trying to face back before, with no room to turn,
+    # the robot travels on in reverse (reading the map facing back) until it has room
     turn_tolerance: float = 0.5  # m; a turn (not the last) ends this near its goal
     finish_distance: float = 0.0  # m driven on along the goal hallway after the last command
     finish_timeout: float = 30.0  # s allowed for that last stretch
@@ -40,7 +42,11 @@ class ExecutorConfig:
         for name in ("window", "confirm", "stuck_goals"):
             if getattr(self, name) < 1:
                 raise ConfigError(f"executor {name} must be ≥ 1, got {getattr(self, name)!r}")
-        require_positive(self, ("regoal_period", "turn_timeout", "finish_timeout", "deadline"), "s")
+        require_positive(
+            self,
+            ("regoal_period", "turn_timeout", "turnaround_wait", "finish_timeout", "deadline"),
+            "s",
+        )
         if self.regoal_distance < 0 or self.finish_distance < 0:
             raise ConfigError("executor distances must be ≥ 0 m")
         require_positive(

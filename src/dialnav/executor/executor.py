@@ -49,6 +49,9 @@ __all__ = ["FINISH_COMMAND", "CommandExecutor"]
 # Driving on along a hallway: int-L_forward's goals point ahead whether or not a branch is there,
 # and it fails only where the hallway ends.
 FINISH_COMMAND = Command.from_name("int-L_forward")
+TURN_AROUND = "int-B_backward"  # the turn that must end facing the other way …
+_TURNED_AROUND = math.radians(30.0)  # … to within this of straight back down the hallway
+_FACES = math.radians(45.0)  # a robot heading within this of the way it travels faces that way
 
 
 @dataclass(frozen=True, slots=True)
@@ -95,6 +98,11 @@ class CommandExecutor:
         self._confirm_yaw = 0.0  # rad; the heading the robot stopped at to confirm (map frame)
         self._stop_line: tuple[Pose2D, float] | None = None  # the last turn's junction, facing
         # down the goal hallway, and how far past it to stop (m)
+        self._there_t: float | None = None  # when a turn-around reached its goal (s)
+        self._travel: float | None = None  # the heading (map frame, rad) the robot travels
+        # when it is not the way it faces: after a turn with no room to face the new way, it
+        # reads the map facing the way it travels, in reverse, until it has turned
+        self._turn_heading = 0.0  # rad, map frame: the way a turn leads
 
     # -- Nav2-style verbs ------------------------------------------------------------------------
     def execute(self, commands: Sequence[Command]) -> None:
@@ -163,9 +171,13 @@ class CommandExecutor:
         return self._commands[self._index] if self._index < len(self._commands) else None
 
     def _observe(self, pose: Pose2D, grid: OccupancyGrid, command: Command) -> _Vote:
+        pose = self._view(pose)
         if self._phase is ExecPhase.CONFIRMING:
             pose = Pose2D(pose.x, pose.y, self._confirm_yaw)
         crop = crop_grid(grid, pose, self.policy.crop_config)
+        if self._travel is not None and self._phase is not ExecPhase.CONFIRMING:
+            # Follow the hallway's axis, not the robot's heading (it swings as it reverses).
+            self._travel = wrap_angle(pose.yaw + hallway_axis(crop, self.policy.crop_config))
         out = self.policy.predict(crop, command)
         self._outputs += 1
         return _Vote(out, out.goal_pose(pose))
@@ -236,7 +248,8 @@ class CommandExecutor:
     def _start_confirming(self, pose: Pose2D) -> None:
         """Stop and take ``confirm`` outputs, all read with the heading the robot stopped at: a
         robot still turning as it brakes must not flip which hallway is "ahead" mid-vote."""
-        self._phase, self._confirm, self._confirm_yaw = ExecPhase.CONFIRMING, [], pose.yaw
+        self._phase, self._confirm = ExecPhase.CONFIRMING, []
+        self._confirm_yaw = self._view(pose).yaw
 
     def _confirming(
         self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
@@ -260,7 +273,7 @@ class CommandExecutor:
             axis = hallway_axis(crop, self.policy.crop_config)  # the hallway it stopped in
             along = Pose2D(pose.x, pose.y, wrap_angle(stopped.yaw + axis))
             turn_goal, self._stop_line = self._turn_goal(along, goal)
-            self._go(turn_goal)
+            self._go(turn_goal, use_yaw=self._current_is_turnaround())
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)
         self._phase, self._approached = ExecPhase.DRIVING, False
@@ -283,6 +296,8 @@ class CommandExecutor:
             done = past and self._walled_in(pose, grid, junction.yaw)
         else:
             done = goal is not None and pose.distance_to(goal) <= self.config.turn_tolerance
+            if goal is not None and self._current_is_turnaround():
+                done = self._turned_around(pose, goal, t, done or result is not None)
         if done:
             # A turn goal is a mean of policy goals, not a place to hit exactly, and a navigator
             # creeping up on it in a tight corner can stall: near enough is there.
@@ -302,6 +317,9 @@ class CommandExecutor:
         self._index += 1
         self._window.clear()
         self._goal, self._approached, self._turn_retries, self._stop_line = None, False, 0, None
+        self._there_t = None
+        off = abs(wrap_angle(pose.yaw - self._turn_heading))
+        self._travel = self._turn_heading if off > _FACES else None
         self._phase = ExecPhase.DRIVING if self._current() is not None else ExecPhase.FINISHING
         return Twist()
 
@@ -319,9 +337,8 @@ class CommandExecutor:
         remaining = cfg.finish_distance - driven
         gx, gy = vote.output.goal
         scale = min(1.0, remaining / max(math.hypot(gx, gy), 1e-6))
-        return self._pursue(
-            Pose2D(*pose.to_parent(gx * scale, gy * scale), vote.goal.yaw), pose, grid, scan, t
-        )
+        aim = self._view(pose).to_parent(gx * scale, gy * scale)
+        return self._pursue(Pose2D(*aim, vote.goal.yaw), pose, grid, scan, t)
 
     def _walled_in(self, pose: Pose2D, grid: OccupancyGrid, heading: float) -> bool:
         """Whether the robot, facing ``heading`` (map frame, rad) down a hallway, has its walls
@@ -353,12 +370,18 @@ class CommandExecutor:
         cfg = self.config
         last = self._index == len(self._commands) - 1
         x, y = along.to_local(goal.x, goal.y)
-        if x < 0 and abs(y) < -x:  # behind: turning around
-            return _within(along, goal, cfg.turnaround_reach), None
+        if x < 0 and abs(y) < -x:  # behind: turning around, ending faced back down the hallway
+            # (without a heading to reach, a robot in a narrow hallway reverses the short way
+            # to the goal and still faces the way it came)
+            back = _within(along, goal, cfg.turnaround_reach)
+            self._turn_heading = wrap_angle(along.yaw + math.pi)
+            return Pose2D(back.x, back.y, self._turn_heading), None
         if abs(y) <= x:  # ahead: driving on past a branch
+            self._turn_heading = along.yaw
             return (_within(along, goal, cfg.final_reach) if last else goal), None
         crossing = along.to_parent(x, 0.0)
         junction = Pose2D(*crossing, math.atan2(goal.y - crossing[1], goal.x - crossing[0]))
+        self._turn_heading = junction.yaw
         stop_line = (junction, cfg.final_depth) if last else None
         return _within(junction, goal, cfg.turn_depth), stop_line
 
@@ -368,8 +391,35 @@ class CommandExecutor:
         """The goal the navigator is driving to now (map frame), if any."""
         return None if self.navigator.is_done() else self._active_goal
 
-    def _go(self, goal: Pose2D) -> None:
-        self.navigator.go_to(goal, timeout=self.config.turn_timeout)
+    def _turned_around(self, pose: Pose2D, goal: Pose2D, t: float, there: bool) -> bool:
+        """Whether a turn-around is over: facing back (within ``_TURNED_AROUND`` of ``goal``'s
+        heading) once ``there``; or, where the hallway is too narrow to turn in,
+        ``turnaround_wait`` s after arriving: the robot then *travels* the other way (it reads
+        the map facing back, see :meth:`_view`) and turns for real once it has room."""
+        if not there:
+            return False
+        if abs(wrap_angle(goal.yaw - pose.yaw)) <= _TURNED_AROUND:
+            return True
+        if self._there_t is None:
+            self._there_t = t
+        return t - self._there_t >= self.config.turnaround_wait
+
+    def _view(self, pose: Pose2D) -> Pose2D:
+        """The pose the map is read at: the robot's, or facing the way it travels while that
+        is not the way it faces (after a turn it had no room for, until it has turned)."""
+        if self._travel is None:
+            return pose
+        if abs(wrap_angle(pose.yaw - self._travel)) <= _FACES:
+            self._travel = None  # it has turned the way it travels
+            return pose
+        return Pose2D(pose.x, pose.y, self._travel)
+
+    def _current_is_turnaround(self) -> bool:
+        command = self._current()
+        return command is not None and command.name == TURN_AROUND
+
+    def _go(self, goal: Pose2D, *, use_yaw: bool = False) -> None:
+        self.navigator.go_to(goal, timeout=self.config.turn_timeout, use_yaw=use_yaw)
         self._active_goal = goal
 
     def _close_command(self, status: str, pose: Pose2D, t: float) -> None:
