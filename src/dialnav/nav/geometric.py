@@ -77,6 +77,9 @@ class GeometricConfig:
     axis_sigma: float = 3.0  # Gaussian weight radius of wall edges for the axis estimate
     occupied_blocks: float = 0.2  # a probe stops in a cell at least this occupied …
     unknown_blocks: float = 0.6  # … or at least this unknown
+    bend_min_deg: float = 10.0  # where the hallway ends ahead, a passage leaving at this …
+    bend_max_deg: float = 50.0  # … to this angle off its axis is the hallway bending on
+    bend_step_deg: float = 2.0  # bearings tried, this far apart
 
     def __post_init__(self) -> None:
         if not 0.0 < self.min_range < self.max_range:
@@ -164,8 +167,55 @@ class GeometricPolicy:
             # going on. It ends here, and a branch a little behind still counts.
             interior = out.pop(Direction.FORWARD)
             branches = self._branches(probe, vc, half, False)
+        if Direction.FORWARD not in out and interior is None:
+            bend = self._bend(probe, vc, half)
+            if bend is not None:
+                # The hallway bends on: what opens on the bend's side is the bend itself.
+                out[Direction.FORWARD], side = bend
+                branches.pop(side, None)
         out.update({d: goal for d, (goal, _) in branches.items()})
         return out, interior
+
+    def _bend(
+        self, probe: HallwayFrame, vc: float, half: float
+    ) -> tuple[tuple[float, float], Direction] | None:
+        """The goal on round a bend ahead, and the side it bends to, where the hallway does not
+        go straight on: from the middle of where it ends (half its width short of the wall
+        ahead), a passage at least ``min_width`` wide leaving at ``bend_min_deg`` to
+        ``bend_max_deg`` off the axis runs on at least as far as a forward goal needs past the
+        hallway's own half width. Square corners fail this (the far wall is half a width
+        ahead, so any slanted passage meets it within ``half / cos(bend_max_deg)``), and so do
+        doors seen obliquely (narrower than ``min_width`` across the slant)."""
+        cfg = self.config
+        need = cfg.min_range + cfg.end_clearance + half
+        # Where the wall ahead is, across the middle half of the hallway (not through a door).
+        lanes = vc + np.linspace(-0.5, 0.5, 5) * half
+        ahead = float(probe.reach(np.zeros_like(lanes), lanes, 1.0, 0.0, cfg.max_range).min())
+        u0 = max(0.0, ahead - half)
+        n = math.floor(half / cfg.lane_spacing)
+        offsets = np.arange(-n, n + 1) * cfg.lane_spacing
+        best: tuple[float, float, float, float] | None = None  # width, -|angle|, angle, offset
+        for deg in np.arange(cfg.bend_min_deg, cfg.bend_max_deg + 1e-9, cfg.bend_step_deg):
+            for angle in (math.radians(deg), -math.radians(deg)):
+                du, dv = math.cos(angle), math.sin(angle)
+                # Lanes parallel to the slant, side by side across it, through the pivot.
+                reach = probe.reach(u0 - dv * offsets, vc + du * offsets, du, dv, need)
+                for lo, hi in _runs(reach >= need):
+                    width = (hi - lo) * cfg.lane_spacing
+                    key = (width, -abs(angle), angle, float(offsets[lo:hi].mean()))
+                    if width >= cfg.min_width and (best is None or key[:2] > best[:2]):
+                        best = key
+        if best is None:
+            return None
+        _, _, angle, offset = best
+        du, dv = math.cos(angle), math.sin(angle)
+        pu, pv = u0 - dv * offset, vc + du * offset  # the passage's middle at the pivot
+        far = float(probe.reach(np.array([pu]), np.array([pv]), du, dv, cfg.max_range * 2)[0])
+        along = min(far - cfg.end_clearance, cfg.max_range)
+        gu, gv = pu + du * along, pv + dv * along
+        scale = min(1.0, cfg.max_range / max(math.hypot(gu, gv), 1e-6))
+        side = Direction.LEFT if angle > 0 else Direction.RIGHT
+        return probe.to_robot(gu * scale, gv * scale), side
 
     def _branches(
         self, probe: HallwayFrame, vc: float, half: float, goes_on: bool
