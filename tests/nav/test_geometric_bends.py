@@ -92,3 +92,21 @@ def test_a_t_end_is_no_bend(view: int):
     crop = crops(halls, Pose2D(15.0, 0.0, 0.0))[view]
     out = GeometricPolicy().predict(crop, Command.from_name("int-R_forward"))
     assert out.status is Status.FAILURE
+
+
+@pytest.mark.parametrize(("deg", "turns"), [(45.0, True), (35.0, True), (20.0, False)])
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_a_sharp_bend_is_the_elbow_an_elbow_command_asks_for(deg: float, turns: bool, side: float):
+    # "At the corner, turn left": a 35-45° bend to the left is that corner (it turns there, on
+    # the way up to the bend), a 20° one is not; the other elbow command drives on round it.
+    name, other = ("elbow_left", "elbow_right") if side > 0 else ("elbow_right", "elbow_left")
+    policy = GeometricPolicy()
+    seen = []
+    for x in (14.0, 14.5, 15.0, 15.3):
+        for crop in crops(bend(deg, 2.0, side), Pose2D(x, 0.0, 0.0)):
+            out = policy.predict(crop, Command.from_name(name))
+            seen.append(out.status)
+            if out.status is Status.TRANSITION:
+                assert out.goal_y * side > 0.5
+            assert policy.predict(crop, Command.from_name(other)).status is Status.FORWARD
+    assert (Status.TRANSITION in seen) is turns

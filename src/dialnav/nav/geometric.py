@@ -80,6 +80,7 @@ class GeometricConfig:
     bend_min_deg: float = 10.0  # where the hallway ends ahead, a passage leaving at this …
     bend_max_deg: float = 50.0  # … to this angle off its axis is the hallway bending on
     bend_step_deg: float = 2.0  # bearings tried, this far apart
+    elbow_bend_deg: float = 30.0  # a bend at least this sharp is an elbow where one is asked for
 
     def __post_init__(self) -> None:
         if not 0.0 < self.min_range < self.max_range:
@@ -136,9 +137,12 @@ class GeometricPolicy:
 
     def _read(
         self, crop: F32Array
-    ) -> tuple[dict[Direction, tuple[float, float]], tuple[float, float] | None]:
-        """:meth:`goals`, and a goal on into the junction ahead when the hallway ends in one
-        (free space straight on that only leads to the junction's far wall)."""
+    ) -> tuple[
+        dict[Direction, tuple[float, float]], tuple[float, float] | None, tuple[Direction, float]
+    ]:
+        """:meth:`goals`; a goal on into the junction ahead when the hallway ends in one (free
+        space straight on that only leads to the junction's far wall); and, where ``forward``
+        goes on round a bend, the side it bends to and by how much (radians; else ``0``)."""
         cfg = self.config
         axis = hallway_axis(crop, self.crop, cfg.axis_sigma)
         probe = HallwayFrame(
@@ -159,6 +163,7 @@ class GeometricPolicy:
         branches = self._branches(probe, vc, half, Direction.FORWARD in out)
         ahead = reach.get(Direction.FORWARD, math.inf)
         interior = None
+        bent: tuple[Direction, float] = (Direction.FORWARD, 0.0)
         if ahead < cfg.max_range + cfg.end_clearance and any(
             closes + cfg.end_clearance >= ahead for _, closes in branches.values()
         ):
@@ -171,21 +176,23 @@ class GeometricPolicy:
             bend = self._bend(probe, vc, half)
             if bend is not None:
                 # The hallway bends on: what opens on the bend's side is the bend itself.
-                out[Direction.FORWARD], side = bend
+                out[Direction.FORWARD], side, angle = bend
                 branches.pop(side, None)
+                bent = (side, angle)
         out.update({d: goal for d, (goal, _) in branches.items()})
-        return out, interior
+        return out, interior, bent
 
     def _bend(
         self, probe: HallwayFrame, vc: float, half: float
-    ) -> tuple[tuple[float, float], Direction] | None:
-        """The goal on round a bend ahead, and the side it bends to, where the hallway does not
-        go straight on: from the middle of where it ends (half its width short of the wall
-        ahead), a passage at least ``min_width`` wide leaving at ``bend_min_deg`` to
-        ``bend_max_deg`` off the axis runs on at least as far as a forward goal needs past the
-        hallway's own half width. Square corners fail this (the far wall is half a width
-        ahead, so any slanted passage meets it within ``half / cos(bend_max_deg)``), and so do
-        doors seen obliquely (narrower than ``min_width`` across the slant)."""
+    ) -> tuple[tuple[float, float], Direction, float] | None:
+        """The goal on round a bend ahead, the side it bends to and by how much (radians),
+        where the hallway does not go straight on: from the middle of where it ends (half its
+        width short of the wall ahead), a passage at least ``min_width`` wide leaving at
+        ``bend_min_deg`` to ``bend_max_deg`` off the axis runs on at least as far as a forward
+        goal needs past the hallway's own half width. Square corners fail this (the far wall
+        is half a width ahead, so any slanted passage meets it within
+        ``half / cos(bend_max_deg)``), and so do doors seen obliquely (narrower than
+        ``min_width`` across the slant)."""
         cfg = self.config
         need = cfg.min_range + cfg.end_clearance + half
         # Where the wall ahead is, across the middle half of the hallway (not through a door).
@@ -215,7 +222,7 @@ class GeometricPolicy:
         gu, gv = pu + du * along, pv + dv * along
         scale = min(1.0, cfg.max_range / max(math.hypot(gu, gv), 1e-6))
         side = Direction.LEFT if angle > 0 else Direction.RIGHT
-        return probe.to_robot(gu * scale, gv * scale), side
+        return probe.to_robot(gu * scale, gv * scale), side, abs(angle)
 
     def _branches(
         self, probe: HallwayFrame, vc: float, half: float, goes_on: bool
@@ -323,12 +330,19 @@ class GeometricPolicy:
         out: list[NavOutput] = []
         goals: dict[Direction, tuple[float, float]] = {}
         interior: tuple[float, float] | None = None
+        bent: tuple[Direction, float] = (Direction.FORWARD, 0.0)
+        elbow_bend = math.radians(self.config.elbow_bend_deg)
         for i, (crop, command) in enumerate(zip(arr, commands, strict=True)):
             if i == 0 or not np.array_equal(crop, arr[i - 1]):  # one map, many commands: once
-                goals, interior = self._read(crop)
+                goals, interior, bent = self._read(crop)
             kind, wanted = turn_command(command)
             seen = goals
-            if kind == "elbow" and Direction.FORWARD not in goals:
+            if kind == "elbow" and bent[0] in wanted and bent[1] >= elbow_bend:
+                # A sharp bend the way an elbow command asks is that elbow.
+                # (It is arrived at from behind: the way back is there even if out of view.)
+                back = goals.get(Direction.BACKWARD, (-self.config.min_range, 0.0))
+                seen = {bent[0]: goals[Direction.FORWARD], Direction.BACKWARD: back}
+            elif kind == "elbow" and Direction.FORWARD not in goals:
                 # A corner with an opening on its other side still bends the way it is asked.
                 seen = {d: p for d, p in goals.items() if d in wanted or d is Direction.BACKWARD}
             decided = decide(command, seen)
