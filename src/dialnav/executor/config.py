@@ -26,6 +26,8 @@ class ExecutorConfig:
     final_depth: float = 0.9  # m past the junction the last turn ends at the least …
     final_walls: float = 2.5  # m; … and once both walls are nearer than this: in the goal
     # hallway proper, past the junction's open square (where the goal hallway starts)
+    final_extra: float = 2.0  # m; a last turn whose goal came before the goal hallway's walls
+    # drives on down it this far at most, to where they begin
     final_reach: float = 2.5  # m; a last transition straight on ends at most this far away
     turnaround_reach: float = 1.0  # m; a turn-around ends this far behind the robot
     turnaround_wait: float = 5.0  # s there trying to face back before, with no room to turn,
@@ -55,6 +57,7 @@ class ExecutorConfig:
                 "turn_depth",
                 "final_depth",
                 "final_walls",
+                "final_extra",
                 "final_reach",
                 "turnaround_reach",
                 "turn_tolerance",

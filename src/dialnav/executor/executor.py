@@ -90,6 +90,8 @@ class CommandExecutor:
         self._goal_t = -math.inf
         self._stuck = 0
         self._finish_from: Pose2D | None = None
+        self._short_of: tuple[Pose2D, float] | None = None  # the last turn's stop line, when
+        # its goal came before the goal hallway's walls did: the finish drives on to them
         self._last_pose = Pose2D(0.0, 0.0, 0.0)
         self._now = 0.0
         self._active_goal: Pose2D | None = None
@@ -291,9 +293,11 @@ class CommandExecutor:
             # The last turn drives on toward a goal deeper in the hallway (a wide, smooth turn)
             # and stops once it is far enough past the junction and has left the junction's
             # open square (or lobby) for the goal hallway itself: walls on both sides.
-            junction, depth = self._stop_line
-            past = junction.to_local(pose.x, pose.y)[0] >= depth
-            done = past and self._walled_in(pose, grid, junction.yaw)
+            done = self._in_goal_hallway(pose, grid, self._stop_line)
+            if result is not None and not done:
+                # The turn's goal came first (it is a policy goal: as deep as the policy saw):
+                # drive on down the goal hallway until its walls begin (FINISHING).
+                self._short_of = self._stop_line
         else:
             done = goal is not None and pose.distance_to(goal) <= self.config.turn_tolerance
             if goal is not None and self._current_is_turnaround():
@@ -331,14 +335,30 @@ class CommandExecutor:
             self._finish_from, self._cmd_t0, self._cmd_pose = pose, t, pose
         driven = pose.distance_to(self._finish_from)
         out_of_time = t - self._cmd_t0 > cfg.finish_timeout
-        if driven >= cfg.finish_distance or vote.output.status is Status.FAILURE or out_of_time:
+        distance = cfg.finish_distance
+        if self._short_of is not None:
+            if self._in_goal_hallway(pose, grid, self._short_of):
+                self._short_of = None
+            else:
+                distance = max(distance, cfg.final_extra)
+        if driven >= distance or vote.output.status is Status.FAILURE or out_of_time:
             return self._stop(ExecStatus.DONE, "in the goal hallway", "finish")
         # Aim ahead along the hallway, no further than the distance still to drive.
-        remaining = cfg.finish_distance - driven
+        remaining = distance - driven
         gx, gy = vote.output.goal
         scale = min(1.0, remaining / max(math.hypot(gx, gy), 1e-6))
         aim = self._view(pose).to_parent(gx * scale, gy * scale)
         return self._pursue(Pose2D(*aim, vote.goal.yaw), pose, grid, scan, t)
+
+    def _in_goal_hallway(
+        self, pose: Pose2D, grid: OccupancyGrid, stop_line: tuple[Pose2D, float]
+    ) -> bool:
+        """Whether the robot is ``depth`` past the last turn's ``junction`` (facing down the goal
+        hallway) and has left the junction's open square (or lobby) for the goal hallway
+        itself: walls on both sides."""
+        junction, depth = stop_line
+        past = junction.to_local(pose.x, pose.y)[0] >= depth
+        return past and self._walled_in(pose, grid, junction.yaw)
 
     def _walled_in(self, pose: Pose2D, grid: OccupancyGrid, heading: float) -> bool:
         """Whether the robot, facing ``heading`` (map frame, rad) down a hallway, has its walls
