@@ -16,8 +16,11 @@ out of a turn does not change which way is "ahead" mid-vote. A turn ends just in
 hallway (``turn_depth`` past the junction, where the goal's branch crosses the axis of the hallway
 the robot stopped in), so a junction soon after it is not driven past unseen; the last turn stops
 at least ``final_depth`` past its junction, where the goal hallway's walls begin on both sides
-(the start of the goal hallway), and the robot may then drive on ``finish_distance`` metres
-along it.
+(the start of the goal hallway) — if that turn's goal comes first, it drives on down the goal
+hallway (``final_extra`` at most) until they do — and the robot may then drive on
+``finish_distance`` metres along it. A turn-around ends facing back down the hallway; where the
+hallway is too narrow to turn on the spot the robot travels on in reverse, reading the map
+facing the way it travels (along the hallway's axis), until it has room to turn.
 """
 
 from __future__ import annotations
