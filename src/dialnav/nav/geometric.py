@@ -19,7 +19,11 @@ rays, as a person looking down a hallway would:
   nothing lies ahead that it could be confused with.
 
 A branch is classified by where it leaves the hallway rather than by the bearing of its goal, so a
-hallway bending round a corner is never read as ``forward``. The paper's rule
+hallway bending round a square corner is never read as ``forward``; but where the hallway ends
+ahead and a passage as wide as a hallway leaves that end at ``bend_min_deg``–``bend_max_deg``
+off the axis (real buildings bend 30–45° with no junction there), the hallway *bends* on: that is
+``forward`` (and an ``elbow`` command the way it bends takes a bend of ``elbow_bend_deg`` or more
+as its elbow). The paper's rule
 (:func:`dialnav.nav.semantics.decide`) then turns the available directions into a status; an
 ``elbow`` command also accepts a corner that shows an opening on the other side as well (a door or
 a recess at an elbow is common; a hallway that ends is never read as going on). Inside a junction
