@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -18,13 +19,14 @@ import numpy.typing as npt
 
 from dialnav._optional import require
 from dialnav.errors import ModelError
-from dialnav.nav.crop import CropConfig
+from dialnav.nav.axis import hallway_axis
+from dialnav.nav.crop import CropConfig, rotate_crop
 from dialnav.nav.output import STATUSES, NavOutput, Status
 from dialnav.nav.policy import check_crops, one_hot, register_policy
 from dialnav.plan import Command
 from dialnav.plan.commands import COMMAND_NAMES
 
-__all__ = ["DEFAULT_MODEL", "MODEL_FORMAT", "CnnPolicy", "model_metadata"]
+__all__ = ["DEFAULT_MODEL", "MODEL_FORMAT", "CnnDecision", "CnnPolicy", "model_metadata"]
 
 F32Array = npt.NDArray[np.float32]
 
@@ -48,16 +50,51 @@ def model_metadata(crop: CropConfig, extra: dict[str, Any] | None = None) -> dic
     return meta
 
 
+# The side a turn command takes at a side branch, and the command that passes the same branch.
+_SIDE_TURNS = {"int-L_left": "int-L_forward", "int-R_right": "int-R_forward"}
+_PASSES = {v: k for k, v in _SIDE_TURNS.items()}
+_INDEX = {name: i for i, name in enumerate(COMMAND_NAMES)}
+
+
+@dataclass(frozen=True, slots=True)
+class CnnDecision:
+    """How the network's status probabilities and goals become a status (see
+    :meth:`CnnPolicy.predict_batch`); ``CnnDecision(corner_transition=None, fire_ahead=None)``
+    is the plain arg-max of the status head."""
+
+    corner_transition: float | None = 0.3  # P(transition) that makes an end_*/elbow_* command
+    # transition: a corner's own frames are few (forward stays available until the robot is in
+    # the corner) and a driving robot cuts the corner, so the arg-max turns too late or never
+    align: bool = True  # read each crop turned to the hallway axis nearest the heading (the
+    # recording drives face along hallways; a robot cutting a corner is turned up to 45°)
+    fire_ahead: float | None = 1.5  # m; a side branch whose transition goal is farther ahead
+    # than this is not beside the robot yet: its turn (int-L_left, int-R_right) and its pass
+    # (int-L_forward, int-R_forward) wait, driving on (labels see a branch up to ~3.5 m early)
+
+
 class CnnPolicy:
     """The map-reading CNN behind the :class:`~dialnav.nav.policy.NavPolicy` contract."""
 
-    def __init__(self, session: Any, crop: CropConfig, info: dict[str, Any]) -> None:
+    def __init__(
+        self,
+        session: Any,
+        crop: CropConfig,
+        info: dict[str, Any],
+        decision: CnnDecision | None = None,
+    ) -> None:
         self._session = session
         self._crop = crop
         self.info = info  # the artefact's metadata (training data, metrics, …)
+        self.decision = decision or CnnDecision()
 
     @classmethod
-    def load(cls, path: str | Path = DEFAULT_MODEL, *, threads: int = 1) -> CnnPolicy:
+    def load(
+        cls,
+        path: str | Path = DEFAULT_MODEL,
+        *,
+        threads: int = 1,
+        decision: CnnDecision | None = None,
+    ) -> CnnPolicy:
         """Load an ONNX artefact; ``threads`` caps onnxruntime's intra-op threads."""
         ort = require("onnxruntime", "infer")
         file = Path(path)
@@ -88,7 +125,7 @@ class CnnPolicy:
             for k, v in meta.items()
             if k != "dialnav.format"
         }
-        return cls(session, crop, info)
+        return cls(session, crop, info, decision)
 
     @property
     def crop_config(self) -> CropConfig:
@@ -100,19 +137,70 @@ class CnnPolicy:
         return self.predict_batch(crop[None], [command])[0]
 
     def predict_batch(self, crops: F32Array, commands: Sequence[Command]) -> list[NavOutput]:
-        """Goal and status for each crop and command, in one network call."""
+        """Goal and status for each crop and command, in one network call (two when a side
+        branch's turn must wait: the pass command's goal is then the forward goal).
+
+        The status is the arg-max of the status head, adjusted as :attr:`decision` says."""
         arr = check_crops(crops, self._crop, len(commands))
         if not len(commands):
             return []
+        names = [c.name for c in commands]
+        turn = np.zeros(len(arr))
+        if self.decision.align:
+            turn = np.array([hallway_axis(c, self._crop) for c in arr])
+            arr = np.stack([rotate_crop(c, a, self._crop) for c, a in zip(arr, turn, strict=True)])
         goal, logits = self.raw(arr, one_hot(commands))
-        z = np.exp(logits - logits.max(axis=1, keepdims=True))
-        probs = z / z.sum(axis=1, keepdims=True)
+        probs = _softmax(logits)
+        status = self._statuses(probs, names)
+        self._wait_for_branch(arr, names, goal, status)
+        cos, sin = np.cos(turn), np.sin(turn)  # goals back from the turned crop's frame
+        goal = np.stack(
+            [cos * goal[:, 0] - sin * goal[:, 1], sin * goal[:, 0] + cos * goal[:, 1]], 1
+        )
         out = []
-        for g, p in zip(goal.tolist(), probs.tolist(), strict=True):
-            status = STATUSES[int(np.argmax(p))]
-            x, y = (0.0, 0.0) if status is Status.FAILURE else (g[0], g[1])
-            out.append(NavOutput(x, y, status, (p[0], p[1], p[2])))
+        for g, p, s in zip(goal.tolist(), probs.tolist(), status.tolist(), strict=True):
+            x, y = (0.0, 0.0) if STATUSES[s] is Status.FAILURE else (g[0], g[1])
+            out.append(NavOutput(x, y, STATUSES[s], (p[0], p[1], p[2])))
         return out
+
+    def _statuses(self, probs: F32Array, names: Sequence[str]) -> npt.NDArray[np.intp]:
+        """Arg-max statuses, with corner commands turning at ``corner_transition``."""
+        status = np.argmax(probs, axis=1)
+        if self.decision.corner_transition is not None:
+            corner = np.array([n.startswith(("end_", "elbow_")) for n in names])
+            turn = corner & (probs[:, _TRANSITION] >= self.decision.corner_transition)
+            status[turn] = _TRANSITION
+        return status
+
+    def _wait_for_branch(
+        self,
+        crops: F32Array,
+        names: Sequence[str],
+        goal: F32Array,
+        status: npt.NDArray[np.intp],
+    ) -> None:
+        """Turn ``transition`` into ``forward`` (in place) where the command's side branch is
+        still more than ``fire_ahead`` ahead: a side turn then drives to the forward goal (the
+        pass command's), a pass keeps its own goal, which is the forward goal."""
+        limit = self.decision.fire_ahead
+        pending = [
+            i
+            for i, n in enumerate(names)
+            if limit is not None and status[i] == _TRANSITION and n in _SIDE_TURNS.keys() | _PASSES
+        ]
+        if not pending:
+            return
+        other = [_SIDE_TURNS.get(names[i]) or _PASSES[names[i]] for i in pending]
+        codes = np.zeros((len(pending), len(COMMAND_NAMES)), dtype=np.float32)
+        codes[np.arange(len(pending)), [_INDEX[n] for n in other]] = 1.0
+        goal2, logits2 = self.raw(crops[pending], codes)
+        status2 = np.argmax(logits2, axis=1)
+        for k, i in enumerate(pending):
+            if names[i] in _SIDE_TURNS:  # the turn's own goal says where the branch is
+                if goal[i, 0] > limit and status2[k] != _FAILURE:
+                    status[i], goal[i] = _FORWARD, goal2[k]
+            elif status2[k] == _TRANSITION and goal2[k, 0] > limit:
+                status[i] = _FORWARD
 
     def raw(self, crops: F32Array, commands: F32Array) -> tuple[F32Array, F32Array]:
         """The network's goals ``(N, 2)`` and status logits ``(N, 3)`` for encoded inputs."""
@@ -123,6 +211,20 @@ class CnnPolicy:
         return np.asarray(goal, np.float32), np.asarray(logits, np.float32)
 
 
+_FORWARD, _TRANSITION, _FAILURE = (
+    STATUSES.index(Status.FORWARD),
+    STATUSES.index(Status.TRANSITION),
+    STATUSES.index(Status.FAILURE),
+)
+
+
+def _softmax(logits: F32Array) -> F32Array:
+    z = np.exp(logits - logits.max(axis=1, keepdims=True))
+    return np.asarray(z / z.sum(axis=1, keepdims=True), np.float32)
+
+
 @register_policy("cnn")
-def _cnn(model: str | Path = DEFAULT_MODEL, threads: int = 1) -> CnnPolicy:
-    return CnnPolicy.load(model, threads=threads)
+def _cnn(
+    model: str | Path = DEFAULT_MODEL, threads: int = 1, decision: CnnDecision | None = None
+) -> CnnPolicy:
+    return CnnPolicy.load(model, threads=threads, decision=decision)

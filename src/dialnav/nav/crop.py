@@ -25,6 +25,7 @@ __all__ = [
     "crop_grid",
     "crop_to_local",
     "local_to_crop",
+    "rotate_crop",
 ]
 
 F32Array = npt.NDArray[np.float32]
@@ -154,4 +155,37 @@ def crop_grid(grid: OccupancyGrid, pose: Pose2D, config: CropConfig | None = Non
         cfg.occupied_threshold,
         out,
     )
+    return out
+
+
+def rotate_crop(crop: F32Array, angle: float, config: CropConfig) -> F32Array:
+    """The crop seen by a robot turned ``angle`` radians (counter-clockwise) on the spot.
+
+    Bilinear resampling of ``crop`` ``(3, size, size)``; cells that come from outside it are
+    unknown. A robot-frame point ``p`` of the turned crop is ``R(angle) p`` in the given one.
+    """
+    size = config.size
+    half = 0.5 * size
+    centres = (half - np.arange(size) - 0.5) * config.resolution  # m, row → x and col → y
+    xs, ys = centres[:, None], centres[None, :]  # the turned crop's cell centres
+    c, s = math.cos(angle), math.sin(angle)
+    # Fractional (row, col) of each turned cell's centre in the given crop (see local_to_crop).
+    rows = half - (c * xs - s * ys) / config.resolution - 0.5
+    cols = half - (s * xs + c * ys) / config.resolution - 0.5
+    r0, c0 = np.floor(rows).astype(np.intp), np.floor(cols).astype(np.intp)
+    fr, fc = (rows - r0).astype(np.float32), (cols - c0).astype(np.float32)
+    out = np.zeros_like(crop, dtype=np.float32)
+    out[0] = 0.0
+    for dr, dc, w in (
+        (0, 0, (1 - fr) * (1 - fc)),
+        (0, 1, (1 - fr) * fc),
+        (1, 0, fr * (1 - fc)),
+        (1, 1, fr * fc),
+    ):
+        rr, cc = r0 + dr, c0 + dc
+        inside = (rr >= 0) & (rr < size) & (cc >= 0) & (cc < size)
+        sample = np.zeros((3, size, size), dtype=np.float32)
+        sample[0] = 1.0  # outside the given crop: unknown
+        sample[:, inside] = crop[:, rr[inside], cc[inside]]
+        out += w * sample
     return out
