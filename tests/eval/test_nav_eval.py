@@ -133,12 +133,20 @@ def test_errors_are_broken_down_by_junction_kind_and_command_status(tee: Drive) 
     assert by["failure"] < 1.0
 
 
-def test_validation_drives_are_the_held_out_shards_of_a_dataset(tmp_path: Path) -> None:
+@pytest.fixture(scope="module")
+def drawn_data(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A dataset of the four drawn floors (true maps)."""
     from dialnav.data.nav import NavDataConfig, build_dataset
+
+    data = tmp_path_factory.mktemp("drawn-data")
+    build_dataset(data, NavDataConfig(suite="drawn-v0", buildings=4, source="true"))
+    return data
+
+
+def test_validation_drives_are_the_held_out_shards_of_a_dataset(drawn_data: Path) -> None:
     from dialnav.eval.nav_run import validation_drives
 
-    build_dataset(tmp_path, NavDataConfig(suite="drawn-v0", buildings=4, source="true"))
-    drives = validation_drives(tmp_path, val_every=2)
+    drives = validation_drives(drawn_data, val_every=2)
     assert [d.name for d in drives] == ["drawn-elbow", "drawn-loop"]
     for d in drives:
         near = d.recording.junction_dist < 0.3
@@ -149,4 +157,36 @@ def test_validation_drives_are_the_held_out_shards_of_a_dataset(tmp_path: Path) 
             "dead-end",
         }
     with pytest.raises(ConfigError):
-        validation_drives(tmp_path, val_every=9)
+        validation_drives(drawn_data, val_every=9)
+
+
+def test_run_eval_scores_a_datasets_validation_shards(drawn_data: Path, tmp_path: Path) -> None:
+    report = run_eval(
+        policy="geometric",
+        model=None,
+        suite="office-test-v0",
+        buildings=0,
+        seed=0,
+        maps=[],
+        source="true",
+        out=tmp_path / "report",
+        examples=0,
+        data=drawn_data,
+        val_every=2,
+    )
+    groups = report["policies"]["geometric"]["groups"]
+    assert set(groups) == {"validation"}
+    assert groups["validation"]["decision_accuracy"] > 0.5
+    assert "validation shards" in report["meta"]["data"]
+    with pytest.raises(ConfigError):  # nothing at all to evaluate
+        run_eval(
+            policy="geometric",
+            model=None,
+            suite="office-test-v0",
+            buildings=0,
+            seed=0,
+            maps=[],
+            source="true",
+            out=tmp_path / "none",
+            examples=0,
+        )

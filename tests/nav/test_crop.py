@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from dialnav.data.nav.scene import Hall, draw_halls
 from dialnav.errors import ConfigError
 from dialnav.nav import CropConfig, crop_grid, crop_to_local, local_to_crop
+from dialnav.nav.crop import rotate_crop
 from dialnav.types import OccupancyGrid, Pose2D
 
 CFG = CropConfig()
@@ -84,3 +85,34 @@ def test_local_and_crop_coordinates_are_inverse(x: float, y: float) -> None:
 def test_bad_crop_config_is_a_typed_error(kwargs: dict[str, float]) -> None:
     with pytest.raises(ConfigError):
         CropConfig(**kwargs)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("deg", [-40.0, -15.0, 10.0, 30.0])
+def test_a_rotated_crop_is_the_crop_of_the_turned_robot(deg: float) -> None:
+    pose = Pose2D(10.0, 0.0, 0.0)
+    turned = crop_grid(EAST, Pose2D(10.0, 0.0, math.radians(deg)), CFG)
+    rotated = rotate_crop(crop_grid(EAST, pose, CFG), math.radians(deg), CFG)
+    assert rotated.shape == (3, 64, 64)
+    np.testing.assert_allclose(rotated.sum(axis=0), 1.0, atol=1e-5)
+    inner = np.hypot(*np.meshgrid(np.arange(64) - 31.5, np.arange(64) - 31.5)) < 28  # 5.6 m
+    # Resampling blurs walls by up to a cell: compare where the walls are, not exact values.
+    assert np.mean(np.abs(rotated[1] - turned[1])[inner]) < 0.05
+    assert np.mean(np.abs(rotated[2] - turned[2])[inner]) < 0.05
+
+
+def test_rotating_a_crop_a_quarter_turn_moves_ahead_to_the_right() -> None:
+    crop = np.zeros((3, 64, 64), dtype=np.float32)
+    crop[0] = 1.0
+    crop[:, *cell(4.3, 0.1)] = (0.0, 0.0, 1.0)  # an obstacle 4.3 m ahead
+    turned = rotate_crop(crop, math.pi / 2, CFG)  # the robot turned left: it is on the right
+    assert turned[2][cell(0.1, -4.3)] == pytest.approx(1.0)
+    assert turned[2].sum() == pytest.approx(1.0)
+    np.testing.assert_allclose(rotate_crop(crop, 0.0, CFG), crop, atol=1e-6)
+
+
+def test_cells_from_outside_a_rotated_crop_are_unknown() -> None:
+    crop = np.zeros((3, 64, 64), dtype=np.float32)
+    crop[1] = 1.0  # all free
+    turned = rotate_crop(crop, math.radians(45.0), CFG)
+    assert turned[0][0, 0] == 1.0  # a corner comes from beyond the crop's edge
+    assert turned[1][cell(0.0, 0.0)] == 1.0

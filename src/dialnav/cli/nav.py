@@ -42,6 +42,7 @@ examples:
   dialnav eval nav --out reports/nav
   dialnav eval nav --policy geometric --buildings 3 --out /tmp/nav-eval
   dialnav eval nav --buildings 0 --map ../shared/maps/willow_garage/willow.yaml --out /tmp/willow
+  dialnav eval nav --data data/nav --out /tmp/nav-val   # a dataset's validation shards
 """
 
 
@@ -105,6 +106,12 @@ def _data(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--buildings", type=int, default=28, help="number of buildings")
     parser.add_argument("--seed", type=int, default=0, help="selects buildings, seeds noise")
     parser.add_argument("--source", default="slam", help="map source: slam (default) or true")
+    parser.add_argument(
+        "--data",
+        type=Path,
+        default=None,
+        help="also score a dataset's validation shards (the split `dialnav train nav` holds out)",
+    )
 
     def run(args: argparse.Namespace) -> int:
         from dialnav.data.nav import NavDataConfig, build_dataset
@@ -179,7 +186,12 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--policy", default="all", help="cnn, geometric or all (default)")
     parser.add_argument("--model", type=Path, default=None, help="ONNX model for --policy cnn")
     parser.add_argument("--suite", default="office-test-v0", help="held-out buildings")
-    parser.add_argument("--buildings", type=int, default=6, help="buildings of --suite (0: none)")
+    parser.add_argument(
+        "--buildings",
+        type=int,
+        default=None,
+        help="buildings of --suite (0: none; default 6, or 0 with --data)",
+    )
     parser.add_argument("--seed", type=int, default=0, help="selects buildings, seeds noise")
     parser.add_argument(
         "--map",
@@ -189,6 +201,12 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
         help="a map_server YAML to evaluate on too (repeatable)",
     )
     parser.add_argument("--source", default="slam", help="map source: slam (default) or true")
+    parser.add_argument(
+        "--data",
+        type=Path,
+        default=None,
+        help="also score a dataset's validation shards (the split `dialnav train nav` holds out)",
+    )
     parser.add_argument("--out", type=Path, default=Path("nav-eval"), help="report directory")
     parser.add_argument("--examples", type=int, default=24, help="crops in examples.png")
     parser.add_argument(
@@ -201,17 +219,21 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
     def run(args: argparse.Namespace) -> int:
         from dialnav.eval.nav_run import run_eval
 
+        buildings = args.buildings
+        if buildings is None:
+            buildings = 0 if args.data is not None else 6
         report = run_eval(
             policy=args.policy,
             model=args.model,
             suite=args.suite,
-            buildings=args.buildings,
+            buildings=buildings,
             seed=args.seed,
             maps=args.map,
             source=args.source,
             out=args.out,
             examples=args.examples,
             cache=args.cache,
+            data=args.data,
             reporter_factory=_Bar,
         )
         for name, res in report["policies"].items():

@@ -168,9 +168,15 @@ def run_eval(
     out: Path,
     examples: int,
     cache: Path | None = None,
+    data: Path | None = None,
+    val_every: int = 6,
     reporter_factory: Callable[[], AbstractContextManager[Any]] | None = None,
 ) -> dict[str, Any]:
-    """Evaluate, write the report files into ``out``, return the report."""
+    """Evaluate, write the report files into ``out``, return the report.
+
+    ``data`` adds a training dataset's validation buildings (every ``val_every``-th shard, as
+    :func:`validation_drives`; group ``validation``) to the drives recorded for ``suite`` and
+    ``maps``."""
     if "train" in suite.split("-") and buildings:
         raise ConfigError(f"{suite!r} is a training suite; evaluate on held-out buildings")
     policies, notes = _policies(policy, model)
@@ -179,16 +185,19 @@ def run_eval(
         for name, _, make in (suite_specs(suite, buildings, seed) if buildings else [])
     ]
     scenes += [(Path(m).stem, "real", partial(map_scene, m)) for m in maps]
-    if not scenes:
-        raise ConfigError("nothing to evaluate: give --buildings > 0 or --map")
+    if not scenes and data is None:
+        raise ConfigError("nothing to evaluate: give --buildings > 0, --map or --data")
     with reporter_factory() if reporter_factory else nullcontext() as bar:
         drives = record_drives(scenes, source, seed, bar, cache)
+    if data is not None:
+        drives += validation_drives(data, val_every)
     drives, dropped = drop_still(drives)
     report, preds = evaluate(drives, policies, EvalConfig())
     report["still_frames_dropped"] = dropped
     report["meta"] = {
         "suite": f"{suite} × {buildings}" if buildings else "none",
         "maps": ", ".join(str(m) for m in maps) or "none",
+        **({"data": f"{data} (validation shards)"} if data is not None else {}),
         "source": source,
         "seed": seed,
         "frames scored": sum(len(d.recording) for d in drives),

@@ -165,7 +165,7 @@ class CnnPolicy:
 
     def _statuses(self, probs: F32Array, names: Sequence[str]) -> npt.NDArray[np.intp]:
         """Arg-max statuses, with corner commands turning at ``corner_transition``."""
-        status = np.argmax(probs, axis=1)
+        status: npt.NDArray[np.intp] = np.argmax(probs, axis=1)
         if self.decision.corner_transition is not None:
             corner = np.array([n.startswith(("end_", "elbow_")) for n in names])
             turn = corner & (probs[:, _TRANSITION] >= self.decision.corner_transition)

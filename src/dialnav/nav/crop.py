@@ -169,23 +169,21 @@ def rotate_crop(crop: F32Array, angle: float, config: CropConfig) -> F32Array:
     centres = (half - np.arange(size) - 0.5) * config.resolution  # m, row → x and col → y
     xs, ys = centres[:, None], centres[None, :]  # the turned crop's cell centres
     c, s = math.cos(angle), math.sin(angle)
-    # Fractional (row, col) of each turned cell's centre in the given crop (see local_to_crop).
-    rows = half - (c * xs - s * ys) / config.resolution - 0.5
-    cols = half - (s * xs + c * ys) / config.resolution - 0.5
+    # Fractional (row, col) of each turned cell's centre in the given crop (see local_to_crop),
+    # + 1 for a border of unknown cells that every sample from outside the crop lands on.
+    rows = half - (c * xs - s * ys) / config.resolution + 0.5
+    cols = half - (s * xs + c * ys) / config.resolution + 0.5
     r0, c0 = np.floor(rows).astype(np.intp), np.floor(cols).astype(np.intp)
     fr, fc = (rows - r0).astype(np.float32), (cols - c0).astype(np.float32)
-    out = np.zeros_like(crop, dtype=np.float32)
-    out[0] = 0.0
+    padded = np.zeros((3, size + 2, size + 2), dtype=np.float32)
+    padded[0] = 1.0
+    padded[:, 1:-1, 1:-1] = crop
+    out = np.zeros((3, size, size), dtype=np.float32)
     for dr, dc, w in (
         (0, 0, (1 - fr) * (1 - fc)),
         (0, 1, (1 - fr) * fc),
         (1, 0, fr * (1 - fc)),
         (1, 1, fr * fc),
     ):
-        rr, cc = r0 + dr, c0 + dc
-        inside = (rr >= 0) & (rr < size) & (cc >= 0) & (cc < size)
-        sample = np.zeros((3, size, size), dtype=np.float32)
-        sample[0] = 1.0  # outside the given crop: unknown
-        sample[:, inside] = crop[:, rr[inside], cc[inside]]
-        out += w * sample
+        out += w * padded[:, np.clip(r0 + dr, 0, size + 1), np.clip(c0 + dc, 0, size + 1)]
     return out
