@@ -42,8 +42,15 @@ def test_cnn_policy_conforms(random_cnn: Path) -> None:
     check_policy(policy)
 
 
+@pytest.mark.parametrize("name", ["cnn", "cnn-argmax"])
+def test_cnn_policies_conform(random_cnn: Path, name: str) -> None:
+    policy = make_policy(name, model=random_cnn)
+    assert isinstance(policy, CnnPolicy)
+    check_policy(policy)
+
+
 def test_every_registered_policy_is_tested() -> None:
-    assert set(POLICIES) == {"cnn", "geometric"}
+    assert set(POLICIES) == {"cnn", "cnn-argmax", "geometric"}
 
 
 @dataclass(frozen=True)

@@ -146,7 +146,7 @@ def _policies(name: str, model: Path | None) -> tuple[dict[str, NavPolicy], list
     out: dict[str, NavPolicy] = {}
     notes = []
     for n in names:
-        kwargs = {"model": model} if n == "cnn" and model is not None else {}
+        kwargs = {"model": model} if n.startswith("cnn") and model is not None else {}
         try:
             out[n] = make_policy(n, **kwargs)
         except ModelError as err:

@@ -26,7 +26,14 @@ from dialnav.nav.policy import check_crops, one_hot, register_policy
 from dialnav.plan import Command
 from dialnav.plan.commands import COMMAND_NAMES
 
-__all__ = ["DEFAULT_MODEL", "MODEL_FORMAT", "CnnDecision", "CnnPolicy", "model_metadata"]
+__all__ = [
+    "ARGMAX",
+    "DEFAULT_MODEL",
+    "MODEL_FORMAT",
+    "CnnDecision",
+    "CnnPolicy",
+    "model_metadata",
+]
 
 F32Array = npt.NDArray[np.float32]
 
@@ -70,6 +77,10 @@ class CnnDecision:
     fire_ahead: float | None = 1.5  # m; a side branch whose transition goal is farther ahead
     # than this is not beside the robot yet: its turn (int-L_left, int-R_right) and its pass
     # (int-L_forward, int-R_forward) wait, driving on (labels see a branch up to ~3.5 m early)
+
+
+# The network's own reading: arg-max status, crops as given (``make_policy("cnn-argmax")``).
+ARGMAX = CnnDecision(corner_transition=None, align=False, fire_ahead=None)
 
 
 class CnnPolicy:
@@ -228,3 +239,8 @@ def _cnn(
     model: str | Path = DEFAULT_MODEL, threads: int = 1, decision: CnnDecision | None = None
 ) -> CnnPolicy:
     return CnnPolicy.load(model, threads=threads, decision=decision)
+
+
+@register_policy("cnn-argmax")
+def _cnn_argmax(model: str | Path = DEFAULT_MODEL, threads: int = 1) -> CnnPolicy:
+    return CnnPolicy.load(model, threads=threads, decision=ARGMAX)

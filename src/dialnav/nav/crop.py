@@ -178,12 +178,14 @@ def rotate_crop(crop: F32Array, angle: float, config: CropConfig) -> F32Array:
     padded = np.zeros((3, size + 2, size + 2), dtype=np.float32)
     padded[0] = 1.0
     padded[:, 1:-1, 1:-1] = crop
-    out = np.zeros((3, size, size), dtype=np.float32)
-    for dr, dc, w in (
-        (0, 0, (1 - fr) * (1 - fc)),
-        (0, 1, (1 - fr) * fc),
-        (1, 0, fr * (1 - fc)),
-        (1, 1, fr * fc),
-    ):
-        out += w * padded[:, np.clip(r0 + dr, 0, size + 1), np.clip(c0 + dc, 0, size + 1)]
-    return out
+    flat = padded.reshape(3, -1)
+    r0, r1 = np.clip(r0, 0, size + 1), np.clip(r0 + 1, 0, size + 1)
+    c0, c1 = np.clip(c0, 0, size + 1), np.clip(c0 + 1, 0, size + 1)
+    w = size + 2  # padded row length
+
+    def at(r: npt.NDArray[np.intp], c: npt.NDArray[np.intp]) -> F32Array:
+        return np.take(flat, (r * w + c).ravel(), axis=1).reshape(3, size, size)
+
+    top = at(r0, c0) * (1 - fc) + at(r0, c1) * fc
+    bottom = at(r1, c0) * (1 - fc) + at(r1, c1) * fc
+    return np.asarray(top * (1 - fr) + bottom * fr, dtype=np.float32)
