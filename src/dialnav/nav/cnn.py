@@ -158,8 +158,7 @@ class CnnPolicy:
         names = [c.name for c in commands]
         turn = np.zeros(len(arr))
         if self.decision.align:
-            turn = np.array([hallway_axis(c, self._crop) for c in arr])
-            arr = np.stack([rotate_crop(c, a, self._crop) for c, a in zip(arr, turn, strict=True)])
+            arr, turn = self._aligned(arr)
         goal, logits = self.raw(arr, one_hot(commands))
         probs = _softmax(logits)
         status = self._statuses(probs, names)
@@ -173,6 +172,19 @@ class CnnPolicy:
             x, y = (0.0, 0.0) if STATUSES[s] is Status.FAILURE else (g[0], g[1])
             out.append(NavOutput(x, y, STATUSES[s], (p[0], p[1], p[2])))
         return out
+
+    def _aligned(self, crops: F32Array) -> tuple[F32Array, npt.NDArray[np.float64]]:
+        """Each crop turned to its hallway axis, and the turn (rad); a crop repeated in a row
+        (one map, several commands) is turned once."""
+        out = np.empty_like(crops)
+        turn = np.zeros(len(crops))
+        for i, crop in enumerate(crops):
+            if i and np.array_equal(crop, crops[i - 1]):
+                out[i], turn[i] = out[i - 1], turn[i - 1]
+                continue
+            turn[i] = hallway_axis(crop, self._crop)
+            out[i] = rotate_crop(crop, turn[i], self._crop)
+        return out, turn
 
     def _statuses(self, probs: F32Array, names: Sequence[str]) -> npt.NDArray[np.intp]:
         """Arg-max statuses, with corner commands turning at ``corner_transition``."""
