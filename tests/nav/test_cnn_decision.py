@@ -4,6 +4,7 @@ crops read along the hallway axis (a scripted network stands in for the ONNX ses
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -12,12 +13,11 @@ from tests.nav.conftest import CFG
 
 from dialnav.data.nav.scene import Hall, draw_halls
 from dialnav.nav import CnnPolicy, Status, crop_grid, hallway_axis
-from dialnav.nav.cnn import CnnDecision
+from dialnav.nav.cnn import ARGMAX, CnnDecision
 from dialnav.plan import Command
 from dialnav.plan.commands import COMMAND_NAMES
 from dialnav.types import Pose2D
 
-ARGMAX = CnnDecision(corner_transition=None, align=False, fire_ahead=None)
 HALLWAY = crop_grid(draw_halls([Hall(0, 0, 30, 0, 2.0)]), Pose2D(12.0, 0.0, 0.0), CFG)
 
 
@@ -58,7 +58,7 @@ def test_corner_commands_turn_at_the_corner_threshold(
     name: str, p_transition: float, expected: Status
 ) -> None:
     answers = {name: ((0.5, 3.0), (1.0 - p_transition - 0.05, p_transition, 0.05))}
-    decision = CnnDecision(corner_transition=0.3, align=False, fire_ahead=None)
+    decision = replace(ARGMAX, corner_transition=0.3)
     assert status(policy(answers, decision), name) is expected
     assert status(policy(answers, ARGMAX), name) is Status.FORWARD  # the plain arg-max
 
@@ -73,7 +73,7 @@ def test_a_side_turn_waits_until_the_branch_is_beside_the_robot(
         "int-L_left": ((branch_x, 4.0), (0.1, 0.85, 0.05)),
         "int-L_forward": ((4.5, 0.1), (0.1, 0.85, 0.05)),  # passing the branch: the forward goal
     }
-    p = policy(answers, CnnDecision(corner_transition=None, align=False, fire_ahead=1.5))
+    p = policy(answers, replace(ARGMAX, fire_ahead=1.5))
     out = p.predict(HALLWAY, Command.from_name("int-L_left"))
     assert out.status is expected
     assert out.goal == pytest.approx((4.5, 0.1) if expected is Status.FORWARD else (branch_x, 4.0))
@@ -87,7 +87,7 @@ def test_a_side_turn_with_no_way_on_does_not_wait() -> None:
         "int-R_right": ((3.0, -4.0), (0.1, 0.85, 0.05)),
         "int-R_forward": ((0.0, 0.0), (0.1, 0.1, 0.8)),  # nothing ahead to drive on to
     }
-    p = policy(answers, CnnDecision(corner_transition=None, align=False, fire_ahead=1.5))
+    p = policy(answers, replace(ARGMAX, fire_ahead=1.5))
     assert status(p, "int-R_right") is Status.TRANSITION
 
 
@@ -96,7 +96,7 @@ def test_crops_are_read_along_the_hallway_and_goals_turned_back(deg: float) -> N
     yaw = math.radians(deg)
     crop = crop_grid(draw_halls([Hall(0, 0, 30, 0, 2.0)]), Pose2D(12.0, 0.0, yaw), CFG)
     answers = {"int-L_forward": ((4.0, 0.0), (0.9, 0.05, 0.05))}  # straight down the hallway
-    p = policy(answers, CnnDecision(corner_transition=None, align=True, fire_ahead=None))
+    p = policy(answers, replace(ARGMAX, align=True))
     out = p.predict(crop, Command.from_name("int-L_forward"))
     seen = p._session.crops[-1]
     assert abs(hallway_axis(seen, CFG)) <= math.radians(2.0)  # the network saw it straight

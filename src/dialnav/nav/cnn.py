@@ -66,12 +66,14 @@ _INDEX = {name: i for i, name in enumerate(COMMAND_NAMES)}
 @dataclass(frozen=True, slots=True)
 class CnnDecision:
     """How the network's status probabilities and goals become a status (see
-    :meth:`CnnPolicy.predict_batch`); ``CnnDecision(corner_transition=None, fire_ahead=None)``
-    is the plain arg-max of the status head."""
+    :meth:`CnnPolicy.predict_batch`); :data:`ARGMAX` is the plain arg-max of the status head."""
 
     corner_transition: float | None = 0.3  # P(transition) that makes an end_*/elbow_* command
     # transition: a corner's own frames are few (forward stays available until the robot is in
     # the corner) and a driving robot cuts the corner, so the arg-max turns too late or never
+    short_forward: float | None = None  # m; where the forward goal is this near (the way
+    # ahead ends: a lobby's or a T's far wall), a corner command turns already at …
+    short_transition: float = 0.1  # … this P(transition)
     align: bool = True  # read each crop turned to the hallway axis nearest the heading (the
     # recording drives face along hallways; a robot cutting a corner is turned up to 45°)
     fire_ahead: float | None = 1.5  # m; a side branch whose transition goal is farther ahead
@@ -80,7 +82,7 @@ class CnnDecision:
 
 
 # The network's own reading: arg-max status, crops as given (``make_policy("cnn-argmax")``).
-ARGMAX = CnnDecision(corner_transition=None, align=False, fire_ahead=None)
+ARGMAX = CnnDecision(corner_transition=None, short_forward=None, align=False, fire_ahead=None)
 
 
 class CnnPolicy:
@@ -161,7 +163,7 @@ class CnnPolicy:
             arr, turn = self._aligned(arr)
         goal, logits = self.raw(arr, one_hot(commands))
         probs = _softmax(logits)
-        status = self._statuses(probs, names)
+        status = self._statuses(probs, goal, names)
         self._wait_for_branch(arr, names, goal, status)
         cos, sin = np.cos(turn), np.sin(turn)  # goals back from the turned crop's frame
         goal = np.stack(
@@ -186,13 +188,20 @@ class CnnPolicy:
             out[i] = rotate_crop(crop, turn[i], self._crop)
         return out, turn
 
-    def _statuses(self, probs: F32Array, names: Sequence[str]) -> npt.NDArray[np.intp]:
-        """Arg-max statuses, with corner commands turning at ``corner_transition``."""
+    def _statuses(
+        self, probs: F32Array, goal: F32Array, names: Sequence[str]
+    ) -> npt.NDArray[np.intp]:
+        """Arg-max statuses, with corner commands turning at ``corner_transition`` (or at
+        ``short_transition`` where the forward goal is within ``short_forward``)."""
+        cfg = self.decision
         status: npt.NDArray[np.intp] = np.argmax(probs, axis=1)
-        if self.decision.corner_transition is not None:
-            corner = np.array([n.startswith(("end_", "elbow_")) for n in names])
-            turn = corner & (probs[:, _TRANSITION] >= self.decision.corner_transition)
-            status[turn] = _TRANSITION
+        corner = np.array([n.startswith(("end_", "elbow_")) for n in names])
+        p_turn = probs[:, _TRANSITION]
+        if cfg.corner_transition is not None:
+            status[corner & (p_turn >= cfg.corner_transition)] = _TRANSITION
+        if cfg.short_forward is not None:
+            short = (status == _FORWARD) & (np.hypot(goal[:, 0], goal[:, 1]) <= cfg.short_forward)
+            status[corner & short & (p_turn >= cfg.short_transition)] = _TRANSITION
         return status
 
     def _wait_for_branch(
