@@ -4,6 +4,14 @@ A model artefact is one ONNX file whose metadata names its format version, crop 
 command order, so it loads from the file alone. Inputs: ``crop`` ``(B, 3, size, size)`` float32 and
 ``command`` ``(B, 10)`` one-hot float32. Outputs: ``goal`` ``(B, 2)`` metres (robot frame) and
 ``status`` ``(B, 3)`` logits in :data:`~dialnav.nav.output.STATUSES` order.
+
+The policy reads the network through a :class:`CnnDecision`, because the labels it was trained
+on and the executor that votes on its outputs disagree on *when* a junction is "here". A side
+branch is labelled available up to ~3.5 m before its centre, while a corner is labelled only in
+its last metre. On the planner's path the robot also turns before it reaches the corner. The
+default decision therefore reads each crop along the hallway axis, turns at corners on a weak
+transition, and makes side turns wait until the branch is beside the robot (see the model card).
+:data:`ARGMAX` (``make_policy("cnn-argmax")``) is the network's plain reading.
 """
 
 from __future__ import annotations
