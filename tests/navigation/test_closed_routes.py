@@ -80,10 +80,11 @@ def test_a_flickering_closed_gap_stops_drawing_the_robot_back(closed_cost, dithe
     assert collisions == 0
 
 
-def test_without_memory_or_damping_the_robot_dithers_at_the_flickering_gap():
-    """The control: with closed routes free again and every cheaper route taken at once, the
-    same drive never gets through."""
-    status, collisions = run(navigator(0.0, 1.0), timeout=120.0)
+@pytest.mark.parametrize("slit", [0.0, 0.5])
+def test_without_memory_or_damping_the_robot_dithers_at_the_flickering_gap(slit):
+    """The control, for each gap the fix is tested on: with closed routes free again and every
+    cheaper route taken at once, the same drive never gets through."""
+    status, collisions = run(navigator(0.0, 1.0), timeout=120.0, slit=slit)
     assert status is not NavStatus.REACHED
     assert collisions == 0
 
