@@ -25,6 +25,7 @@ __all__ = [
     "crop_grid",
     "crop_to_local",
     "local_to_crop",
+    "rotate_crop",
 ]
 
 F32Array = npt.NDArray[np.float32]
@@ -155,3 +156,36 @@ def crop_grid(grid: OccupancyGrid, pose: Pose2D, config: CropConfig | None = Non
         out,
     )
     return out
+
+
+def rotate_crop(crop: F32Array, angle: float, config: CropConfig) -> F32Array:
+    """The crop seen by a robot turned ``angle`` radians (counter-clockwise) on the spot.
+
+    Bilinear resampling of ``crop`` ``(3, size, size)``; cells that come from outside it are
+    unknown. A robot-frame point ``p`` of the turned crop is ``R(angle) p`` in the given one.
+    """
+    size = config.size
+    half = 0.5 * size
+    centres = (half - np.arange(size) - 0.5) * config.resolution  # m, row → x and col → y
+    xs, ys = centres[:, None], centres[None, :]  # the turned crop's cell centres
+    c, s = math.cos(angle), math.sin(angle)
+    # Fractional (row, col) of each turned cell's centre in the given crop (see local_to_crop),
+    # + 1 for a border of unknown cells that every sample from outside the crop lands on.
+    rows = half - (c * xs - s * ys) / config.resolution + 0.5
+    cols = half - (s * xs + c * ys) / config.resolution + 0.5
+    r0, c0 = np.floor(rows).astype(np.intp), np.floor(cols).astype(np.intp)
+    fr, fc = (rows - r0).astype(np.float32), (cols - c0).astype(np.float32)
+    padded = np.zeros((3, size + 2, size + 2), dtype=np.float32)
+    padded[0] = 1.0
+    padded[:, 1:-1, 1:-1] = crop
+    flat = padded.reshape(3, -1)
+    r0, r1 = np.clip(r0, 0, size + 1), np.clip(r0 + 1, 0, size + 1)
+    c0, c1 = np.clip(c0, 0, size + 1), np.clip(c0 + 1, 0, size + 1)
+    w = size + 2  # padded row length
+
+    def at(r: npt.NDArray[np.intp], c: npt.NDArray[np.intp]) -> F32Array:
+        return np.take(flat, (r * w + c).ravel(), axis=1).reshape(3, size, size)
+
+    top = at(r0, c0) * (1 - fc) + at(r0, c1) * fc
+    bottom = at(r1, c0) * (1 - fc) + at(r1, c1) * fc
+    return np.asarray(top * (1 - fr) + bottom * fr, dtype=np.float32)
