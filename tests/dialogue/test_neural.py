@@ -19,6 +19,7 @@ from dialnav.dialogue.neural import (
     VOCAB,
     NeuralParser,
     NeuralParserConfig,
+    weights_installed,
 )
 from dialnav.dialogue.plan_grammar import END_OF_PLAN, allowed_next, state_of
 from dialnav.errors import ModelError, PlanError
@@ -101,6 +102,18 @@ class _Encoder:
         return [np.zeros((1, feeds["input_ids"].shape[1], 384), dtype=np.float32)]
 
 
+class _Context:
+    """Stands in for the context network: records the hint it was given."""
+
+    def __init__(self) -> None:
+        self.hints: list[list[int]] = []
+
+    def run(self, _names: Any, feeds: dict[str, np.ndarray]) -> list[np.ndarray]:
+        self.hints.append(feeds["hint"][0].tolist())
+        n = sum(feeds[k].shape[1] for k in ("memory", "plan_in", "hint"))
+        return [np.zeros((1, n, 8), dtype=np.float32)]
+
+
 class _Decoder:
     """Returns the next row of ``logits`` at every step (cycling), whatever its input."""
 
@@ -113,9 +126,11 @@ class _Decoder:
         return [row[None, :]]
 
 
-def _parser(logits: np.ndarray, max_plan: int = 40) -> NeuralParser:
+def _parser(logits: np.ndarray, max_plan: int = 40, *, hint: bool = True) -> NeuralParser:
     return NeuralParser(
-        _Encoder(), _Decoder(logits), _Tokenizer(), NeuralParserConfig(max_plan=max_plan)
+        (_Encoder(), _Context(), _Decoder(logits)),
+        _Tokenizer(),
+        NeuralParserConfig(max_plan=max_plan, hint=hint),
     )
 
 
@@ -150,9 +165,31 @@ def test_decoding_follows_the_logits_where_the_grammar_allows() -> None:
 def test_text_without_words_keeps_the_plan(text: str) -> None:
     plan = Plan.parse("[forward, int-L, left, ?]")
     decoder = _Decoder(np.zeros((1, len(VOCAB)), dtype=np.float32))
-    parser = NeuralParser(_Encoder(), decoder, _Tokenizer())
+    parser = NeuralParser((_Encoder(), _Context(), decoder), _Tokenizer())
     assert parser.parse(plan, text).plan == plan
     assert decoder.calls == 0
+
+
+@pytest.mark.parametrize("hint", [True, False])
+def test_the_rule_parsers_reading_is_the_hint(hint: bool) -> None:
+    parser = _parser(np.zeros((1, len(VOCAB)), dtype=np.float32), hint=hint)
+    parser.parse(Plan.unknown(), "go to the end and turn left, it's on your right")
+    assert isinstance(parser.context, _Context)
+    bos = VOCAB.index("<bos>")
+    if hint:  # <bos> then RuleParser's plan [forward, end, left, goal-R]
+        want = [bos, *(VOCAB.index(t) for t in ("forward", "end", "left", "goal-R"))]
+        assert parser.context.hints == [want]
+    else:  # <bos> alone: the network parses by itself
+        assert parser.context.hints == [[bos]]
+
+
+def test_weights_installed_needs_every_file(tmp_path: Path) -> None:
+    assert not weights_installed(tmp_path)
+    for name in ARTEFACT_FILES:
+        (tmp_path / name).write_text("x")
+    assert weights_installed(tmp_path)
+    (tmp_path / "context.onnx").unlink()
+    assert not weights_installed(tmp_path)
 
 
 def test_long_text_is_truncated_with_a_warning(caplog: pytest.LogCaptureFixture) -> None:

@@ -21,7 +21,9 @@ from dialnav.plan import Plan
 from dialnav.train.parser import CHECKPOINT_FORMAT, ParserTrainConfig, train_parser
 from dialnav.train.parser_model import DecoderArgs
 
-TINY = DecoderArgs(d_model=32, heads=2, layers=1, ff=64)
+TINY = DecoderArgs(
+    d_model=32, heads=2, layers=1, context_layers=1, ff=64, lexicon=64, lexicon_dim=8
+)
 
 
 @pytest.fixture(scope="module")

@@ -6,6 +6,7 @@ import argparse
 import json
 import random
 import sys
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -90,7 +91,8 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
 
 
 def score_held_out(corpus: Path, model: Path, limit: int, seed: int = 0) -> dict[str, Any]:
-    """Exact-plan accuracy of the neural and rule parsers on held-out fold 4."""
+    """Exact-plan accuracy on held-out fold 4: the neural parser (with the rule parser's hint),
+    the same network without the hint (``neural-alone``) and the rule parser."""
     from dialnav.data.dialogue.shards import load_corpus
     from dialnav.dialogue import Parser, RuleParser
     from dialnav.dialogue.neural import NeuralParser
@@ -101,7 +103,9 @@ def score_held_out(corpus: Path, model: Path, limit: int, seed: int = 0) -> dict
     rest = [s for s in samples if s.source != TTS_ASR]
     random.Random(seed).shuffle(rest)
     chosen = rest[:limit]
-    parsers: dict[str, Parser] = {"neural": NeuralParser.load(model), "rule": RuleParser()}
+    neural = NeuralParser.load(model)
+    alone = NeuralParser.load(model, replace(neural.config, hint=False))
+    parsers: dict[str, Parser] = {"neural": neural, "neural-alone": alone, "rule": RuleParser()}
     out: dict[str, Any] = {"fold": HELD_OUT, "samples": len(chosen), "tts_asr_samples": len(asr)}
     for name, parser in parsers.items():
         per_category, tts = Score(), Score()

@@ -1,15 +1,21 @@
 """``NeuralParser``: the learned parser of paper §IV-C (BertSum idea), run with onnxruntime.
 
-A frozen pretrained sentence encoder (all-MiniLM-L6-v2) reads ``current plan [SEP] transcript``;
-a small transformer decoder, attending to the encoder's token states and to the current plan's
-concepts, writes the updated plan one concept at a time. Decoding is greedy and constrained by
-the plan grammar (:mod:`dialnav.dialogue.plan_grammar`), so every output is a valid
-:class:`~dialnav.plan.Plan`. Trained by ``dialnav train parser`` (:mod:`dialnav.train.parser`);
-the runtime needs only ``onnxruntime``, ``tokenizers`` and numpy — no torch.
+A frozen pretrained sentence encoder (all-MiniLM-L6-v2) reads ``current plan [SEP] transcript``.
+A small trained network builds a context from its token states (plus its own embedding of each
+word piece), the current plan's concepts and a *hint* — the plan the :class:`RuleParser` reads
+from the same turn — and a small transformer decoder, attending to that context, writes the
+updated plan one concept at a time. The network learns when the hint is right and how to
+repair it; trained with the hint withheld (``<bos>`` alone) or corrupted on part of its samples,
+it also parses on its own (``NeuralParserConfig(hint=False)``). Decoding is greedy and
+constrained by the plan grammar (:mod:`dialnav.dialogue.plan_grammar`), so every output is a
+valid :class:`~dialnav.plan.Plan`. Trained by ``dialnav train parser``
+(:mod:`dialnav.train.parser`); the runtime needs only ``onnxruntime``, ``tokenizers`` and numpy
+— no torch.
 
 The artefact is a folder (default: the shipped ``dialnav/assets/models/parser/``) holding
-``encoder.onnx``, ``decoder.onnx``, ``tokenizer.json`` and ``parser.json`` (vocabulary, input
-lengths, training record). :meth:`NeuralParser.load` reads it and raises :class:`ModelError`
+``encoder.onnx`` (frozen encoder), ``context.onnx`` (context, once per turn), ``decoder.onnx``
+(one concept per run), ``tokenizer.json`` and ``parser.json`` (vocabulary, input lengths,
+training record). :meth:`NeuralParser.load` reads it and raises :class:`ModelError`
 naming the missing path when no weights are installed; the constructor touches no disk.
 """
 
@@ -26,6 +32,7 @@ import numpy as np
 from dialnav._optional import require
 from dialnav.dialogue.plan_grammar import END_OF_PLAN, allowed_next
 from dialnav.dialogue.protocol import MAX_INPUT_TOKENS, ParseResult, result_for, truncate
+from dialnav.dialogue.rules import RuleParser
 from dialnav.errors import ModelError, PlanError
 from dialnav.plan import ALL_CONCEPTS, Plan
 
@@ -40,14 +47,16 @@ __all__ = [
     "TextEncoder",
     "encoder_text",
     "has_words",
+    "hint_ids",
+    "weights_installed",
 ]
 
 log = logging.getLogger("dialnav.dialogue")
 
 # The shipped weights (src/dialnav/assets/models/parser/).
 DEFAULT_MODEL_DIR = Path(__file__).resolve().parents[1] / "assets" / "models" / "parser"
-ARTEFACT_FILES = ("encoder.onnx", "decoder.onnx", "tokenizer.json", "parser.json")
-FORMAT = "dialnav-neural-parser-1"
+ARTEFACT_FILES = ("encoder.onnx", "context.onnx", "decoder.onnx", "tokenizer.json", "parser.json")
+FORMAT = "dialnav-neural-parser-2"
 
 PAD, BOS = "<pad>", "<bos>"
 # Decoder vocabulary: padding, begin, end, then the 14 plan concepts (ids are indices).
@@ -70,6 +79,20 @@ def plan_ids(plan: Plan) -> np.ndarray:
     return np.array([[_ID[t] for t in plan.tokens]], dtype=np.int64)
 
 
+def hint_ids(hint: Plan | None) -> list[int]:
+    """The hint as the context reads it: ``<bos>`` then its concepts (``<bos>`` alone: none)."""
+    return [_ID[BOS], *(_ID[t] for t in (hint.tokens if hint is not None else ()))]
+
+
+def weights_installed(folder: Path | None = None) -> bool:
+    """Whether a complete artefact lies in ``folder`` (default: the shipped weights' folder).
+
+    Commands use it to make ``neural`` their default parser when its weights are present.
+    """
+    folder = DEFAULT_MODEL_DIR if folder is None else Path(folder)
+    return all((folder / name).is_file() for name in ARTEFACT_FILES)
+
+
 @dataclass(frozen=True, slots=True)
 class NeuralParserConfig:
     """Settings of the neural parser at run time."""
@@ -78,6 +101,7 @@ class NeuralParserConfig:
     max_subwords: int = 128  # encoder input length (plan + transcript word pieces)
     max_plan: int = 40  # longest plan the decoder writes (concepts)
     threads: int = 1  # onnxruntime intra-op threads
+    hint: bool = True  # give the network the rule parser's reading (False: it parses alone)
     destination: str = "the destination"  # named in the follow-up question
 
 
@@ -94,7 +118,7 @@ def open_session(path: Path, threads: int) -> Any:
 
 
 class TextEncoder:
-    """The frozen encoder: (current plan, transcript) → token states (1, T, H) float32.
+    """The frozen encoder: (current plan, transcript) → token states (1, T, H) and piece ids.
 
     Shared by the parser at run time and by training (which encodes its samples with this very
     ONNX model, so the decoder learns on the states it will be given).
@@ -116,8 +140,9 @@ class TextEncoder:
             raise ModelError(f"cannot read {folder / 'tokenizer.json'}: {err}") from err
         return cls(open_session(folder / "encoder.onnx", threads), tokenizer, max_subwords)
 
-    def encode(self, plan_in: Plan, text: str) -> np.ndarray:
-        """Token states of ``[CLS] plan [SEP] text [SEP]`` (text cut to fit, with a warning)."""
+    def encode(self, plan_in: Plan, text: str) -> tuple[np.ndarray, np.ndarray]:
+        """Token states (1, T, H) float32 and word-piece ids (1, T) int64 of
+        ``[CLS] plan [SEP] text [SEP]`` (text cut to fit, with a warning)."""
         enc = self.tokenizer.encode(encoder_text(plan_in), text)
         if enc.overflowing:
             log.warning(
@@ -131,7 +156,7 @@ class TextEncoder:
             "token_type_ids": np.array([enc.type_ids], dtype=np.int64),
         }
         (memory,) = self.session.run(None, feeds)
-        return np.asarray(memory, dtype=np.float32)
+        return np.asarray(memory, dtype=np.float32), ids
 
 
 class NeuralParser:
@@ -145,15 +170,16 @@ class NeuralParser:
 
     def __init__(
         self,
-        encoder: Any,
-        decoder: Any,
+        sessions: tuple[Any, Any, Any],
         tokenizer: Any,
         config: NeuralParserConfig | None = None,
     ) -> None:
-        """Wrap loaded parts: two onnxruntime sessions and a ``tokenizers.Tokenizer``."""
+        """Wrap loaded parts: the encoder, context and decoder onnxruntime sessions and a
+        ``tokenizers.Tokenizer``."""
         self.config = config or NeuralParserConfig()
+        encoder, self.context, self.decoder = sessions
         self.encoder = TextEncoder(encoder, tokenizer, self.config.max_subwords)
-        self.decoder = decoder
+        self.rules = RuleParser()
 
     @classmethod
     def load(
@@ -179,8 +205,9 @@ class NeuralParser:
             )
         cfg = config or NeuralParserConfig(max_subwords=int(meta["max_subwords"]))
         encoder = TextEncoder.load(folder, cfg.max_subwords, cfg.threads)
+        context = open_session(folder / "context.onnx", cfg.threads)
         decoder = open_session(folder / "decoder.onnx", cfg.threads)
-        return cls(encoder.session, decoder, encoder.tokenizer, cfg)
+        return cls((encoder.session, context, decoder), encoder.tokenizer, cfg)
 
     def parse(self, plan_in: Plan, text: str) -> ParseResult:
         """The updated plan, category and follow-up question after ``text``."""
@@ -193,22 +220,26 @@ class NeuralParser:
 
     def read(self, plan_in: Plan, text: str) -> Plan:
         """The decoded plan for ``text`` in reply to ``plan_in`` (no truncation by words)."""
-        memory = self.encoder.encode(plan_in, text)
-        return self.decode(memory, plan_in, plan_in)
+        memory, pieces = self.encoder.encode(plan_in, text)
+        hint = self.rules.parse(plan_in, text).plan if self.config.hint else None
+        (context,) = self.context.run(
+            None,
+            {
+                "memory": memory,
+                "input_ids": pieces,
+                "plan_in": plan_ids(plan_in),
+                "hint": np.array([hint_ids(hint)], dtype=np.int64),
+            },
+        )
+        return self.decode(context, plan_in)
 
-    def decode(self, memory: np.ndarray, plan_in: Plan, fallback: Plan) -> Plan:
-        """Greedy grammar-constrained decoding over encoder states ``memory`` (1, T, H)."""
-        current = plan_ids(plan_in)
+    def decode(self, context: np.ndarray, fallback: Plan) -> Plan:
+        """Greedy grammar-constrained decoding over the turn's ``context`` (1, M, d)."""
         prefix: list[str] = []
         ids = [_ID[BOS]]
         for step in range(self.config.max_plan + 1):
             (logits,) = self.decoder.run(
-                None,
-                {
-                    "memory": memory,
-                    "plan_in": current,
-                    "prefix": np.array([ids], dtype=np.int64),
-                },
+                None, {"context": context, "prefix": np.array([ids], dtype=np.int64)}
             )
             token = constrained_argmax(logits[0], prefix, self.config.max_plan - step)
             if token == END_OF_PLAN:
