@@ -34,7 +34,10 @@ class HintNoise:
     """How training hints are spoiled (shares of the samples of each batch)."""
 
     withhold: float = 0.25  # hint replaced by <bos> alone
-    corrupt: float = 0.15  # one concept replaced or dropped, or the plan cut to a ?
+    # one concept replaced or dropped, or the plan cut to a ?; small, so that a shown hint is right
+    # about as often as on new speakers (~90%: the rule parser is right on 96.6% of the training
+    # folds and ~93% of held-out fold 4), and the network does not learn to over-edit
+    corrupt: float = 0.05
 
 
 def noisy_hint(hint: Plan, noise: HintNoise, rng: random.Random) -> list[int]:
