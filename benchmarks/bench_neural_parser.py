@@ -1,5 +1,7 @@
 """NeuralParser latency per dialogue turn on one core (the bar: p95 ≤ 50 ms), vs RuleParser.
 
+The neural parser runs the rule parser too (its hint), so its time includes the rule parser's.
+
 Turns are the hand-written set's (plan_in, text) pairs, plus the real dev set when it is beside the
 checkout. The baseline, run in the same process, is RuleParser on the same turns. Needs the
 shipped weights (``src/dialnav/assets/models/parser/``) or ``DIALNAV_PARSER_MODEL=folder``.
@@ -33,6 +35,16 @@ def _times_ms(parser: Parser, turns: list[tuple[Plan, str]], rounds: int) -> lis
     return sorted(out)
 
 
+def _single_pass_ms(parser: Parser, turns: list[tuple[Plan, str]]) -> list[float]:
+    """Every turn parsed once, as a dialogue does (no best-of: the p95 a user would see)."""
+    out = []
+    for plan, text in turns:
+        start = time.perf_counter()
+        parser.parse(plan, text)
+        out.append(1000 * (time.perf_counter() - start))
+    return sorted(out)
+
+
 def main() -> None:
     folder = os.environ.get("DIALNAV_PARSER_MODEL")
     try:
@@ -47,6 +59,11 @@ def main() -> None:
     for name, ms in (("RuleParser", rule_ms), ("NeuralParser", neural_ms)):
         p50, p95 = statistics.median(ms), ms[int(0.95 * (len(ms) - 1))]
         print(f"{name}.parse per turn (best of 3): p50 {p50:.2f} ms, p95 {p95:.2f} ms")
+    once = _single_pass_ms(neural, turns)
+    print(
+        f"NeuralParser.parse per turn (each once): p50 {statistics.median(once):.2f} ms, "
+        f"p95 {once[int(0.95 * (len(once) - 1))]:.2f} ms, max {once[-1]:.2f} ms"
+    )
     report_ratio(  # the baseline is RuleParser on the same turns
         "NeuralParser.parse",
         1000 / statistics.mean(neural_ms),

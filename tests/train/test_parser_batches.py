@@ -51,8 +51,8 @@ def test_a_corrupted_hint_differs_from_the_hint() -> None:
 
 def test_lexicon_keeps_the_most_frequent_pieces() -> None:
     table = lexicon_table(_encoded([3, 3], ids=[7, 7, 7, 9, 9, 11]), size=4, tokenizer_size=20)
-    assert table[7] == 2 and table[9] == 3  # the two slots 2, 3 go to the commonest pieces
-    assert table[11] == 1 and table[0] == 1  # the rest share slot 1
+    # the two slots 2, 3 go to the commonest pieces; the rest share slot 1
+    assert [table[7], table[9], table[11], table[0]] == [2, 3, 1, 1]
     assert table.shape == (20,)
 
 
