@@ -17,7 +17,7 @@ from pathlib import Path
 from benchmarks.bench_parser import _turns
 from benchmarks.common import report_ratio
 from dialnav.dialogue import Parser, RuleParser
-from dialnav.dialogue.neural import NeuralParser, NeuralParserConfig
+from dialnav.dialogue.neural import NeuralParser
 from dialnav.errors import ModelError
 from dialnav.plan import Plan
 
@@ -48,7 +48,7 @@ def _single_pass_ms(parser: Parser, turns: list[tuple[Plan, str]]) -> list[float
 def main() -> None:
     folder = os.environ.get("DIALNAV_PARSER_MODEL")
     try:
-        neural = NeuralParser.load(Path(folder) if folder else None, NeuralParserConfig(threads=1))
+        neural = NeuralParser.load(Path(folder) if folder else None)  # one thread by default
     except ModelError as err:
         print(f"skipped: {err}")
         return

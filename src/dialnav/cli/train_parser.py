@@ -44,6 +44,17 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument(
         "--eval-samples", type=int, default=2000, help="fold-4 samples scored (0: no scoring)"
     )
+    parser.add_argument(
+        "--calibrate-on",
+        type=int,
+        default=None,
+        metavar="FOLD",
+        help="choose how far the network trusts the rule hint on this held-out fold (not 4, "
+        "not a training fold); the margin goes into OUT/model/parser.json",
+    )
+    parser.add_argument(
+        "--calibrate-samples", type=int, default=3000, help="samples of that fold used"
+    )
 
     def run(args: argparse.Namespace) -> int:
         from rich.console import Console
@@ -52,6 +63,11 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
 
         if HELD_OUT in args.folds:
             raise DialnavError(f"fold {HELD_OUT} is held out for evaluation; train on 0-3")
+        if args.calibrate_on is not None and args.calibrate_on in [*args.folds, HELD_OUT]:
+            raise DialnavError(
+                f"--calibrate-on {args.calibrate_on} must be a fold held out from training "
+                f"(folds {args.folds}) and not the test fold {HELD_OUT}"
+            )
         base = ParserTrainConfig()
         cfg = ParserTrainConfig(
             folds=tuple(args.folds),
@@ -73,6 +89,14 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
             except KeyboardInterrupt:
                 console.print(f"interrupted; checkpoint saved in {args.out}; rerun to resume")
                 return 130
+            if args.calibrate_on is not None:
+                record["calibration"] = calibrate(
+                    args.corpus,
+                    args.out / "model",
+                    args.calibrate_on,
+                    args.calibrate_samples,
+                    progress,
+                )
             metrics: dict[str, Any] = {}
             if args.eval_samples:
                 metrics = score_held_out(args.corpus, args.out / "model", args.eval_samples)
@@ -80,6 +104,7 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
                     json.dumps(metrics, indent=2) + "\n"
                 )
         summary = {
+            "calibration": record.get("calibration"),
             "steps": record["steps"],
             "final_loss": record["final_loss"],
             "encode_seconds": record["encode_seconds"],
@@ -92,9 +117,28 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
     return run
 
 
+def calibrate(
+    corpus: Path, model: Path, fold: int, limit: int, progress: Any, *, seed: int = 0
+) -> dict[str, Any]:
+    """Choose the model's hint margin on ``limit`` random samples of ``fold``; store it."""
+    from dialnav.data.dialogue.shards import load_corpus, write_atomic
+    from dialnav.dialogue.neural import NeuralParser
+    from dialnav.train.parser_gate import calibrate_margin
+
+    samples = load_corpus(corpus, folds=[fold])
+    random.Random(seed).shuffle(samples)
+    result = calibrate_margin(NeuralParser.load(model), samples[:limit], progress)
+    result["fold"] = fold
+    meta = json.loads((model / "parser.json").read_text(encoding="utf-8"))
+    meta["hint_margin"] = result["hint_margin"]
+    meta["calibration"] = result
+    write_atomic(model / "parser.json", (json.dumps(meta, indent=2) + "\n").encode())
+    return result
+
+
 def score_held_out(corpus: Path, model: Path, limit: int, seed: int = 0) -> dict[str, Any]:
-    """Exact-plan accuracy on held-out fold 4: the neural parser (with the rule parser's hint),
-    the same network without the hint (``neural-alone``) and the rule parser."""
+    """Exact-plan accuracy on held-out fold 4: the neural parser as shipped (rule-parser hint,
+    calibrated margin), with margin 0, without the hint (``neural-alone``), and the rule parser."""
     from dialnav.data.dialogue.shards import load_corpus
     from dialnav.dialogue import Parser, RuleParser
     from dialnav.dialogue.neural import NeuralParser
@@ -106,8 +150,12 @@ def score_held_out(corpus: Path, model: Path, limit: int, seed: int = 0) -> dict
     random.Random(seed).shuffle(rest)
     chosen = rest[:limit]
     neural = NeuralParser.load(model)
-    alone = NeuralParser.load(model, replace(neural.config, hint=False))
-    parsers: dict[str, Parser] = {"neural": neural, "neural-alone": alone, "rule": RuleParser()}
+    parsers: dict[str, Parser] = {
+        "neural": neural,
+        "neural-margin-0": NeuralParser.load(model, replace(neural.config, hint_margin=0.0)),
+        "neural-alone": NeuralParser.load(model, replace(neural.config, hint=False)),
+        "rule": RuleParser(),
+    }
     out: dict[str, Any] = {"fold": HELD_OUT, "samples": len(chosen), "tts_asr_samples": len(asr)}
     for name, parser in parsers.items():
         per_category, tts = Score(), Score()

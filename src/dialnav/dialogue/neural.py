@@ -102,6 +102,9 @@ class NeuralParserConfig:
     max_plan: int = 40  # longest plan the decoder writes (concepts)
     threads: int = 1  # onnxruntime intra-op threads
     hint: bool = True  # give the network the rule parser's reading (False: it parses alone)
+    # nats by which the network's plan must out-score the hint (log-probability under the
+    # network) to replace it; the artefact's parser.json holds the calibrated value
+    hint_margin: float = 0.0
     destination: str = "the destination"  # named in the follow-up question
 
 
@@ -203,7 +206,10 @@ class NeuralParser:
                 f"{folder / 'parser.json'} is format {meta.get('format')!r} with another "
                 f"vocabulary; this dialnav reads {FORMAT!r}: retrain with `dialnav train parser`"
             )
-        cfg = config or NeuralParserConfig(max_subwords=int(meta["max_subwords"]))
+        cfg = config or NeuralParserConfig(
+            max_subwords=int(meta["max_subwords"]),
+            hint_margin=float(meta.get("hint_margin", 0.0)),
+        )
         encoder = TextEncoder.load(folder, cfg.max_subwords, cfg.threads)
         context = open_session(folder / "context.onnx", cfg.threads)
         decoder = open_session(folder / "decoder.onnx", cfg.threads)
@@ -219,7 +225,16 @@ class NeuralParser:
         return result_for(self.read(plan_in, text), self.config.destination)
 
     def read(self, plan_in: Plan, text: str) -> Plan:
-        """The decoded plan for ``text`` in reply to ``plan_in`` (no truncation by words)."""
+        """The plan for ``text`` in reply to ``plan_in`` (no truncation by words): the network's,
+        or the hint where the network's plan does not out-score it by ``hint_margin``."""
+        plan, hint, margin = self.candidates(plan_in, text)
+        if hint is None or margin >= self.config.hint_margin:
+            return plan
+        return hint
+
+    def candidates(self, plan_in: Plan, text: str) -> tuple[Plan, Plan | None, float]:
+        """The network's decoded plan, the hint it was given (``None`` without) and by how many
+        nats the plan's log-probability exceeds the hint's (``inf`` when they are equal)."""
         memory, pieces = self.encoder.encode(plan_in, text)
         hint = self.rules.parse(plan_in, text).plan if self.config.hint else None
         (context,) = self.context.run(
@@ -231,7 +246,22 @@ class NeuralParser:
                 "hint": np.array([hint_ids(hint)], dtype=np.int64),
             },
         )
-        return self.decode(context, plan_in)
+        plan = self.decode(context, plan_in)
+        if hint is None or hint == plan:
+            return plan, hint, float("inf")
+        return plan, hint, self.log_prob(context, plan) - self.log_prob(context, hint)
+
+    def log_prob(self, context: np.ndarray, plan: Plan) -> float:
+        """log P(plan, then end) under the network, given the turn's ``context`` (1, M, d)."""
+        ids = [_ID[BOS], *(_ID[t] for t in plan.tokens)]
+        total = 0.0
+        for k, target in enumerate([*ids[1:], _ID[END_OF_PLAN]]):
+            (logits,) = self.decoder.run(
+                None, {"context": context, "prefix": np.array([ids[: k + 1]], dtype=np.int64)}
+            )
+            row = logits[0].astype(np.float64)
+            total += float(row[target] - row.max() - np.log(np.exp(row - row.max()).sum()))
+        return total
 
     def decode(self, context: np.ndarray, fallback: Plan) -> Plan:
         """Greedy grammar-constrained decoding over the turn's ``context`` (1, M, d)."""
