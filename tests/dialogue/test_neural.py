@@ -13,7 +13,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from dialnav.dialogue import make_parser
+from dialnav.dialogue import RuleParser, make_parser
 from dialnav.dialogue.neural import (
     ARTEFACT_FILES,
     VOCAB,
@@ -181,6 +181,24 @@ def test_the_rule_parsers_reading_is_the_hint(hint: bool) -> None:
         assert parser.context.hints == [want]
     else:  # <bos> alone: the network parses by itself
         assert parser.context.hints == [[bos]]
+
+
+def test_a_hint_longer_than_the_network_writes_is_not_given() -> None:
+    parser = _parser(np.zeros((1, len(VOCAB)), dtype=np.float32), max_plan=6)
+    text = "turn around and take the first right " * 4  # RuleParser: 9 concepts
+    assert len(RuleParser().parse(Plan.unknown(), text).plan) > 6
+    assert len(parser.parse(Plan.unknown(), text).plan) <= 6
+    assert isinstance(parser.context, _Context)
+    assert parser.context.hints == [[VOCAB.index("<bos>")]]  # parsed alone
+
+
+def test_a_current_plan_longer_than_the_networks_positions_keeps_the_rule_reading() -> None:
+    parser = _parser(np.zeros((1, len(VOCAB)), dtype=np.float32))
+    plan_in = Plan.parse("[" + ", ".join(["turn-around"] * 41 + ["?"]) + "]")
+    want = RuleParser().parse(plan_in, "it is on your left").plan
+    assert parser.parse(plan_in, "it is on your left").plan == want
+    assert isinstance(parser.context, _Context)
+    assert parser.context.hints == []  # the network never ran
 
 
 def test_weights_installed_needs_every_file(tmp_path: Path) -> None:

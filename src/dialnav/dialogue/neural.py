@@ -43,6 +43,7 @@ __all__ = [
     "FORMAT",
     "VOCAB",
     "NeuralParser",
+    "PLAN_POSITIONS",
     "NeuralParserConfig",
     "TextEncoder",
     "encoder_text",
@@ -57,6 +58,9 @@ log = logging.getLogger("dialnav.dialogue")
 DEFAULT_MODEL_DIR = Path(__file__).resolve().parents[1] / "assets" / "models" / "parser"
 ARTEFACT_FILES = ("encoder.onnx", "context.onnx", "decoder.onnx", "tokenizer.json", "parser.json")
 FORMAT = "dialnav-neural-parser-2"
+
+# Concepts of the current plan (and of the hint) the network has positions for.
+PLAN_POSITIONS = 40
 
 PAD, BOS = "<pad>", "<bos>"
 # Decoder vocabulary: padding, begin, end, then the 14 plan concepts (ids are indices).
@@ -234,9 +238,19 @@ class NeuralParser:
 
     def candidates(self, plan_in: Plan, text: str) -> tuple[Plan, Plan | None, float]:
         """The network's decoded plan, the hint it was given (``None`` without) and by how many
-        nats the plan's log-probability exceeds the hint's (``inf`` when they are equal)."""
-        memory, pieces = self.encoder.encode(plan_in, text)
+        nats the plan's log-probability exceeds the hint's (``inf`` when they are equal).
+
+        A current plan longer than :data:`PLAN_POSITIONS` does not fit the network's positions:
+        the rule parser's reading is returned with margin ``-inf``. A hint longer than
+        ``max_plan`` (the network could not write it) is not given: the network parses alone.
+        """
         hint = self.rules.parse(plan_in, text).plan if self.config.hint else None
+        if len(plan_in) > PLAN_POSITIONS:  # the network cannot read it: the rules' reading
+            reading = hint if hint is not None else self.rules.parse(plan_in, text).plan
+            return reading, hint, -float("inf")
+        if hint is not None and len(hint) > self.config.max_plan:
+            hint = None  # longer than the network may write: it parses alone
+        memory, pieces = self.encoder.encode(plan_in, text)
         (context,) = self.context.run(
             None,
             {
