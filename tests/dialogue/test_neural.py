@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import logging
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -16,9 +17,12 @@ from hypothesis import strategies as st
 from dialnav.dialogue import RuleParser, make_parser
 from dialnav.dialogue.neural import (
     ARTEFACT_FILES,
+    DEFAULT_MODEL_DIR,
+    MODEL_ENV,
     VOCAB,
     NeuralParser,
     NeuralParserConfig,
+    model_dir,
     weights_installed,
 )
 from dialnav.dialogue.plan_grammar import END_OF_PLAN, allowed_next, state_of
@@ -220,7 +224,7 @@ def test_long_text_is_truncated_with_a_warning(caplog: pytest.LogCaptureFixture)
 
 
 def test_missing_weights_raise_model_error_naming_the_path(tmp_path: Path) -> None:
-    with pytest.raises(ModelError, match=str(tmp_path / "encoder.onnx")):
+    with pytest.raises(ModelError, match=re.escape(str(tmp_path))):
         NeuralParser.load(tmp_path)
 
 
@@ -273,3 +277,16 @@ def test_shipped_model_keeps_the_contract(plan_in: str, text: str) -> None:
 def test_odd_text_gives_a_valid_plan(text: str) -> None:
     logits = np.random.default_rng(0).normal(size=(8, len(VOCAB))).astype(np.float32)
     assert isinstance(_parser(logits).parse(Plan.unknown(), text).plan, Plan)
+
+
+def test_the_environment_names_the_artefact_folder(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """``$DIALNAV_PARSER_MODEL`` points every ``--parser neural`` at a trained folder."""
+    monkeypatch.setenv(MODEL_ENV, str(tmp_path))
+    assert model_dir() == tmp_path
+    assert model_dir(tmp_path / "other") == tmp_path / "other"  # an explicit folder wins
+    with pytest.raises(ModelError, match=re.escape(str(tmp_path))):
+        NeuralParser.load()
+    monkeypatch.setenv(MODEL_ENV, " ")
+    assert model_dir() == DEFAULT_MODEL_DIR

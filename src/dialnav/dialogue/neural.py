@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -41,6 +42,7 @@ __all__ = [
     "BOS",
     "DEFAULT_MODEL_DIR",
     "FORMAT",
+    "MODEL_ENV",
     "PLAN_POSITIONS",
     "VOCAB",
     "NeuralParser",
@@ -49,6 +51,7 @@ __all__ = [
     "encoder_text",
     "has_words",
     "hint_ids",
+    "model_dir",
     "weights_installed",
 ]
 
@@ -88,12 +91,25 @@ def hint_ids(hint: Plan | None) -> list[int]:
     return [_ID[BOS], *(_ID[t] for t in (hint.tokens if hint is not None else ()))]
 
 
+# Environment variable naming a trained artefact folder (`dialnav train parser` writes OUT/model)
+# to use instead of the shipped weights, so every command's ``--parser neural`` can read it.
+MODEL_ENV = "DIALNAV_PARSER_MODEL"
+
+
+def model_dir(folder: Path | None = None) -> Path:
+    """``folder``, else the folder ``$DIALNAV_PARSER_MODEL`` names, else the shipped weights'."""
+    if folder is not None:
+        return Path(folder)
+    named = os.environ.get(MODEL_ENV, "").strip()
+    return Path(named) if named else DEFAULT_MODEL_DIR
+
+
 def weights_installed(folder: Path | None = None) -> bool:
-    """Whether a complete artefact lies in ``folder`` (default: the shipped weights' folder).
+    """Whether a complete artefact lies in ``folder`` (default: :func:`model_dir`'s).
 
     Commands use it to make ``neural`` their default parser when its weights are present.
     """
-    folder = DEFAULT_MODEL_DIR if folder is None else Path(folder)
+    folder = model_dir(folder)
     return all((folder / name).is_file() for name in ARTEFACT_FILES)
 
 
@@ -192,14 +208,14 @@ class NeuralParser:
     def load(
         cls, folder: Path | None = None, config: NeuralParserConfig | None = None
     ) -> NeuralParser:
-        """The parser whose artefact lies in ``folder`` (default :data:`DEFAULT_MODEL_DIR`)."""
-        folder = DEFAULT_MODEL_DIR if folder is None else Path(folder)
+        """The parser whose artefact lies in ``folder`` (default: :func:`model_dir`'s)."""
+        folder = model_dir(folder)
         for name in ARTEFACT_FILES:
             if not (folder / name).is_file():
                 raise ModelError(
                     f"neural parser weights are not installed: {folder / name} is missing; "
-                    "train them with `dialnav train parser --corpus DIR --out DIR` and load "
-                    "that folder, or use --parser rule"
+                    "train them with `dialnav train parser --corpus DIR --out OUT` and set "
+                    f"{MODEL_ENV}=OUT/model, or use --parser rule"
                 )
         try:
             meta = json.loads((folder / "parser.json").read_text(encoding="utf-8"))

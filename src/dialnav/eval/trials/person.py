@@ -45,7 +45,8 @@ __all__ = [
     "flippable",
 ]
 
-# The corpus puts speaker i in fold i % 5; the shipped neural parser trains on folds 0-3.
+# The corpus puts speaker i in fold i % 5; the neural parser trains on folds 0-2 (fold 3 sets
+# its margin), so fold 4 is never seen by it.
 HELD_OUT_FOLD = 4
 HELD_OUT_SPEAKERS: tuple[str, ...] = tuple(
     name for i, name in enumerate(SPEAKER_NAMES) if i % 5 == HELD_OUT_FOLD
