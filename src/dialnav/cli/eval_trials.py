@@ -20,7 +20,8 @@ suites (measure on these): trials-office-test-v0 (3 held-out buildings x 13 tria
 trials-real-v0 (real maps under --maps, skipped when absent); development suites (tune on these):
 trials-office-train-v0, trials-office-train-rot-v0, trials-office-train-ragged-v0 and
 trials-office-train-lobby-v0 (training-family buildings: upright, rotated, rotated with speckled
-walls, redrawn with large lobbies and wide halls)
+walls, redrawn with large lobbies and wide halls), trials-real-willow-dev-v0 (other trials on the
+real Willow Garage map only; the UT GDC map stays held out)
 
 examples:
   dialnav eval trials --suite trials-office-test-v0 --workers 2 --out runs/trials-rule
@@ -34,8 +35,14 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
     from dialnav.eval.trials.suites import DEFAULT_MAPS_DIR
 
     parser.add_argument("--suite", default="trials-office-test-v0", help="trial suite id")
-    parser.add_argument("--parser", default="rule", help="parser name (rule, neural)")
-    parser.add_argument("--policy", default="geometric", help="navigation policy (geometric, cnn)")
+    parser.add_argument(
+        "--parser",
+        default="rule",
+        help="parser name (rule, neural: weights from $DIALNAV_PARSER_MODEL or shipped)",
+    )
+    parser.add_argument(
+        "--policy", default="geometric", help="navigation policy (geometric, cnn, cnn-argmax)"
+    )
     parser.add_argument("--workers", type=int, default=1, help="worker processes (default 1)")
     parser.add_argument("--out", type=Path, default=None, help="report folder")
     parser.add_argument("--limit", type=int, default=None, help="run only the first K trials")
