@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -160,8 +161,9 @@ def test_validation_drives_are_the_held_out_shards_of_a_dataset(drawn_data: Path
         validation_drives(drawn_data, val_every=9)
 
 
-def test_run_eval_scores_a_datasets_validation_shards(drawn_data: Path, tmp_path: Path) -> None:
-    report = run_eval(
+def _geometric_eval(out: Path, **extra: Any) -> dict[str, Any]:
+    """``run_eval`` of the geometric policy with no buildings or maps of its own."""
+    return run_eval(
         policy="geometric",
         model=None,
         suite="office-test-v0",
@@ -169,24 +171,17 @@ def test_run_eval_scores_a_datasets_validation_shards(drawn_data: Path, tmp_path
         seed=0,
         maps=[],
         source="true",
-        out=tmp_path / "report",
+        out=out,
         examples=0,
-        data=drawn_data,
-        val_every=2,
+        **extra,
     )
+
+
+def test_run_eval_scores_a_datasets_validation_shards(drawn_data: Path, tmp_path: Path) -> None:
+    report = _geometric_eval(tmp_path / "report", data=drawn_data, val_every=2)
     groups = report["policies"]["geometric"]["groups"]
     assert set(groups) == {"validation"}
     assert groups["validation"]["decision_accuracy"] > 0.5
     assert "validation shards" in report["meta"]["data"]
     with pytest.raises(ConfigError):  # nothing at all to evaluate
-        run_eval(
-            policy="geometric",
-            model=None,
-            suite="office-test-v0",
-            buildings=0,
-            seed=0,
-            maps=[],
-            source="true",
-            out=tmp_path / "none",
-            examples=0,
-        )
+        _geometric_eval(tmp_path / "none")
