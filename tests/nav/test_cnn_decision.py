@@ -103,3 +103,21 @@ def test_crops_are_read_along_the_hallway_and_goals_turned_back(deg: float) -> N
     # The goal, 4 m down the hallway, is at -yaw in the turned robot's frame.
     assert math.atan2(out.goal_y, out.goal_x) == pytest.approx(-yaw, abs=math.radians(2.5))
     assert math.hypot(*out.goal) == pytest.approx(4.0, abs=1e-4)
+
+
+@pytest.mark.parametrize(
+    ("name", "forward_x", "p_transition", "expected"),
+    [
+        ("end_left", 1.8, 0.15, Status.TRANSITION),  # the way ahead ends: a weak vote turns
+        ("elbow_right", 1.2, 0.12, Status.TRANSITION),
+        ("end_left", 2.6, 0.15, Status.FORWARD),  # room ahead: the corner threshold holds
+        ("end_left", 1.8, 0.05, Status.FORWARD),  # too weak even at the far wall
+        ("int-L_left", 1.0, 0.15, Status.FORWARD),  # side branches have their own rule
+    ],
+)
+def test_a_corner_turns_on_a_weak_vote_where_the_way_ahead_ends(
+    name: str, forward_x: float, p_transition: float, expected: Status
+) -> None:
+    answers = {name: ((forward_x, 0.3), (0.95 - p_transition, p_transition, 0.05))}
+    assert status(policy(answers, replace(ARGMAX, short_forward=2.0)), name) is expected
+    assert status(policy(answers, ARGMAX), name) is Status.FORWARD  # the plain arg-max

@@ -79,8 +79,11 @@ class CnnDecision:
     corner_transition: float | None = 0.3  # P(transition) that makes an end_*/elbow_* command
     # transition: a corner's own frames are few (forward stays available until the robot is in
     # the corner) and a driving robot cuts the corner, so the arg-max turns too late or never
-    short_forward: float | None = 1.5  # m; where the forward goal is this near (the way
-    # ahead ends: a lobby's or a T's far wall), a corner command turns already at …
+    short_forward: float | None = 2.0  # m; where the forward goal is this near (the way
+    # ahead ends: a lobby's or a T's far wall), a corner command turns already at … (a robot
+    # crossing a lobby toward its far wall arcs there with the forward goal 1.2–2 m ahead
+    # and P(transition) 0.1–0.3; at 1.5 m half of those votes stayed `forward` and the
+    # corner was missed)
     short_transition: float = 0.1  # … this P(transition)
     align: bool = True  # read each crop turned to the hallway axis nearest the heading (the
     # recording drives face along hallways; a robot cutting a corner is turned up to 45°)
