@@ -23,7 +23,7 @@ class ExecutorConfig:
     turn_retries: int = 2  # unreachable turn goals retried halfway nearer before giving up
     turn_depth: float = 2.5  # m past the junction a turn into a side branch ends, so the next
     # junction is still ahead and the one just left is behind
-    final_depth: float = 0.9  # m past the junction the last turn ends at the least …
+    final_depth: float = 1.2  # m past the junction the last turn ends at the least …
     final_walls: float = 2.5  # m; … and once both walls are nearer than this: in the goal
     # hallway proper, past the junction's open square (where the goal hallway starts)
     final_extra: float = 2.0  # m; a last turn whose goal came before the goal hallway's walls
