@@ -85,8 +85,6 @@ class GeometricConfig:
     bend_max_deg: float = 50.0  # … to this angle off its axis is the hallway bending on
     bend_step_deg: float = 2.0  # bearings tried, this far apart
     elbow_bend_deg: float = 30.0  # a bend at least this sharp is an elbow where one is asked for
-    wall_gap: int = 2  # crop cells; a gap this narrow between occupied cells is wall (a real
-    # scan leaves walls dotted, and probes must not see through them)
 
     def __post_init__(self) -> None:
         if not 0.0 < self.min_range < self.max_range:
@@ -124,31 +122,6 @@ def _runs(mask: npt.NDArray[np.bool_]) -> list[tuple[int, int]]:
     return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True))
 
 
-def _close_gaps(crop: F32Array, occupied: float, gap: int) -> F32Array:
-    """``crop`` with every free or unknown run of at most ``gap`` cells between two cells at
-    least ``occupied`` occupied (along a row, a column or a diagonal) marked fully occupied."""
-    occ = crop[2] >= occupied
-    size = occ.shape[0]
-    pad = np.pad(occ, gap + 1)
-    fill = np.zeros_like(occ)
-    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
-        for width in range(1, gap + 1):
-            # A run of ``width`` cells starting at each cell, walled in on both ends.
-            ends = np.ones_like(occ)
-            for k, off in ((-1, True), (width, True)):
-                r, c = gap + 1 + k * dr, gap + 1 + k * dc
-                ends &= pad[r : r + size, c : c + size] == off
-            for k in range(width):
-                # Every cell of the run is filled: shift the run's start onto each of its cells.
-                r, c = gap + 1 - k * dr, gap + 1 - k * dc
-                fill |= np.pad(ends, gap + 1)[r : r + size, c : c + size]
-    if not fill.any():
-        return crop
-    out = crop.copy()
-    out[2][fill] = 1.0
-    return out
-
-
 @register_policy("geometric")
 @dataclass(frozen=True)
 class GeometricPolicy:
@@ -177,7 +150,7 @@ class GeometricPolicy:
         cfg = self.config
         axis = hallway_axis(crop, self.crop, cfg.axis_sigma)
         probe = HallwayFrame(
-            _close_gaps(crop, cfg.occupied_blocks, cfg.wall_gap),
+            crop,
             self.crop,
             axis,
             step=cfg.step,
