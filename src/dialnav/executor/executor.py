@@ -41,6 +41,7 @@ from dialnav.executor.result import (
     ExecutionFeedback,
     ExecutionResult,
 )
+from dialnav.executor.turns import mean_goal, turn_goal, within
 from dialnav.nav import NavOutput, NavPolicy, Status, crop_grid, hallway_axis
 from dialnav.nav.axis import HallwayFrame
 from dialnav.navigation import Navigator, NavStatus
@@ -272,13 +273,15 @@ class CommandExecutor:
                 "failure",
             )
         if decision is Status.TRANSITION:
-            goal = _mean_goal([v.goal for v in self._confirm if v.output.status is decision])
+            goal = mean_goal([v.goal for v in self._confirm if v.output.status is decision])
             stopped = Pose2D(pose.x, pose.y, self._confirm_yaw)
             crop = crop_grid(grid, stopped, self.policy.crop_config)
             axis = hallway_axis(crop, self.policy.crop_config)  # the hallway it stopped in
             along = Pose2D(pose.x, pose.y, wrap_angle(stopped.yaw + axis))
-            turn_goal, self._stop_line = self._turn_goal(along, goal)
-            self._go(turn_goal, use_yaw=self._current_is_turnaround())
+            last = self._index == len(self._commands) - 1
+            turn = turn_goal(along, goal, self.config, last)
+            self._stop_line, self._turn_heading = turn.stop_line, turn.heading
+            self._go(turn.goal, use_yaw=self._current_is_turnaround())
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)
         self._phase, self._approached = ExecPhase.DRIVING, False
@@ -314,7 +317,7 @@ class CommandExecutor:
         elif result.status is NavStatus.BLOCKED and self._turn_retries < self.config.turn_retries:
             # The turn goal may sit in space the map cannot reach yet: aim halfway there.
             self._turn_retries += 1
-            self._go(_within(pose, result.goal, 0.5 * pose.distance_to(result.goal)))
+            self._go(within(pose, result.goal, 0.5 * pose.distance_to(result.goal)))
             return Twist()
         elif result.status is not NavStatus.REACHED and pose.distance_to(result.goal) > 1.5:
             return self._stop(
@@ -377,36 +380,6 @@ class CommandExecutor:
             < self.config.final_walls
             for side in (1.0, -1.0)
         )
-
-    def _turn_goal(self, along: Pose2D, goal: Pose2D) -> tuple[Pose2D, tuple[Pose2D, float] | None]:
-        """Where a turn heads, and for the last turn the line to stop at: just inside the new
-        hallway, not deep in it.
-
-        ``along`` is the robot's position, facing along the hallway it stopped in (its walls'
-        axis nearest the robot's heading). A goal to the side lies down a branch; the junction is
-        where the branch's line crosses that hallway, and the turn ends ``turn_depth`` past it;
-        the last turn heads there too but stops ``final_depth`` past the junction (the start of
-        the goal hallway, see :meth:`_turning`). A turn-around
-        ends ``turnaround_reach`` behind the robot; a goal ahead (passing a branch) at most
-        ``final_reach`` away after the last command. Stopping short keeps the next junction in
-        view for the next command."""
-        cfg = self.config
-        last = self._index == len(self._commands) - 1
-        x, y = along.to_local(goal.x, goal.y)
-        if x < 0 and abs(y) < -x:  # behind: turning around, ending faced back down the hallway
-            # (without a heading to reach, a robot in a narrow hallway reverses the short way
-            # to the goal and still faces the way it came)
-            back = _within(along, goal, cfg.turnaround_reach)
-            self._turn_heading = wrap_angle(along.yaw + math.pi)
-            return Pose2D(back.x, back.y, self._turn_heading), None
-        if abs(y) <= x:  # ahead: driving on past a branch
-            self._turn_heading = along.yaw
-            return (_within(along, goal, cfg.final_reach) if last else goal), None
-        crossing = along.to_parent(x, 0.0)
-        junction = Pose2D(*crossing, math.atan2(goal.y - crossing[1], goal.x - crossing[0]))
-        self._turn_heading = junction.yaw
-        stop_line = (junction, cfg.final_depth) if last else None
-        return _within(junction, goal, cfg.turn_depth), stop_line
 
     # -- bookkeeping ------------------------------------------------------------------------------
     @property
@@ -474,19 +447,3 @@ def _majority(votes: Sequence[_Vote] | deque[_Vote]) -> Status:
     """The most common status; ties go to ``forward`` (keep driving), then ``transition``."""
     counts = Counter(v.output.status for v in votes)
     return max((Status.FORWARD, Status.TRANSITION, Status.FAILURE), key=lambda s: counts[s])
-
-
-def _within(origin: Pose2D, goal: Pose2D, reach: float) -> Pose2D:
-    """``goal`` moved along the line from ``origin`` to at most ``reach`` metres from it."""
-    dist = origin.distance_to(goal)
-    if dist <= reach:
-        return goal
-    k = reach / dist
-    return Pose2D(origin.x + k * (goal.x - origin.x), origin.y + k * (goal.y - origin.y), goal.yaw)
-
-
-def _mean_goal(goals: Sequence[Pose2D]) -> Pose2D:
-    xs = np.array([g.x for g in goals])
-    ys = np.array([g.y for g in goals])
-    yaw = math.atan2(sum(math.sin(g.yaw) for g in goals), sum(math.cos(g.yaw) for g in goals))
-    return Pose2D(float(xs.mean()), float(ys.mean()), wrap_angle(yaw))
