@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from dialnav.cli.main import main
-from dialnav.data.nav import TrueMapSource, drawn_scene, record_scene
+from dialnav.data.nav import LabelConfig, TrueMapSource, drawn_scene, record_scene
 from dialnav.errors import ConfigError
 from dialnav.eval.nav import Drive, Predictions, _majority, evaluate, markdown, score
 from dialnav.eval.nav_run import run_eval
@@ -111,6 +111,25 @@ def test_run_eval_on_a_map_file_writes_the_report(tmp_path: Path) -> None:
         cache=cache,
     )
     assert again["policies"] == report["policies"]  # the cached drive scores the same
+    paper = run_eval(
+        policy="geometric",
+        model=None,
+        suite="office-test-v0",
+        buildings=0,
+        seed=0,
+        maps=[yaml_path],
+        source="true",
+        out=tmp_path / "paper",
+        examples=0,
+        cache=cache,
+        label=LabelConfig.paper(),
+    )
+    # The cached drive is labelled again with the paper's rule: same frames, other labels.
+    assert json.loads(paper["meta"]["labels"]) == LabelConfig.paper().to_dict()
+    assert json.loads(report["meta"]["labels"]) == LabelConfig().to_dict()
+    old, new = (r["policies"]["geometric"]["groups"]["real"] for r in (paper, report))
+    assert old["frames"] == new["frames"]
+    assert old["confusion"]["counts"] != new["confusion"]["counts"]
 
 
 def test_cli_refuses_training_buildings_and_reports_missing_models(tmp_path: Path) -> None:

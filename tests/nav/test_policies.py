@@ -122,6 +122,23 @@ def test_unknown_policy_and_missing_model_are_typed_errors(tmp_path: Path) -> No
         CnnPolicy.load(bad)
 
 
+def test_nav_model_env_names_the_weights_the_cnn_policies_load(
+    random_cnn: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from dialnav.nav.cnn import DEFAULT_MODEL, MODEL_ENV, model_path
+
+    monkeypatch.delenv(MODEL_ENV, raising=False)
+    assert model_path() == DEFAULT_MODEL
+    monkeypatch.setenv(MODEL_ENV, str(random_cnn))
+    assert model_path() == random_cnn
+    assert model_path(tmp_path / "x.onnx") == tmp_path / "x.onnx"  # an explicit path wins
+    for name in ("cnn", "cnn-argmax"):
+        check_policy(make_policy(name))
+    monkeypatch.setenv(MODEL_ENV, str(tmp_path / "missing.onnx"))
+    with pytest.raises(ModelError, match=r"missing\.onnx"):
+        make_policy("cnn")
+
+
 def test_shipped_cnn_conforms_and_reads_drawn_junctions() -> None:
     from dialnav.nav import DEFAULT_MODEL
 

@@ -18,11 +18,13 @@ DATA_DESCRIPTION = """\
 Drive the simulated robot along the hallway centres of training buildings (every hallway), record
 the online SLAM map and pose at 10 Hz, label every map with every command as the paper does, and
 write versioned shards + manifest.json (with samples per command and status). Interrupt at any
-time; rerunning the same command resumes.
+time; rerunning the same command resumes. With --relabel SRC, label an existing dataset's drives
+again (no driving: the shards hold the poses the labels come from) into a new dataset --out.
 
 examples:
   dialnav data nav --out data/nav --buildings 28
   dialnav data nav --out /tmp/tiny --suite drawn-v0 --source true
+  dialnav data nav --relabel data/nav --out data/nav-executor --labels executor
 """
 
 TRAIN_DESCRIPTION = """\
@@ -94,6 +96,24 @@ class _Bar:
         self.progress.console.print(f"epoch {epoch}: {text}")
 
 
+def _labels_argument(parser: argparse.ArgumentParser) -> None:
+    from dialnav.data.nav.labels import LABEL_RULES
+
+    parser.add_argument(
+        "--labels",
+        default="executor",
+        choices=sorted(LABEL_RULES),
+        help="labelling rule: executor (default; transitions where the executor turns) or "
+        "paper (the paper's sectors alone, nav-cnn-v2's labels)",
+    )
+
+
+def _label_rule(name: str) -> Any:
+    from dialnav.data.nav.labels import LABEL_RULES
+
+    return LABEL_RULES[name]
+
+
 @command(
     "data",
     "nav",
@@ -106,28 +126,36 @@ def _data(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--buildings", type=int, default=28, help="number of buildings")
     parser.add_argument("--seed", type=int, default=0, help="selects buildings, seeds noise")
     parser.add_argument("--source", default="slam", help="map source: slam (default) or true")
+    _labels_argument(parser)
     parser.add_argument(
-        "--data",
+        "--relabel",
         type=Path,
         default=None,
-        help="also score a dataset's validation shards (the split `dialnav train nav` holds out)",
+        metavar="SRC",
+        help="label the dataset SRC again with --labels into --out (no driving)",
     )
 
     def run(args: argparse.Namespace) -> int:
-        from dialnav.data.nav import NavDataConfig, build_dataset
+        from dialnav.data.nav import NavDataConfig, build_dataset, relabel_dataset
 
         if args.buildings < 0:
             raise ConfigError(f"--buildings must be ≥ 0, got {args.buildings}")
-        cfg = NavDataConfig(args.suite, args.buildings, args.seed, args.source)
+        label = _label_rule(args.labels)
         started = time.perf_counter()
         with _Bar() as bar:
-            doc = build_dataset(args.out, cfg, reporter=bar)
+            if args.relabel is not None:
+                doc = relabel_dataset(args.relabel, args.out, label, reporter=bar)
+            else:
+                cfg = NavDataConfig(args.suite, args.buildings, args.seed, args.source, label=label)
+                doc = build_dataset(args.out, cfg, reporter=bar)
         print(
             f"{doc['frames']} frames from {len(doc['shards'])} buildings in {args.out} "
             f"({time.perf_counter() - started:.0f} s)"
         )
         totals = {s: sum(c[s] for c in doc["stats"].values()) for s in doc["statuses"]}
         print("samples per status: " + ", ".join(f"{k} {v}" for k, v in totals.items()))
+        for name, counts in doc["stats"].items():
+            print(f"  {name:15s} " + ", ".join(f"{k} {v}" for k, v in counts.items()))
         return 0
 
     return run
@@ -207,6 +235,7 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
         default=None,
         help="also score a dataset's validation shards (the split `dialnav train nav` holds out)",
     )
+    _labels_argument(parser)
     parser.add_argument("--out", type=Path, default=Path("nav-eval"), help="report directory")
     parser.add_argument("--examples", type=int, default=24, help="crops in examples.png")
     parser.add_argument(
@@ -234,6 +263,7 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
             examples=args.examples,
             cache=args.cache,
             data=args.data,
+            label=_label_rule(args.labels),
             reporter_factory=_Bar,
         )
         for name, res in report["policies"].items():

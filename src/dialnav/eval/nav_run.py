@@ -14,7 +14,7 @@ import numpy as np
 
 from dialnav.data.nav.build import NavDataConfig, scene_specs
 from dialnav.data.nav.drive import SOURCES, DriveConfig, route_poses
-from dialnav.data.nav.labels import LabelConfig
+from dialnav.data.nav.labels import LabelConfig, label_drive
 from dialnav.data.nav.record import Recording, record_scene
 from dialnav.data.nav.scene import DriveScene
 from dialnav.data.nav.shards import atomic_write, load_manifest, load_shard, write_shard
@@ -42,12 +42,17 @@ def record_drives(
     seed: int,
     reporter: Any = None,
     cache: Path | None = None,
+    *,
+    label: LabelConfig | None = None,
 ) -> list[Drive]:
-    """Drive and label each ``(name, group, make_scene)`` exactly as training data is made.
+    """Drive and label each ``(name, group, make_scene)`` exactly as training data is made,
+    with the labelling rule ``label`` (default :class:`LabelConfig`'s).
 
     With ``cache``, each drive is kept there as a shard (keyed by name, source and seed) and
-    reused by later evaluations of other policies.
+    reused by later evaluations of other policies; a reused drive made with another labelling
+    rule is labelled again from its poses, so one cache serves every rule.
     """
+    label = label or LabelConfig()
     factory = SOURCES.get(source)
     if factory is None:
         raise ConfigError(f"unknown map source {source!r}; known: {', '.join(sorted(SOURCES))}")
@@ -56,7 +61,14 @@ def record_drives(
         key = f"{name}-{source}-{seed}"
         if cache is not None and (cache / f"{key}.json").is_file():
             entry = json.loads((cache / f"{key}.json").read_text(encoding="utf-8"))
-            rec = Recording(**load_shard(cache, entry))
+            arrays = load_shard(cache, entry)
+            # A cache written before labelling rules were recorded holds the paper's labels.
+            made = (
+                LabelConfig.from_dict(entry["label"]) if "label" in entry else LabelConfig.paper()
+            )
+            if made != label:
+                arrays["goals"], arrays["status"] = label_drive(arrays["pose"], label)
+            rec = Recording(**arrays)
             drives.append(Drive(name, group, tuple(entry["kinds"]), rec))
             continue
         scene = make()
@@ -65,20 +77,24 @@ def record_drives(
         rec = record_scene(
             scene,
             factory(seed),
-            label=LabelConfig(),
+            label=label,
             tick=reporter.advance if reporter is not None else None,
         )
         drives.append(Drive(name, group, scene.kinds, rec))
         if cache is not None:
-            entry = write_shard(cache, key, rec, {"kinds": list(scene.kinds)})
+            meta = {"kinds": list(scene.kinds), "label": label.to_dict()}
+            entry = write_shard(cache, key, rec, meta)
             atomic_write(cache / f"{key}.json", json.dumps(entry).encode())
     return drives
 
 
-def validation_drives(data_dir: Path, val_every: int = 6) -> list[Drive]:
+def validation_drives(
+    data_dir: Path, val_every: int = 6, label: LabelConfig | None = None
+) -> list[Drive]:
     """The validation buildings of a training dataset (every ``val_every``-th shard, the split
     ``dialnav train nav`` holds out) as drives, their junction kinds from the rebuilt scenes —
-    a training-family check that never touches a test building."""
+    a training-family check that never touches a test building. With ``label`` the drives are
+    labelled again with that rule, else they keep the dataset's labels."""
     doc = load_manifest(data_dir)
     cfg = doc["config"]
     specs = {
@@ -90,6 +106,8 @@ def validation_drives(data_dir: Path, val_every: int = 6) -> list[Drive]:
         if i % val_every != val_every - 1 or entry["name"] not in specs:
             continue
         arrays = load_shard(data_dir, entry)
+        if label is not None:
+            arrays["goals"], arrays["status"] = label_drive(arrays["pose"], label)
         scene = specs[entry["name"]]()
         # Nearest junction again, from the rebuilt scene (a dataset made by older topology code
         # numbered its junctions differently).
@@ -170,13 +188,16 @@ def run_eval(
     cache: Path | None = None,
     data: Path | None = None,
     val_every: int = 6,
+    label: LabelConfig | None = None,
     reporter_factory: Callable[[], AbstractContextManager[Any]] | None = None,
 ) -> dict[str, Any]:
     """Evaluate, write the report files into ``out``, return the report.
 
     ``data`` adds a training dataset's validation buildings (every ``val_every``-th shard, as
     :func:`validation_drives`; group ``validation``) to the drives recorded for ``suite`` and
-    ``maps``."""
+    ``maps``. Every drive is scored against labels made with ``label`` (default
+    :class:`LabelConfig`'s)."""
+    label = label or LabelConfig()
     if "train" in suite.split("-") and buildings:
         raise ConfigError(f"{suite!r} is a training suite; evaluate on held-out buildings")
     policies, notes = _policies(policy, model)
@@ -188,9 +209,9 @@ def run_eval(
     if not scenes and data is None:
         raise ConfigError("nothing to evaluate: give --buildings > 0, --map or --data")
     with reporter_factory() if reporter_factory else nullcontext() as bar:
-        drives = record_drives(scenes, source, seed, bar, cache)
+        drives = record_drives(scenes, source, seed, bar, cache, label=label)
     if data is not None:
-        drives += validation_drives(data, val_every)
+        drives += validation_drives(data, val_every, label)
     drives, dropped = drop_still(drives)
     report, preds = evaluate(drives, policies, EvalConfig())
     report["still_frames_dropped"] = dropped
@@ -200,6 +221,7 @@ def run_eval(
         **({"data": f"{data} (validation shards)"} if data is not None else {}),
         "source": source,
         "seed": seed,
+        "labels": json.dumps(label.to_dict()),
         "frames scored": sum(len(d.recording) for d in drives),
         "still frames dropped (robot stuck)": sum(dropped.values()),
         "policies": ", ".join(policies),

@@ -17,6 +17,7 @@ transition, and makes side turns wait until the branch is beside the robot (see 
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,10 +38,12 @@ from dialnav.plan.commands import COMMAND_NAMES
 __all__ = [
     "ARGMAX",
     "DEFAULT_MODEL",
+    "MODEL_ENV",
     "MODEL_FORMAT",
     "CnnDecision",
     "CnnPolicy",
     "model_metadata",
+    "model_path",
 ]
 
 F32Array = npt.NDArray[np.float32]
@@ -50,6 +53,19 @@ MODEL_FORMAT = "dialnav-nav-cnn-v1"
 
 # The shipped weights, in a source checkout.
 DEFAULT_MODEL = Path(__file__).resolve().parents[1] / "assets/models/nav/nav-cnn-v2.onnx"
+
+# Environment variable naming an ONNX file (`dialnav train nav` writes OUT/nav-cnn.onnx) to use
+# instead of the shipped weights, so every command's ``--policy cnn`` can read it (as the parser's
+# ``DIALNAV_PARSER_MODEL``).
+MODEL_ENV = "DIALNAV_NAV_MODEL"
+
+
+def model_path(path: str | Path | None = None) -> Path:
+    """``path``, else the file ``$DIALNAV_NAV_MODEL`` names, else the shipped weights."""
+    if path is not None:
+        return Path(path)
+    named = os.environ.get(MODEL_ENV, "").strip()
+    return Path(named) if named else DEFAULT_MODEL
 
 
 def model_metadata(crop: CropConfig, extra: dict[str, Any] | None = None) -> dict[str, str]:
@@ -114,14 +130,15 @@ class CnnPolicy:
     @classmethod
     def load(
         cls,
-        path: str | Path = DEFAULT_MODEL,
+        path: str | Path | None = None,
         *,
         threads: int = 1,
         decision: CnnDecision | None = None,
     ) -> CnnPolicy:
-        """Load an ONNX artefact; ``threads`` caps onnxruntime's intra-op threads."""
+        """Load an ONNX artefact (default: :func:`model_path`'s); ``threads`` caps onnxruntime's
+        intra-op threads."""
         ort = require("onnxruntime", "infer")
-        file = Path(path)
+        file = model_path(path)
         if not file.is_file():
             raise ModelError(
                 f"no navigation model at {file}; train one with `dialnav train nav` or pass "
@@ -268,11 +285,11 @@ def _softmax(logits: F32Array) -> F32Array:
 
 @register_policy("cnn")
 def _cnn(
-    model: str | Path = DEFAULT_MODEL, threads: int = 1, decision: CnnDecision | None = None
+    model: str | Path | None = None, threads: int = 1, decision: CnnDecision | None = None
 ) -> CnnPolicy:
     return CnnPolicy.load(model, threads=threads, decision=decision)
 
 
 @register_policy("cnn-argmax")
-def _cnn_argmax(model: str | Path = DEFAULT_MODEL, threads: int = 1) -> CnnPolicy:
+def _cnn_argmax(model: str | Path | None = None, threads: int = 1) -> CnnPolicy:
     return CnnPolicy.load(model, threads=threads, decision=ARGMAX)

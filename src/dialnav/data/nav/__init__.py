@@ -13,14 +13,22 @@ from dialnav.data.nav.drive import (
     TrueMapSource,
     route_poses,
 )
-from dialnav.data.nav.labels import LabelConfig, available_goals, label_commands
+from dialnav.data.nav.labels import (
+    LABEL_RULES,
+    LabelConfig,
+    available_goals,
+    label_commands,
+    label_drive,
+)
 from dialnav.data.nav.record import STORE_CROP, Recording, decode_crops, encode_crops, record_scene
+from dialnav.data.nav.relabel import relabel_dataset
 from dialnav.data.nav.scene import DRAWN, DriveScene, Hall, draw_halls, drawn_scene
 from dialnav.data.nav.shards import DATA_FORMAT, load_manifest, load_shard, manifest_hash
 
 __all__ = [
     "DATA_FORMAT",
     "DRAWN",
+    "LABEL_RULES",
     "SCENE_SUITES",
     "SOURCES",
     "STORE_CROP",
@@ -40,10 +48,12 @@ __all__ = [
     "drawn_scene",
     "encode_crops",
     "label_commands",
+    "label_drive",
     "load_manifest",
     "load_shard",
     "manifest_hash",
     "record_scene",
+    "relabel_dataset",
     "route_poses",
     "scene_specs",
 ]

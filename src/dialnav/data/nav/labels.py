@@ -6,12 +6,24 @@ direction, near its axis: :func:`~dialnav.nav.semantics.goal_score`). Two refine
 labels a function of the map rather than of the drive: positions nearer than ``min_dist`` are the
 robot's own spot and count for no direction, and only positions joined to the robot by recorded
 positions inside the disc count — a parallel hallway behind a wall is not an opening.
+
+Two more make the labels say ``transition`` where the executor turns, not where the paper's sectors
+first see an opening. The paper's side sectors reach 45° ahead, so a side branch is available once
+its recorded centre line is ~3.5 m ahead; with ``side_ahead`` a side position counts only when it
+is at most that far ahead along the heading, i.e. when the branch is about beside the robot. And a
+corner (the way ahead ends) is a corner only once nothing recorded lies ahead, i.e. in its last
+metre; with ``forward_min`` forward is available only while a forward position lies at least that
+far ahead, so a corner says ``transition`` that far before its centre. Where forward is not
+available the side sectors keep the paper's reach (the corner's branch lies ahead of the robot).
+:meth:`LabelConfig.paper` is the paper's rule alone.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -32,9 +44,13 @@ from dialnav.plan import Command
 from dialnav.plan.commands import COMMAND_NAMES
 from dialnav.types import FloatArray, Pose2D
 
-__all__ = ["LabelConfig", "available_goals", "label_commands"]
+__all__ = ["LABEL_RULES", "LabelConfig", "available_goals", "label_commands", "label_drive"]
 
 _COMMANDS = tuple(Command.from_name(n) for n in COMMAND_NAMES)
+_FORWARD, _LEFT, _RIGHT = (
+    DIRECTIONS.index(d) for d in (Direction.FORWARD, Direction.LEFT, Direction.RIGHT)
+)
+_NONE = -1  # sector index of a position that counts for no direction
 
 
 @dataclass(frozen=True, slots=True)
@@ -46,14 +62,31 @@ class LabelConfig:
     forward_half_angle: float = FORWARD_HALF_ANGLE  # radians; forward sector ±45°
     side_limit: float = SIDE_LIMIT  # radians; left/right sectors reach ±110°, backward beyond
     link: float = 0.25  # metres; raster cell for joining positions (≥ spacing of positions)
+    # metres along the heading; while forward is available, a left/right position counts only
+    # this far ahead (None: the paper's sectors alone)
+    side_ahead: float | None = 1.0
+    # metres along the heading; forward is available only if a forward position lies this far
+    # ahead (0: the paper's rule, any forward position)
+    forward_min: float = 1.5
 
     def __post_init__(self) -> None:
         if not 0.0 < self.min_dist < self.radius:
             raise ConfigError(f"need 0 < min_dist < radius, got {self.min_dist}, {self.radius}")
         if not 0.0 < self.link < self.min_dist:
             raise ConfigError(f"link must be in (0, min_dist), got {self.link}")
+        if self.side_ahead is not None and not -self.radius < self.side_ahead < self.radius:
+            raise ConfigError(
+                f"side_ahead must be None or in (-radius, radius), got {self.side_ahead}"
+            )
+        if not 0.0 <= self.forward_min < self.radius:
+            raise ConfigError(f"forward_min must be in [0, radius), got {self.forward_min}")
 
-    def to_dict(self) -> dict[str, float]:
+    @classmethod
+    def paper(cls) -> LabelConfig:
+        """The paper's rule (§VI-B) without the executor-timed refinements (nav-cnn-v2's labels)."""
+        return cls(side_ahead=None, forward_min=0.0)
+
+    def to_dict(self) -> dict[str, float | None]:
         """JSON-ready fields (stored in the manifest)."""
         return {
             "radius": self.radius,
@@ -61,7 +94,24 @@ class LabelConfig:
             "forward_half_angle": self.forward_half_angle,
             "side_limit": self.side_limit,
             "link": self.link,
+            "side_ahead": self.side_ahead,
+            "forward_min": self.forward_min,
         }
+
+    @classmethod
+    def from_dict(cls, doc: Mapping[str, Any]) -> LabelConfig:
+        """Inverse of :meth:`to_dict`; a manifest older than a field gets the paper's value."""
+        known = {k: doc[k] for k in ("radius", "min_dist", "forward_half_angle", "side_limit")}
+        return cls(
+            **known,
+            link=doc.get("link", 0.25),
+            side_ahead=doc.get("side_ahead"),
+            forward_min=doc.get("forward_min", 0.0),
+        )
+
+
+# Named labelling rules (``--labels``): the default, timed for the executor, and the paper's alone.
+LABEL_RULES: dict[str, LabelConfig] = {"executor": LabelConfig(), "paper": LabelConfig.paper()}
 
 
 def _joined(local: FloatArray, cfg: LabelConfig) -> npt.NDArray[np.bool_]:
@@ -98,6 +148,12 @@ def available_goals(
     keep = _joined(local, cfg) & (dist >= cfg.min_dist)
     local = local[keep]
     sector = direction_index(local[:, 0], local[:, 1], cfg.forward_half_angle, cfg.side_limit)
+    ahead = sector == _FORWARD
+    if not np.any(local[ahead, 0] >= cfg.forward_min):
+        sector[ahead] = _NONE  # nothing far enough ahead: the way ahead ends here
+    elif cfg.side_ahead is not None:
+        side = (sector == _LEFT) | (sector == _RIGHT)
+        sector[side & (local[:, 0] > cfg.side_ahead)] = _NONE  # a branch still ahead
     goals: dict[Direction, tuple[float, float]] = {}
     for i, direction in enumerate(DIRECTIONS):
         pts = local[sector == i]
@@ -121,3 +177,27 @@ def label_commands(
         out_goals[i] = out.goal
         out_status[i] = STATUSES.index(out.status)
     return out_goals, out_status
+
+
+def label_drive(
+    pose: npt.ArrayLike,
+    cfg: LabelConfig | None = None,
+    tick: Callable[[], None] | None = None,
+) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.int8]]:
+    """Every frame of one drive with every command: goals ``(T, 10, 2)``, status ``(T, 10)``.
+
+    ``pose`` ``(T, 3)`` x, y, yaw in the map frame; the positions that make directions available
+    are the same drive's ``pose[:, :2]`` (positions recorded later count too); ``tick`` is called
+    once per frame labelled (progress).
+    """
+    pose = np.asarray(pose, dtype=np.float64)
+    positions = pose[:, :2]
+    goals = np.zeros((len(pose), len(_COMMANDS), 2), dtype=np.float32)
+    status = np.zeros((len(pose), len(_COMMANDS)), dtype=np.int8)
+    for i, (x, y, yaw) in enumerate(pose):
+        goals[i], status[i] = label_commands(
+            available_goals(positions, Pose2D(float(x), float(y), float(yaw)), cfg)
+        )
+        if tick is not None:
+            tick()
+    return goals, status

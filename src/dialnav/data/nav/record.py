@@ -11,10 +11,9 @@ import numpy as np
 import numpy.typing as npt
 
 from dialnav.data.nav.drive import DriveConfig, MapSource
-from dialnav.data.nav.labels import LabelConfig, available_goals, label_commands
+from dialnav.data.nav.labels import LabelConfig, label_drive
 from dialnav.data.nav.scene import DriveScene
 from dialnav.nav.crop import CropConfig, crop_grid
-from dialnav.types import Pose2D
 
 __all__ = ["STORE_CROP", "Recording", "decode_crops", "encode_crops", "record_scene"]
 
@@ -84,13 +83,7 @@ def record_scene(
             tick()
     pose = np.asarray(poses, dtype=np.float64)
     true_pose = np.asarray(truths, dtype=np.float64)
-    positions = pose[:, :2]
-    goals = np.zeros((len(pose), 10, 2), dtype=np.float32)
-    status = np.zeros((len(pose), 10), dtype=np.int8)
-    for i, (x, y, yaw) in enumerate(pose):
-        goals[i], status[i] = label_commands(
-            available_goals(positions, Pose2D(float(x), float(y), float(yaw)), label)
-        )
+    goals, status = label_drive(pose, label)
     step = np.hypot(*np.diff(true_pose[:, :2], axis=0).T)
     junctions = scene.junctions.reshape(-1, 2)
     if len(junctions):
