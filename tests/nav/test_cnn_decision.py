@@ -46,21 +46,22 @@ def status(p: CnnPolicy, name: str) -> Status:
 
 
 @pytest.mark.parametrize(
-    ("name", "p_transition", "expected"),
+    ("name", "probs", "expected"),
     [
-        ("elbow_right", 0.35, Status.TRANSITION),  # a corner turns on a weak transition
-        ("end_left", 0.35, Status.TRANSITION),
-        ("elbow_right", 0.25, Status.FORWARD),
-        ("int-L_left", 0.35, Status.FORWARD),  # a side branch needs the majority
+        ("elbow_right", (0.6, 0.35, 0.05), Status.FORWARD),  # the labels time corners: arg-max
+        ("end_left", (0.3, 0.65, 0.05), Status.TRANSITION),
+        ("elbow_left", (0.2, 0.1, 0.7), Status.FAILURE),
     ],
 )
-def test_corner_commands_turn_at_the_corner_threshold(
-    name: str, p_transition: float, expected: Status
+def test_corner_commands_take_the_networks_arg_max(
+    name: str, probs: tuple[float, float, float], expected: Status
 ) -> None:
-    answers = {name: ((0.5, 3.0), (1.0 - p_transition - 0.05, p_transition, 0.05))}
-    decision = replace(ARGMAX, corner_transition=0.3)
-    assert status(policy(answers, decision), name) is expected
-    assert status(policy(answers, ARGMAX), name) is Status.FORWARD  # the plain arg-max
+    answers = {name: ((1.2, 3.0), probs)}
+    for decision in (CnnDecision(), ARGMAX):
+        out = policy(answers, decision).predict(HALLWAY, Command.from_name(name))
+        assert out.status is expected
+        want = (0.0, 0.0) if expected is Status.FAILURE else (1.2, 3.0)
+        assert out.goal == pytest.approx(want, abs=1e-3)
 
 
 @pytest.mark.parametrize(
@@ -103,21 +104,3 @@ def test_crops_are_read_along_the_hallway_and_goals_turned_back(deg: float) -> N
     # The goal, 4 m down the hallway, is at -yaw in the turned robot's frame.
     assert math.atan2(out.goal_y, out.goal_x) == pytest.approx(-yaw, abs=math.radians(2.5))
     assert math.hypot(*out.goal) == pytest.approx(4.0, abs=1e-4)
-
-
-@pytest.mark.parametrize(
-    ("name", "forward_x", "p_transition", "expected"),
-    [
-        ("end_left", 1.8, 0.15, Status.TRANSITION),  # the way ahead ends: a weak vote turns
-        ("elbow_right", 1.2, 0.12, Status.TRANSITION),
-        ("end_left", 2.6, 0.15, Status.FORWARD),  # room ahead: the corner threshold holds
-        ("end_left", 1.8, 0.05, Status.FORWARD),  # too weak even at the far wall
-        ("int-L_left", 1.0, 0.15, Status.FORWARD),  # side branches have their own rule
-    ],
-)
-def test_a_corner_turns_on_a_weak_vote_where_the_way_ahead_ends(
-    name: str, forward_x: float, p_transition: float, expected: Status
-) -> None:
-    answers = {name: ((forward_x, 0.3), (0.95 - p_transition, p_transition, 0.05))}
-    assert status(policy(answers, replace(ARGMAX, short_forward=2.0)), name) is expected
-    assert status(policy(answers, ARGMAX), name) is Status.FORWARD  # the plain arg-max

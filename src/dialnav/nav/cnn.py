@@ -5,12 +5,12 @@ command order, so it loads from the file alone. Inputs: ``crop`` ``(B, 3, size, 
 ``command`` ``(B, 10)`` one-hot float32. Outputs: ``goal`` ``(B, 2)`` metres (robot frame) and
 ``status`` ``(B, 3)`` logits in :data:`~dialnav.nav.output.STATUSES` order.
 
-The policy reads the network through a :class:`CnnDecision`, because the labels it was trained
-on and the executor that votes on its outputs disagree on *when* a junction is "here". A side
-branch is labelled available up to ~3.5 m before its centre, while a corner is labelled only in
-its last metre. On the planner's path the robot also turns before it reaches the corner. The
-default decision therefore reads each crop along the hallway axis, turns at corners on a weak
-transition, and makes side turns wait until the branch is beside the robot (see the model card).
+The policy reads the network through a :class:`CnnDecision`. Its labels (``data.nav.labels``,
+the ``executor`` rule) say ``transition`` where the executor turns: at a side branch once the
+branch is beside the robot, at a corner 1.5 m before it. Two things remain between the network's
+arg-max and a status the executor can drive: the recording drives face along hallways while a
+robot on the planner's path is turned, so each crop is read along the hallway axis; and a side
+turn waits until its branch is within ``fire_ahead`` (see the model card).
 :data:`ARGMAX` (``make_policy("cnn-argmax")``) is the network's plain reading.
 """
 
@@ -52,7 +52,7 @@ F32Array = npt.NDArray[np.float32]
 MODEL_FORMAT = "dialnav-nav-cnn-v1"
 
 # The shipped weights, in a source checkout.
-DEFAULT_MODEL = Path(__file__).resolve().parents[1] / "assets/models/nav/nav-cnn-v2.onnx"
+DEFAULT_MODEL = Path(__file__).resolve().parents[1] / "assets/models/nav/nav-cnn-v3.onnx"
 
 # Environment variable naming an ONNX file (`dialnav train nav` writes OUT/nav-cnn.onnx) to use
 # instead of the shipped weights, so every command's ``--policy cnn`` can read it (as the parser's
@@ -89,27 +89,19 @@ _INDEX = {name: i for i, name in enumerate(COMMAND_NAMES)}
 
 @dataclass(frozen=True, slots=True)
 class CnnDecision:
-    """How the network's status probabilities and goals become a status (see
-    :meth:`CnnPolicy.predict_batch`); :data:`ARGMAX` is the plain arg-max of the status head."""
+    """How the network's outputs become a status (see :meth:`CnnPolicy.predict_batch`);
+    :data:`ARGMAX` is the plain arg-max of the status head on the crop as given."""
 
-    corner_transition: float | None = 0.3  # P(transition) that makes an end_*/elbow_* command
-    # transition: a corner's own frames are few (forward stays available until the robot is in
-    # the corner) and a driving robot cuts the corner, so the arg-max turns too late or never
-    short_forward: float | None = 2.0  # m; where the forward goal is this near (the way
-    # ahead ends: a lobby's or a T's far wall), a corner command turns already at … (a robot
-    # crossing a lobby toward its far wall arcs there with the forward goal 1.2–2 m ahead
-    # and P(transition) 0.1–0.3; at 1.5 m half of those votes stayed `forward` and the
-    # corner was missed)
-    short_transition: float = 0.1  # … this P(transition)
     align: bool = True  # read each crop turned to the hallway axis nearest the heading (the
     # recording drives face along hallways; a robot cutting a corner is turned up to 45°)
     fire_ahead: float | None = 1.5  # m; a side branch whose transition goal is farther ahead
     # than this is not beside the robot yet: its turn (int-L_left, int-R_right) and its pass
-    # (int-L_forward, int-R_forward) wait, driving on (labels see a branch up to ~3.5 m early)
+    # (int-L_forward, int-R_forward) wait, driving on (without it, 168 of 207 development
+    # trials instead of 197: turns fired early enough to aim at a wall)
 
 
 # The network's own reading: arg-max status, crops as given (``make_policy("cnn-argmax")``).
-ARGMAX = CnnDecision(corner_transition=None, short_forward=None, align=False, fire_ahead=None)
+ARGMAX = CnnDecision(align=False, fire_ahead=None)
 
 
 class CnnPolicy:
@@ -181,7 +173,7 @@ class CnnPolicy:
         """Goal and status for each crop and command, in one network call (two when a side
         branch's turn must wait: the pass command's goal is then the forward goal).
 
-        The status is the arg-max of the status head, adjusted as :attr:`decision` says."""
+        The status is the arg-max of the status head, read as :attr:`decision` says."""
         arr = check_crops(crops, self._crop, len(commands))
         if not len(commands):
             return []
@@ -191,7 +183,7 @@ class CnnPolicy:
             arr, turn = self._aligned(arr)
         goal, logits = self.raw(arr, one_hot(commands))
         probs = _softmax(logits)
-        status = self._statuses(probs, goal, names)
+        status: npt.NDArray[np.intp] = np.argmax(probs, axis=1)
         self._wait_for_branch(arr, names, goal, status)
         cos, sin = np.cos(turn), np.sin(turn)  # goals back from the turned crop's frame
         goal = np.stack(
@@ -215,22 +207,6 @@ class CnnPolicy:
             turn[i] = hallway_axis(crop, self._crop)
             out[i] = rotate_crop(crop, turn[i], self._crop)
         return out, turn
-
-    def _statuses(
-        self, probs: F32Array, goal: F32Array, names: Sequence[str]
-    ) -> npt.NDArray[np.intp]:
-        """Arg-max statuses, with corner commands turning at ``corner_transition`` (or at
-        ``short_transition`` where the forward goal is within ``short_forward``)."""
-        cfg = self.decision
-        status: npt.NDArray[np.intp] = np.argmax(probs, axis=1)
-        corner = np.array([n.startswith(("end_", "elbow_")) for n in names])
-        p_turn = probs[:, _TRANSITION]
-        if cfg.corner_transition is not None:
-            status[corner & (p_turn >= cfg.corner_transition)] = _TRANSITION
-        if cfg.short_forward is not None:
-            short = (status == _FORWARD) & (np.hypot(goal[:, 0], goal[:, 1]) <= cfg.short_forward)
-            status[corner & short & (p_turn >= cfg.short_transition)] = _TRANSITION
-        return status
 
     def _wait_for_branch(
         self,

@@ -83,7 +83,7 @@ class LabelConfig:
 
     @classmethod
     def paper(cls) -> LabelConfig:
-        """The paper's rule (§VI-B) without the executor-timed refinements (nav-cnn-v2's labels)."""
+        """The paper's rule (§VI-B) alone: nav-cnn-v2's labels (v3 learnt the default)."""
         return cls(side_ahead=None, forward_min=0.0)
 
     def to_dict(self) -> dict[str, float | None]:
