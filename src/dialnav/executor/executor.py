@@ -30,10 +30,9 @@ from collections import Counter, deque
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-import numpy as np
-
 from dialnav.errors import NavigationError
 from dialnav.executor.config import ExecutorConfig
+from dialnav.executor.hallway import in_goal_hallway
 from dialnav.executor.result import (
     CommandLog,
     ExecPhase,
@@ -41,9 +40,9 @@ from dialnav.executor.result import (
     ExecutionFeedback,
     ExecutionResult,
 )
+from dialnav.executor.travel import Travel
 from dialnav.executor.turns import mean_goal, turn_goal, within
 from dialnav.nav import NavOutput, NavPolicy, Status, crop_grid, hallway_axis
-from dialnav.nav.axis import HallwayFrame
 from dialnav.navigation import Navigator, NavStatus
 from dialnav.plan import Command, CommandKind
 from dialnav.types import LaserScan, OccupancyGrid, Pose2D, Twist, wrap_angle
@@ -55,7 +54,6 @@ __all__ = ["FINISH_COMMAND", "CommandExecutor"]
 FINISH_COMMAND = Command.from_name("int-L_forward")
 TURN_AROUND = "int-B_backward"  # the turn that must end facing the other way …
 _TURNED_AROUND = math.radians(30.0)  # … to within this of straight back down the hallway
-_FACES = math.radians(45.0)  # a robot heading within this of the way it travels faces that way
 
 
 @dataclass(frozen=True, slots=True)
@@ -105,9 +103,7 @@ class CommandExecutor:
         self._stop_line: tuple[Pose2D, float] | None = None  # the last turn's junction, facing
         # down the goal hallway, and how far past it to stop (m)
         self._there_t: float | None = None  # when a turn-around reached its goal (s)
-        self._travel: float | None = None  # the heading (map frame, rad) the robot travels
-        # when it is not the way it faces: after a turn with no room to face the new way, it
-        # reads the map facing the way it travels, in reverse, until it has turned
+        self._travel = Travel()  # reversing on after a turn it had no room for
         self._turn_heading = 0.0  # rad, map frame: the way a turn leads
 
     # -- Nav2-style verbs ------------------------------------------------------------------------
@@ -177,13 +173,12 @@ class CommandExecutor:
         return self._commands[self._index] if self._index < len(self._commands) else None
 
     def _observe(self, pose: Pose2D, grid: OccupancyGrid, command: Command) -> _Vote:
-        pose = self._view(pose)
+        pose = self._travel.view(pose)
         if self._phase is ExecPhase.CONFIRMING:
             pose = Pose2D(pose.x, pose.y, self._confirm_yaw)
         crop = crop_grid(grid, pose, self.policy.crop_config)
-        if self._travel is not None and self._phase is not ExecPhase.CONFIRMING:
-            # Follow the hallway's axis, not the robot's heading (it swings as it reverses).
-            self._travel = wrap_angle(pose.yaw + hallway_axis(crop, self.policy.crop_config))
+        if self._travel.heading is not None and self._phase is not ExecPhase.CONFIRMING:
+            self._travel.follow(pose, hallway_axis(crop, self.policy.crop_config))
         out = self.policy.predict(crop, command)
         self._outputs += 1
         return _Vote(out, out.goal_pose(pose))
@@ -255,7 +250,7 @@ class CommandExecutor:
         """Stop and take ``confirm`` outputs, all read with the heading the robot stopped at: a
         robot still turning as it brakes must not flip which hallway is "ahead" mid-vote."""
         self._phase, self._confirm = ExecPhase.CONFIRMING, []
-        self._confirm_yaw = self._view(pose).yaw
+        self._confirm_yaw = self._travel.view(pose).yaw
 
     def _confirming(
         self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
@@ -328,8 +323,7 @@ class CommandExecutor:
         self._window.clear()
         self._goal, self._approached, self._turn_retries, self._stop_line = None, False, 0, None
         self._there_t = None
-        off = abs(wrap_angle(pose.yaw - self._turn_heading))
-        self._travel = self._turn_heading if off > _FACES else None
+        self._travel.after_turn(pose.yaw, self._turn_heading)
         self._phase = ExecPhase.DRIVING if self._current() is not None else ExecPhase.FINISHING
         return Twist()
 
@@ -353,33 +347,14 @@ class CommandExecutor:
         remaining = distance - driven
         gx, gy = vote.output.goal
         scale = min(1.0, remaining / max(math.hypot(gx, gy), 1e-6))
-        aim = self._view(pose).to_parent(gx * scale, gy * scale)
+        aim = self._travel.view(pose).to_parent(gx * scale, gy * scale)
         return self._pursue(Pose2D(*aim, vote.goal.yaw), pose, grid, scan, t)
 
     def _in_goal_hallway(
         self, pose: Pose2D, grid: OccupancyGrid, stop_line: tuple[Pose2D, float]
     ) -> bool:
-        """Whether the robot is ``depth`` past the last turn's ``junction`` (facing down the goal
-        hallway) and has left the junction's open square (or lobby) for the goal hallway
-        itself: walls on both sides."""
-        junction, depth = stop_line
-        past = junction.to_local(pose.x, pose.y)[0] >= depth
-        return past and self._walled_in(pose, grid, junction.yaw)
-
-    def _walled_in(self, pose: Pose2D, grid: OccupancyGrid, heading: float) -> bool:
-        """Whether the robot, facing ``heading`` (map frame, rad) down a hallway, has its walls
-        on both sides within ``final_walls``: inside the hallway, not in a junction beside it."""
-        facing = Pose2D(pose.x, pose.y, heading)
-        config = self.policy.crop_config
-        crop = crop_grid(grid, facing, config)
-        frame = HallwayFrame(crop, config, hallway_axis(crop, config))
-        us = np.array([-0.2, 0.0, 0.2])  # m along the hallway: a wall, not a door jamb
-        reach = self.config.final_walls + 0.5
-        return all(
-            float(frame.reach(us, np.zeros_like(us), 0.0, side, reach).max())
-            < self.config.final_walls
-            for side in (1.0, -1.0)
-        )
+        crop, walls = self.policy.crop_config, self.config.final_walls
+        return in_goal_hallway(pose, grid, stop_line, crop, walls)
 
     # -- bookkeeping ------------------------------------------------------------------------------
     @property
@@ -391,7 +366,7 @@ class CommandExecutor:
         """Whether a turn-around is over: facing back (within ``_TURNED_AROUND`` of ``goal``'s
         heading) once ``there``; or, where the hallway is too narrow to turn in,
         ``turnaround_wait`` s after arriving: the robot then *travels* the other way (it reads
-        the map facing back, see :meth:`_view`) and turns for real once it has room."""
+        the map facing back, see :class:`Travel`) and turns for real once it has room."""
         if not there:
             return False
         if abs(wrap_angle(goal.yaw - pose.yaw)) <= _TURNED_AROUND:
@@ -399,16 +374,6 @@ class CommandExecutor:
         if self._there_t is None:
             self._there_t = t
         return t - self._there_t >= self.config.turnaround_wait
-
-    def _view(self, pose: Pose2D) -> Pose2D:
-        """The pose the map is read at: the robot's, or facing the way it travels while that
-        is not the way it faces (after a turn it had no room for, until it has turned)."""
-        if self._travel is None:
-            return pose
-        if abs(wrap_angle(pose.yaw - self._travel)) <= _FACES:
-            self._travel = None  # it has turned the way it travels
-            return pose
-        return Pose2D(pose.x, pose.y, self._travel)
 
     def _current_is_turnaround(self) -> bool:
         command = self._current()
