@@ -26,6 +26,7 @@ from dialnav.dialogue.neural import (
     weights_installed,
 )
 from dialnav.dialogue.plan_grammar import END_OF_PLAN, allowed_next, state_of
+from dialnav.dialogue.rules_doubt import Doubt
 from dialnav.errors import ModelError, PlanError
 from dialnav.plan import Plan
 
@@ -290,3 +291,58 @@ def test_the_environment_names_the_artefact_folder(
         NeuralParser.load()
     monkeypatch.setenv(MODEL_ENV, " ")
     assert model_dir() == DEFAULT_MODEL_DIR
+
+
+def _gated(logits: np.ndarray, doubt_margins: tuple[tuple[str, float], ...]) -> NeuralParser:
+    """A parser whose sure readings are never replaced (the shipped gate's shape)."""
+    config = NeuralParserConfig(hint_margin=float("inf"), doubt_margins=doubt_margins)
+    return NeuralParser((_Encoder(), _Context(), _Decoder(logits)), _Tokenizer(), config)
+
+
+def _writing(tokens: list[str]) -> np.ndarray:
+    """Decoder logits that write ``tokens`` then end, whatever the context."""
+    want = [*tokens, END_OF_PLAN]
+    logits = np.full((len(want), len(VOCAB)), -5.0, dtype=np.float32)
+    for row, token in enumerate(want):
+        logits[row, VOCAB.index(token)] = 5.0
+    return logits
+
+
+def test_a_sure_rule_reading_is_kept_without_running_the_network() -> None:
+    parser = _gated(_writing(["left", "goal-R"]), (("no-change", 0.0),))
+    text = "go to the end and turn left, it's on your right"
+    got = parser.parse(Plan.unknown(), text).plan
+    assert got == RuleParser().parse(Plan.unknown(), text).plan
+    assert isinstance(parser.context, _Context)
+    assert parser.context.hints == []  # the network never ran
+
+
+@pytest.mark.parametrize(
+    ("margins", "network_wins"),
+    [
+        ((("no-change", -1e9),), True),  # any margin wins for this kind of doubt
+        ((("no-change", 1e9),), False),  # no margin is enough
+        ((("correction", -1e9),), False),  # another kind's margin: the sure default (never)
+    ],
+)
+def test_a_doubtful_reading_uses_its_own_margin(
+    margins: tuple[tuple[str, float], ...], network_wins: bool
+) -> None:
+    parser = _gated(_writing(["forward", "goal-L"]), margins)
+    got = parser.parse(Plan.unknown(), "is it going to rain today").plan  # rules: no change
+    assert got == (Plan.parse("[forward, goal-L]") if network_wins else Plan.unknown())
+
+
+def test_margin_for_falls_back_to_the_hint_margin() -> None:
+    config = NeuralParserConfig(hint_margin=3.0, doubt_margins=(("correction", 1.0),))
+    assert config.margin_for(None) == 3.0
+    assert config.margin_for(Doubt.CORRECTION) == 1.0
+    assert config.margin_for(Doubt.NO_CHANGE) == 3.0
+
+
+def test_candidates_name_the_rule_readings_doubt() -> None:
+    parser = _gated(_writing(["forward", "goal-L"]), ())
+    weighed = parser.candidates(Plan.unknown(), "take a left, no sorry, a right")
+    assert weighed.doubt is Doubt.CORRECTION
+    assert weighed.plan == Plan.parse("[forward, goal-L]")
+    assert weighed.hint == RuleParser().parse(Plan.unknown(), "take a left, no sorry, a right").plan

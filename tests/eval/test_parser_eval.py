@@ -11,13 +11,16 @@ import pytest
 from dialnav.cli.main import main
 from dialnav.dialogue import PARSERS, RuleParser
 from dialnav.dialogue.protocol import ParseResult, result_for
+from dialnav.errors import DataError
 from dialnav.eval.parser import (
     CorpusItem,
     cross_validate,
     load_corpus_items,
     load_labelled,
+    score_fold,
     score_labelled,
 )
+from dialnav.eval.parser_cv import calibration_fold
 from dialnav.eval.parser_report import evaluate, to_markdown
 from dialnav.plan import Plan
 
@@ -88,6 +91,40 @@ def test_cross_validation_holds_the_test_fold_out(tmp_path: Path) -> None:
     assert cv["per_category"]["groups"]["need-last"]["correct"] == 4
     assert cv["relevance"]["correct"] == 15  # a wrong plan of the right category still asks well
     assert cv["relevance_to_plan"]["correct"] == 15  # every question asks about the parsed plan
+
+
+@pytest.mark.parametrize(("fold", "accuracy"), [(0, 2 / 3), (3, 1.0)])
+def test_score_fold_scores_one_fold_like_cross_validation(
+    tmp_path: Path, fold: int, accuracy: float
+) -> None:
+    items = load_corpus_items(_corpus(tmp_path))
+    scored = score_fold(RuleParser(), items, fold)
+    assert scored["folds"] == {str(fold): pytest.approx(accuracy)}
+    assert scored["mean_fold_accuracy"] == pytest.approx(accuracy)
+    assert scored["per_category"]["total"] == 3
+    assert scored["tts_asr"]["total"] == 1
+    with pytest.raises(DataError, match="no samples of fold 7"):
+        score_fold(RuleParser(), items, 7)
+
+
+def test_the_calibration_fold_is_neither_the_test_fold_nor_shared() -> None:
+    chosen = [calibration_fold(k) for k in range(5)]
+    assert all(c != k for k, c in enumerate(chosen))
+    assert sorted(chosen) == [0, 1, 2, 3, 4]  # each fold calibrates exactly one test
+
+
+def test_eval_parser_cli_scores_one_fold(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "report"
+    argv = ["eval", "parser", "--parser", "rule", "--corpus", str(_corpus(tmp_path)),
+            "--fold", "0", "--out", str(out)]  # fmt: skip
+    assert main(argv) == 0
+    assert "held-out fold 0" in capsys.readouterr().out
+    report = json.loads((out / "parser-eval.json").read_text())
+    assert report["corpus"]["results"]["rule"]["folds"] == {"0": pytest.approx(2 / 3)}
+    assert main(["eval", "parser", "--fold", "0", "--out", str(out)]) == 2
+    assert "need --corpus" in capsys.readouterr().err
 
 
 class _Deaf:

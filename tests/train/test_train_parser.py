@@ -85,9 +85,16 @@ def test_exported_model_warns_when_it_truncates(
     assert "word pieces" in caplog.text
 
 
+def test_fewer_samples_than_a_batch_are_refused(corpus: Path, tmp_path: Path) -> None:
+    with pytest.raises(ConfigError, match="make no batch of 64"):
+        train_parser(corpus, tmp_path, ParserTrainConfig(max_samples=32, max_steps=2))
+
+
 def test_the_held_out_fold_cannot_be_trained_on(corpus: Path, tmp_path: Path) -> None:
     with pytest.raises(ConfigError, match="held-out fold 4"):
         train_parser(corpus, tmp_path, ParserTrainConfig(folds=(0, 4)))
+    with pytest.raises(ConfigError, match="held-out fold 2"):  # cross-validation's test fold
+        train_parser(corpus, tmp_path, ParserTrainConfig(folds=(0, 2, 4), test_fold=2))
     assert (
         main(["train", "parser", "--corpus", str(corpus), "--out", str(tmp_path), "--folds", "4"])
         != 0

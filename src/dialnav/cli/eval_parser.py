@@ -5,21 +5,29 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 from dialnav.cli.registry import Runner, command
 from dialnav.dialogue import PARSERS
 from dialnav.errors import DialnavError
+from dialnav.eval.parser_cv import NeuralCvConfig, neural_trainer
 
 DESCRIPTION = """\
 Score parsers side by side: on the real directions dev set (per source; usable items; plan_out
 or any alt counts), on the hand-written set (per style) and, with --corpus, on a generated corpus
 by 5-fold leave-one-speaker-fold-out cross-validation (overall, per category, the tts-asr shard,
-follow-up relevance). Prints Markdown; writes parser-eval.md and parser-eval.json to --out.
+follow-up relevance). The neural parser takes part in cross-validation only with --neural-cv
+(it trains one model per fold, on a budget); with --fold K every parser is scored as it is on
+fold K alone (a trained neural artefact, e.g. $DIALNAV_PARSER_MODEL, must exclude fold K from
+its training and calibration folds). Prints Markdown; writes parser-eval.md and parser-eval.json
+to --out.
 
 examples:
   dialnav eval parser
   dialnav eval parser --parser rule --corpus data-out/dialogue --out runs/eval-parser
+  DIALNAV_PARSER_MODEL=runs/parser/model dialnav eval parser --corpus data-out/dialogue --fold 4
+  dialnav eval parser --corpus data-out/dialogue --neural-cv runs/parser-cv --cv-steps 1200
 """
 
 DEV_NAME = "real_directions_dev.jsonl"
@@ -53,6 +61,31 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         "--handwritten", type=Path, help=f"hand-written set (default: {HANDWRITTEN})"
     )
     parser.add_argument("--out", type=Path, default=Path("runs/eval-parser"), help="report folder")
+    parser.add_argument(
+        "--fold", type=int, choices=range(5), help="score the parsers as they are on this fold"
+    )
+    parser.add_argument(
+        "--neural-cv",
+        type=Path,
+        metavar="DIR",
+        help="cross-validate the neural parser too: train and calibrate one per fold in DIR",
+    )
+    base = NeuralCvConfig()
+    parser.add_argument(
+        "--cv-samples", type=int, default=base.max_samples, help="training samples per fold"
+    )
+    parser.add_argument("--cv-steps", type=int, default=base.max_steps, help="steps per fold")
+    parser.add_argument(
+        "--cv-calibrate-samples",
+        type=int,
+        default=base.calibrate_samples,
+        help="calibration-fold samples per fold (0: all)",
+    )
+    parser.add_argument(
+        "--cv-encoder-from",
+        type=Path,
+        help="artefact folder whose encoder.onnx and tokenizer.json each fold starts from",
+    )
 
     def run(args: argparse.Namespace) -> int:
         from dialnav.eval.parser_report import evaluate, to_markdown
@@ -70,8 +103,28 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         )
         if args.corpus is not None and not args.corpus.is_dir():
             raise DialnavError(f"corpus folder {args.corpus} does not exist")
+        if (args.fold is not None or args.neural_cv is not None) and args.corpus is None:
+            raise DialnavError("--fold and --neural-cv need --corpus")
+        trainers = {}
+        if args.neural_cv is not None:
+            trainers["neural"] = neural_trainer(
+                args.corpus,
+                args.neural_cv,
+                NeuralCvConfig(
+                    max_samples=args.cv_samples or None,
+                    max_steps=args.cv_steps or None,
+                    calibrate_samples=args.cv_calibrate_samples,
+                    encoder_from=args.cv_encoder_from,
+                ),
+                _progress(),
+            )
         report = evaluate(
-            args.parser or sorted(PARSERS), dev=dev, handwritten=handwritten, corpus=args.corpus
+            args.parser or sorted(PARSERS),
+            dev=dev,
+            handwritten=handwritten,
+            corpus=args.corpus,
+            fold=args.fold,
+            trainers=trainers,
         )
         markdown = to_markdown(report)
         try:
@@ -85,3 +138,16 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         return 0
 
     return run
+
+
+def _progress() -> Callable[[str, int, int], None]:
+    """A progress callback printing one line per phase change and every 10% (stderr)."""
+    shown: dict[str, int] = {}
+
+    def progress(phase: str, done: int, total: int) -> None:
+        tenth = 10 * done // max(total, 1)
+        if shown.get(phase) != tenth or done == total:
+            shown[phase] = tenth
+            print(f"{phase}: {done}/{total}", file=sys.stderr, flush=True)
+
+    return progress

@@ -53,13 +53,19 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         "not a training fold); the margin goes into OUT/model/parser.json",
     )
     parser.add_argument(
-        "--calibrate-samples", type=int, default=3000, help="samples of that fold used"
+        "--calibrate-only",
+        action="store_true",
+        help="do not train: calibrate (and score) the model already in OUT/model",
+    )
+    parser.add_argument(
+        "--calibrate-samples", type=int, default=0, help="samples of that fold used (0: all)"
     )
 
     def run(args: argparse.Namespace) -> int:
         from rich.console import Console
 
         from dialnav.train.parser import ParserTrainConfig, train_parser
+        from dialnav.train.parser_gate import calibrate_model
 
         if HELD_OUT in args.folds:
             raise DialnavError(f"fold {HELD_OUT} is held out for evaluation; train on 0-3")
@@ -85,12 +91,22 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
                 bar.update(tasks[phase], completed=done)
 
             try:
-                record = train_parser(args.corpus, args.out, cfg, progress=progress)
+                record = (
+                    _trained_record(args.out / "model")
+                    if args.calibrate_only
+                    else train_parser(args.corpus, args.out, cfg, progress=progress)
+                )
             except KeyboardInterrupt:
                 console.print(f"interrupted; checkpoint saved in {args.out}; rerun to resume")
                 return 130
+            trained_on = record.get("config", {}).get("folds", args.folds)
+            if args.calibrate_on is not None and args.calibrate_on in trained_on:
+                raise DialnavError(
+                    f"--calibrate-on {args.calibrate_on}: the model was trained on folds "
+                    f"{trained_on}"
+                )
             if args.calibrate_on is not None:
-                record["calibration"] = calibrate(
+                record["calibration"] = calibrate_model(
                     args.corpus,
                     args.out / "model",
                     args.calibrate_on,
@@ -117,23 +133,14 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
     return run
 
 
-def calibrate(
-    corpus: Path, model: Path, fold: int, limit: int, progress: Any, *, seed: int = 0
-) -> dict[str, Any]:
-    """Choose the model's hint margin on ``limit`` random samples of ``fold``; store it."""
-    from dialnav.data.dialogue.shards import load_corpus, write_atomic
-    from dialnav.dialogue.neural import NeuralParser
-    from dialnav.train.parser_gate import calibrate_margin
-
-    samples = load_corpus(corpus, folds=[fold])
-    random.Random(seed).shuffle(samples)
-    result = calibrate_margin(NeuralParser.load(model), samples[:limit], progress)
-    result["fold"] = fold
-    meta = json.loads((model / "parser.json").read_text(encoding="utf-8"))
-    meta["hint_margin"] = result["hint_margin"]
-    meta["calibration"] = result
-    write_atomic(model / "parser.json", (json.dumps(meta, indent=2) + "\n").encode())
-    return result
+def _trained_record(model: Path) -> dict[str, Any]:
+    """The training record of the artefact in ``model`` (``--calibrate-only``)."""
+    try:
+        meta = json.loads((model / "parser.json").read_text(encoding="utf-8"))
+        record: dict[str, Any] = meta["training"]
+    except (OSError, json.JSONDecodeError, KeyError) as err:
+        raise DialnavError(f"no trained model in {model}: {err}") from err
+    return record
 
 
 def score_held_out(corpus: Path, model: Path, limit: int, seed: int = 0) -> dict[str, Any]:

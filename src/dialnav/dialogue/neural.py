@@ -34,6 +34,7 @@ from dialnav._optional import require
 from dialnav.dialogue.plan_grammar import END_OF_PLAN, allowed_next
 from dialnav.dialogue.protocol import MAX_INPUT_TOKENS, ParseResult, result_for, truncate
 from dialnav.dialogue.rules import RuleParser
+from dialnav.dialogue.rules_doubt import Doubt
 from dialnav.errors import ModelError, PlanError
 from dialnav.plan import ALL_CONCEPTS, Plan
 
@@ -45,6 +46,7 @@ __all__ = [
     "MODEL_ENV",
     "PLAN_POSITIONS",
     "VOCAB",
+    "Candidates",
     "NeuralParser",
     "NeuralParserConfig",
     "TextEncoder",
@@ -123,9 +125,17 @@ class NeuralParserConfig:
     threads: int = 1  # onnxruntime intra-op threads
     hint: bool = True  # give the network the rule parser's reading (False: it parses alone)
     # nats by which the network's plan must out-score the hint (log-probability under the
-    # network) to replace it; the artefact's parser.json holds the calibrated value
+    # network) to replace it, where the rule reading is sure (inf: never replaced)
     hint_margin: float = 0.0
+    # the same per kind of doubtful rule reading (rules_doubt.Doubt value, nats); a kind not
+    # listed uses hint_margin; the artefact's parser.json holds the calibrated values
+    doubt_margins: tuple[tuple[str, float], ...] = ()
     destination: str = "the destination"  # named in the follow-up question
+
+    def margin_for(self, doubt: Doubt | None) -> float:
+        """The margin the network's plan must win by where the rule reading has ``doubt``."""
+        named = dict(self.doubt_margins)
+        return named.get(doubt.value, self.hint_margin) if doubt is not None else self.hint_margin
 
 
 def open_session(path: Path, threads: int) -> Any:
@@ -182,6 +192,21 @@ class TextEncoder:
         return np.asarray(memory, dtype=np.float32), ids
 
 
+@dataclass(frozen=True, slots=True)
+class Candidates:
+    """What the gate weighs for one turn (:meth:`NeuralParser.candidates`)."""
+
+    plan: Plan  # the network's decoded plan
+    hint: Plan | None  # the rule parser's reading it was given (None: it parsed alone)
+    margin: float  # log P(plan) - log P(hint) under the network, nats (inf: they are equal)
+    doubt: Doubt | None  # why the rule reading is doubtful (None: it is sure)
+
+
+def _nats(value: Any) -> float:
+    """A margin from parser.json: a number, or ``null`` for never (infinity)."""
+    return float("inf") if value is None else float(value)
+
+
 class NeuralParser:
     """Encoder + grammar-constrained plan decoder; see the module docstring.
 
@@ -228,7 +253,10 @@ class NeuralParser:
             )
         cfg = config or NeuralParserConfig(
             max_subwords=int(meta["max_subwords"]),
-            hint_margin=float(meta.get("hint_margin", 0.0)),
+            hint_margin=_nats(meta.get("hint_margin", 0.0)),
+            doubt_margins=tuple(
+                (str(k), _nats(v)) for k, v in sorted(meta.get("doubt_margins", {}).items())
+            ),
         )
         encoder = TextEncoder.load(folder, cfg.max_subwords, cfg.threads)
         context = open_session(folder / "context.onnx", cfg.threads)
@@ -246,24 +274,31 @@ class NeuralParser:
 
     def read(self, plan_in: Plan, text: str) -> Plan:
         """The plan for ``text`` in reply to ``plan_in`` (no truncation by words): the network's,
-        or the hint where the network's plan does not out-score it by ``hint_margin``."""
-        plan, hint, margin = self.candidates(plan_in, text)
-        if hint is None or margin >= self.config.hint_margin:
-            return plan
-        return hint
+        or the hint where the network's plan does not out-score it by the margin for the rule
+        reading's doubt (:meth:`NeuralParserConfig.margin_for`). Where that margin is infinite
+        the network does not run."""
+        if self.config.hint:
+            result, doubt = self.rules.judge(plan_in, text)
+            if self.config.margin_for(doubt) == float("inf"):
+                return result.plan
+        weighed = self.candidates(plan_in, text)
+        if weighed.hint is None or weighed.margin >= self.config.margin_for(weighed.doubt):
+            return weighed.plan
+        return weighed.hint
 
-    def candidates(self, plan_in: Plan, text: str) -> tuple[Plan, Plan | None, float]:
-        """The network's decoded plan, the hint it was given (``None`` without) and by how many
-        nats the plan's log-probability exceeds the hint's (``inf`` when they are equal).
+    def candidates(self, plan_in: Plan, text: str) -> Candidates:
+        """The network's decoded plan, the hint it was given (``None`` without), by how many
+        nats the plan's log-probability exceeds the hint's (``inf`` when they are equal) and the
+        rule reading's doubt.
 
         A current plan longer than :data:`PLAN_POSITIONS` does not fit the network's positions:
         the rule parser's reading is returned with margin ``-inf``. A hint longer than
         ``max_plan`` (the network could not write it) is not given: the network parses alone.
         """
-        hint = self.rules.parse(plan_in, text).plan if self.config.hint else None
+        result, doubt = self.rules.judge(plan_in, text)
+        hint = result.plan if self.config.hint else None
         if len(plan_in) > PLAN_POSITIONS:  # the network cannot read it: the rules' reading
-            reading = hint if hint is not None else self.rules.parse(plan_in, text).plan
-            return reading, hint, -float("inf")
+            return Candidates(result.plan, hint, -float("inf"), doubt)
         if hint is not None and len(hint) > self.config.max_plan:
             hint = None  # longer than the network may write: it parses alone
         memory, pieces = self.encoder.encode(plan_in, text)
@@ -278,8 +313,9 @@ class NeuralParser:
         )
         plan = self.decode(context, plan_in)
         if hint is None or hint == plan:
-            return plan, hint, float("inf")
-        return plan, hint, self.log_prob(context, plan) - self.log_prob(context, hint)
+            return Candidates(plan, hint, float("inf"), doubt)
+        margin = self.log_prob(context, plan) - self.log_prob(context, hint)
+        return Candidates(plan, hint, margin, doubt)
 
     def log_prob(self, context: np.ndarray, plan: Plan) -> float:
         """log P(plan, then end) under the network, given the turn's ``context`` (1, M, d)."""

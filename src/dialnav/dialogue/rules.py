@@ -18,6 +18,7 @@ from dialnav.dialogue.protocol import ParseResult, result_for, truncate
 from dialnav.dialogue.rules_builder import build_plan
 from dialnav.dialogue.rules_correct import correct
 from dialnav.dialogue.rules_cues import Cue
+from dialnav.dialogue.rules_doubt import Doubt, doubt_of
 from dialnav.dialogue.rules_normalize import normalize
 from dialnav.dialogue.rules_scan import scan
 from dialnav.plan import (
@@ -59,10 +60,16 @@ class RuleParser:
 
     def parse(self, plan_in: Plan, text: str) -> ParseResult:
         """The plan after ``text`` is said in reply to ``plan_in``'s follow-up question."""
-        words = normalize(truncate(text if isinstance(text, str) else "", self.config.max_tokens))
+        return self.judge(plan_in, text)[0]
+
+    def judge(self, plan_in: Plan, text: str) -> tuple[ParseResult, Doubt | None]:
+        """:meth:`parse`'s result and why that reading is doubtful (``None``: it is sure; see
+        :mod:`rules_doubt`)."""
+        text = truncate(text if isinstance(text, str) else "", self.config.max_tokens)
+        words = normalize(text)
         cues = scan(words)
         plan = fit(plan_in, build_plan(cues), words, cues)
-        return result_for(plan, self.config.destination)
+        return result_for(plan, self.config.destination), doubt_of(plan_in, text, words, plan)
 
 
 def fit(current: Plan, answer: Plan, words: str = "", cues: list[Cue] | None = None) -> Plan:

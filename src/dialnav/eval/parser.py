@@ -37,6 +37,7 @@ __all__ = [
     "cross_validate",
     "load_corpus_items",
     "load_labelled",
+    "score_fold",
     "score_labelled",
 ]
 
@@ -195,38 +196,65 @@ def _corpus_item(sample: Any) -> CorpusItem:
         raise DataError(f"bad corpus sample: {err!r}") from err
 
 
+@dataclass
+class _FoldScores:
+    """The running scores of one parser over held-out samples."""
+
+    per_category: Score = field(default_factory=Score)
+    tts_asr: Score = field(default_factory=Score)
+    relevance: Score = field(default_factory=Score)
+    to_plan: Score = field(default_factory=Score)
+
+    def add(self, parser: Parser, items: Iterable[CorpusItem]) -> Score:
+        """Score ``parser`` on ``items``; returns their own score (per category)."""
+        score = Score()
+        for item in items:
+            result = parser.parse(item.plan_in, item.text)
+            ok = result.plan == item.plan_out
+            score.add(item.category, ok)
+            self.per_category.add(item.category, ok)
+            if item.source == TTS_ASR:
+                self.tts_asr.add(TTS_ASR, ok)
+            asked = question_category(result.question)
+            self.relevance.add(item.category, asked == category(item.plan_out))
+            self.to_plan.add(item.category, asked == category(result.plan))
+        return score
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "per_category": self.per_category.to_json(),
+            "tts_asr": self.tts_asr.to_json(),
+            "relevance": self.relevance.to_json(),
+            "relevance_to_plan": self.to_plan.to_json(),
+        }
+
+
 def cross_validate(
     make: ParserFactory, items: Sequence[CorpusItem], n_folds: int = N_FOLDS
 ) -> dict[str, Any]:
     """Leave-one-speaker-fold-out scores: mean over folds, per category, tts-asr, relevance."""
     folds: dict[str, float] = {}
-    per_category, tts_asr, relevance, to_plan = Score(), Score(), Score(), Score()
+    scores = _FoldScores()
     for k in range(n_folds):
         held_out = [it for it in items if it.fold == k]
         if not held_out:
             continue
         parser = make([it for it in items if it.fold != k])  # training folds only
-        fold = Score()
-        for item in held_out:
-            result = parser.parse(item.plan_in, item.text)
-            ok = result.plan == item.plan_out
-            fold.add(item.category, ok)
-            per_category.add(item.category, ok)
-            if item.source == TTS_ASR:
-                tts_asr.add(TTS_ASR, ok)
-            asked = question_category(result.question)
-            relevance.add(item.category, asked == category(item.plan_out))
-            to_plan.add(item.category, asked == category(result.plan))
-        folds[str(k)] = fold.accuracy
+        folds[str(k)] = scores.add(parser, held_out).accuracy
     mean = sum(folds.values()) / len(folds) if folds else float("nan")
-    return {
-        "mean_fold_accuracy": mean,
-        "folds": folds,
-        "per_category": per_category.to_json(),
-        "tts_asr": tts_asr.to_json(),
-        "relevance": relevance.to_json(),
-        "relevance_to_plan": to_plan.to_json(),
-    }
+    return {"mean_fold_accuracy": mean, "folds": folds, **scores.to_json()}
+
+
+def score_fold(parser: Parser, items: Sequence[CorpusItem], fold: int) -> dict[str, Any]:
+    """The scores of a parser made without fold ``fold`` (e.g. a trained artefact whose
+    training and calibration folds exclude it) on that fold's samples, shaped like
+    :func:`cross_validate`'s with one fold."""
+    held_out = [it for it in items if it.fold == fold]
+    if not held_out:
+        raise DataError(f"the corpus has no samples of fold {fold}")
+    scores = _FoldScores()
+    accuracy = scores.add(parser, held_out).accuracy
+    return {"mean_fold_accuracy": accuracy, "folds": {str(fold): accuracy}, **scores.to_json()}
 
 
 def group_rows(scores: Mapping[str, Score]) -> list[tuple[str, dict[str, str]]]:

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from dialnav.dialogue import RuleParser, make_parser
+from dialnav.dialogue import Parser, RuleParser, make_parser
 from dialnav.errors import MissingExtraError, ModelError
 from dialnav.eval.parser import (
     CorpusItem,
@@ -16,6 +16,7 @@ from dialnav.eval.parser import (
     group_rows,
     load_corpus_items,
     load_labelled,
+    score_fold,
     score_labelled,
 )
 
@@ -36,36 +37,57 @@ def evaluate(
     dev: Path | None,
     handwritten: Path | None,
     corpus: Path | None,
+    fold: int | None = None,
+    trainers: Mapping[str, ParserFactory] | None = None,
 ) -> dict[str, Any]:
-    """Score each named parser on whichever sets are given; returns the JSON-ready report."""
+    """Score each named parser on whichever sets are given; returns the JSON-ready report.
+
+    With a ``corpus``: cross-validation of every parser with a trainer (:data:`TRAINERS`, plus
+    ``trainers``), or, with ``fold``, the parsers as they are on that held-out fold only.
+    """
     report: dict[str, Any] = {"parsers": list(parsers), "sets": {}, "notes": []}
+    made: dict[str, Parser] = {}
+    for name in parsers:
+        try:
+            made[name] = make_parser(name)
+        except (ModelError, MissingExtraError) as err:
+            report["notes"].append(f"parser {name!r} skipped where it is used as it is: {err}")
     for key, path, group in (("dev", dev, "source"), ("handwritten", handwritten, "style")):
         if path is None:
             report["notes"].append(f"{key}: no file given or found; skipped")
             continue
         items = load_labelled(path, group)
         rows: dict[str, Any] = {}
-        for name in parsers:
-            try:
-                parser = make_parser(name)
-            except (ModelError, MissingExtraError) as err:
-                report["notes"].append(f"{key}: parser {name!r} skipped: {err}")
-                continue
+        for name, parser in made.items():
             score, ms = score_labelled(parser, items)
             rows[name] = {**score.to_json(), "ms_per_turn": ms}
         report["sets"][key] = {"path": str(path), "results": rows}
     if corpus is None:
         report["notes"].append("corpus: no --corpus given; cross-validation skipped")
+        return report
+    corpus_items = load_corpus_items(corpus)
+    results: dict[str, Any] = {}
+    if fold is not None:
+        for name, parser in made.items():
+            results[name] = score_fold(parser, corpus_items, fold)
+        report["notes"].append(
+            f"corpus: fold {fold} only, each parser as it is (its training and calibration "
+            "folds must exclude it)"
+        )
     else:
-        corpus_items = load_corpus_items(corpus)
-        cv: dict[str, Any] = {}
+        available = {**TRAINERS, **(trainers or {})}
         for name in parsers:
-            trainer = TRAINERS.get(name)
+            trainer = available.get(name)
             if trainer is None:
                 report["notes"].append(f"corpus: parser {name!r} has no trainer; skipped")
                 continue
-            cv[name] = cross_validate(trainer, corpus_items)
-        report["corpus"] = {"path": str(corpus), "samples": len(corpus_items), "results": cv}
+            results[name] = cross_validate(trainer, corpus_items)
+    report["corpus"] = {
+        "path": str(corpus),
+        "samples": len(corpus_items),
+        "fold": fold,
+        "results": results,
+    }
     return report
 
 
@@ -100,9 +122,13 @@ def to_markdown(report: dict[str, Any]) -> str:
     if corpus and corpus["results"]:
         res = corpus["results"]
         names = list(res)
+        kind = (
+            f"held-out fold {corpus['fold']}"
+            if corpus.get("fold") is not None
+            else "leave-one-speaker-fold-out"
+        )
         out += [
-            f"### Generated corpus, leave-one-speaker-fold-out — `{corpus['path']}` "
-            f"({corpus['samples']} samples)",
+            f"### Generated corpus, {kind} — `{corpus['path']}` ({corpus['samples']} samples)",
             "",
             "| | " + " | ".join(names) + " |",
             "|---" * (len(names) + 1) + "|",

@@ -56,7 +56,9 @@ def default_encoder_dir() -> Path:
 class ParserTrainConfig:
     """Training settings (defaults: the shipped model's run)."""
 
-    folds: tuple[int, ...] = (0, 1, 2, 3)  # training folds; fold 4 is held out
+    folds: tuple[int, ...] = (0, 1, 2, 3)  # training folds
+    # the held-out speaker fold (cross-validation holds out each in turn; None: train on all)
+    test_fold: int | None = 4
     max_samples: int | None = None  # random subset of the training folds (None: all)
     max_subwords: int = 128  # encoder input length (plan + transcript word pieces)
     epochs: int = 8
@@ -109,14 +111,19 @@ def train_parser(
     """
     torch = require("torch", "train")
     progress = progress or _quiet
-    if 4 in cfg.folds and cfg.folds != tuple(range(5)):
-        raise ConfigError(f"folds {cfg.folds} include held-out fold 4 but not all folds")
+    if cfg.test_fold is not None and cfg.test_fold in cfg.folds:
+        raise ConfigError(f"folds {cfg.folds} include the held-out fold {cfg.test_fold}")
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(cfg.threads)
     digest = manifest_hash(corpus)
     samples = load_corpus(corpus, folds=cfg.folds)
     if not samples:
         raise DataError(f"{corpus} holds no samples of folds {list(cfg.folds)}")
+    if min(len(samples), cfg.max_samples or len(samples)) < cfg.batch:
+        raise ConfigError(
+            f"{min(len(samples), cfg.max_samples or len(samples))} training samples make no "
+            f"batch of {cfg.batch}; give more samples or a smaller batch"
+        )
     if cfg.max_samples is not None:  # a random subset, kept in corpus order
         keep = sorted(random.Random(cfg.seed).sample(range(len(samples)), cfg.max_samples))
         samples = [samples[i] for i in keep] if cfg.max_samples < len(samples) else samples

@@ -1,0 +1,59 @@
+"""How sure the rule parser is of a reading: the situations in which its plan is often wrong.
+
+The rule parser reads every reply deterministically, but some replies make it guess. Three such
+situations, found on the neural parser's calibration fold (speaker fold 3 of the generated
+corpus, where the rule reading is right 96% of the time overall):
+
+- ``opening-right``: the reply *opens* with "right", read as a turn. A reply's first "right" is
+  as often a discourse marker ("right, so turn around first") as a direction ("right, then the
+  second left"); where the neural parser's plan differed there, the rule reading was never the
+  right one.
+- ``correction``: the reply takes something back ("left, no sorry, right", "I mean", "wait").
+  The rules keep the last word said, which is not always what was corrected.
+- ``no-change``: the reply has words but the rules found nothing in it to change the plan.
+
+Anything else is a *sure* reading. :class:`~dialnav.dialogue.neural.NeuralParser` lets its
+network replace only doubtful readings, each kind with its own calibrated margin
+(:mod:`dialnav.train.parser_gate`). The signal never changes a plan.
+"""
+
+from __future__ import annotations
+
+import enum
+import re
+
+from dialnav.dialogue.rules_right import CORRECTING
+from dialnav.plan import Plan
+
+__all__ = ["Doubt", "doubt_of"]
+
+
+class Doubt(enum.Enum):
+    """Why a rule reading is doubtful; members are listed in priority order."""
+
+    OPENING_RIGHT = "opening-right"
+    CORRECTION = "correction"
+    NO_CHANGE = "no-change"
+
+
+_WORD = re.compile(r"[a-z]+")
+# "scratch that", "my bad": corrections said without a correcting word of their own
+_CORRECTING_PHRASES = re.compile(r"\b(?:scratch that|my bad)\b")
+
+
+def doubt_of(plan_in: Plan, text: str, words: str, plan: Plan) -> Doubt | None:
+    """The first :class:`Doubt` that applies to reading ``plan`` from ``text`` in reply to
+    ``plan_in`` (``words``: ``text`` normalised by the rule parser), or ``None`` when sure.
+
+    Text without letters or digits is never doubtful: nothing could be read from it.
+    """
+    lowered = text.lower()
+    if not any(ch.isalnum() for ch in lowered):
+        return None
+    if words.split(" ", 1)[0] == "right":
+        return Doubt.OPENING_RIGHT
+    if CORRECTING.intersection(_WORD.findall(lowered)) or _CORRECTING_PHRASES.search(lowered):
+        return Doubt.CORRECTION
+    if plan == plan_in:
+        return Doubt.NO_CHANGE
+    return None
