@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import logging
 import re
@@ -346,3 +347,16 @@ def test_candidates_name_the_rule_readings_doubt() -> None:
     assert weighed.doubt is Doubt.CORRECTION
     assert weighed.plan == Plan.parse("[forward, goal-L]")
     assert weighed.hint == RuleParser().parse(Plan.unknown(), "take a left, no sorry, a right").plan
+
+
+def test_the_default_parser_is_neural_only_where_its_weights_are_installed(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from dialnav.dialogue import default_parser
+
+    monkeypatch.setenv(MODEL_ENV, str(tmp_path))
+    assert default_parser() == "rule"  # an empty folder: no weights
+    for name in ARTEFACT_FILES:
+        (tmp_path / name).write_text("x")
+    runtime = all(importlib.util.find_spec(m) is not None for m in ("onnxruntime", "tokenizers"))
+    assert default_parser() == ("neural" if runtime else "rule")

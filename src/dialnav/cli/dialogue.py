@@ -15,7 +15,14 @@ from dialnav._atomic import write_atomic
 from dialnav.cli.common import print_json, print_plan_summary, read_text_arg
 from dialnav.cli.registry import Runner, command
 from dialnav.cli.speech import add_talk_audio_args, talk_with_audio, wants_audio
-from dialnav.dialogue import PARSERS, DialogueConfig, DialogueManager, Parser, make_parser
+from dialnav.dialogue import (
+    PARSERS,
+    DialogueConfig,
+    DialogueManager,
+    Parser,
+    default_parser,
+    make_parser,
+)
 from dialnav.errors import DialnavError, PlanError
 from dialnav.plan import Plan, follow_up, plan_to_commands
 
@@ -51,9 +58,10 @@ examples:
 def _parser_arg(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--parser",
-        default="rule",
+        default=default_parser(),
         choices=sorted(PARSERS),
-        help="which parser reads the replies (default: rule)",
+        help="which parser reads the replies (default: neural where its weights are installed, "
+        "else rule; now %(default)s)",
     )
 
 

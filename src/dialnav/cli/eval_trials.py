@@ -8,6 +8,7 @@ from collections import Counter
 from pathlib import Path
 
 from dialnav.cli.registry import Runner, command
+from dialnav.dialogue import default_parser
 
 DESCRIPTION = """\
 Run a trial suite: in each building a simulated person (a held-out corpus speaker) tells the
@@ -37,8 +38,9 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--suite", default="trials-office-test-v0", help="trial suite id")
     parser.add_argument(
         "--parser",
-        default="rule",
-        help="parser name (rule, neural: weights from $DIALNAV_PARSER_MODEL or shipped)",
+        default=default_parser(),
+        help="parser name (rule, neural: weights from $DIALNAV_PARSER_MODEL or shipped; "
+        "default: neural where its weights are installed)",
     )
     parser.add_argument(
         "--policy", default="geometric", help="navigation policy (geometric, cnn, cnn-argmax)"

@@ -12,6 +12,7 @@ from typing import Any
 from dialnav.agent import Agent, AgentRun, DriveTick, Person, ScriptedPerson
 from dialnav.cli.common import write_json_atomic
 from dialnav.cli.registry import Runner, command
+from dialnav.dialogue import default_parser
 from dialnav.errors import ConfigError, NavigationError
 from dialnav.eval.trials.scoring import score_run
 from dialnav.types import Pose2D
@@ -106,7 +107,11 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
     who = parser.add_mutually_exclusive_group()
     who.add_argument("--say", action="append", default=[], help="the person's next reply")
     who.add_argument("--interactive", action="store_true", help="talk on stdin/stdout")
-    parser.add_argument("--parser", default="rule", help="parser name (rule, neural)")
+    parser.add_argument(
+        "--parser",
+        default=default_parser(),
+        help="parser name (rule, neural; default: neural where its weights are installed)",
+    )
     parser.add_argument("--policy", default="geometric", help="navigation policy (geometric, cnn)")
     parser.add_argument("--seed", type=int, default=0, help="simulator noise seed")
     parser.add_argument(

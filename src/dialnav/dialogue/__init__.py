@@ -17,7 +17,7 @@ from dialnav.dialogue.manager import (
     describe_plan,
 )
 from dialnav.dialogue.protocol import MAX_INPUT_TOKENS, Parser, ParseResult, result_for, truncate
-from dialnav.dialogue.registry import PARSERS, make_parser, register_parser
+from dialnav.dialogue.registry import PARSERS, default_parser, make_parser, register_parser
 from dialnav.dialogue.rules import RuleParser, RuleParserConfig
 
 __all__ = [
@@ -32,6 +32,7 @@ __all__ = [
     "RuleParser",
     "RuleParserConfig",
     "Turn",
+    "default_parser",
     "describe_plan",
     "make_parser",
     "register_parser",

@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
+import importlib.util
 from collections.abc import Callable
 
-from dialnav.dialogue.neural import NeuralParser
+from dialnav.dialogue.neural import NeuralParser, weights_installed
 from dialnav.dialogue.protocol import Parser
 from dialnav.dialogue.rules import RuleParser
 from dialnav.errors import ConfigError
 
-__all__ = ["PARSERS", "make_parser", "register_parser"]
+__all__ = ["PARSERS", "default_parser", "make_parser", "register_parser"]
 
 # name → factory; a factory may raise MissingExtraError / ModelError when its model is absent.
 PARSERS: dict[str, Callable[[], Parser]] = {"rule": RuleParser, "neural": NeuralParser.load}
@@ -30,3 +31,11 @@ def make_parser(name: str) -> Parser:
         known = ", ".join(sorted(PARSERS))
         raise ConfigError(f"unknown parser {name!r}; known parsers: {known}") from None
     return factory()
+
+
+def default_parser() -> str:
+    """The parser commands use unless told otherwise: ``neural`` where its weights (shipped, or
+    named by ``$DIALNAV_PARSER_MODEL``) and its runtime (``dialnav[infer]``) are installed,
+    else ``rule``."""
+    runtime = all(importlib.util.find_spec(m) is not None for m in ("onnxruntime", "tokenizers"))
+    return "neural" if runtime and weights_installed() else "rule"
