@@ -1,6 +1,8 @@
 """NeuralParser latency per dialogue turn on one core (the bar: p95 ≤ 50 ms), vs RuleParser.
 
 The neural parser runs the rule parser too (its hint), so its time includes the rule parser's.
+Where the rule reading is sure the gate keeps it without running the network, so the gated times
+depend on how many turns are doubtful; the worst case, the network on every turn, is timed too.
 
 Turns are the hand-written set's (plan_in, text) pairs, plus the real dev set when it is beside the
 checkout. The baseline, run in the same process, is RuleParser on the same turns. Needs the
@@ -12,6 +14,7 @@ from __future__ import annotations
 import os
 import statistics
 import time
+from dataclasses import replace
 from pathlib import Path
 
 from benchmarks.bench_parser import _turns
@@ -63,6 +66,16 @@ def main() -> None:
     print(
         f"NeuralParser.parse per turn (each once): p50 {statistics.median(once):.2f} ms, "
         f"p95 {once[int(0.95 * (len(once) - 1))]:.2f} ms, max {once[-1]:.2f} ms"
+    )
+    doubtful = sum(neural.rules.judge(plan, text)[1] is not None for plan, text in turns)
+    print(f"{doubtful} of {len(turns)} turns have a doubtful rule reading (the network runs)")
+    ungated = NeuralParser.load(
+        Path(folder) if folder else None, replace(neural.config, hint_margin=0.0, doubt_margins=())
+    )
+    every = _single_pass_ms(ungated, turns)
+    print(
+        f"NeuralParser.parse, network on every turn (each once): p50 {statistics.median(every):.2f}"
+        f" ms, p95 {every[int(0.95 * (len(every) - 1))]:.2f} ms, max {every[-1]:.2f} ms"
     )
     report_ratio(  # the baseline is RuleParser on the same turns
         "NeuralParser.parse",
