@@ -6,9 +6,12 @@ word piece), the current plan's concepts and a *hint* — the plan the :class:`R
 from the same turn — and a small transformer decoder, attending to that context, writes the
 updated plan one concept at a time. The network learns when the hint is right and how to
 repair it; trained with the hint withheld (``<bos>`` alone) or corrupted on part of its samples,
-it also parses on its own (``NeuralParserConfig(hint=False)``). Decoding is greedy and
-constrained by the plan grammar (:mod:`dialnav.dialogue.plan_grammar`), so every output is a
-valid :class:`~dialnav.plan.Plan`. Trained by ``dialnav train parser``
+it also parses on its own (``NeuralParserConfig(hint=False)``). A gate decides which plan is
+returned: the network's replaces the rule reading only where the rules are doubtful
+(:mod:`dialnav.dialogue.rules_doubt`) and its log-probability beats the reading's by that kind
+of doubt's calibrated margin; a sure reading is returned without running the network.
+Decoding is greedy and constrained by the plan grammar (:mod:`dialnav.dialogue.plan_grammar`),
+so every output is a valid :class:`~dialnav.plan.Plan`. Trained by ``dialnav train parser``
 (:mod:`dialnav.train.parser`); the runtime needs only ``onnxruntime``, ``tokenizers`` and numpy
 — no torch.
 
@@ -277,12 +280,11 @@ class NeuralParser:
         or the hint where the network's plan does not out-score it by the margin for the rule
         reading's doubt (:meth:`NeuralParserConfig.margin_for`). Where that margin is infinite
         the network does not run."""
-        if self.config.hint:
-            result, doubt = self.rules.judge(plan_in, text)
-            if self.config.margin_for(doubt) == float("inf"):
-                return result.plan
-        weighed = self.candidates(plan_in, text)
-        if weighed.hint is None or weighed.margin >= self.config.margin_for(weighed.doubt):
+        reading, doubt = self.rules.judge(plan_in, text)
+        if self.config.hint and self.config.margin_for(doubt) == float("inf"):
+            return reading.plan
+        weighed = self.weigh(plan_in, text, reading.plan, doubt)
+        if weighed.hint is None or weighed.margin >= self.config.margin_for(doubt):
             return weighed.plan
         return weighed.hint
 
@@ -295,10 +297,14 @@ class NeuralParser:
         the rule parser's reading is returned with margin ``-inf``. A hint longer than
         ``max_plan`` (the network could not write it) is not given: the network parses alone.
         """
-        result, doubt = self.rules.judge(plan_in, text)
-        hint = result.plan if self.config.hint else None
+        reading, doubt = self.rules.judge(plan_in, text)
+        return self.weigh(plan_in, text, reading.plan, doubt)
+
+    def weigh(self, plan_in: Plan, text: str, reading: Plan, doubt: Doubt | None) -> Candidates:
+        """:meth:`candidates` given the rule parser's ``reading`` of the turn and its ``doubt``."""
+        hint = reading if self.config.hint else None
         if len(plan_in) > PLAN_POSITIONS:  # the network cannot read it: the rules' reading
-            return Candidates(result.plan, hint, -float("inf"), doubt)
+            return Candidates(reading, hint, -float("inf"), doubt)
         if hint is not None and len(hint) > self.config.max_plan:
             hint = None  # longer than the network may write: it parses alone
         memory, pieces = self.encoder.encode(plan_in, text)
