@@ -16,7 +16,13 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from dialnav.agent.run import AgentRun, Person, RobotReport
-from dialnav.dialogue import DialogueConfig, DialogueManager, Parser, make_parser
+from dialnav.dialogue import (
+    DialogueConfig,
+    DialogueManager,
+    Parser,
+    default_parser,
+    make_parser,
+)
 from dialnav.executor import CommandExecutor, CommandLog, ExecStatus, ExecutorConfig
 from dialnav.mapping import Slam, SlamConfig
 from dialnav.nav import NavPolicy, make_policy
@@ -42,7 +48,8 @@ _EXEC_REPORT = {
 class AgentConfig:
     """How the agent is put together; every part has working defaults."""
 
-    parser: str = "rule"  # a name of dialnav.dialogue.PARSERS
+    # A name of dialnav.dialogue.PARSERS: neural where its weights are installed, else rule.
+    parser: str = field(default_factory=default_parser)
     policy: str = "geometric"  # a name of dialnav.nav.POLICIES
     tick: float = 0.1  # s; policy, SLAM and control rate (10 Hz, as in the paper)
     deadline: float = 600.0  # s of robot time for the drive

@@ -14,6 +14,7 @@ from dialnav.agent import Agent, DriveTick, ScriptedPerson
 from dialnav.cli.common import write_json_atomic
 from dialnav.cli.registry import Runner, command
 from dialnav.cli.trial import print_outcome, trial_record
+from dialnav.dialogue import PARSERS, default_parser
 from dialnav.types import Pose2D
 from dialnav.world import make_world
 
@@ -31,7 +32,12 @@ REPLIES = (
 def _setup(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--out", type=Path, default=Path("out/demo"), help="output folder")
     parser.add_argument("--policy", default="geometric", help="navigation policy (geometric, cnn)")
-    parser.add_argument("--parser", default="rule", help="parser name (rule, neural)")
+    parser.add_argument(
+        "--parser",
+        default=default_parser(),
+        choices=sorted(PARSERS),
+        help="plan reader (default: neural where its weights are installed, else rule)",
+    )
 
     def run(args: argparse.Namespace) -> int:
         world = make_world(SUITE, INDEX)

@@ -10,7 +10,7 @@ from rich.progress import Progress
 
 from dialnav.cli.common import print_json, read_text_arg
 from dialnav.cli.registry import Runner, command
-from dialnav.dialogue import PARSERS, make_parser
+from dialnav.dialogue import PARSERS, default_parser, make_parser
 from dialnav.errors import DialnavError
 from dialnav.plan import Plan
 from dialnav.speech import (
@@ -323,7 +323,12 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
         "--asr", action="append", choices=sorted(ASR_ENGINES), help="recognisers (default all)"
     )
     parser.add_argument("--snr", type=float, action="append", help="noise SNR in dB (default 20)")
-    parser.add_argument("--parser", default="rule", choices=sorted(PARSERS), help="plan reader")
+    parser.add_argument(
+        "--parser",
+        default=default_parser(),
+        choices=sorted(PARSERS),
+        help="plan reader (default: neural where its weights are installed, else rule)",
+    )
     parser.add_argument("--out", type=Path, required=True, help="folder for speech_eval.md/json")
     parser.add_argument(
         "--merge",
