@@ -18,9 +18,11 @@ PARSER = RuleParser()
     [
         # a reply opening with "right", read as a turn: often a discourse marker
         ("[?]", "right and then the second left", Doubt.OPENING_RIGHT),
-        ("[?]", "right so turn around first", Doubt.OPENING_RIGHT),
+        ("[?]", "right and take the hall on your left", Doubt.OPENING_RIGHT),
         # where the rules read the opening "right" as a discourse marker, they are sure
         ("[?]", "right, then take the second left", None),
+        ("[?]", "right so turn around first", None),
+        ("[?]", "right right so go to the end and turn left", None),
         # a turn said with a verb is sure, and so is "right" later in the reply
         ("[?]", "turn right and it's on your left", None),
         ("[?]", "go straight then right at the end", None),

@@ -4,7 +4,8 @@ The output is lower-case ASCII words separated by single spaces, with ``|`` mark
 (punctuation, "and", "then", …). Along the way: tags such as ``<pause .5>`` and fillers go, ASR
 homophones are mapped (write/rite → right, lift → left or elevator, for → four and to/too → two
 before a count), numbers become ``n<digits>`` and ordinals ``o<digits>``, an intensifier "right"
-("right in front of you") is dropped, and self-corrections keep the last word ("left, no sorry,
+("right in front of you") and an acknowledging "right" opening a reply ("right, so …") are
+dropped, and self-corrections keep the last word ("left, no sorry,
 right" → "right").
 """
 
@@ -16,7 +17,13 @@ import unicodedata
 from dialnav.dialogue.rules_asr import repair
 from dialnav.dialogue.rules_cues import BOUNDARY
 from dialnav.dialogue.rules_numbers import CARDINALS, ORDINALS, join_numbers
-from dialnav.dialogue.rules_right import CORRECTING, DIRECTION_LEAD, LANDMARK_NEXT, read_right
+from dialnav.dialogue.rules_right import (
+    CORRECTING,
+    DIRECTION_LEAD,
+    LANDMARK_NEXT,
+    opening_acknowledgement,
+    read_right,
+)
 from dialnav.dialogue.rules_stray import drop_strays
 
 __all__ = ["BOUNDARY", "normalize"]
@@ -211,6 +218,7 @@ def normalize(text: str) -> str:
 
 
 def _map_words(raw: list[str]) -> list[str]:
+    raw = raw[opening_acknowledgement(raw) :]  # "right, so turn around": agreement, not a turn
     words: list[str] = []
     for n, w in enumerate(raw):
         if n == 0 and w == "go" and len(raw) > 1 and raw[1] in _GO_OPENING:

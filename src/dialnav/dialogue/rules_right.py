@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dialnav.dialogue.rules_cues import BOUNDARY
 
-__all__ = ["CORRECTING", "DIRECTION_LEAD", "LANDMARK_NEXT", "read_right"]
+__all__ = ["CORRECTING", "DIRECTION_LEAD", "LANDMARK_NEXT", "opening_acknowledgement", "read_right"]
 
 
 def _wordset(words: str) -> frozenset[str]:
@@ -50,6 +50,58 @@ _DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
     f"{BOUNDARY} then first theyre there they sorry is its once next start to back straight look"
     " starting hook swing bear veer it here youll you will itll"
 )
+
+
+# "right" as heard: the word and its homophones, before normalisation maps them
+_RIGHT_HEARD = _wordset("right rite write wright")
+# Hesitations and connectives after which an opening "right" acknowledges the question.
+_ACK_NEXT = _wordset("so well okay ok alright yeah um umm uh uhm hum hmm er erm")
+# A clause with its own subject after "right and (then)": "right, and then it's on the left".
+_CLAUSE_OPENER = _wordset(
+    "when once it its itll theres there i im ive id ill you youll right rite write wright"
+)
+# An aside after the opening "right": "right, I've never been there", "right, if I remember …"
+_ASIDE = _wordset("i im ive id ill if not")
+# After "right and (then)": a hesitation, an aside or a place ("right and then at the corner …")
+_AND_NEXT = _ACK_NEXT | _ASIDE | _wordset("as at room")
+
+
+def opening_acknowledgement(raw: list[str]) -> int:
+    """How many of the reply's first ``raw`` words (lower-case, apostrophes gone, ``|`` for
+    punctuation) are an acknowledging "right" rather than a turn; ``0`` when none is.
+
+    Replying to a question, "right" first is agreement as often as a direction. It is agreement
+    when what follows is a hesitation or connective ("right so turn around first", "right right,
+    um …"), an aside ("right, I've never been there", "right, if I remember …"), a clause with its
+    own subject ("right, the room is on your right"), "and (then)" before such a clause or a place
+    ("right and then it's on the left", "right and then at the first corridor …"), or a turn of
+    its own ("right, turn around"). "right and take the hall on your left", "right
+    at the end" and "right then left" stay turns (the reading of :func:`read_right`).
+    """
+    said = [w for w in raw[:8] if w != BOUNDARY]
+    n = 0
+    while n < len(said) and said[n] in _RIGHT_HEARD:
+        n += 1
+    if n == 0 or n == len(said):
+        return 0
+    nxt = said[n]
+    rest = said[n + 1 :]
+    if nxt == "and":
+        while rest and rest[0] in {"and", "then", "them"}:
+            rest = rest[1:]
+        acknowledged = bool(rest) and (rest[0] in _CLAUSE_OPENER or rest[0] in _AND_NEXT)
+    else:
+        turns = nxt == "turn" and rest[:1] in (["around"], ["back"])
+        subject = nxt == "the" and "is" in rest[:4]  # "right, the room is on your right"
+        acknowledged = nxt in _ACK_NEXT or nxt in _ASIDE or turns or subject
+    if not acknowledged:
+        return 0
+    seen = 0  # the index in ``raw`` just past the n-th word that is not ``|``
+    for i, w in enumerate(raw):
+        seen += w != BOUNDARY
+        if seen == n:
+            return i + 1
+    return 0  # unreachable: ``said`` holds n words of ``raw``
 
 
 def read_right(prev: str, nxt: str, after: str, *, reached: bool = False) -> list[str]:
