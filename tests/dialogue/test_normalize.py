@@ -43,6 +43,17 @@ from dialnav.dialogue.rules_normalize import normalize
             "go all the way down | right | go past the opening",
         ),
         ("getting to the elevator, go right", "go right"),
+        # an acknowledging "right" opening a reply
+        ("right so, turn around", "turn around"),
+        ("Right, I've no idea", "ive no idea"),
+        ("right and take the next left", "right | take the next left"),
+        # "head" heard as "and" where no verb can be, "right" heard as "light" after a verb
+        ("you've got to and to the right", "youve head to the right"),
+        ("from here and to the left", "from here head to the left"),
+        ("walk here and to the left", "walk here head to the left"),
+        ("head light at the end", "head right at the end"),
+        ("then turned light", "turned right"),
+        ("turn the light on", "turn the light on"),
     ],
 )
 def test_normalize(text: str, words: str) -> None:

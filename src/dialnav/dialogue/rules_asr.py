@@ -78,7 +78,8 @@ _TAKES_THEM = _words(
 )
 _COMPARING = _words("more less other rather further farther longer bigger sooner later")
 _LIGHT_LEAD = _words(
-    "turn swing hang hook make take bear veer go no sorry mean next first second third bends"
+    "turn turned turning head heading swing hang hook make take bear veer go no sorry mean next"
+    " first second third bends"
     " curves turns swings jogs"
 )
 _LIGHT_NOUN = _words("switch switches fixture bulb on off is")
