@@ -54,6 +54,8 @@ from dialnav.dialogue.rules_normalize import normalize
         ("head light at the end", "head right at the end"),
         ("then turned light", "turned right"),
         ("turn the light on", "turn the light on"),
+        ("go alright from here", "go right from here"),
+        ("go okay, at the end", "at the end"),
     ],
 )
 def test_normalize(text: str, words: str) -> None:

@@ -221,8 +221,8 @@ def _map_words(raw: list[str]) -> list[str]:
     raw = raw[opening_acknowledgement(raw) :]  # "right, so turn around": agreement, not a turn
     words: list[str] = []
     for n, w in enumerate(raw):
-        if n == 0 and w == "go" and len(raw) > 1 and raw[1] in _GO_OPENING:
-            continue  # "go okay, at the end …": "so" heard as "go"
+        if n == 0 and w == "go" and len(raw) > 1 and raw[1] in _GO_OPENING - {"alright"}:
+            continue  # "go okay, at the end …": "so" heard as "go" (but "go alright": "a right")
         if (
             w == "like"
             and n
