@@ -5,9 +5,10 @@ situations, found on the neural parser's calibration fold (speaker fold 3 of the
 corpus, where the rule reading is right 96% of the time overall):
 
 - ``opening-right``: the reply *opens* with "right", read as a turn. A reply's first "right" is
-  as often a discourse marker ("right, so turn around first") as a direction ("right, then the
-  second left"); where the neural parser's plan differed there, the rule reading was never the
-  right one.
+  as often agreement ("right, so turn around first") as a direction ("right and take the hall
+  on your left"). The rules drop the agreeing "right" where the words after it say so
+  (:func:`~dialnav.dialogue.rules_right.opening_acknowledgement`: a hesitation, an aside, a
+  clause with its own subject); a "right" still read as a turn there is a guess.
 - ``correction``: the reply takes something back ("left, no sorry, right", "I mean", "wait").
   The rules keep the last word said, which is not always what was corrected.
 - ``no-change``: the reply has words but the rules found nothing in it to change the plan.
