@@ -4,7 +4,8 @@ The output is lower-case ASCII words separated by single spaces, with ``|`` mark
 (punctuation, "and", "then", …). Along the way: tags such as ``<pause .5>`` and fillers go, ASR
 homophones are mapped (write/rite → right, lift → left or elevator, for → four and to/too → two
 before a count), numbers become ``n<digits>`` and ordinals ``o<digits>``, an intensifier "right"
-("right in front of you") is dropped, and self-corrections keep the last word ("left, no sorry,
+("right in front of you") and an acknowledging "right" opening a reply ("right, so …") are
+dropped, and self-corrections keep the last word ("left, no sorry,
 right" → "right").
 """
 
@@ -16,7 +17,13 @@ import unicodedata
 from dialnav.dialogue.rules_asr import repair
 from dialnav.dialogue.rules_cues import BOUNDARY
 from dialnav.dialogue.rules_numbers import CARDINALS, ORDINALS, join_numbers
-from dialnav.dialogue.rules_right import CORRECTING, DIRECTION_LEAD, LANDMARK_NEXT, read_right
+from dialnav.dialogue.rules_right import (
+    CORRECTING,
+    DIRECTION_LEAD,
+    LANDMARK_NEXT,
+    opening_acknowledgement,
+    read_right,
+)
 from dialnav.dialogue.rules_stray import drop_strays
 
 __all__ = ["BOUNDARY", "normalize"]
@@ -211,10 +218,11 @@ def normalize(text: str) -> str:
 
 
 def _map_words(raw: list[str]) -> list[str]:
+    raw = raw[opening_acknowledgement(raw) :]  # "right, so turn around": agreement, not a turn
     words: list[str] = []
     for n, w in enumerate(raw):
-        if n == 0 and w == "go" and len(raw) > 1 and raw[1] in _GO_OPENING:
-            continue  # "go okay, at the end …": "so" heard as "go"
+        if n == 0 and w == "go" and len(raw) > 1 and raw[1] in _GO_OPENING - {"alright"}:
+            continue  # "go okay, at the end …": "so" heard as "go" (but "go alright": "a right")
         if (
             w == "like"
             and n
@@ -269,13 +277,14 @@ def _map_words(raw: list[str]) -> list[str]:
 def _heads_off(following: list[str], said: list[str], *, opening: bool) -> bool:
     """Whether "and"/"so" before ``following`` is a misheard "head"/"go" setting off somewhere.
 
-    "and right then …" opening a reply, "step out and to the left" ("head to the left"); "so to
-    your left" anywhere ("go to your left"). Said after another word, "and right" is a bare turn.
+    "and right then …" opening a reply, "step out and to the left" ("head to the left"), "you've
+    got to and to the right" (no verb after "to"); "so to your left" anywhere ("go to your left").
+    Said after another word, "and right" is a bare turn.
     """
     to_side = following[:1] == ["to"] and following[1:2] in (["the"], ["your"])
     to_side = to_side and following[2:3] in (["left"], ["right"])
-    if not opening:
-        return to_side
+    if not opening or (said and said[-1] in {"to", "here"}):
+        return to_side  # "you've got to and to the right", "from here and to the left": "head"
     first = not said or said[-1] in {"out", "off", "sure", "anything", "problem", "thing"}
     return first and (
         to_side or following[:1] in (["left"], ["right"]) or following[:2] == ["down", "the"]
