@@ -12,6 +12,7 @@ import numpy as np
 
 from dialnav.cli.common import task_progress
 from dialnav.cli.registry import Runner, command
+from dialnav.data.nav.still import StillConfig
 from dialnav.errors import ConfigError
 
 DATA_DESCRIPTION = """\
@@ -134,6 +135,14 @@ def _data(parser: argparse.ArgumentParser) -> Runner:
         metavar="SRC",
         help="label the dataset SRC again with --labels into --out (no driving)",
     )
+    parser.add_argument(
+        "--still-m",
+        type=float,
+        default=StillConfig().min_move_m,
+        help="drop frames that moved less than this (m) and turned less than --still-deg "
+        "since the last kept frame (a stuck robot; 0 and 0 keep all)",
+    )
+    parser.add_argument("--still-deg", type=float, default=StillConfig().min_turn_deg)
 
     def run(args: argparse.Namespace) -> int:
         from dialnav.data.nav import NavDataConfig, build_dataset, relabel_dataset
@@ -141,16 +150,19 @@ def _data(parser: argparse.ArgumentParser) -> Runner:
         if args.buildings < 0:
             raise ConfigError(f"--buildings must be ≥ 0, got {args.buildings}")
         label = _label_rule(args.labels)
+        still = StillConfig(args.still_m, args.still_deg)
         started = time.perf_counter()
         with _Bar() as bar:
             if args.relabel is not None:
-                doc = relabel_dataset(args.relabel, args.out, label, reporter=bar)
+                doc = relabel_dataset(args.relabel, args.out, label, reporter=bar, still=still)
             else:
-                cfg = NavDataConfig(args.suite, args.buildings, args.seed, args.source, label=label)
+                cfg = NavDataConfig(
+                    args.suite, args.buildings, args.seed, args.source, label=label, still=still
+                )
                 doc = build_dataset(args.out, cfg, reporter=bar)
         print(
             f"{doc['frames']} frames from {len(doc['shards'])} buildings in {args.out} "
-            f"({time.perf_counter() - started:.0f} s)"
+            f"({time.perf_counter() - started:.0f} s; {doc['still_dropped']} still frames dropped)"
         )
         totals = {s: sum(c[s] for c in doc["stats"].values()) for s in doc["statuses"]}
         print("samples per status: " + ", ".join(f"{k} {v}" for k, v in totals.items()))

@@ -279,8 +279,7 @@ def drop_still(drives: Sequence[Drive]) -> tuple[list[Drive], dict[str, int]]:
     out, dropped = [], {}
     for d in drives:
         keep = moving_frames(d.recording)
-        rec = Recording(**{k: v[keep] for k, v in d.recording.arrays().items()})
-        out.append(Drive(d.name, d.group, d.kinds, rec))
+        out.append(Drive(d.name, d.group, d.kinds, d.recording.take(keep)))
         dropped[d.name] = int((~keep).sum())
     return out, dropped
 

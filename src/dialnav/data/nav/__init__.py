@@ -24,6 +24,7 @@ from dialnav.data.nav.record import STORE_CROP, Recording, decode_crops, encode_
 from dialnav.data.nav.relabel import relabel_dataset
 from dialnav.data.nav.scene import DRAWN, DriveScene, Hall, draw_halls, drawn_scene
 from dialnav.data.nav.shards import DATA_FORMAT, load_manifest, load_shard, manifest_hash
+from dialnav.data.nav.still import StillConfig, moving_mask
 
 __all__ = [
     "DATA_FORMAT",
@@ -40,6 +41,7 @@ __all__ = [
     "MapSource",
     "NavDataConfig",
     "Recording",
+    "StillConfig",
     "TrueMapSource",
     "available_goals",
     "build_dataset",
@@ -52,6 +54,7 @@ __all__ = [
     "load_manifest",
     "load_shard",
     "manifest_hash",
+    "moving_mask",
     "record_scene",
     "relabel_dataset",
     "route_poses",

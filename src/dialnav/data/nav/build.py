@@ -26,6 +26,7 @@ from dialnav.data.nav.shards import (
     write_manifest,
     write_shard,
 )
+from dialnav.data.nav.still import StillConfig
 from dialnav.data.nav.worlds import suite_specs, varied_specs
 from dialnav.errors import ConfigError, DataError
 from dialnav.nav.output import STATUSES
@@ -63,6 +64,7 @@ class NavDataConfig:
     source: str = "slam"  # map source: "slam" (simulated LiDAR + online SLAM) or "true" map
     drive: DriveConfig = field(default_factory=DriveConfig)
     label: LabelConfig = field(default_factory=LabelConfig)
+    still: StillConfig = field(default_factory=StillConfig)  # frames of a stuck robot dropped
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready fields."""
@@ -125,15 +127,16 @@ def build_dataset(
         scene = make()
         if reporter is not None:
             reporter.start(name, len(route_poses(scene.route, cfg.drive)))
-        rec = record_scene(
+        rec, still = record_scene(
             scene,
             source,
             drive=cfg.drive,
             label=cfg.label,
             tick=reporter.advance if reporter else None,
-        )
+        ).drop_still(cfg.still)
         meta = {
             "name": name,
+            "still_dropped": still,
             "scene": facts,
             "junctions": len(scene.kinds),
             "route_m": _length(scene),

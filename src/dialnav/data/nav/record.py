@@ -13,6 +13,7 @@ import numpy.typing as npt
 from dialnav.data.nav.drive import DriveConfig, MapSource
 from dialnav.data.nav.labels import LabelConfig, label_drive
 from dialnav.data.nav.scene import DriveScene
+from dialnav.data.nav.still import StillConfig, moving_mask
 from dialnav.nav.crop import CropConfig, crop_grid
 
 __all__ = ["STORE_CROP", "Recording", "decode_crops", "encode_crops", "record_scene"]
@@ -57,6 +58,16 @@ class Recording:
 
     def __len__(self) -> int:
         return int(self.crops.shape[0])
+
+    def take(self, keep: npt.NDArray[np.bool_]) -> Recording:
+        """The frames where ``keep`` (bool ``(T,)``) is true."""
+        return Recording(**{name: value[keep] for name, value in self.arrays().items()})
+
+    def drop_still(self, cfg: StillConfig) -> tuple[Recording, int]:
+        """Without the frames that repeat a robot standing still (:func:`moving_mask`, true path
+        and heading); also how many were dropped."""
+        keep = moving_mask(self.odometer, self.true_pose[:, 2], cfg)
+        return self.take(keep), int(np.count_nonzero(~keep))
 
 
 def record_scene(

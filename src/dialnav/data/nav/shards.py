@@ -75,13 +75,19 @@ def write_shard(
 
 
 def write_manifest(out_dir: Path, manifest: Mapping[str, Any]) -> None:
-    """Write ``manifest.json`` atomically, with dataset-wide stats summed from the shards."""
+    """Write ``manifest.json`` atomically, with dataset-wide frames, still frames dropped and
+    stats summed from the shards."""
     total: dict[str, dict[str, int]] = {n: {str(s): 0 for s in STATUSES} for n in COMMAND_NAMES}
     for shard in manifest["shards"]:
         for name, counts in shard["stats"].items():
             for status, n in counts.items():
                 total[name][status] += n
-    doc = {**manifest, "frames": sum(s["frames"] for s in manifest["shards"]), "stats": total}
+    doc = {
+        **manifest,
+        "frames": sum(s["frames"] for s in manifest["shards"]),
+        "still_dropped": sum(int(s.get("still_dropped", 0)) for s in manifest["shards"]),
+        "stats": total,
+    }
     atomic_write(out_dir / MANIFEST, (json.dumps(doc, indent=1) + "\n").encode())
 
 
