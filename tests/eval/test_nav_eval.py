@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -78,8 +79,9 @@ def test_report_compares_policies_and_renders(tee: Drive) -> None:
 def test_run_eval_on_a_map_file_writes_the_report(tmp_path: Path) -> None:
     scene = drawn_scene("loop")
     yaml_path = save_map(World("loop", scene.grid), tmp_path / "map", "loop")
-    out = tmp_path / "report"
-    report = run_eval(
+    cache = tmp_path / "cache"
+    run = partial(
+        run_eval,
         policy="geometric",
         model=None,
         suite="office-test-v0",
@@ -87,10 +89,10 @@ def test_run_eval_on_a_map_file_writes_the_report(tmp_path: Path) -> None:
         seed=0,
         maps=[yaml_path],
         source="true",
-        out=out,
-        examples=6,
-        cache=(cache := tmp_path / "cache"),
+        cache=cache,
     )
+    out = tmp_path / "report"
+    report = run(out=out, examples=6)
     assert set(report["policies"]) == {"geometric"}
     assert "real" in report["policies"]["geometric"]["groups"]
     doc = json.loads((out / "report.json").read_text())
@@ -98,32 +100,9 @@ def test_run_eval_on_a_map_file_writes_the_report(tmp_path: Path) -> None:
     assert (out / "report.md").read_text().startswith("# Navigation policy evaluation")
     assert (out / "examples.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert (cache / "loop-true-0.npz").is_file()
-    again = run_eval(
-        policy="geometric",
-        model=None,
-        suite="office-test-v0",
-        buildings=0,
-        seed=0,
-        maps=[yaml_path],
-        source="true",
-        out=tmp_path / "again",
-        examples=0,
-        cache=cache,
-    )
+    again = run(out=tmp_path / "again", examples=0)
     assert again["policies"] == report["policies"]  # the cached drive scores the same
-    paper = run_eval(
-        policy="geometric",
-        model=None,
-        suite="office-test-v0",
-        buildings=0,
-        seed=0,
-        maps=[yaml_path],
-        source="true",
-        out=tmp_path / "paper",
-        examples=0,
-        cache=cache,
-        label=LabelConfig.paper(),
-    )
+    paper = run(out=tmp_path / "paper", examples=0, label=LabelConfig.paper())
     # The cached drive is labelled again with the paper's rule: same frames, other labels.
     assert json.loads(paper["meta"]["labels"]) == LabelConfig.paper().to_dict()
     assert json.loads(report["meta"]["labels"]) == LabelConfig().to_dict()
