@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -16,6 +17,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "MAX_INPUT_BYTES",
+    "phase_progress",
     "print_json",
     "print_plan_summary",
     "read_text_arg",
@@ -45,6 +47,19 @@ def task_progress(console: Console | None = None) -> Progress:
         TimeRemainingColumn(),
         console=console,
     )
+
+
+def phase_progress(bar: Progress) -> Callable[[str, int, int], None]:
+    """A ``(phase, done, total)`` callback (training, calibration, encoding) drawing one task of
+    ``bar`` per phase."""
+    tasks: dict[str, Any] = {}
+
+    def progress(phase: str, done: int, total: int) -> None:
+        if phase not in tasks:
+            tasks[phase] = bar.add_task(phase, total=total)
+        bar.update(tasks[phase], completed=done)
+
+    return progress
 
 
 def read_text_arg(value: str, what: str) -> str:

@@ -5,9 +5,9 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from collections.abc import Callable
 from pathlib import Path
 
+from dialnav.cli.common import phase_progress, task_progress
 from dialnav.cli.registry import Runner, command
 from dialnav.dialogue import PARSERS
 from dialnav.errors import DialnavError
@@ -88,6 +88,8 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
     )
 
     def run(args: argparse.Namespace) -> int:
+        from rich.console import Console
+
         from dialnav.eval.parser_report import evaluate, to_markdown
 
         dev = _find(
@@ -105,27 +107,28 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
             raise DialnavError(f"corpus folder {args.corpus} does not exist")
         if (args.fold is not None or args.neural_cv is not None) and args.corpus is None:
             raise DialnavError("--fold and --neural-cv need --corpus")
-        trainers = {}
-        if args.neural_cv is not None:
-            trainers["neural"] = neural_trainer(
-                args.corpus,
-                args.neural_cv,
-                NeuralCvConfig(
-                    max_samples=args.cv_samples or None,
-                    max_steps=args.cv_steps or None,
-                    calibrate_samples=args.cv_calibrate_samples,
-                    encoder_from=args.cv_encoder_from,
-                ),
-                _progress(),
+        with task_progress(Console(stderr=True)) as bar:
+            trainers = {}
+            if args.neural_cv is not None:
+                trainers["neural"] = neural_trainer(
+                    args.corpus,
+                    args.neural_cv,
+                    NeuralCvConfig(
+                        max_samples=args.cv_samples or None,
+                        max_steps=args.cv_steps or None,
+                        calibrate_samples=args.cv_calibrate_samples,
+                        encoder_from=args.cv_encoder_from,
+                    ),
+                    phase_progress(bar),
+                )
+            report = evaluate(
+                args.parser or sorted(PARSERS),
+                dev=dev,
+                handwritten=handwritten,
+                corpus=args.corpus,
+                fold=args.fold,
+                trainers=trainers,
             )
-        report = evaluate(
-            args.parser or sorted(PARSERS),
-            dev=dev,
-            handwritten=handwritten,
-            corpus=args.corpus,
-            fold=args.fold,
-            trainers=trainers,
-        )
         markdown = to_markdown(report)
         try:
             args.out.mkdir(parents=True, exist_ok=True)
@@ -138,16 +141,3 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         return 0
 
     return run
-
-
-def _progress() -> Callable[[str, int, int], None]:
-    """A progress callback printing one line per phase change and every 10% (stderr)."""
-    shown: dict[str, int] = {}
-
-    def progress(phase: str, done: int, total: int) -> None:
-        tenth = 10 * done // max(total, 1)
-        if shown.get(phase) != tenth or done == total:
-            shown[phase] = tenth
-            print(f"{phase}: {done}/{total}", file=sys.stderr, flush=True)
-
-    return progress

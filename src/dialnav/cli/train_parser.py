@@ -10,7 +10,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from dialnav.cli.common import task_progress
+from dialnav.cli.common import phase_progress, task_progress
 from dialnav.cli.registry import Runner, command
 from dialnav.errors import DialnavError
 
@@ -83,13 +83,7 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         )
         console = Console(stderr=True)
         with task_progress(console) as bar:
-            tasks: dict[str, Any] = {}
-
-            def progress(phase: str, done: int, total: int) -> None:
-                if phase not in tasks:
-                    tasks[phase] = bar.add_task(phase, total=total)
-                bar.update(tasks[phase], completed=done)
-
+            progress = phase_progress(bar)
             try:
                 record = (
                     _trained_record(args.out / "model")
