@@ -102,12 +102,15 @@ _CORRECTION_MARKERS = (
     r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been)"  # ASR: "i been"
 )
-# The corrected word and the markers go; the verb before it stays for the new word.
+# The corrected word and the markers go; the verb before it stays for the new word. Markers said
+# after the new word belong to the correction too, so the phrase it was said in stays whole:
+# "turn right, no, left, sorry, at the end of the hall" → "turn left at the end of the hall".
 _CORRECTION = re.compile(
     rf"\b(?:left|right|straight)(?: it| go)?(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+"
     r" (?:a |an |the )?"
-    r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|it|are|hang|head) ){0,3}"
-    r"(?:left|right|straight|turn around|around))"
+    r"(?P<new>(?:(?:go|turn|take|make|a|an|the|your|to|its|it|are|hang|head) ){0,3}"
+    r"(?:lefts?|rights?|straight|turn around|around))\b"
+    r"(?:(?: \|)* (?:sorry|oops|my bad|i mean)\b(?! \w+ (?:left|right)\b))*"
 )
 # "it's on your right, sorry, I meant left" → "left".
 _MEANT = re.compile(
@@ -152,7 +155,8 @@ _JOINER = re.compile(
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
     r"\b(?:to (?:get|go) to the elevators?(?= \||$)|getting to the elevators?"  # "…, go left"
-    r"|if (?:\w+ )?(?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
+    r"|(?:if )?(?:(?!left|right)\w+ ){0,2}?(?:remember|recall)(?: it)?(?: right| correctly)"
+    r"|if (?:\w+ )?(?:remember|recall)|if im (?:right|not mistaken)|if i right"
     r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
     r"|o1 of all|to start with|to begin with|for starters"
     r"|(?:depending on |from )?(?:where|wherever) you are(?: (?:now|standing|right now))?"
@@ -211,7 +215,7 @@ def normalize(text: str) -> str:
     s = _STRAIGHT_AHEAD.sub("straight ahead", s)
     s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
-    s = _CORRECTION.sub("", s)
+    s = _CORRECTION.sub(r"\g<new>", s)
     s = _GO_BY.sub("go by ", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
     return s.strip(" |")
