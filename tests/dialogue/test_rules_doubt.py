@@ -23,9 +23,18 @@ PARSER = RuleParser()
         ("[?]", "right, then take the second left", None),
         ("[?]", "right so turn around first", None),
         ("[?]", "right right so go to the end and turn left", None),
-        # a turn said with a verb is sure, and so is "right" later in the reply
+        # a turn said with a verb, a determiner or a count is sure
         ("[?]", "turn right and it's on your left", None),
-        ("[?]", "go straight then right at the end", None),
+        ("[?]", "go straight then take a right at the end", None),
+        ("[?]", "go straight and the next right", None),
+        ("[?]", "skip the first right and it's ahead", None),
+        # a bare "right" later in the reply, read as a turn: as often a discourse marker
+        ("[?]", "go straight then right at the end", Doubt.BARE_RIGHT),
+        ("[?]", "go left from here, and right, at the end turn left", Doubt.BARE_RIGHT),
+        ("[forward, ?]", "left then right and it's ahead", Doubt.BARE_RIGHT),
+        # ... but not where it is no turn at all ("right in front", "if I remember right")
+        ("[?]", "go straight and it's right in front of you", None),
+        ("[?]", "go left and if I remember right it's on your left", None),
         # the reply takes something back
         ("[?]", "take a left, no sorry, a right", Doubt.CORRECTION),
         ("[?]", "go left, I mean go straight", Doubt.CORRECTION),
@@ -43,6 +52,12 @@ PARSER = RuleParser()
 )
 def test_doubt_of_a_reading(plan_in: str, text: str, doubt: Doubt | None) -> None:
     assert PARSER.judge(Plan.parse(plan_in), text)[1] is doubt
+
+
+def test_a_correction_outranks_a_bare_right() -> None:
+    assert PARSER.judge(Plan.unknown(), "go left, no, right, then right at the end")[1] is (
+        Doubt.CORRECTION
+    )
 
 
 def test_opening_right_outranks_a_correction() -> None:

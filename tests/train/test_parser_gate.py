@@ -75,7 +75,9 @@ def test_calibrate_gate_chooses_a_margin_per_doubt_and_never_replaces_sure_readi
     seen: list[int] = []
     result = calibrate_gate(_Weigher(table), samples, lambda _p, done, _t: seen.append(done))  # type: ignore[arg-type]
     assert result["hint_margin"] is None
-    assert result["doubt_margins"] == {"opening-right": 0.0, "correction": None, "no-change": None}
+    assert result["doubt_margins"] == {
+        "opening-right": 0.0, "correction": None, "bare-right": None, "no-change": None
+    }  # fmt: skip
     assert result["sure_best"] == 4.0  # recorded, not used
     assert result["groups"]["opening-right"] == {
         "samples": 2, "differ": 2, "exact_hint": 0, "exact_network": 2, "exact_with_margin": 2

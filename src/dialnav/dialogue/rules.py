@@ -69,7 +69,7 @@ class RuleParser:
         words = normalize(text)
         cues = scan(words)
         plan = fit(plan_in, build_plan(cues), words, cues)
-        return result_for(plan, self.config.destination), doubt_of(plan_in, text, words, plan)
+        return result_for(plan, self.config.destination), doubt_of(plan_in, text, words, plan, cues)
 
 
 def fit(current: Plan, answer: Plan, words: str = "", cues: list[Cue] | None = None) -> Plan:

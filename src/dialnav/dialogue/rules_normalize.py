@@ -104,13 +104,13 @@ _CORRECTION_MARKERS = (
 )
 # The corrected word and the markers go; the verb before it stays for the new word. Markers said
 # after the new word belong to the correction too, so the phrase it was said in stays whole:
-# "turn right, no, left, sorry, at the end of the hall" → "turn left at the end of the hall".
+# "turn right, no, left, sorry at the end of the hall" → "turn left at the end of the hall".
 _CORRECTION = re.compile(
     rf"\b(?:left|right|straight)(?: it| go)?(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+"
     r" (?:a |an |the )?"
     r"(?P<new>(?:(?:go|turn|take|make|a|an|the|your|to|its|it|are|hang|head) ){0,3}"
     r"(?:lefts?|rights?|straight|turn around|around))\b"
-    r"(?:(?: \|)* (?:sorry|oops|my bad|i mean)\b(?! \w+ (?:left|right)\b))*"
+    r"(?:(?: \|)* (?:sorry|oops|my bad|i mean)\b(?!(?: \|)*(?: \w+)? (?:left|right)\b))*"
 )
 # "it's on your right, sorry, I meant left" → "left".
 _MEANT = re.compile(

@@ -1,0 +1,118 @@
+"""How far a word reaches: a correction's markers, a copula's "right", a hedge's "right".
+
+Three mechanisms that decide which words a route word belongs to, each a source of spurious or
+lost steps on speakers the rules were not written on:
+
+- markers said *after* a correction's new word ("turn right, no, left, sorry, at the end") belong
+  to the correction, so the phrase the correction was said in ("turn … at the end") stays whole;
+- a "right" after a copula and before a clause break is an intensifier ("it'll be right, and in
+  front of you"), not a turn;
+- "remember right" is the idiom wherever it is said ("and I remember right, …", "if I right").
+"""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from dialnav.dialogue import RuleParser
+from dialnav.dialogue.rules_normalize import normalize
+from dialnav.plan import Plan
+
+PARSER = RuleParser()
+_OTHER = {"left": "right", "right": "left"}
+
+
+def _read(text: str, plan_in: str = "[?]") -> str:
+    return str(PARSER.parse(Plan.parse(plan_in), text).plan)
+
+
+@pytest.mark.parametrize(
+    ("text", "plan"),
+    [
+        ("then turn right, no, left, sorry at the end of the hall", "[?, end, left, ?]"),
+        (
+            "turn left no right sorry at the second intersection",
+            "[forward, int-R, forward, int-R, right, ?]",
+        ),
+        ("go to your left, no, right, sorry. turn left at the end", "[right, end, left, ?]"),
+        # the markers go, a clause break after them stays
+        ("turn right no left sorry and it's on your right", "[left, goal-R]"),
+        # a plural side survives the correction
+        (
+            "don't take the first three left no sorry rights",
+            "[forward, int-R, forward, int-R, forward, int-R, forward, ?]",
+        ),
+    ],
+)
+def test_markers_after_a_correction_stay_in_it(text: str, plan: str) -> None:
+    assert _read(text) == plan
+
+
+@given(
+    side=st.sampled_from(["left", "right"]),
+    marker=st.sampled_from(["no", "sorry", "wait", "no sorry", "oops", "i mean"]),
+    after=st.sampled_from(["sorry", "oops", ""]),
+    comma=st.sampled_from([",", ""]),  # (not after the last marker: "sorry, at the t" is
+    # as often the start of a new instruction, "at the t, take a right")
+    place=st.sampled_from(
+        [
+            ("at the end of the hall", "end, {side}"),
+            ("at the t", "end, {side}"),
+            ("at the next intersection", "int-{s}, {side}"),
+        ]
+    ),
+)
+def test_a_corrected_turn_keeps_its_place(
+    side: str, marker: str, after: str, comma: str, place: tuple[str, str]
+) -> None:
+    # "turn <wrong>, <marker>, <side>, <after> <place>" reads as "turn <side> <place>"
+    words, steps = place
+    said = f"go straight and turn {_OTHER[side]}{comma} {marker}{comma} {side}"
+    said += f"{comma} {after} {words}" if after else f" {words}"
+    expected = f"[forward, {steps.format(side=side, s=side[0].upper())}, ?]"
+    assert _read(said) == expected == _read(f"go straight and turn {side} {words}")
+
+
+@pytest.mark.parametrize(
+    ("text", "plan"),
+    [
+        (
+            "turn left at the first aisle then it'll be right and in front of you",
+            "[?, int-L, left, goal-F]",
+        ),
+        ("hook a right and it is right and in front of you", "[right, goal-F]"),
+        ("the room is right, in front of you", "[?, goal-F]"),
+        # a side said after the copula is still the goal's side, and "it's right, not left" a side
+        ("go straight and it's on the right", "[forward, goal-R]"),
+        ("go left and then right", "[left, int-R, right, ?]"),
+    ],
+)
+def test_a_copulas_right_before_a_break_is_an_intensifier(text: str, plan: str) -> None:
+    assert _read(text) == plan
+
+
+@pytest.mark.parametrize(
+    "hedge",
+    [
+        "if i remember right",
+        "if i my remember right",
+        "and i remember right",
+        "i've remember right",
+        "if i right",
+        "if i recall right",
+        "if i remember correctly",
+    ],
+)
+@pytest.mark.parametrize(
+    ("route", "goal", "plan"),
+    [
+        ("go straight", "it's on the left", "[forward, goal-L]"),
+        ("turn around", "it's the third door on your right", "[turn-around, goal-R]"),
+        ("take the first left", "you'll see it in front of you", "[forward, int-L, left, goal-F]"),
+    ],
+)
+def test_remember_right_is_no_turn(hedge: str, route: str, goal: str, plan: str) -> None:
+    assert "right" not in normalize(hedge).split() or "remember" in normalize(hedge)
+    assert _read(f"{route} and {hedge} {goal}") == plan
