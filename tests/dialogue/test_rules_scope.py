@@ -116,3 +116,61 @@ def test_a_copulas_right_before_a_break_is_an_intensifier(text: str, plan: str) 
 def test_remember_right_is_no_turn(hedge: str, route: str, goal: str, plan: str) -> None:
     assert "right" not in normalize(hedge).split() or "remember" in normalize(hedge)
     assert _read(f"{route} and {hedge} {goal}") == plan
+
+
+@pytest.mark.parametrize(
+    ("plan_in", "text", "plan"),
+    [
+        # "S at the end, not S'": the end's turn, also where "it's S at the end" reads as a goal
+        (
+            "[right, elbow, either, end, right, goal-L]",
+            "sorry, it's left at the end, not right",
+            "[right, elbow, either, end, left, goal-L]",
+        ),
+        (
+            "[forward, int-R, forward, goal-F, change-floor, forward, end, right, goal-F]",
+            "wait sorry it's left at the end not right then the rest stays",
+            "[forward, int-R, forward, goal-F, change-floor, forward, end, left, goal-F]",
+        ),
+        # no step named: the one step with the side taken back (here the start)
+        (
+            "[left, int-L, forward, int-L, forward, goal-F]",
+            "wait sorry you're going right not left",
+            "[right, int-L, forward, int-L, forward, goal-F]",
+        ),
+        # ... or the goal's side
+        (
+            "[forward, int-L, left, goal-R]",
+            "sorry, left, not right",
+            "[forward, int-L, left, goal-L]",
+        ),
+        # two steps have it: which one is not said, so nothing changes
+        (
+            "[left, end, left, goal-F]",
+            "wait sorry you're going right not left",
+            "[left, end, left, goal-F]",
+        ),
+        # a side without a contrast fills the hole as an answer, it takes nothing back
+        (
+            "[?, end, right, goal-L]",
+            "right, sorry, from here, turn around first, you'll pass a coffee machine on your left",
+            "[turn-around, end, right, goal-L]",
+        ),
+    ],
+)
+def test_a_side_set_against_the_other_changes_the_step_that_has_it(
+    plan_in: str, text: str, plan: str
+) -> None:
+    assert _read(text, plan_in) == plan
+
+
+@given(
+    side=st.sampled_from(["left", "right"]),
+    opener=st.sampled_from(["wait sorry", "actually", "oops", "my mistake"]),
+    said=st.sampled_from(["you're going {s} not {o}", "it's {s}, not {o}", "{s}, not {o}"]),
+)
+def test_a_contrast_with_one_candidate_always_changes_it(side: str, opener: str, said: str) -> None:
+    other = _OTHER[side]
+    plan_in = f"[{other}, int-L, forward, goal-F]"
+    text = f"{opener} {said.format(s=side, o=other)}"
+    assert _read(text, plan_in) == f"[{side}, int-L, forward, goal-F]"

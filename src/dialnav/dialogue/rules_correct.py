@@ -35,6 +35,10 @@ _TAKEN_BACK = re.compile(
     r"(?:left|right)\b"
 )
 _SIDE = re.compile(r"\b(left|right)\b")
+_AT_END = re.compile(r"\b(?:end|t)\b")
+# A side said against the other one: "right, not left", "I said left, I meant right" (both "fix"
+# once normalised), "not on the left".
+_CONTRAST = re.compile(r"\b(?:fix|not)\b")
 _ROUTE = frozenset({CueKind.TURN, CueKind.PLACE, CueKind.PASS, CueKind.GOAL, CueKind.RIDE})
 _GOAL_SIDE = {"left": "goal-L", "right": "goal-R"}
 
@@ -63,7 +67,7 @@ def correct(current: Plan, words: str, cues: list[Cue]) -> Plan | None:
     if CueKind.BACK in kinds and tokens[0] not in {UNKNOWN, "turn-around"}:
         return Plan(("turn-around", *tokens[1:]))  # "you need to turn around first"
     ends = [i for i, t in enumerate(tokens[:-1]) if t == "end"]
-    at_end = any(c.kind is CueKind.PLACE and c.flag.startswith("end") for c in cues)
+    at_end = _AT_END.search(words) is not None  # (also where "it's left at the end" read as a goal)
     if at_end and side is not None and ends:
         if tokens[ends[-1] + 1] == side:
             return None
@@ -74,7 +78,30 @@ def correct(current: Plan, words: str, cues: list[Cue]) -> Plan | None:
     goal = _GOAL_SIDE.get(side or "")
     if goal is not None and tokens[-1] in {"goal-L", "goal-R"} and tokens[-1] != goal:
         return Plan((*tokens[:-1], goal))  # "the room is on the right, not the left"
+    if side is not None and _CONTRAST.search(words):
+        return _the_one_other_side(tokens, side)  # "you're going right, not left"
     return None
+
+
+def _the_one_other_side(tokens: list[str], side: str) -> Plan | None:
+    """``tokens`` with the one side step that says the other side than ``side`` changed to it.
+
+    A correction that names no step but sets one side against the other ("wait, sorry, you're
+    going right, not left") takes that side back, so it means the step that has it. Where a single
+    step of the plan does (the start, the turn at an end or a bend, the goal's side) that step is
+    meant; where several do, which one is not said, and nothing changes.
+    """
+    old = "left" if side == "right" else "right"
+    spots = [
+        i
+        for i, t in enumerate(tokens)
+        if (t == old and (i == 0 or tokens[i - 1] in {"end", "elbow"})) or t == _GOAL_SIDE[old]
+    ]
+    if len(spots) != 1:
+        return None
+    spot = spots[0]
+    tokens[spot] = _GOAL_SIDE[side] if tokens[spot] == _GOAL_SIDE[old] else side
+    return Plan(tuple(tokens))
 
 
 def _new_side(words: str) -> str | None:
