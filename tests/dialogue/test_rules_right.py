@@ -43,6 +43,21 @@ PARSER = RuleParser()
         ("[?]", "right and take the hall on your left", "[right, int-L, left, ?]"),
         ("[?]", "right at the end, then left", "[?, end, left, ?]"),
         ("[?]", "right", "[right, ?]"),
+        # a hesitation before it does not make it a turn
+        ("[forward, ?]", "oh right and it's there on the left", "[forward, goal-L]"),
+        ("[forward, ?]", "so right and probably it's ahead of you", "[forward, goal-F]"),
+        # a subject of its own after it, also after "and"
+        ("[forward, ?]", "right and the power lab is on your right", "[forward, goal-R]"),
+        ("[forward, ?]", "right it's the double doors ahead", "[forward, goal-F]"),
+        # the route then sets off straight of its own: agreement
+        ("[?, end, left, goal-R]", "right right carry on straight", "[forward, end, left, goal-R]"),
+        (
+            "[?, int-L, left, goal-L]",
+            "right and from here like walk straight about fifty steps",
+            "[forward, int-L, left, goal-L]",
+        ),
+        # ... but not where a side comes first ("right and take the hall on your left, go straight")
+        ("[?]", "right and take the hall on your left, go straight", "[right, int-L, left, ?]"),
     ],
 )
 def test_opening_right(plan_in: str, text: str, plan: str) -> None:
@@ -59,6 +74,9 @@ def test_opening_right(plan_in: str, text: str, plan: str) -> None:
         ("right right", 0),
         ("go right so", 0),
         ("right and take a left", 0),
+        ("oh right | and its there", 2),
+        ("so right the room is here", 2),
+        ("right walk straight", 1),
         ("", 0),
     ],
 )
@@ -70,5 +88,5 @@ def test_opening_acknowledgement_counts_the_words_it_drops(words: str, skipped: 
 def test_opening_acknowledgement_drops_only_opening_rights(raw: list[str]) -> None:
     n = opening_acknowledgement(raw)
     assert 0 <= n <= len(raw)
-    assert all(w in {"right", "rite", "|"} for w in raw[:n])
-    assert n == 0 or raw[n - 1] != "|"
+    assert all(w in {"right", "rite", "|", "so"} for w in raw[:n])  # (and hesitations before)
+    assert n == 0 or raw[n - 1] in {"right", "rite"}

@@ -174,3 +174,27 @@ def test_a_contrast_with_one_candidate_always_changes_it(side: str, opener: str,
     plan_in = f"[{other}, int-L, forward, goal-F]"
     text = f"{opener} {said.format(s=side, o=other)}"
     assert _read(text, plan_in) == f"[{side}, int-L, forward, goal-F]"
+
+
+@pytest.mark.parametrize(
+    ("text", "plan"),
+    [
+        # a turn said just after driving to the end is at the end, whatever landmark follows it
+        (
+            "go to the end of the hall and turn left it's after the quiet room",
+            "[forward, end, left, ?]",
+        ),
+        (
+            "go all the way to the end, then turn right, it's after the kitchen",
+            "[forward, end, right, ?]",
+        ),
+        ("walk until you hit the wall and go right", "[forward, end, right, ?]"),
+        # a turn with a place of its own keeps it
+        (
+            "go to the end of the hall and turn left at the next intersection",
+            "[forward, int-L, left, ?]",
+        ),
+    ],
+)
+def test_a_turn_after_reaching_the_end_is_at_the_end(text: str, plan: str) -> None:
+    assert _read(text) == plan

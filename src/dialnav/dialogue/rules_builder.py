@@ -370,6 +370,13 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
                 if not (later_turn or own_bend):
                     found = j  # (not "… at the end turn right", "… follow the bend to the right")
                 break
+        reached = _reached_before(cues, i)
+        if (
+            reached is not None
+            and reached not in used
+            and (found is None or cues[found].flag == "landmark")
+        ):
+            found = reached  # "go to the end of the hall and turn left, it's after the kiosk"
         if found is None:
             for j in range(i - 1, -1, -1):
                 kind = cues[j].kind
@@ -383,3 +390,15 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
             binds[i] = found
             used.add(found)
     return binds
+
+
+def _reached_before(cues: list[Cue], i: int) -> int | None:
+    """The place the clause just before turn ``i`` drove to ("go to the end of the hall, and turn
+    left"), if nothing but the clause break stands between them."""
+    j = i - 1
+    while j >= 0 and cues[j].kind is CueKind.BOUNDARY:
+        j -= 1
+    if j < 0 or j == i - 1 or cues[j].kind is not CueKind.PLACE:
+        return None
+    what, _, how = cues[j].flag.partition(":")
+    return j if what in {"end", "elbow"} and how in {"to", "reach"} else None

@@ -62,6 +62,11 @@ _CLAUSE_OPENER = _wordset(
 )
 # An aside after the opening "right": "right, I've never been there", "right, if I remember …"
 _ASIDE = _wordset("i im ive id ill if not")
+_OH = _wordset("oh ah ahh")
+# Subjects opening their own clause after "right": "right, it's the double doors ahead".
+_SUBJECT = _wordset("it its itll youll theres")
+_SIDES_HEARD = _RIGHT_HEARD | _wordset("left lift")
+_STRAIGHT_ON = _wordset("straight forward ahead forwards")  # (not "down": "right down the hall")
 # After "right and (then)": a hesitation, an aside or a place ("right and then at the corner …")
 _AND_NEXT = _ACK_NEXT | _ASIDE | _wordset("as at room")
 
@@ -78,22 +83,28 @@ def opening_acknowledgement(raw: list[str]) -> int:
     its own ("right, turn around"). "right and take the hall on your left", "right
     at the end" and "right then left" stay turns (the reading of :func:`read_right`).
     """
-    said = [w for w in raw[:8] if w != BOUNDARY]
-    n = 0
+    said = [w for w in raw[:10] if w != BOUNDARY]
+    lead = 0  # hesitations before it: "oh right, …", "so right and …"
+    while lead < len(said) and said[lead] in _ACK_NEXT | _OH:
+        lead += 1
+    n = lead
     while n < len(said) and said[n] in _RIGHT_HEARD:
         n += 1
-    if n == 0 or n == len(said):
+    if n == lead or n == len(said):
         return 0
     nxt = said[n]
     rest = said[n + 1 :]
     if nxt == "and":
         while rest and rest[0] in {"and", "then", "them"}:
             rest = rest[1:]
-        acknowledged = bool(rest) and (rest[0] in _CLAUSE_OPENER or rest[0] in _AND_NEXT)
+        acknowledged = bool(rest) and (
+            rest[0] in _CLAUSE_OPENER or rest[0] in _AND_NEXT or _has_subject(rest)
+        )
     else:
         turns = nxt == "turn" and rest[:1] in (["around"], ["back"])
-        subject = nxt == "the" and "is" in rest[:4]  # "right, the room is on your right"
+        subject = _has_subject(said[n:]) or nxt in _SUBJECT  # "right, the room is on your right"
         acknowledged = nxt in _ACK_NEXT or nxt in _ASIDE or turns or subject
+    acknowledged = acknowledged or _sets_off_straight(said[n:])
     if not acknowledged:
         return 0
     seen = 0  # the index in ``raw`` just past the n-th word that is not ``|``
@@ -102,6 +113,24 @@ def opening_acknowledgement(raw: list[str]) -> int:
         if seen == n:
             return i + 1
     return 0  # unreachable: ``said`` holds n words of ``raw``
+
+
+def _has_subject(rest: list[str]) -> bool:
+    """Whether ``rest`` opens with a noun phrase that is the subject of its own clause ("the
+    room is …", "the power lab is on your right")."""
+    return rest[:1] in (["the"], ["a"]) and bool({"is", "are"} & set(rest[1:5]))
+
+
+def _sets_off_straight(rest: list[str]) -> bool:
+    """Whether the words after an opening "right" set off straight on their own before any side
+    is said ("right, walk straight about fifty steps", "right and from here carry on straight"):
+    the route then starts straight, so the "right" before it was agreement, not a first turn."""
+    for w in rest[:6]:
+        if w in _SIDES_HEARD:
+            return False
+        if w in _STRAIGHT_ON:
+            return True
+    return False
 
 
 def read_right(prev: str, nxt: str, after: str, *, reached: bool = False) -> list[str]:
