@@ -198,3 +198,36 @@ def test_a_contrast_with_one_candidate_always_changes_it(side: str, opener: str,
 )
 def test_a_turn_after_reaching_the_end_is_at_the_end(text: str, plan: str) -> None:
     assert _read(text) == plan
+
+
+@pytest.mark.parametrize(
+    "landmark",
+    [
+        "there's the restrooms on your {s}",
+        "you'll pass a fish tank on the {s} side",
+        "you walk past a bench on your {s}",
+        "you'll walk past a bulletin board on the {s}",
+    ],
+)
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_a_landmark_after_the_goal_does_not_move_it(landmark: str, side: str) -> None:
+    # the side belongs to the landmark's own clause, not to the goal said before it
+    said = f"take the first left, it's the door straight ahead {landmark.format(s=side)}"
+    assert _read(said) == "[forward, int-L, left, goal-F]"
+
+
+@pytest.mark.parametrize(
+    ("text", "plan"),
+    [
+        # a landmark passed between a turn and a place: the place is the next instruction's
+        (
+            "turn left you pass the whiteboard on the right at the end of the corridor turn right",
+            "[left, end, right, ?]",
+        ),
+        ("turn left you'll go by some lockers at the end go right", "[left, end, right, ?]"),
+        # ... but a place right after the turn is still its own
+        ("turn left at the end of the corridor", "[?, end, left, ?]"),
+    ],
+)
+def test_a_landmark_passed_ends_a_turns_phrase(text: str, plan: str) -> None:
+    assert _read(text) == plan

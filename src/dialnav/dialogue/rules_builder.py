@@ -36,6 +36,7 @@ _STEPISH = frozenset(
         CueKind.ELEVATOR_AT,
     }
 )
+_BARRIER = frozenset({CueKind.BOUNDARY, CueKind.MOVE, CueKind.IGNORE})
 _INT = {"left": "int-L", "right": "int-R"}
 _GOAL = {"left": "goal-L", "right": "goal-R", "F": "goal-F"}
 
@@ -356,8 +357,8 @@ def _bind(cues: list[Cue]) -> dict[int, int]:
             continue
         for j in range(i + 1, len(cues)):
             kind = cues[j].kind
-            if kind is CueKind.BOUNDARY or kind is CueKind.MOVE or kind in _STEPISH:
-                break
+            if kind in _BARRIER or kind in _STEPISH:
+                break  # (a landmark passed on the way, "you pass the kiosk", is driving on too)
             if kind is CueKind.PLACE and j not in used:
                 following = cues[j + 1] if j + 1 < len(cues) else None
                 later_turn = (  # (a counted turn, "take the first left", has its own place)

@@ -29,9 +29,13 @@ __all__ = [
     "GOAL_THROUGH",
 ]
 
+# A new clause's subject: a goal phrase never spans one ("it's the door straight ahead, there's a
+# fish tank on your right": the side is the fish tank's).
+SUBJECT = r"(?:theres|there is|youll|you|its)"
+
 # "it's the third door on your left", "the room is on the right": a copula, then the side.
 GOAL_SIDE_SAID: Final = (
-    rf"{COPULA}(?: (?!{ACTION}\b|{BENDS}\b)\w+){{0,7}}? {ON_SIDE_HEARD}"
+    rf"{COPULA}(?: (?!{ACTION}\b|{BENDS}\b|{SUBJECT}\b)\w+){{0,7}}? {ON_SIDE_HEARD}"
     r"(?P<ga_side>left|right)(?: side)?"
 )
 

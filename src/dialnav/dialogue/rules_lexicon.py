@@ -365,8 +365,9 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:a |an |the |some )?(?:(?!its |it |is |go )\w+ ){{0,5}}?{ON_SIDE}"
         r"(?:left|right)(?: side)?"
         r"|(?:go|walk|pass|come|going) by (?:a |an |the |some )?\w+(?: \w+)?"
-        # "you'll pass the restrooms": a landmark on the way, not a branch passed
-        rf"|(?:youll|you will|you) pass (?!(?:\w+ ){{0,2}}?(?:{BRANCH}s?|openings?|lefts?|rights?"
+        # "you'll pass the restrooms", "you walk past a bench": a landmark on the way, no branch
+        rf"|(?:youll|you will|you) (?:walk |go |walked )?(?:pass|past|by)"
+        rf" (?!(?:\w+ ){{0,2}}?(?:{BRANCH}s?|openings?|lefts?|rights?"
         rf"|turns?|it|them|that)\b)(?:(?:(?!{ACTION}\b|its?\b|is\b)\w+ ){{0,5}}?{ON_SIDE}"
         rf"(?:left|right)(?: side)?|(?:a |an |the |some )?(?!{ACTION}\b)\w+"
         rf"(?: (?!{ACTION}\b|so\b|its?\b|is\b|the\b|then\b)\w+)?)",
