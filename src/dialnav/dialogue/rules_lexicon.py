@@ -396,7 +396,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "mv",
         CueKind.MOVE,
         "",
-        rf"{MOVE_VERB}|straight|forward|ahead|upwards|onward|down (?:the|this|that) {HALL}"
+        rf"{MOVE_VERB}|straight|forward|ahead|upwards|onward"
+        rf"|down (?:the|this|that) {HALL}(?! (?:bends|curves|turns|swings|jogs|veers)\b)"
         rf"|down there|down a bit|down it|until|till",
     ),
 )
