@@ -231,3 +231,27 @@ def test_a_landmark_after_the_goal_does_not_move_it(landmark: str, side: str) ->
 )
 def test_a_landmark_passed_ends_a_turns_phrase(text: str, plan: str) -> None:
     assert _read(text) == plan
+
+
+@pytest.mark.parametrize(
+    ("text", "plan"),
+    [
+        # "one" (a door word) before an instruction is no goal: "I know that one, go to your right"
+        (
+            "oh i know that one go to your right and the corridor curves left",
+            "[right, elbow, left, ?]",
+        ),
+        ("i know that one go to the right then it is on your left", "[right, goal-L]"),
+        # a goal phrase still spans ordinary words
+        ("go straight and it's the one just there on your left", "[forward, goal-L]"),
+        # "turning right", "heading right": a direction
+        ("start turning right then at the end turn left", "[right, end, left, ?]"),
+        # a distance "down the hall" before the hall bends leaves the bend to it
+        (
+            "go straight, about twenty steps down the hall bends to the right, follow it",
+            "[forward, elbow, right, ?]",
+        ),
+    ],
+)
+def test_instructions_and_their_words(text: str, plan: str) -> None:
+    assert _read(text) == plan

@@ -50,9 +50,11 @@ GOAL_SIDE_DOOR: Final = (
     rf"(?:(?:to|towards|toward|into|through) )?(?:the |your )?(?P<gc_side>left|right) {DOOR}"
 )
 
-# "the office on your right", "the door the left" (a dropped "on").
+# "the office on your right", "the door the left" (a dropped "on"); never across an instruction
+# ("I know that one, go to your right").
 GOAL_DOOR_SIDE: Final = (
-    rf"{DOOR}(?: (?!{BENDS}\b)\w+){{0,3}}? {ON_SIDE_HEARD}(?P<gb_side>left|right)(?: side)?"
+    rf"{DOOR}(?: (?!{ACTION}\b|{BENDS}\b|{SUBJECT}\b)\w+){{0,3}}? {ON_SIDE_HEARD}"
+    r"(?P<gb_side>left|right)(?: side)?"
     rf"|{DOOR} (?:the|your) (?P<gb_side2>left|right)\b"
 )
 

@@ -19,8 +19,8 @@ def _wordset(words: str) -> frozenset[str]:
 
 # Words before "right" that make it a direction ("turn right", "your right", "first right").
 DIRECTION_LEAD = _wordset(
-    "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first that "
-    "next another hard sharp quick immediate immediately slight slightly back"
+    "turn turning heading take make hang hook swing bear veer cut go head keep stay stick a the"
+    " your to first that next another hard sharp quick immediate immediately slight slightly back"
 )
 # Words that take back what was just said ("left, no, right"): the word after them is meant.
 CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
