@@ -366,7 +366,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"(?:left|right)(?: side)?"
         r"|(?:go|walk|pass|come|going) by (?:a |an |the |some )?\w+(?: \w+)?"
         # "you'll pass the restrooms", "you walk past a bench": a landmark on the way, no branch
-        rf"|(?:youll|you will|you) (?:walk |go |walked )?(?:pass|past|by)"
+        rf"|(?:(?:youll|you will|you) (?:walk |go |walked )?(?:pass|past|by)|pass)"
         rf" (?!(?:\w+ ){{0,2}}?(?:{BRANCH}s?|openings?|lefts?|rights?"
         rf"|turns?|it|them|that)\b)(?:(?:(?!{ACTION}\b|its?\b|is\b)\w+ ){{0,5}}?{ON_SIDE}"
         rf"(?:left|right)(?: side)?|(?:a |an |the |some )?(?!{ACTION}\b)\w+"
