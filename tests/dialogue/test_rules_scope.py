@@ -244,6 +244,9 @@ def test_a_landmark_passed_ends_a_turns_phrase(text: str, plan: str) -> None:
         ("i know that one go to the right then it is on your left", "[right, goal-L]"),
         # a goal phrase still spans ordinary words
         ("go straight and it's the one just there on your left", "[forward, goal-L]"),
+        # "around" split by the recogniser
+        ("follow the hall a round to the right", "[?, elbow, right, ?]"),
+        ("flip a round and it's the second door on the left", "[turn-around, goal-L]"),
         # "turning right", "heading right": a direction
         ("start turning right then at the end turn left", "[right, end, left, ?]"),
         # a distance "down the hall" before the hall bends leaves the bend to it

@@ -63,6 +63,7 @@ _BIGRAM_MAP = {
     ("in", "to"): "into", ("on", "to"): "onto", ("a", "couple"): "n2", ("a", "few"): "n3",
     ("left", "hand"): "left", ("right", "hand"): "right", ("one", "eighty"): "n180",
     ("all", "right"): "", ("thats", "right"): "", ("after", "that"): "|", ("after", "which"): "|",
+    ("a", "round"): "around",  # (a word the recogniser split: "follow the hall a round")
 }  # fmt: skip
 
 # Words that carry no route information.
