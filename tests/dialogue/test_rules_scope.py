@@ -245,7 +245,7 @@ def test_a_landmark_passed_ends_a_turns_phrase(text: str, plan: str) -> None:
         # a goal phrase still spans ordinary words
         ("go straight and it's the one just there on your left", "[forward, goal-L]"),
         # "around" split by the recogniser
-        ("follow the hall a round to the right", "[?, elbow, right, ?]"),
+        ("follow the hall a round to the right", "[forward, elbow, right, ?]"),
         ("flip a round and it's the second door on the left", "[turn-around, goal-L]"),
         # "turning right", "heading right": a direction
         ("start turning right then at the end turn left", "[right, end, left, ?]"),
