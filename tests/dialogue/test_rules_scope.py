@@ -258,3 +258,25 @@ def test_a_landmark_passed_ends_a_turns_phrase(text: str, plan: str) -> None:
 )
 def test_instructions_and_their_words(text: str, plan: str) -> None:
     assert _read(text) == plan
+
+
+@pytest.mark.parametrize(
+    ("text", "plan"),
+    [
+        # a ride said in words the rules cannot read, then getting out of it: a ride was taken
+        (
+            "go go up to level for first, when you get out move forward down the hall",
+            "[?, change-floor, forward, ?]",
+        ),
+        (
+            "find an elevator and go to floor it five, when you step out go left",
+            "[?, change-floor, left, ?]",
+        ),
+        # a ride that was read is not taken twice
+        ("take the elevator to the fifth, when you step out go left", "[?, change-floor, left, ?]"),
+        # a route before it: "when you get out" only says when
+        ("turn left at the end, when you step out go left", "[?, end, left, int-L, left, ?]"),
+    ],
+)
+def test_getting_out_says_a_ride_was_taken(text: str, plan: str) -> None:
+    assert _read(text) == plan

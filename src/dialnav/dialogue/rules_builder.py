@@ -36,6 +36,7 @@ _STEPISH = frozenset(
         CueKind.ELEVATOR_AT,
     }
 )
+_NOT_ROUTE = frozenset({CueKind.BOUNDARY, CueKind.IGNORE, CueKind.ELEVATOR_AT})
 _BARRIER = frozenset({CueKind.BOUNDARY, CueKind.MOVE, CueKind.IGNORE})
 _INT = {"left": "int-L", "right": "int-R"}
 _GOAL = {"left": "goal-L", "right": "goal-R", "F": "goal-F"}
@@ -182,7 +183,11 @@ class _Reader:
                 self._ride()
             self.seg_begin = i + 1
         elif kind is CueKind.OFF_ELEVATOR and cue.flag == "when":
-            pass  # "when you step out, turn around": says when, not where to
+            if not self.done and not self.just_rode and self._nothing_but_going(i):
+                self.seg = _Segment()  # "go up to level for, when you step out …": a ride said
+                self._ride()  # in words the rules could not read, then getting out of it
+                self.seg_begin = i + 1
+            # (otherwise "when you step out, turn around": says when, not where to)
         elif kind is CueKind.OFF_ELEVATOR and not (self.just_rode and seg.empty):
             self._move()  # "get out of here" when no elevator was taken
 
@@ -196,6 +201,12 @@ class _Reader:
         """Whether the segment so far is a bare "go" said just before the ride at cue ``i``."""
         said = [c for c in self.cues[self.seg_begin : i] if c.kind is not CueKind.BOUNDARY]
         return len(said) == 1 and said[0].kind is CueKind.MOVE and said[0].flag == ""
+
+    def _nothing_but_going(self, i: int) -> bool:
+        """Whether the cues before cue ``i`` in this segment say nothing of the route but moving
+        ("go up to level for", "you'll want to find an elevator and go to the fifth")."""
+        said = self.cues[self.seg_begin : i]
+        return all(c.kind in _NOT_ROUTE or (c.kind is CueKind.MOVE and not c.flag) for c in said)
 
     def _ride(self) -> None:
         self.done.append(self.seg.tokens(at_elevator=True))
