@@ -247,6 +247,14 @@ def test_a_landmark_passed_ends_a_turns_phrase(text: str, plan: str) -> None:
         # "around" split by the recogniser
         ("follow the hall a round to the right", "[forward, elbow, right, ?]"),
         ("flip a round and it's the second door on the left", "[turn-around, goal-L]"),
+        # a single moving word just before a bare side is that turn's verb
+        ("head here left, it'll be on the right", "[left, goal-R]"),
+        ("yeah go to to your left", "[left, ?]"),
+        # ... not a "go straight" nor a turn with a verb of its own
+        ("go straight, left at the end", "[forward, end, left, ?]"),
+        ("walk down the hall, turn left at the next hallway", "[forward, int-L, left, ?]"),
+        # "go ahead and …" only joins
+        ("go ahead and and take a left", "[left, ?]"),
         # "turning right", "heading right": a direction
         ("start turning right then at the end turn left", "[right, end, left, ?]"),
         # a distance "down the hall" before the hall bends leaves the bend to it

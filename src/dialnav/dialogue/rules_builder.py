@@ -255,7 +255,23 @@ class _Reader:
             return
         if cue.flag == "complement" and self.clause_moved != self.clause and i:
             return  # "a fireplace towards your right": no movement, so no turn (but "to your left")
+        if cue.flag == "" and cue.n is None and self._only_a_verb_before(i):
+            self.seg.start = side  # "go, uh, left", "head here left": the verb of this turn
+            return
         self._take(side, cue.n, complement=cue.flag == "complement")
+
+    def _only_a_verb_before(self, i: int) -> bool:
+        """Whether the segment so far is a single moving word said just before the bare side at
+        cue ``i``, in the same clause ("go, uh, left", "head here left"); not "go straight, …"
+        nor "walk down the hall, take a left" (a turn said with a verb of its own)."""
+        said = self.cues[self.seg_begin : i]
+        return (
+            len(said) == 1
+            and said[0].kind is CueKind.MOVE
+            and said[0].flag == ""
+            and not self.seg.steps
+            and self.seg.start == "forward"
+        )
 
     def _to_pass(self, side: str, ordinal: int | None) -> int:
         """Branches to pass before taking the ``ordinal``-th one (some may be passed already)."""

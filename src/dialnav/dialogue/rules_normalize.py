@@ -150,8 +150,9 @@ _WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=
 _JOINER = re.compile(
     r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
     r"|(?:once|when) your there"
-    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?= \| \w)|^ahead(?= \|)"
-    r"|(?:^|(?<=\| ))(?:im |i am )?going ahead(?= \| \w))\b"  # "I'm going ahead and turn …"
+    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?=(?: \|)+ \w)"
+    r"|^ahead(?= \|)"
+    r"|(?:^|(?<=\| ))(?:im |i am )?going ahead(?=(?: \|)+ \w))\b"  # "I'm going ahead and turn …"
 )
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
