@@ -6,38 +6,28 @@ The cues of one utterance (:func:`rules_scan.scan`) are read in order into segme
   ``left``, "turn around" → ``turn-around``; a turn *at* a place with no earlier movement leaves
   the start unknown ("turn right at the end" → ``[?, end, right, ?]``); counting ("the second
   left") or passing implies driving ``forward`` first;
-- a turn is bound to the place it happens at, said before it in the same or an earlier clause
-  ("at the end, turn right") or after it in the same clause ("turn right at the end"); unbound, it
-  takes the next branch on that side (``int-L, left``); ordinals pass branches first;
+- a turn is bound to the place it happens at (:mod:`rules_bind`), said before it in the same or an
+  earlier clause ("at the end, turn right") or after it in the same clause ("turn right at the
+  end"); unbound, it takes the next branch on that side (``int-L, left``); ordinals pass branches
+  first; a single moving word just before a bare side is that turn's verb ("head here left");
 - goals: a side named for the destination (``goal-L``/``goal-R``) wins over "ahead"; a route that
   ends on a turn or an open "go straight" ends in ``?``; "I'm not sure" drops a guessed goal;
-- a ride in an elevator (or up/down stairs) closes the segment, with the elevator as its goal.
+- a ride in an elevator (or up/down stairs) closes the segment, with the elevator as its goal;
+  getting out ("when you step out") after nothing but moving says a ride the words did not.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from dialnav.dialogue.rules_bind import STEPISH, bind
 from dialnav.dialogue.rules_cues import Cue, CueKind
 from dialnav.errors import PlanError
 from dialnav.plan import CHANGE_FLOOR, UNKNOWN, Plan
 
 __all__ = ["build_plan"]
 
-_STEPISH = frozenset(
-    {
-        CueKind.TURN,
-        CueKind.BACK,
-        CueKind.PASS,
-        CueKind.ELBOW,
-        CueKind.RIDE,
-        CueKind.OFF_ELEVATOR,
-        CueKind.GOAL,
-        CueKind.ELEVATOR_AT,
-    }
-)
 _NOT_ROUTE = frozenset({CueKind.BOUNDARY, CueKind.IGNORE, CueKind.ELEVATOR_AT})
-_BARRIER = frozenset({CueKind.BOUNDARY, CueKind.MOVE, CueKind.IGNORE})
 _INT = {"left": "int-L", "right": "int-R"}
 _GOAL = {"left": "goal-L", "right": "goal-R", "F": "goal-F"}
 
@@ -110,7 +100,7 @@ class _Reader:
 
     def __init__(self, cues: list[Cue]) -> None:
         self.cues = cues
-        self.binds = _bind(cues)
+        self.binds = bind(cues)
         self.bound = set(self.binds.values())
         self.done: list[tuple[str, ...]] = []
         self.seg = _Segment()
@@ -305,7 +295,7 @@ class _Reader:
         for cue in reversed(self.cues[:i]):
             if cue.kind is CueKind.BOUNDARY:
                 clauses += 1
-            elif cue.kind in _STEPISH or cue.kind is CueKind.PLACE:
+            elif cue.kind in STEPISH or cue.kind is CueKind.PLACE:
                 return clauses <= 1
         return False
 
@@ -350,7 +340,7 @@ class _Reader:
         for cue in reversed(self.cues[:i]):
             if cue.kind is CueKind.PASS and cue.side is not None:
                 return cue.side
-            if cue.kind in _STEPISH:
+            if cue.kind in STEPISH:
                 return None
         return None
 
@@ -367,66 +357,3 @@ class _Reader:
             if adjacent and cue.kind not in {CueKind.BOUNDARY, CueKind.MOVE}:
                 return None
         return None
-
-
-def _bind(cues: list[Cue]) -> dict[int, int]:
-    """Turn index → index of the place it happens at."""
-    binds: dict[int, int] = {}
-    used: set[int] = set()
-    for i, cue in enumerate(cues):
-        if cue.kind is not CueKind.TURN or cue.flag == "complement":
-            continue
-        found = None
-        before = cues[i - 1] if i else Cue(CueKind.BOUNDARY)
-        if before.kind is CueKind.PLACE and before.flag.endswith(":reach") and i - 1 not in used:
-            binds[i] = i - 1  # "when you come to the end swing left": the place just said
-            used.add(i - 1)
-            continue
-        for j in range(i + 1, len(cues)):
-            kind = cues[j].kind
-            if kind in _BARRIER or kind in _STEPISH:
-                break  # (a landmark passed on the way, "you pass the kiosk", is driving on too)
-            if kind is CueKind.PLACE and j not in used:
-                following = cues[j + 1] if j + 1 < len(cues) else None
-                later_turn = (  # (a counted turn, "take the first left", has its own place)
-                    following
-                    and following.kind is CueKind.TURN
-                    and following.side
-                    and following.n is None
-                )
-                own_bend = cues[j].flag.startswith("around") and cues[j].side is not None
-                if not (later_turn or own_bend):
-                    found = j  # (not "… at the end turn right", "… follow the bend to the right")
-                break
-        reached = _reached_before(cues, i)
-        if (
-            reached is not None
-            and reached not in used
-            and (found is None or cues[found].flag == "landmark")
-        ):
-            found = reached  # "go to the end of the hall and turn left, it's after the kiosk"
-        if found is None:
-            for j in range(i - 1, -1, -1):
-                kind = cues[j].kind
-                if kind in _STEPISH or (kind is CueKind.MOVE and cues[j].flag == "pass"):
-                    break  # (a place one "keeps going straight" at is passed, not turned at)
-                if kind is CueKind.PLACE:
-                    if j not in used and not cues[j].flag.startswith("around"):
-                        found = j  # (an "around the corner" behind a turn is its own step)
-                    break
-        if found is not None:
-            binds[i] = found
-            used.add(found)
-    return binds
-
-
-def _reached_before(cues: list[Cue], i: int) -> int | None:
-    """The place the clause just before turn ``i`` drove to ("go to the end of the hall, and turn
-    left"), if nothing but the clause break stands between them."""
-    j = i - 1
-    while j >= 0 and cues[j].kind is CueKind.BOUNDARY:
-        j -= 1
-    if j < 0 or j == i - 1 or cues[j].kind is not CueKind.PLACE:
-        return None
-    what, _, how = cues[j].flag.partition(":")
-    return j if what in {"end", "elbow"} and how in {"to", "reach"} else None
