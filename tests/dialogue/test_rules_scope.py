@@ -39,6 +39,8 @@ def _read(text: str, plan_in: str = "[?]") -> str:
         ("go to your left, no, right, sorry. turn left at the end", "[right, end, left, ?]"),
         # the markers go, a clause break after them stays
         ("turn right no left sorry and it's on your right", "[left, goal-R]"),
+        # "I (mean)" between two sides corrects the first
+        ("go straight and it's the third room on the right i left", "[forward, goal-L]"),
         # a plural side survives the correction
         (
             "don't take the first three left no sorry rights",

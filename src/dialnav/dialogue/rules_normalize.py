@@ -101,7 +101,8 @@ _ALRIGHT_BEFORE = _wordset(
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
-    r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been)"  # ASR: "i been"
+    r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been"  # ASR: "i been"
+    r"|i(?= (?:left|right)\b))"  # "it's on your right, I (mean) left"
 )
 # The corrected word and the markers go; the verb before it stays for the new word. Markers said
 # after the new word belong to the correction too, so the phrase it was said in stays whole:
