@@ -257,6 +257,12 @@ def test_a_landmark_passed_ends_a_turns_phrase(text: str, plan: str) -> None:
         ("walk down the hall, turn left at the next hallway", "[forward, int-L, left, ?]"),
         # "go ahead and …" only joins
         ("go ahead and and take a left", "[left, ?]"),
+        # "run right into it", with "it" misheard: the destination ahead
+        ("turn left and keep going and you'll run fright into it's", "[left, goal-F]"),
+        ("keep going and you'll run right into for, it's not far", "[forward, goal-F]"),
+        # ahead a little ways: the destination, unless it says how far to go
+        ("take the next left, it's ahead a little ways", "[forward, int-L, left, goal-F]"),
+        ("go straight ahead a little ways", "[forward, ?]"),
         # "turning right", "heading right": a direction
         ("start turning right then at the end turn left", "[right, end, left, ?]"),
         # a distance "down the hall" before the hall bends leaves the bend to it

@@ -84,7 +84,8 @@ GOAL_AHEAD: Final = (
     r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
     r"|(?:see|find) it (?:ahead|in front)|you made it"
     r"|(?:youll |you will )?(?:run|bump|walk|go|head)(?: right| straight)? into it"
-    r"|(?:run|bump)(?: right| straight)? into (?:at|that|the|for)(?= \||$)"
+    r"|(?:run|bump)(?: right| straight| fright| light| it)? into(?: \w+)?(?= \||$)"
+    r"|(?<!straight )(?<!go )(?<!walk )a?head (?:a |uh |the )?little ways?"  # "it's ahead a bit"
     r"|youll find it"
     r"|you will find it|youll see it|you will see it|(?:youll |you will )?be facing it"
 )

@@ -119,11 +119,12 @@ _MEANT = re.compile(
     r"\b(?:left|right)\b(?: \|)*(?: (?:sorry|no|oops|wait))*(?: \|)* i meant (?:its |it was )?"
     r"(left|right)\b"
 )
-# "| it straight ahead" (a dropped "'s" in speech) → "its straight ahead".
+# "| it straight ahead" (a dropped "'s" in speech) → "its straight ahead"; also after a turn ("take
+# a right it on the left", "turn right it right there in front").
 _IT_IS = re.compile(
     r"(?:^|(?<=\| ))it (?=(?:straight|just|on|in|at|there|ahead|down|up|off)\b)"
     r"|\bit (?=(?:the|a) (?:\w+ ){0,3}?(?:door|doors|room|office|one)\b)"  # "it the door ahead"
-    r"|(?:(?<=left )|(?<=right ))it (?=(?:on|straight|just)\b)"  # "take a right it on the left"
+    r"|(?:(?<=left )|(?<=right ))it (?=(?:on|straight|just|right there|there|ahead)\b)"
     r"|\b(?:it|this) (?:the )?(?=straight ahead\b)"
 )
 # A clause break heard inside a phrase: "its the | double doors", "in | front of you".
