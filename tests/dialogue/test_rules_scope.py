@@ -263,6 +263,12 @@ def test_a_landmark_passed_ends_a_turns_phrase(text: str, plan: str) -> None:
         # ahead a little ways: the destination, unless it says how far to go
         ("take the next left, it's ahead a little ways", "[forward, int-L, left, goal-F]"),
         ("go straight ahead a little ways", "[forward, ?]"),
+        # a side slot that ends its clause holds a side, whatever it was heard as
+        ("go straight and it's the third office on you're ride", "[forward, goal-R]"),
+        ("go straight, it's the third room on that light", "[forward, goal-R]"),
+        ("go straight and probably it's the fifth office on alright", "[forward, goal-R]"),
+        # ... but "the light" elsewhere is a light
+        ("go straight past the light on the left", "[forward, ?]"),
         # "turning right", "heading right": a direction
         ("start turning right then at the end turn left", "[right, end, left, ?]"),
         # a distance "down the hall" before the hall bends leaves the bend to it

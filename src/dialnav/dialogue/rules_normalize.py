@@ -96,7 +96,7 @@ _ON_YOU = tuple(
 )
 _ALRIGHT_BEFORE = _wordset(
     "your the a to turn make take swing go head hang hook bear veer going turning heading"
-    " first second third fourth fifth next mean no sorry"
+    " first second third fourth fifth next mean no sorry on"
 )
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
@@ -186,6 +186,12 @@ _WRAPPER = re.compile(
 )
 # "go the first right" (a dropped "by"): the branch is passed, not taken.
 _GO_BY = re.compile(r"\bgo (?=the (?:o\d+|next) (?:left|right)\b(?! turn))")
+# A side slot ("on your …") that ends its clause holds a side, whatever it was heard as: "it's the
+# third office on you're ride", "it's the room on that light".
+_SIDE_SLOT = re.compile(
+    r"\bon (?:your |you are |you |that |the |my |new )(?:ride|light|fright|bright)"
+    r"(?= \||$| side\b| hand\b| (?:youll|you|theres|its|it|is|the|there)\b)"
+)
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
 
@@ -212,6 +218,7 @@ def normalize(text: str) -> str:
     s = _SAID.sub("fix", s)
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
     s = _WHOLE.sub("hall ", s)
+    s = _SIDE_SLOT.sub("on your right", s)
     s = _YOU_ARE_SIDE.sub("your ", s)
     s = _SPLIT_SIDE.sub(r"\1 ", s)
     s = _SPLIT_AHEAD.sub("its ", s)
