@@ -140,6 +140,12 @@ def test_remember_right_is_no_turn(hedge: str, route: str, goal: str, plan: str)
             "wait sorry you're going right not left",
             "[right, int-L, forward, int-L, forward, goal-F]",
         ),
+        # ... or the goal's side, "not that left" too
+        (
+            "[forward, int-L, left, goal-L]",
+            "sorry i was wrong it's on the right not that left",
+            "[forward, int-L, left, goal-R]",
+        ),
         # ... or the goal's side
         (
             "[forward, int-L, left, goal-R]",

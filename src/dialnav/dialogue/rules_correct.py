@@ -31,7 +31,7 @@ _START = re.compile(
 )
 # "not the left"; "at the left" after a side or "wrong" is a misheard "not" ("left at right").
 _TAKEN_BACK = re.compile(
-    r"\b(?:not|(?<=left )at|(?<=right )at|(?<=wrong )at) (?:on |to )?(?:the |a |your )?"
+    r"\b(?:not|(?<=left )at|(?<=right )at|(?<=wrong )at) (?:on |to )?(?:the |a |your |that )?"
     r"(?:left|right)\b"
 )
 _SIDE = re.compile(r"\b(left|right)\b")

@@ -172,7 +172,7 @@ _ORDINAL_FIX = re.compile(
 )
 _NOT_CORRECTION = re.compile(
     r"\b((?:left|right)(?: o1)?)(?: side)?(?: \|)? (?:and )?not (?:to )?"
-    r"(?:the |your |on the |on your )?"
+    r"(?:the |your |that |on the |on your )?"
     r"(?:left|right)\b"
 )
 # "you're going to take …", "you want to turn …": the intention wrapper says nothing.
