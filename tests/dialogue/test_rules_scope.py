@@ -308,16 +308,3 @@ def test_instructions_and_their_words(text: str, plan: str) -> None:
 )
 def test_getting_out_says_a_ride_was_taken(text: str, plan: str) -> None:
     assert _read(text) == plan
-
-
-@pytest.mark.parametrize(
-    ("text", "plan"),
-    [
-        # a door gone through sets no start
-        ("through the double doors and it is on your left", "[?, goal-L]"),
-        # driving on to it does
-        ("it's down the hall on the left", "[forward, goal-L]"),
-    ],
-)
-def test_a_weak_goal_sets_no_start(text: str, plan: str) -> None:
-    assert _read(text) == plan

@@ -149,9 +149,8 @@ class _Reader:
         elif kind is CueKind.PLACE and i not in self.bound:
             self._place(i, cue)
         elif kind is CueKind.GOAL:
-            if cue.flag == "move":
-                seg.begin("forward")  # "it's down the hall on the left": driving on
-            # (a weak goal, "through a set of double doors", "to the third", sets no start)
+            if cue.flag == "move" or (cue.flag == "weak" and cue.side == "F"):
+                seg.begin("forward")  # "through the door", "until you reach …": driving on
             seg.see_goal(cue.side or "F", strong=cue.flag != "weak")
         elif kind is CueKind.UNSURE:
             seg.unsure = not seg.empty
