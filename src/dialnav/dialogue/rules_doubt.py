@@ -1,8 +1,9 @@
 """How sure the rule parser is of a reading: the situations in which its plan is often wrong.
 
 The rule parser reads every reply deterministically, but some replies make it guess. Four such
-situations, found on the neural parser's calibration fold (speaker fold 3 of the generated
-corpus, where the rule reading is right 96% of the time overall):
+situations, the first three found on the neural parser's calibration fold (speaker fold 3 of the
+generated corpus, where the rule reading is right 97% of the time overall), the fourth on folds
+0–3:
 
 - ``opening-right``: the reply *opens* with "right", read as a turn. A reply's first "right" is
   as often agreement ("right, so turn around first") as a direction ("right and take the hall
@@ -14,8 +15,8 @@ corpus, where the rule reading is right 96% of the time overall):
 - ``bare-right``: a "right" said with no verb, determiner or count before it ("…, and right,
   at the end go left", "then right at the t"), read as a turn. Such a "right" is a turn as often
   as a discourse marker between instructions, and the words around it rarely tell which; the
-  rules read it as a turn (on folds 0–3 of the generated corpus the rules' reading of replies with
-  one is wrong 5–10 times as often as elsewhere).
+  rules read it as a turn (on folds 0–3 of the generated corpus their otherwise sure readings of
+  replies with one were wrong 3 to 15 times as often as their other readings).
 - ``no-change``: the reply has words but the rules found nothing in it to change the plan.
 
 Anything else is a *sure* reading. :class:`~dialnav.dialogue.neural.NeuralParser` lets its
