@@ -79,9 +79,11 @@ def opening_acknowledgement(raw: list[str]) -> int:
     when what follows is a hesitation or connective ("right so turn around first", "right right,
     um …"), an aside ("right, I've never been there", "right, if I remember …"), a clause with its
     own subject ("right, the room is on your right"), "and (then)" before such a clause or a place
-    ("right and then it's on the left", "right and then at the first corridor …"), or a turn of
-    its own ("right, turn around"). "right and take the hall on your left", "right
-    at the end" and "right then left" stay turns (the reading of :func:`read_right`).
+    ("right and then it's on the left", "right and then at the first corridor …"), a turn of
+    its own ("right, turn around") or a route that sets off straight before any side is said
+    ("right, walk straight about fifty steps"). Hesitations before it ("oh right, …") are
+    dropped with it. "right and take the hall on your left", "right at the end" and "right then
+    left" stay turns (the reading of :func:`read_right`).
     """
     said = [w for w in raw[:10] if w != BOUNDARY]
     lead = 0  # hesitations before it: "oh right, …", "so right and …"
