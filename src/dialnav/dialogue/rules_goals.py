@@ -29,9 +29,13 @@ __all__ = [
     "GOAL_THROUGH",
 ]
 
+# A new clause's subject: a goal phrase never spans one ("it's the door straight ahead, there's a
+# fish tank on your right": the side is the fish tank's).
+SUBJECT = r"(?:theres|there is|youll|you|its)"
+
 # "it's the third door on your left", "the room is on the right": a copula, then the side.
 GOAL_SIDE_SAID: Final = (
-    rf"{COPULA}(?: (?!{ACTION}\b|{BENDS}\b)\w+){{0,7}}? {ON_SIDE_HEARD}"
+    rf"{COPULA}(?: (?!{ACTION}\b|{BENDS}\b|{SUBJECT}\b)\w+){{0,7}}? {ON_SIDE_HEARD}"
     r"(?P<ga_side>left|right)(?: side)?"
 )
 
@@ -46,9 +50,11 @@ GOAL_SIDE_DOOR: Final = (
     rf"(?:(?:to|towards|toward|into|through) )?(?:the |your )?(?P<gc_side>left|right) {DOOR}"
 )
 
-# "the office on your right", "the door the left" (a dropped "on").
+# "the office on your right", "the door the left" (a dropped "on"); never across an instruction
+# ("I know that one, go to your right").
 GOAL_DOOR_SIDE: Final = (
-    rf"{DOOR}(?: (?!{BENDS}\b)\w+){{0,3}}? {ON_SIDE_HEARD}(?P<gb_side>left|right)(?: side)?"
+    rf"{DOOR}(?: (?!{ACTION}\b|{BENDS}\b|{SUBJECT}\b)\w+){{0,3}}? {ON_SIDE_HEARD}"
+    r"(?P<gb_side>left|right)(?: side)?"
     rf"|{DOOR} (?:the|your) (?P<gb_side2>left|right)\b"
 )
 
@@ -78,7 +84,8 @@ GOAL_AHEAD: Final = (
     r"|you have arrived|you arrive|thats it|thats the (?:one|place|room)|there you go"
     r"|(?:see|find) it (?:ahead|in front)|you made it"
     r"|(?:youll |you will )?(?:run|bump|walk|go|head)(?: right| straight)? into it"
-    r"|(?:run|bump)(?: right| straight)? into (?:at|that|the|for)(?= \||$)"
+    r"|(?:run|bump)(?: right| straight| fright| light| it)? into(?: \w+)?(?= \||$)"
+    r"|(?<!straight )(?<!go )(?<!walk )a?head (?:a |uh |the )?little ways?"  # "it's ahead a bit"
     r"|youll find it"
     r"|you will find it|youll see it|you will see it|(?:youll |you will )?be facing it"
 )

@@ -19,8 +19,8 @@ def _wordset(words: str) -> frozenset[str]:
 
 # Words before "right" that make it a direction ("turn right", "your right", "first right").
 DIRECTION_LEAD = _wordset(
-    "turn take make hang hook swing bear veer cut go head keep stay stick a the your to first that "
-    "next another hard sharp quick immediate immediately slight slightly back"
+    "turn turning heading take make hang hook swing bear veer cut go head keep stay stick a the"
+    " your to first that next another hard sharp quick immediate immediately slight slightly back"
 )
 # Words that take back what was just said ("left, no, right"): the word after them is meant.
 CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
@@ -62,6 +62,11 @@ _CLAUSE_OPENER = _wordset(
 )
 # An aside after the opening "right": "right, I've never been there", "right, if I remember …"
 _ASIDE = _wordset("i im ive id ill if not")
+_OH = _wordset("oh ah ahh")
+# Subjects opening their own clause after "right": "right, it's the double doors ahead".
+_SUBJECT = _wordset("it its itll youll theres")
+_SIDES_HEARD = _RIGHT_HEARD | _wordset("left lift")
+_STRAIGHT_ON = _wordset("straight forward ahead forwards")  # (not "down": "right down the hall")
 # After "right and (then)": a hesitation, an aside or a place ("right and then at the corner …")
 _AND_NEXT = _ACK_NEXT | _ASIDE | _wordset("as at room")
 
@@ -74,26 +79,34 @@ def opening_acknowledgement(raw: list[str]) -> int:
     when what follows is a hesitation or connective ("right so turn around first", "right right,
     um …"), an aside ("right, I've never been there", "right, if I remember …"), a clause with its
     own subject ("right, the room is on your right"), "and (then)" before such a clause or a place
-    ("right and then it's on the left", "right and then at the first corridor …"), or a turn of
-    its own ("right, turn around"). "right and take the hall on your left", "right
-    at the end" and "right then left" stay turns (the reading of :func:`read_right`).
+    ("right and then it's on the left", "right and then at the first corridor …"), a turn of
+    its own ("right, turn around") or a route that sets off straight before any side is said
+    ("right, walk straight about fifty steps"). Hesitations before it ("oh right, …") are
+    dropped with it. "right and take the hall on your left", "right at the end" and "right then
+    left" stay turns (the reading of :func:`read_right`).
     """
-    said = [w for w in raw[:8] if w != BOUNDARY]
-    n = 0
+    said = [w for w in raw[:10] if w != BOUNDARY]
+    lead = 0  # hesitations before it: "oh right, …", "so right and …"
+    while lead < len(said) and said[lead] in _ACK_NEXT | _OH:
+        lead += 1
+    n = lead
     while n < len(said) and said[n] in _RIGHT_HEARD:
         n += 1
-    if n == 0 or n == len(said):
+    if n == lead or n == len(said):
         return 0
     nxt = said[n]
     rest = said[n + 1 :]
     if nxt == "and":
         while rest and rest[0] in {"and", "then", "them"}:
             rest = rest[1:]
-        acknowledged = bool(rest) and (rest[0] in _CLAUSE_OPENER or rest[0] in _AND_NEXT)
+        acknowledged = bool(rest) and (
+            rest[0] in _CLAUSE_OPENER or rest[0] in _AND_NEXT or _has_subject(rest)
+        )
     else:
         turns = nxt == "turn" and rest[:1] in (["around"], ["back"])
-        subject = nxt == "the" and "is" in rest[:4]  # "right, the room is on your right"
+        subject = _has_subject(said[n:]) or nxt in _SUBJECT  # "right, the room is on your right"
         acknowledged = nxt in _ACK_NEXT or nxt in _ASIDE or turns or subject
+    acknowledged = acknowledged or _sets_off_straight(said[n:])
     if not acknowledged:
         return 0
     seen = 0  # the index in ``raw`` just past the n-th word that is not ``|``
@@ -102,6 +115,24 @@ def opening_acknowledgement(raw: list[str]) -> int:
         if seen == n:
             return i + 1
     return 0  # unreachable: ``said`` holds n words of ``raw``
+
+
+def _has_subject(rest: list[str]) -> bool:
+    """Whether ``rest`` opens with a noun phrase that is the subject of its own clause ("the
+    room is …", "the power lab is on your right")."""
+    return rest[:1] in (["the"], ["a"]) and bool({"is", "are"} & set(rest[1:5]))
+
+
+def _sets_off_straight(rest: list[str]) -> bool:
+    """Whether the words after an opening "right" set off straight on their own before any side
+    is said ("right, walk straight about fifty steps", "right and from here carry on straight"):
+    the route then starts straight, so the "right" before it was agreement, not a first turn."""
+    for w in rest[:6]:
+        if w in _SIDES_HEARD:
+            return False
+        if w in _STRAIGHT_ON:
+            return True
+    return False
 
 
 def read_right(prev: str, nxt: str, after: str, *, reached: bool = False) -> list[str]:
@@ -135,8 +166,10 @@ def read_right(prev: str, nxt: str, after: str, *, reached: bool = False) -> lis
         return []  # "right in front of you", "right there"
     if nxt in {"at", "after", "past", "on"} and prev in {"is", "its", "be", "it", "thats"}:
         return []  # "it's right at the end"
-    if prev in {"thats", "is"} and nxt in {BOUNDARY, ""}:
-        return []  # "that's right"
+    if prev in {"thats", "is", "be"} and nxt in {BOUNDARY, "", "and"}:
+        return []  # "that's right"; "it'll be right, in front of you" (an intensifier)
+    if prev in {"its", "was"} and nxt in {BOUNDARY, "and"} and after in _INTENSIFIED:
+        return []  # "it's right, in front of you" (but "it's right, not left")
     if nxt in _NEW_INSTRUCTION and prev in _STRAY_AFTER:
         return []  # a stray "right" (the recogniser inserts it): "at the t right take a right"
     return ["right"]
