@@ -341,14 +341,18 @@ class GeometricPolicy:
                 goals, interior, bent = self._read(crop)
             kind, wanted = turn_command(command)
             seen = goals
+            # An end or an elbow is arrived at from behind: the way back is there even if out
+            # of view (a stem entered at a slant, a back wall the scan has not filled in yet).
+            back = goals.get(Direction.BACKWARD, (-self.config.min_range, 0.0))
             if kind == "elbow" and bent[0] in wanted and bent[1] >= elbow_bend:
                 # A sharp bend the way an elbow command asks is that elbow.
-                # (It is arrived at from behind: the way back is there even if out of view.)
-                back = goals.get(Direction.BACKWARD, (-self.config.min_range, 0.0))
                 seen = {bent[0]: goals[Direction.FORWARD], Direction.BACKWARD: back}
-            elif kind == "elbow" and Direction.FORWARD not in goals:
-                # A corner with an opening on its other side still bends the way it is asked.
-                seen = {d: p for d, p in goals.items() if d in wanted or d is Direction.BACKWARD}
+            elif kind in ("elbow", "end") and Direction.FORWARD not in goals:
+                seen = {**goals, Direction.BACKWARD: back}
+                if kind == "elbow":
+                    # A corner with an opening on its other side still bends the way it is
+                    # asked.
+                    seen = {d: p for d, p in seen.items() if d in wanted or d is Direction.BACKWARD}
             decided = decide(command, seen)
             if decided.status is Status.FAILURE and interior is not None:
                 # Not here (a jogged crossing's other side may lie further on): drive on into
