@@ -26,7 +26,10 @@ off the axis (real buildings bend 30–45° with no junction there), the hallway
 as its elbow). The paper's rule
 (:func:`dialnav.nav.semantics.decide`) then turns the available directions into a status; an
 ``elbow`` command also accepts a corner that shows an opening on the other side as well (a door or
-a recess at an elbow is common; a hallway that ends is never read as going on). Inside a junction
+a recess at an elbow is common; a hallway that ends is never read as going on), and an ``end`` or
+``elbow`` command, where the hallway does not go on, counts the way back even where it is out of
+view (the robot arrived from there: a stem entered at a slant, a back not yet mapped, would
+otherwise make a T's end or a corner no end at all). Inside a junction
 whose far wall is ahead, a command whose side is not there (yet: a jogged crossing's other half
 lies further on) drives on into the junction instead of failing; a turn is only ever to the side
 the command names.
