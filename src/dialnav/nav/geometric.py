@@ -26,7 +26,10 @@ off the axis (real buildings bend 30–45° with no junction there), the hallway
 as its elbow). The paper's rule
 (:func:`dialnav.nav.semantics.decide`) then turns the available directions into a status; an
 ``elbow`` command also accepts a corner that shows an opening on the other side as well (a door or
-a recess at an elbow is common; a hallway that ends is never read as going on). Inside a junction
+a recess at an elbow is common; a hallway that ends is never read as going on), and an ``end`` or
+``elbow`` command, where the hallway does not go on, counts the way back even where it is out of
+view (the robot arrived from there: a stem entered at a slant, a back not yet mapped, would
+otherwise make a T's end or a corner no end at all). Inside a junction
 whose far wall is ahead, a command whose side is not there (yet: a jogged crossing's other half
 lies further on) drives on into the junction instead of failing; a turn is only ever to the side
 the command names.
@@ -341,14 +344,18 @@ class GeometricPolicy:
                 goals, interior, bent = self._read(crop)
             kind, wanted = turn_command(command)
             seen = goals
+            # An end or an elbow is arrived at from behind: the way back is there even if out
+            # of view (a stem entered at a slant, a back wall the scan has not filled in yet).
+            back = goals.get(Direction.BACKWARD, (-self.config.min_range, 0.0))
             if kind == "elbow" and bent[0] in wanted and bent[1] >= elbow_bend:
                 # A sharp bend the way an elbow command asks is that elbow.
-                # (It is arrived at from behind: the way back is there even if out of view.)
-                back = goals.get(Direction.BACKWARD, (-self.config.min_range, 0.0))
                 seen = {bent[0]: goals[Direction.FORWARD], Direction.BACKWARD: back}
-            elif kind == "elbow" and Direction.FORWARD not in goals:
-                # A corner with an opening on its other side still bends the way it is asked.
-                seen = {d: p for d, p in goals.items() if d in wanted or d is Direction.BACKWARD}
+            elif kind in ("elbow", "end") and Direction.FORWARD not in goals:
+                seen = {**goals, Direction.BACKWARD: back}
+                if kind == "elbow":
+                    # A corner with an opening on its other side still bends the way it is
+                    # asked.
+                    seen = {d: p for d, p in seen.items() if d in wanted or d is Direction.BACKWARD}
             decided = decide(command, seen)
             if decided.status is Status.FAILURE and interior is not None:
                 # Not here (a jogged crossing's other side may lie further on): drive on into
