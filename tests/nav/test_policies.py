@@ -42,7 +42,7 @@ def test_cnn_policy_conforms(random_cnn: Path) -> None:
     check_policy(policy)
 
 
-@pytest.mark.parametrize("name", ["cnn", "cnn-argmax"])
+@pytest.mark.parametrize("name", ["cnn", "cnn-argmax", "cnn-mirror"])
 def test_cnn_policies_conform(random_cnn: Path, name: str) -> None:
     policy = make_policy(name, model=random_cnn)
     assert isinstance(policy, CnnPolicy)
@@ -50,7 +50,7 @@ def test_cnn_policies_conform(random_cnn: Path, name: str) -> None:
 
 
 def test_every_registered_policy_is_tested() -> None:
-    assert set(POLICIES) == {"cnn", "cnn-argmax", "geometric"}
+    assert set(POLICIES) == {"cnn", "cnn-argmax", "cnn-mirror", "geometric"}
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ from dialnav.data.nav import (
 )
 from dialnav.errors import ModelError
 from dialnav.nav import CnnPolicy, CropConfig, check_policy, crop_grid
+from dialnav.nav.cnn import MIRROR
 from dialnav.types import Pose2D
 
 torch = pytest.importorskip("torch")
@@ -32,7 +33,6 @@ pytest.importorskip("onnx")
 pytest.importorskip("onnxruntime")
 
 from dialnav.train.nav import (  # noqa: E402 - after the skips
-    MIRROR,
     TrainConfig,
     _cut,
     _mirror,

@@ -35,6 +35,7 @@ Train the navigation CNN on a `dialnav data nav` dataset; checkpoints every epoc
 examples:
   dialnav train nav --data data/nav --out runs/nav --epochs 5 --stride 2
   dialnav train nav --data /tmp/tiny --out /tmp/run --epochs 1 --max-steps 5
+  dialnav train nav --data data/nav --out runs/nav-ens --epochs 12 --stride 2 --seeds 0 1 2
 """
 
 EVAL_DESCRIPTION = """\
@@ -189,9 +190,17 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--threads", type=int, default=1, help="torch CPU threads")
     parser.add_argument("--max-steps", type=int, default=0, help="stop after n batches (smoke)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--seeds",
+        type=int,
+        nargs="+",
+        default=None,
+        help="train one network per seed (in OUT/seed-N) and export their average as one model",
+    )
 
     def run(args: argparse.Namespace) -> int:
         from dialnav.train.nav import EXPORT_NAME, TrainConfig, train_nav
+        from dialnav.train.nav_ensemble import train_ensemble
 
         cfg = TrainConfig(
             epochs=args.epochs,
@@ -203,10 +212,18 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
             seed=args.seed,
         )
         with _Bar() as bar:
-            summary = train_nav(args.data, args.out, cfg, reporter=bar)
+            if args.seeds:
+                summary = train_ensemble(args.data, args.out, args.seeds, cfg, reporter=bar)
+            else:
+                summary = train_nav(args.data, args.out, cfg, reporter=bar)
         best = summary["best"]
+        what = (
+            f"ensemble of seeds {' '.join(map(str, args.seeds))}"
+            if args.seeds
+            else f"best epoch {best['epoch']}"
+        )
         print(
-            f"best epoch {best['epoch']}: status accuracy {best['status_accuracy']:.4f}, "
+            f"{what}: status accuracy {best['status_accuracy']:.4f}, "
             f"failure recall {best['failure_recall']:.4f}, median goal error "
             f"{best['goal_median_m']:.3f} m; trained {summary['train_seconds']:.0f} s; "
             f"model {args.out / EXPORT_NAME}"

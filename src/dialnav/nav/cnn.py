@@ -12,6 +12,11 @@ arg-max and a status the executor can drive: the recording drives face along hal
 robot on the planner's path is turned, so each crop is read along the hallway axis; and a side
 turn waits until its branch is within ``fire_ahead`` (see the model card).
 :data:`ARGMAX` (``make_policy("cnn-argmax")``) is the network's plain reading.
+
+With :attr:`CnnDecision.mirror` each crop is also read mirrored left ↔ right with the mirrored
+command (:data:`MIRROR`), and the two readings are averaged (test-time augmentation: the training
+maps were mirrored the same way). :data:`MIRROR_ARGMAX` (``make_policy("cnn-mirror")``) is the
+plain arg-max of that averaged reading.
 """
 
 from __future__ import annotations
@@ -38,10 +43,13 @@ from dialnav.plan.commands import COMMAND_NAMES
 __all__ = [
     "ARGMAX",
     "DEFAULT_MODEL",
+    "MIRROR",
+    "MIRROR_ARGMAX",
     "MODEL_ENV",
     "MODEL_FORMAT",
     "CnnDecision",
     "CnnPolicy",
+    "mirror_crops",
     "model_metadata",
     "model_path",
 ]
@@ -81,6 +89,25 @@ def model_metadata(crop: CropConfig, extra: dict[str, Any] | None = None) -> dic
     return meta
 
 
+def _mirrored_name(name: str) -> str:
+    for a, b in (("left", "right"), ("int-L", "int-R")):
+        name = name.replace(a, "\0").replace(b, a).replace("\0", b)
+    return name
+
+
+# MIRROR[i]: the command that command i becomes in the mirror image (left ↔ right); its own
+# inverse. Mirroring a crop reverses its columns (they run along -y) and negates goal y; the
+# trainer mirrors its maps with it, the policy its mirrored reading.
+MIRROR = tuple(COMMAND_NAMES.index(_mirrored_name(n)) for n in COMMAND_NAMES)
+
+_FLIP_Y = np.array([1.0, -1.0], dtype=np.float32)  # a robot-frame goal (x, y) mirrored
+
+
+def mirror_crops(crops: F32Array) -> F32Array:
+    """Crops ``(..., size, size)`` mirrored left ↔ right: columns reversed (they run along -y)."""
+    return np.ascontiguousarray(crops[..., ::-1])
+
+
 # The side a turn command takes at a side branch, and the command that passes the same branch.
 _SIDE_TURNS = {"int-L_left": "int-L_forward", "int-R_right": "int-R_forward"}
 _PASSES = {v: k for k, v in _SIDE_TURNS.items()}
@@ -98,10 +125,14 @@ class CnnDecision:
     # than this is not beside the robot yet: its turn (int-L_left, int-R_right) and its pass
     # (int-L_forward, int-R_forward) wait, driving on (without it, 168 of 207 development
     # trials instead of 197: turns fired early enough to aim at a wall)
+    mirror: bool = False  # also read each crop mirrored left ↔ right with the mirrored command
+    # and average the two readings' status logits and goals (one network call of twice the batch)
 
 
 # The network's own reading: arg-max status, crops as given (``make_policy("cnn-argmax")``).
 ARGMAX = CnnDecision(align=False, fire_ahead=None)
+# The arg-max of the crop and its mirror image read together (``make_policy("cnn-mirror")``).
+MIRROR_ARGMAX = CnnDecision(align=False, fire_ahead=None, mirror=True)
 
 
 class CnnPolicy:
@@ -181,7 +212,7 @@ class CnnPolicy:
         turn = np.zeros(len(arr))
         if self.decision.align:
             arr, turn = self._aligned(arr)
-        goal, logits = self.raw(arr, one_hot(commands))
+        goal, logits = self.read(arr, one_hot(commands))
         probs = _softmax(logits)
         status: npt.NDArray[np.intp] = np.argmax(probs, axis=1)
         self._wait_for_branch(arr, names, goal, status)
@@ -229,7 +260,7 @@ class CnnPolicy:
         other = [_SIDE_TURNS.get(names[i]) or _PASSES[names[i]] for i in pending]
         codes = np.zeros((len(pending), len(COMMAND_NAMES)), dtype=np.float32)
         codes[np.arange(len(pending)), [_INDEX[n] for n in other]] = 1.0
-        goal2, logits2 = self.raw(crops[pending], codes)
+        goal2, logits2 = self.read(crops[pending], codes)
         status2 = np.argmax(logits2, axis=1)
         for k, i in enumerate(pending):
             if names[i] in _SIDE_TURNS:  # the turn's own goal says where the branch is
@@ -237,6 +268,20 @@ class CnnPolicy:
                     status[i], goal[i] = _FORWARD, goal2[k]
             elif status2[k] == _TRANSITION and goal2[k, 0] > limit:
                 status[i] = _FORWARD
+
+    def read(self, crops: F32Array, commands: F32Array) -> tuple[F32Array, F32Array]:
+        """Goals ``(N, 2)`` and status logits ``(N, 3)`` as :attr:`decision` reads them: the
+        network's own (:meth:`raw`), or with ``mirror`` the mean of that and the mirror image's
+        reading (mirrored crop and command, its goal mirrored back)."""
+        if not self.decision.mirror:
+            return self.raw(crops, commands)
+        n = len(crops)
+        goal, logits = self.raw(
+            np.concatenate([crops, mirror_crops(crops)]),
+            np.concatenate([commands, commands[:, MIRROR]]),
+        )
+        half = np.float32(0.5)
+        return half * (goal[:n] + goal[n:] * _FLIP_Y), half * (logits[:n] + logits[n:])
 
     def raw(self, crops: F32Array, commands: F32Array) -> tuple[F32Array, F32Array]:
         """The network's goals ``(N, 2)`` and status logits ``(N, 3)`` for encoded inputs."""
@@ -269,3 +314,8 @@ def _cnn(
 @register_policy("cnn-argmax")
 def _cnn_argmax(model: str | Path | None = None, threads: int = 1) -> CnnPolicy:
     return CnnPolicy.load(model, threads=threads, decision=ARGMAX)
+
+
+@register_policy("cnn-mirror")
+def _cnn_mirror(model: str | Path | None = None, threads: int = 1) -> CnnPolicy:
+    return CnnPolicy.load(model, threads=threads, decision=MIRROR_ARGMAX)

@@ -30,8 +30,8 @@ from dialnav._optional import require
 from dialnav.data.nav.record import STORE_CROP, decode_crops
 from dialnav.data.nav.shards import atomic_write, iter_shards, load_manifest, manifest_hash
 from dialnav.errors import ConfigError, DataError, ModelError
+from dialnav.nav.cnn import MIRROR
 from dialnav.nav.crop import CropConfig
-from dialnav.plan.commands import COMMAND_NAMES
 from dialnav.train.nav_export import export_model, export_onnx
 from dialnav.train.nav_model import (
     CHECKPOINT_FORMAT,
@@ -47,9 +47,11 @@ __all__ = [
     "ModelArgs",
     "TrainConfig",
     "build_model",
+    "evaluate",
     "export_model",
     "export_onnx",
     "load_checkpoint",
+    "load_splits",
     "status_weights",
     "train_nav",
 ]
@@ -108,7 +110,9 @@ class _Split:
     names: list[str] = field(default_factory=list)
 
 
-def _load(data_dir: Path, doc: dict[str, Any], cfg: TrainConfig) -> tuple[_Split, _Split]:
+def load_splits(data_dir: Path, doc: dict[str, Any], cfg: TrainConfig) -> tuple[_Split, _Split]:
+    """The training and validation frames of a dataset (every ``val_every``-th building is
+    validation), every ``frame_stride``-th frame."""
     if doc["crop"] != STORE_CROP.to_dict():
         raise DataError(
             f"dataset crops are {doc['crop']}, the trainer expects {STORE_CROP.to_dict()}"
@@ -184,19 +188,10 @@ def _move_goals(torch: Any, goals: Any, status: Any, rot: Any, shift: Any) -> An
     return torch.where((status == 2)[..., None], torch.zeros_like(moved), moved)
 
 
-def _mirrored_name(name: str) -> str:
-    for a, b in (("left", "right"), ("int-L", "int-R")):
-        name = name.replace(a, "\0").replace(b, a).replace("\0", b)
-    return name
-
-
-# MIRROR[i]: the command that command i becomes in the mirror image (left ↔ right).
-MIRROR = tuple(COMMAND_NAMES.index(_mirrored_name(n)) for n in COMMAND_NAMES)
-
-
 def _mirror(torch: Any, crops: Any, goals: Any, status: Any, flip: Any) -> tuple[Any, Any, Any]:
-    """Maps ``flip`` (bool ``(B,)``) mirrored left ↔ right: crop columns reversed (columns run
-    along -y), goal y negated, each command's labels taken from its mirror command."""
+    """Maps ``flip`` (bool ``(B,)``) mirrored left ↔ right as :data:`~dialnav.nav.cnn.MIRROR`
+    says: crop columns reversed (columns run along -y), goal y negated, each command's labels
+    taken from its mirror command."""
     order = torch.tensor(MIRROR)
     crops = torch.where(flip[:, None, None, None], crops.flip(-1), crops)
     mirrored = goals[:, order] * torch.tensor([1.0, -1.0])
@@ -296,7 +291,7 @@ def train_nav(
     crop_out = CropConfig(size=args.crop, resolution=STORE_CROP.resolution)
     torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
-    train, val = _load(data, doc, cfg)
+    train, val = load_splits(data, doc, cfg)
     model = build_model(args)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     steps_per_epoch = math.ceil(len(train.crops) / cfg.batch_maps)

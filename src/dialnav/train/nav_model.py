@@ -19,6 +19,7 @@ __all__ = [
     "CHECKPOINT_FORMAT",
     "N_COMMANDS",
     "ModelArgs",
+    "build_ensemble",
     "build_model",
     "load_checkpoint",
     "model_args_of",
@@ -77,6 +78,35 @@ def build_model(args: ModelArgs) -> Any:
             return self.head(self.features(crop), onehot)
 
     return NavNet()
+
+
+def build_ensemble(members: list[Any]) -> Any:
+    """One network averaging ``members`` (trained :func:`build_model` networks of one shape): the
+    mean goal and the mean status logits. It has the members' ``features`` (concatenated) and
+    ``head``, so it is evaluated and exported like one of them."""
+    torch = _torch()
+    nn = torch.nn
+    if not members:
+        raise ModelError("an ensemble needs at least one network")
+
+    class NavEnsemble(nn.Module):  # type: ignore[misc, name-defined]
+        def __init__(self) -> None:
+            super().__init__()
+            self.members = nn.ModuleList(members)
+
+        def features(self, crop: Any) -> Any:  # (B, 3, S, S) → (B, members × F)
+            return torch.cat([m.features(crop) for m in self.members], dim=1)
+
+        def head(self, feat: Any, onehot: Any) -> tuple[Any, Any]:
+            parts = feat.chunk(len(self.members), dim=1)
+            outs = [m.head(f, onehot) for m, f in zip(self.members, parts, strict=True)]
+            goal = torch.stack([g for g, _ in outs]).mean(dim=0)
+            return goal, torch.stack([s for _, s in outs]).mean(dim=0)
+
+        def forward(self, crop: Any, onehot: Any) -> tuple[Any, Any]:
+            return self.head(self.features(crop), onehot)
+
+    return NavEnsemble()
 
 
 def load_checkpoint(path: str | Path) -> dict[str, Any]:
