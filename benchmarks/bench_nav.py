@@ -1,7 +1,8 @@
 """Navigation policy speed on one CPU core: crop + CNN (onnxruntime) at batch 1.
 
-The bar (issue 5): ≥ 1,000 crops/s batch-1 with onnxruntime (the network, as
-``cnn-argmax`` runs it); SPEC §8: policy + executor step ≥ 200 Hz on one core (the ``cnn`` policy
+The bar (issue 5): ≥ 1,000 crops/s batch-1 with onnxruntime: the network as ``cnn-argmax``
+runs it, and its mirrored reading as ``cnn-mirror`` runs it (the crop and its mirror image in
+one call of batch 2). SPEC §8: policy + executor step ≥ 200 Hz on one core (the ``cnn`` policy
 as trials run it: the crop turned to the hallway axis, a second network call while a side branch
 is still ahead). Baselines in the same process: the same network in torch eager and the
 geometric (ray-casting) policy.
@@ -17,7 +18,7 @@ import numpy as np
 from benchmarks.common import per_second, report_ratio
 from dialnav.data.nav.scene import Hall, draw_halls
 from dialnav.nav import DEFAULT_MODEL, CnnPolicy, GeometricPolicy, crop_grid
-from dialnav.nav.cnn import ARGMAX
+from dialnav.nav.cnn import ARGMAX, MIRROR_ARGMAX
 from dialnav.plan import Command
 from dialnav.types import Pose2D
 
@@ -44,13 +45,16 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         path, what = _model(Path(tmp))
         cnn = CnnPolicy.load(path, threads=1, decision=ARGMAX)
+        mirror = CnnPolicy.load(path, threads=1, decision=MIRROR_ARGMAX)
         policy = CnnPolicy.load(path, threads=1)  # as trials run it
         geometric = GeometricPolicy()
         crop = crop_grid(grid, pose, cnn.crop_config)
         print(f"model: {path.name} ({what}, {path.stat().st_size / 1e6:.2f} MB); 1 thread")
+        print(f"cnn policy decision: {policy.decision}")
 
         crop_rate = per_second(lambda: crop_grid(grid, pose, cnn.crop_config))
         cnn_rate = per_second(lambda: cnn.predict(crop, command))
+        mirror_rate = per_second(lambda: mirror.predict(crop, command))
         step_rate = per_second(
             lambda: policy.predict(crop_grid(grid, pose, cnn.crop_config), command)
         )
@@ -75,6 +79,8 @@ def main() -> None:
     report_ratio("CNN onnxruntime batch 1", cnn_rate, eager_rate, "crops/s")
     report_ratio("crop + CNN policy step vs the 200 Hz bar", step_rate, 200.0, "Hz")
     report_ratio("CNN onnxruntime batch 1 vs the 1,000/s bar", cnn_rate, 1000.0, "crops/s")
+    report_ratio("CNN mirrored reading vs the 1,000/s bar", mirror_rate, 1000.0, "crops/s")
+    report_ratio("CNN mirrored reading vs plain", mirror_rate, cnn_rate, "crops/s")
     report_ratio("CNN vs geometric policy", cnn_rate, geo_rate, "crops/s")
     report_ratio("CNN onnxruntime batch 64 vs batch 1", batch_rate, cnn_rate, "crops/s")
 

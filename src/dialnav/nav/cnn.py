@@ -125,12 +125,13 @@ class CnnDecision:
     # than this is not beside the robot yet: its turn (int-L_left, int-R_right) and its pass
     # (int-L_forward, int-R_forward) wait, driving on (without it, 168 of 207 development
     # trials instead of 197: turns fired early enough to aim at a wall)
-    mirror: bool = False  # also read each crop mirrored left ↔ right with the mirrored command
-    # and average the two readings' status logits and goals (one network call of twice the batch)
+    mirror: bool = True  # also read each crop mirrored left ↔ right with the mirrored command
+    # and average the two readings' status logits and goals (one network call of twice the
+    # batch; on v3's validation shards +0.16 points at decision points, +0.5 of dead-end recall)
 
 
 # The network's own reading: arg-max status, crops as given (``make_policy("cnn-argmax")``).
-ARGMAX = CnnDecision(align=False, fire_ahead=None)
+ARGMAX = CnnDecision(align=False, fire_ahead=None, mirror=False)
 # The arg-max of the crop and its mirror image read together (``make_policy("cnn-mirror")``).
 MIRROR_ARGMAX = CnnDecision(align=False, fire_ahead=None, mirror=True)
 
