@@ -11,6 +11,7 @@ geometric (ray-casting) policy.
 from __future__ import annotations
 
 import tempfile
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -47,6 +48,7 @@ def main() -> None:
         cnn = CnnPolicy.load(path, threads=1, decision=ARGMAX)
         mirror = CnnPolicy.load(path, threads=1, decision=MIRROR_ARGMAX)
         policy = CnnPolicy.load(path, threads=1)  # as trials run it
+        mirrored = CnnPolicy.load(path, threads=1, decision=replace(policy.decision, mirror=True))
         geometric = GeometricPolicy()
         crop = crop_grid(grid, pose, cnn.crop_config)
         print(f"model: {path.name} ({what}, {path.stat().st_size / 1e6:.2f} MB); 1 thread")
@@ -57,6 +59,9 @@ def main() -> None:
         mirror_rate = per_second(lambda: mirror.predict(crop, command))
         step_rate = per_second(
             lambda: policy.predict(crop_grid(grid, pose, cnn.crop_config), command)
+        )
+        mirrored_step_rate = per_second(
+            lambda: mirrored.predict(crop_grid(grid, pose, cnn.crop_config), command)
         )
         geo_rate = per_second(lambda: geometric.predict(crop, command))
 
@@ -78,6 +83,9 @@ def main() -> None:
     print(f"crop_grid 64×64 @ 0.2 m: {crop_rate:,.0f} crops/s")
     report_ratio("CNN onnxruntime batch 1", cnn_rate, eager_rate, "crops/s")
     report_ratio("crop + CNN policy step vs the 200 Hz bar", step_rate, 200.0, "Hz")
+    report_ratio(
+        "the same with the mirrored reading vs the 200 Hz bar", mirrored_step_rate, 200.0, "Hz"
+    )
     report_ratio("CNN onnxruntime batch 1 vs the 1,000/s bar", cnn_rate, 1000.0, "crops/s")
     report_ratio("CNN mirrored reading vs the 1,000/s bar", mirror_rate, 1000.0, "crops/s")
     report_ratio("CNN mirrored reading vs plain", mirror_rate, cnn_rate, "crops/s")

@@ -57,7 +57,7 @@ def test_corner_commands_take_the_networks_arg_max(
     name: str, probs: tuple[float, float, float], expected: Status
 ) -> None:
     answers = {name: ((1.2, 3.0), probs)}
-    for decision in (replace(CnnDecision(), mirror=False), ARGMAX):  # (mirror: test_cnn_mirror)
+    for decision in (CnnDecision(), ARGMAX):
         out = policy(answers, decision).predict(HALLWAY, Command.from_name(name))
         assert out.status is expected
         want = (0.0, 0.0) if expected is Status.FAILURE else (1.2, 3.0)

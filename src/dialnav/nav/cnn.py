@@ -16,7 +16,7 @@ turn waits until its branch is within ``fire_ahead`` (see the model card).
 With :attr:`CnnDecision.mirror` each crop is also read mirrored left ↔ right with the mirrored
 command (:data:`MIRROR`), and the two readings are averaged (test-time augmentation: the training
 maps were mirrored the same way). :data:`MIRROR_ARGMAX` (``make_policy("cnn-mirror")``) is the
-plain arg-max of that averaged reading.
+plain arg-max of that averaged reading; ``cnn`` does not use it by default.
 """
 
 from __future__ import annotations
@@ -125,13 +125,14 @@ class CnnDecision:
     # than this is not beside the robot yet: its turn (int-L_left, int-R_right) and its pass
     # (int-L_forward, int-R_forward) wait, driving on (without it, 168 of 207 development
     # trials instead of 197: turns fired early enough to aim at a wall)
-    mirror: bool = True  # also read each crop mirrored left ↔ right with the mirrored command
+    mirror: bool = False  # also read each crop mirrored left ↔ right with the mirrored command
     # and average the two readings' status logits and goals (one network call of twice the
-    # batch; on v3's validation shards +0.16 points at decision points, +0.5 of dead-end recall)
+    # batch). Off by default: with v3 it gains per frame, but held out it navigated one real-map
+    # trial fewer (8 of 26 against 9) and as many test-building trials (see the model card)
 
 
 # The network's own reading: arg-max status, crops as given (``make_policy("cnn-argmax")``).
-ARGMAX = CnnDecision(align=False, fire_ahead=None, mirror=False)
+ARGMAX = CnnDecision(align=False, fire_ahead=None)
 # The arg-max of the crop and its mirror image read together (``make_policy("cnn-mirror")``).
 MIRROR_ARGMAX = CnnDecision(align=False, fire_ahead=None, mirror=True)
 
