@@ -6,36 +6,28 @@ The cues of one utterance (:func:`rules_scan.scan`) are read in order into segme
   ``left``, "turn around" → ``turn-around``; a turn *at* a place with no earlier movement leaves
   the start unknown ("turn right at the end" → ``[?, end, right, ?]``); counting ("the second
   left") or passing implies driving ``forward`` first;
-- a turn is bound to the place it happens at, said before it in the same or an earlier clause
-  ("at the end, turn right") or after it in the same clause ("turn right at the end"); unbound, it
-  takes the next branch on that side (``int-L, left``); ordinals pass branches first;
+- a turn is bound to the place it happens at (:mod:`rules_bind`), said before it in the same or an
+  earlier clause ("at the end, turn right") or after it in the same clause ("turn right at the
+  end"); unbound, it takes the next branch on that side (``int-L, left``); ordinals pass branches
+  first; a single moving word just before a bare side is that turn's verb ("head here left");
 - goals: a side named for the destination (``goal-L``/``goal-R``) wins over "ahead"; a route that
   ends on a turn or an open "go straight" ends in ``?``; "I'm not sure" drops a guessed goal;
-- a ride in an elevator (or up/down stairs) closes the segment, with the elevator as its goal.
+- a ride in an elevator (or up/down stairs) closes the segment, with the elevator as its goal;
+  getting out ("when you step out") after nothing but moving says a ride the words did not.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from dialnav.dialogue.rules_bind import STEPISH, bind
 from dialnav.dialogue.rules_cues import Cue, CueKind
 from dialnav.errors import PlanError
 from dialnav.plan import CHANGE_FLOOR, UNKNOWN, Plan
 
 __all__ = ["build_plan"]
 
-_STEPISH = frozenset(
-    {
-        CueKind.TURN,
-        CueKind.BACK,
-        CueKind.PASS,
-        CueKind.ELBOW,
-        CueKind.RIDE,
-        CueKind.OFF_ELEVATOR,
-        CueKind.GOAL,
-        CueKind.ELEVATOR_AT,
-    }
-)
+_NOT_ROUTE = frozenset({CueKind.BOUNDARY, CueKind.IGNORE, CueKind.ELEVATOR_AT})
 _INT = {"left": "int-L", "right": "int-R"}
 _GOAL = {"left": "goal-L", "right": "goal-R", "F": "goal-F"}
 
@@ -108,7 +100,7 @@ class _Reader:
 
     def __init__(self, cues: list[Cue]) -> None:
         self.cues = cues
-        self.binds = _bind(cues)
+        self.binds = bind(cues)
         self.bound = set(self.binds.values())
         self.done: list[tuple[str, ...]] = []
         self.seg = _Segment()
@@ -181,7 +173,11 @@ class _Reader:
                 self._ride()
             self.seg_begin = i + 1
         elif kind is CueKind.OFF_ELEVATOR and cue.flag == "when":
-            pass  # "when you step out, turn around": says when, not where to
+            if not self.done and not self.just_rode and self._nothing_but_going(i):
+                self.seg = _Segment()  # "go up to level for, when you step out …": a ride said
+                self._ride()  # in words the rules could not read, then getting out of it
+                self.seg_begin = i + 1
+            # (otherwise "when you step out, turn around": says when, not where to)
         elif kind is CueKind.OFF_ELEVATOR and not (self.just_rode and seg.empty):
             self._move()  # "get out of here" when no elevator was taken
 
@@ -195,6 +191,12 @@ class _Reader:
         """Whether the segment so far is a bare "go" said just before the ride at cue ``i``."""
         said = [c for c in self.cues[self.seg_begin : i] if c.kind is not CueKind.BOUNDARY]
         return len(said) == 1 and said[0].kind is CueKind.MOVE and said[0].flag == ""
+
+    def _nothing_but_going(self, i: int) -> bool:
+        """Whether the cues before cue ``i`` in this segment say nothing of the route but moving
+        ("go up to level for", "you'll want to find an elevator and go to the fifth")."""
+        said = self.cues[self.seg_begin : i]
+        return all(c.kind in _NOT_ROUTE or (c.kind is CueKind.MOVE and not c.flag) for c in said)
 
     def _ride(self) -> None:
         self.done.append(self.seg.tokens(at_elevator=True))
@@ -243,7 +245,23 @@ class _Reader:
             return
         if cue.flag == "complement" and self.clause_moved != self.clause and i:
             return  # "a fireplace towards your right": no movement, so no turn (but "to your left")
+        if cue.flag == "" and cue.n is None and self._only_a_verb_before(i):
+            self.seg.start = side  # "go, uh, left", "head here left": the verb of this turn
+            return
         self._take(side, cue.n, complement=cue.flag == "complement")
+
+    def _only_a_verb_before(self, i: int) -> bool:
+        """Whether the segment so far is a single moving word said just before the bare side at
+        cue ``i``, in the same clause ("go, uh, left", "head here left"); not "go straight, …"
+        nor "walk down the hall, take a left" (a turn said with a verb of its own)."""
+        said = self.cues[self.seg_begin : i]
+        return (
+            len(said) == 1
+            and said[0].kind is CueKind.MOVE
+            and said[0].flag == ""
+            and not self.seg.steps
+            and self.seg.start == "forward"
+        )
 
     def _to_pass(self, side: str, ordinal: int | None) -> int:
         """Branches to pass before taking the ``ordinal``-th one (some may be passed already)."""
@@ -277,7 +295,7 @@ class _Reader:
         for cue in reversed(self.cues[:i]):
             if cue.kind is CueKind.BOUNDARY:
                 clauses += 1
-            elif cue.kind in _STEPISH or cue.kind is CueKind.PLACE:
+            elif cue.kind in STEPISH or cue.kind is CueKind.PLACE:
                 return clauses <= 1
         return False
 
@@ -322,7 +340,7 @@ class _Reader:
         for cue in reversed(self.cues[:i]):
             if cue.kind is CueKind.PASS and cue.side is not None:
                 return cue.side
-            if cue.kind in _STEPISH:
+            if cue.kind in STEPISH:
                 return None
         return None
 
@@ -339,47 +357,3 @@ class _Reader:
             if adjacent and cue.kind not in {CueKind.BOUNDARY, CueKind.MOVE}:
                 return None
         return None
-
-
-def _bind(cues: list[Cue]) -> dict[int, int]:
-    """Turn index → index of the place it happens at."""
-    binds: dict[int, int] = {}
-    used: set[int] = set()
-    for i, cue in enumerate(cues):
-        if cue.kind is not CueKind.TURN or cue.flag == "complement":
-            continue
-        found = None
-        before = cues[i - 1] if i else Cue(CueKind.BOUNDARY)
-        if before.kind is CueKind.PLACE and before.flag.endswith(":reach") and i - 1 not in used:
-            binds[i] = i - 1  # "when you come to the end swing left": the place just said
-            used.add(i - 1)
-            continue
-        for j in range(i + 1, len(cues)):
-            kind = cues[j].kind
-            if kind is CueKind.BOUNDARY or kind is CueKind.MOVE or kind in _STEPISH:
-                break
-            if kind is CueKind.PLACE and j not in used:
-                following = cues[j + 1] if j + 1 < len(cues) else None
-                later_turn = (  # (a counted turn, "take the first left", has its own place)
-                    following
-                    and following.kind is CueKind.TURN
-                    and following.side
-                    and following.n is None
-                )
-                own_bend = cues[j].flag.startswith("around") and cues[j].side is not None
-                if not (later_turn or own_bend):
-                    found = j  # (not "… at the end turn right", "… follow the bend to the right")
-                break
-        if found is None:
-            for j in range(i - 1, -1, -1):
-                kind = cues[j].kind
-                if kind in _STEPISH or (kind is CueKind.MOVE and cues[j].flag == "pass"):
-                    break  # (a place one "keeps going straight" at is passed, not turned at)
-                if kind is CueKind.PLACE:
-                    if j not in used and not cues[j].flag.startswith("around"):
-                        found = j  # (an "around the corner" behind a turn is its own step)
-                    break
-        if found is not None:
-            binds[i] = found
-            used.add(found)
-    return binds

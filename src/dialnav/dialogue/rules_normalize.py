@@ -63,6 +63,7 @@ _BIGRAM_MAP = {
     ("in", "to"): "into", ("on", "to"): "onto", ("a", "couple"): "n2", ("a", "few"): "n3",
     ("left", "hand"): "left", ("right", "hand"): "right", ("one", "eighty"): "n180",
     ("all", "right"): "", ("thats", "right"): "", ("after", "that"): "|", ("after", "which"): "|",
+    ("a", "round"): "around",  # (a word the recogniser split: "follow the hall a round")
 }  # fmt: skip
 
 # Words that carry no route information.
@@ -95,30 +96,35 @@ _ON_YOU = tuple(
 )
 _ALRIGHT_BEFORE = _wordset(
     "your the a to turn make take swing go head hang hook bear veer going turning heading"
-    " first second third fourth fifth next mean no sorry"
+    " first second third fourth fifth next mean no sorry on"
 )
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
-    r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been)"  # ASR: "i been"
+    r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been"  # ASR: "i been"
+    r"|i(?= (?:left|right)\b))"  # "it's on your right, I (mean) left"
 )
-# The corrected word and the markers go; the verb before it stays for the new word.
+# The corrected word and the markers go; the verb before it stays for the new word. Markers said
+# after the new word belong to the correction too, so the phrase it was said in stays whole:
+# "turn right, no, left, sorry at the end of the hall" → "turn left at the end of the hall".
 _CORRECTION = re.compile(
     rf"\b(?:left|right|straight)(?: it| go)?(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+"
     r" (?:a |an |the )?"
-    r"(?=(?:(?:go|turn|take|make|a|an|the|your|to|its|it|are|hang|head) ){0,3}"
-    r"(?:left|right|straight|turn around|around))"
+    r"(?P<new>(?:(?:go|turn|take|make|a|an|the|your|to|its|it|are|hang|head) ){0,3}"
+    r"(?:lefts?|rights?|straight|turn around|around))\b"
+    r"(?:(?: \|)* (?:sorry|oops|my bad|i mean)\b(?!(?: \|)*(?: \w+)? (?:left|right)\b))*"
 )
 # "it's on your right, sorry, I meant left" → "left".
 _MEANT = re.compile(
     r"\b(?:left|right)\b(?: \|)*(?: (?:sorry|no|oops|wait))*(?: \|)* i meant (?:its |it was )?"
     r"(left|right)\b"
 )
-# "| it straight ahead" (a dropped "'s" in speech) → "its straight ahead".
+# "| it straight ahead" (a dropped "'s" in speech) → "its straight ahead"; also after a turn ("take
+# a right it on the left", "turn right it right there in front").
 _IT_IS = re.compile(
     r"(?:^|(?<=\| ))it (?=(?:straight|just|on|in|at|there|ahead|down|up|off)\b)"
     r"|\bit (?=(?:the|a) (?:\w+ ){0,3}?(?:door|doors|room|office|one)\b)"  # "it the door ahead"
-    r"|(?:(?<=left )|(?<=right ))it (?=(?:on|straight|just)\b)"  # "take a right it on the left"
+    r"|(?:(?<=left )|(?<=right ))it (?=(?:on|straight|just|right there|there|ahead)\b)"
     r"|\b(?:it|this) (?:the )?(?=straight ahead\b)"
 )
 # A clause break heard inside a phrase: "its the | double doors", "in | front of you".
@@ -146,13 +152,15 @@ _WHOLE = re.compile(r"\bwhole (?=(?:curves|bends|turns|ends|jogs|swings)\b)|(?<=
 _JOINER = re.compile(
     r"\b(?:(?:after|once|when) you (?:do that|are there|get there|have done that|done that)"
     r"|(?:once|when) your there"
-    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?= \| \w)|^ahead(?= \|)"
-    r"|(?:^|(?<=\| ))(?:im |i am )?going ahead(?= \| \w))\b"  # "I'm going ahead and turn …"
+    r"|from there|next(?= \|)|then do (?:the )?rest|do the rest|go ahead(?=(?: \|)+ \w)"
+    r"|^ahead(?= \|)"
+    r"|(?:^|(?<=\| ))(?:im |i am )?going ahead(?=(?: \|)+ \w))\b"  # "I'm going ahead and turn …"
 )
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
     r"\b(?:to (?:get|go) to the elevators?(?= \||$)|getting to the elevators?"  # "…, go left"
-    r"|if (?:\w+ )?(?:remember|recall)(?: right| correctly)?|if im (?:right|not mistaken)"
+    r"|(?:if )?(?:(?!left|right)\w+ ){0,2}?(?:remember|recall)(?: it)?(?: right| correctly)"
+    r"|if (?:\w+ )?(?:remember|recall)|if im (?:right|not mistaken)|if i right"
     r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
     r"|o1 of all|to start with|to begin with|for starters"
     r"|(?:depending on |from )?(?:where|wherever) you are(?: (?:now|standing|right now))?"
@@ -164,7 +172,7 @@ _ORDINAL_FIX = re.compile(
 )
 _NOT_CORRECTION = re.compile(
     r"\b((?:left|right)(?: o1)?)(?: side)?(?: \|)? (?:and )?not (?:to )?"
-    r"(?:the |your |on the |on your )?"
+    r"(?:the |your |that |on the |on your )?"
     r"(?:left|right)\b"
 )
 # "you're going to take …", "you want to turn …": the intention wrapper says nothing.
@@ -178,6 +186,12 @@ _WRAPPER = re.compile(
 )
 # "go the first right" (a dropped "by"): the branch is passed, not taken.
 _GO_BY = re.compile(r"\bgo (?=the (?:o\d+|next) (?:left|right)\b(?! turn))")
+# A side slot ("on your …") that ends its clause holds a side, whatever it was heard as: "it's the
+# third office on you're ride", "it's the room on that light".
+_SIDE_SLOT = re.compile(
+    r"\bon (?:your |you are |you |that |the |my |new )(?:ride|light|fright|bright)"
+    r"(?= \||$| side\b| hand\b| (?:youll|you|theres|its|it|is|the|there)\b)"
+)
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
 
@@ -204,6 +218,7 @@ def normalize(text: str) -> str:
     s = _SAID.sub("fix", s)
     s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
     s = _WHOLE.sub("hall ", s)
+    s = _SIDE_SLOT.sub("on your right", s)
     s = _YOU_ARE_SIDE.sub("your ", s)
     s = _SPLIT_SIDE.sub(r"\1 ", s)
     s = _SPLIT_AHEAD.sub("its ", s)
@@ -211,7 +226,7 @@ def normalize(text: str) -> str:
     s = _STRAIGHT_AHEAD.sub("straight ahead", s)
     s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
-    s = _CORRECTION.sub("", s)
+    s = _CORRECTION.sub(r"\g<new>", s)
     s = _GO_BY.sub("go by ", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
     return s.strip(" |")
