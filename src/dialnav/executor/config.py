@@ -23,6 +23,9 @@ class ExecutorConfig:
     turn_retries: int = 2  # unreachable turn goals retried halfway nearer before giving up
     turn_depth: float = 2.5  # m past the junction a turn into a side branch ends, so the next
     # junction is still ahead and the one just left is behind
+    pass_depth: float = 2.5  # m past where a pass (a transition straight on) was decided that
+    # the robot drives on before the next command reads the map, so the branch just passed is
+    # behind the window a policy counts a branch in (geometric: fire_ahead + fire_behind, 2.3 m)
     final_depth: float = 1.2  # m past the junction the last turn ends at the least …
     final_walls: float = 2.5  # m; … and once both walls are nearer than this: in the goal
     # hallway proper, past the junction's open square (where the goal hallway starts)
@@ -55,6 +58,7 @@ class ExecutorConfig:
             self,
             (
                 "turn_depth",
+                "pass_depth",
                 "final_depth",
                 "final_walls",
                 "final_extra",

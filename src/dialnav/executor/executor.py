@@ -18,7 +18,11 @@ the robot stopped in), so a junction soon after it is not driven past unseen; th
 at least ``final_depth`` past its junction, where the goal hallway's walls begin on both sides
 (the start of the goal hallway) — if that turn's goal comes first, it drives on down the goal
 hallway (``final_extra`` at most) until they do — and the robot may then drive on
-``finish_distance`` metres along it. A turn-around ends facing back down the hallway; where the
+``finish_distance`` metres along it. A pass (a transition straight on past a branch) may end
+close past its junction, where a policy still counts that branch: the robot then drives on,
+reading the passed command (whose goals point ahead whether or not a branch is there), until it
+is ``pass_depth`` from where the pass was decided, so the next command ("take the next right")
+does not fire on the branch just passed. A turn-around ends facing back down the hallway; where the
 hallway is too narrow to turn on the spot the robot travels on in reverse, reading the map
 facing the way it travels (along the hallway's axis), until it has room to turn.
 """
@@ -105,6 +109,8 @@ class CommandExecutor:
         self._there_t: float | None = None  # when a turn-around reached its goal (s)
         self._travel = Travel()  # reversing on after a turn it had no room for
         self._turn_heading = 0.0  # rad, map frame: the way a turn leads
+        self._passed: tuple[Pose2D, Command] | None = None  # where the last pass was decided
+        # and its command, until the robot has driven ``pass_depth`` on from there
 
     # -- Nav2-style verbs ------------------------------------------------------------------------
     def execute(self, commands: Sequence[Command]) -> None:
@@ -160,7 +166,10 @@ class CommandExecutor:
                 f"reached the elevator ({command.goal}); this robot cannot change floors",
                 "needs_elevator",
             )
-        vote = self._observe(pose, grid, FINISH_COMMAND if command is None else command)
+        passing = self._passing(pose)
+        vote = self._observe(pose, grid, passing or command or FINISH_COMMAND)
+        if passing is not None:
+            return self._passing_on(vote, pose, grid, scan, t)
         if self._phase is ExecPhase.FINISHING:
             return self._finishing(vote, pose, grid, scan, t)
         if self._phase is ExecPhase.CONFIRMING:
@@ -182,6 +191,28 @@ class CommandExecutor:
         out = self.policy.predict(crop, command)
         self._outputs += 1
         return _Vote(out, out.goal_pose(pose))
+
+    def _passing(self, pose: Pose2D) -> Command | None:
+        """The pass command to drive on with, while the robot is nearer than ``pass_depth``
+        to where it was decided; none once it is that far."""
+        if self._passed is None:
+            return None
+        decided, command = self._passed
+        if pose.distance_to(decided) < self.config.pass_depth:
+            return command
+        self._passed = None
+        return None
+
+    def _passing_on(
+        self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+    ) -> Twist:
+        """Drive on past the branch just passed; where the hallway ends first, stop: the next
+        command reads the map from here."""
+        if vote.output.status is Status.FAILURE:
+            self._passed = None
+            self.navigator.cancel()
+            return Twist()
+        return self._pursue(vote.goal, pose, grid, scan, t)
 
     def _driving(
         self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
@@ -276,6 +307,9 @@ class CommandExecutor:
             last = self._index == len(self._commands) - 1
             turn = turn_goal(along, goal, self.config, last)
             self._stop_line, self._turn_heading = turn.stop_line, turn.heading
+            command = self._current()
+            if turn.passes and not last and command is not None:
+                self._passed = (pose, command)
             self._go(turn.goal, use_yaw=self._current_is_turnaround())
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)

@@ -22,11 +22,13 @@ __all__ = ["TurnGoal", "mean_goal", "turn_goal", "within"]
 @dataclass(frozen=True, slots=True)
 class TurnGoal:
     """A turn's navigator goal, the way it leads (map frame, rad) and, for the last turn, its
-    stop line: the junction facing down the goal hallway and how far past it to stop (m)."""
+    stop line: the junction facing down the goal hallway and how far past it to stop (m);
+    ``passes`` when it drives on straight past a branch."""
 
     goal: Pose2D
     heading: float
     stop_line: tuple[Pose2D, float] | None = None
+    passes: bool = False
 
 
 def turn_goal(along: Pose2D, goal: Pose2D, config: ExecutorConfig, last: bool) -> TurnGoal:
@@ -47,7 +49,8 @@ def turn_goal(along: Pose2D, goal: Pose2D, config: ExecutorConfig, last: bool) -
         heading = wrap_angle(along.yaw + math.pi)
         return TurnGoal(Pose2D(back.x, back.y, heading), heading)
     if abs(y) <= x:  # ahead: driving on past a branch
-        return TurnGoal(within(along, goal, config.final_reach) if last else goal, along.yaw)
+        goal = within(along, goal, config.final_reach) if last else goal
+        return TurnGoal(goal, along.yaw, passes=True)
     crossing = along.to_parent(x, 0.0)
     junction = Pose2D(*crossing, math.atan2(goal.y - crossing[1], goal.x - crossing[0]))
     stop_line = (junction, config.final_depth) if last else None
