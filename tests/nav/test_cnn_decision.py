@@ -19,6 +19,7 @@ from dialnav.plan.commands import COMMAND_NAMES
 from dialnav.types import Pose2D
 
 HALLWAY = crop_grid(draw_halls([Hall(0, 0, 30, 0, 2.0)]), Pose2D(12.0, 0.0, 0.0), CFG)
+DEAD_END = crop_grid(draw_halls([Hall(0, 0, 14, 0, 2.0)]), Pose2D(12.0, 0.0, 0.0), CFG)
 
 
 class Scripted:
@@ -57,8 +58,8 @@ def test_corner_commands_take_the_networks_arg_max(
     name: str, probs: tuple[float, float, float], expected: Status
 ) -> None:
     answers = {name: ((1.2, 3.0), probs)}
-    for decision in (CnnDecision(), ARGMAX):
-        out = policy(answers, decision).predict(HALLWAY, Command.from_name(name))
+    for decision in (CnnDecision(), ARGMAX):  # the hallway ends 2 m ahead: failure may count
+        out = policy(answers, decision).predict(DEAD_END, Command.from_name(name))
         assert out.status is expected
         want = (0.0, 0.0) if expected is Status.FAILURE else (1.2, 3.0)
         assert out.goal == pytest.approx(want, abs=1e-3)

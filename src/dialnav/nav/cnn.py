@@ -34,7 +34,7 @@ import numpy.typing as npt
 from dialnav._optional import require
 from dialnav.errors import ModelError
 from dialnav.nav.axis import hallway_axis
-from dialnav.nav.crop import CropConfig, rotate_crop
+from dialnav.nav.crop import CHANNELS, CropConfig, rotate_crop
 from dialnav.nav.output import STATUSES, NavOutput, Status
 from dialnav.nav.policy import check_crops, one_hot, register_policy
 from dialnav.plan import Command
@@ -49,6 +49,7 @@ __all__ = [
     "MODEL_FORMAT",
     "CnnDecision",
     "CnnPolicy",
+    "free_ahead",
     "mirror_crops",
     "model_metadata",
     "model_path",
@@ -125,6 +126,13 @@ class CnnDecision:
     # than this is not beside the robot yet: its turn (int-L_left, int-R_right) and its pass
     # (int-L_forward, int-R_forward) wait, driving on (without it, 168 of 207 development
     # trials instead of 197: turns fired early enough to aim at a wall)
+    failure_within: float | None = 5.0  # m; a failure (the hallway ends without the command's
+    # intersection) counts only where the way straight ahead (``2 × band`` crop cells about the
+    # centre, along the hallway axis) is known free for less than this; farther, the hallway is
+    # not seen to end and the output reads forward with the network's goal. v3 voted failure
+    # with the hallway free to the crop's edge at the 2 development cannot_follow elbow_right
+    # failures of the rotated suite (see the model card)
+    band: int = 2  # crop cells each side of the centre column (2 × 0.2 m: the robot's width)
     mirror: bool = False  # also read each crop mirrored left ↔ right with the mirrored command
     # and average the two readings' status logits and goals (one network call of twice the
     # batch). Off by default: with v3 it gains per frame, but held out it navigated one real-map
@@ -132,9 +140,9 @@ class CnnDecision:
 
 
 # The network's own reading: arg-max status, crops as given (``make_policy("cnn-argmax")``).
-ARGMAX = CnnDecision(align=False, fire_ahead=None)
+ARGMAX = CnnDecision(align=False, fire_ahead=None, failure_within=None)
 # The arg-max of the crop and its mirror image read together (``make_policy("cnn-mirror")``).
-MIRROR_ARGMAX = CnnDecision(align=False, fire_ahead=None, mirror=True)
+MIRROR_ARGMAX = CnnDecision(align=False, fire_ahead=None, failure_within=None, mirror=True)
 
 
 class CnnPolicy:
@@ -218,6 +226,7 @@ class CnnPolicy:
         probs = _softmax(logits)
         status: npt.NDArray[np.intp] = np.argmax(probs, axis=1)
         self._wait_for_branch(arr, names, goal, status)
+        self._doubt_failure(arr, names, status)
         cos, sin = np.cos(turn), np.sin(turn)  # goals back from the turned crop's frame
         goal = np.stack(
             [cos * goal[:, 0] - sin * goal[:, 1], sin * goal[:, 0] + cos * goal[:, 1]], 1
@@ -271,6 +280,20 @@ class CnnPolicy:
             elif status2[k] == _TRANSITION and goal2[k, 0] > limit:
                 status[i] = _FORWARD
 
+    def _doubt_failure(
+        self, crops: F32Array, names: Sequence[str], status: npt.NDArray[np.intp]
+    ) -> None:
+        """Turn ``failure`` into ``forward`` (in place) where the way ahead is known free for at
+        least :attr:`CnnDecision.failure_within`; turning around needs nothing ahead."""
+        limit, band = self.decision.failure_within, self.decision.band
+        if limit is None:
+            return
+        for i, name in enumerate(names):
+            if status[i] != _FAILURE or name == _BACKWARD:
+                continue
+            if free_ahead(crops[i], band, self._crop.resolution) >= limit:
+                status[i] = _FORWARD
+
     def read(self, crops: F32Array, commands: F32Array) -> tuple[F32Array, F32Array]:
         """Goals ``(N, 2)`` and status logits ``(N, 3)`` as :attr:`decision` reads them: the
         network's own (:meth:`raw`), or with ``mirror`` the mean of that and the mirror image's
@@ -299,6 +322,21 @@ _FORWARD, _TRANSITION, _FAILURE = (
     STATUSES.index(Status.TRANSITION),
     STATUSES.index(Status.FAILURE),
 )
+
+
+_BACKWARD = "int-B_backward"
+
+
+def free_ahead(crop: F32Array, band: int, resolution: float) -> float:
+    """How far (m) the way straight ahead of the robot is known free: crop rows above the
+    centre, nearest first, while one of the ``2 × band`` cells about the centre column is mostly
+    free (walls are not looked for: one two map cells thick fills only part of a crop cell, and
+    a slightly turned hallway's side wall crosses the band). The crop's half size when free to
+    its edge."""
+    n = crop.shape[-1] // 2
+    ahead = crop[CHANNELS.index("free"), n - 1 :: -1, n - band : n + band]  # rows nearest first
+    blocked = np.flatnonzero(~(ahead > 0.5).any(axis=1))
+    return float(blocked[0] if len(blocked) else n) * resolution
 
 
 def _softmax(logits: F32Array) -> F32Array:
