@@ -33,7 +33,7 @@ def test_free_ahead_measures_the_known_free_way_to_the_hallway_end_or_the_crop_e
     ("end", "expected"),
     [
         (14.0, Status.FAILURE),  # the end 3 m ahead: the hallway is seen to end
-        (30.0, Status.FORWARD),  # free to the crop's edge: drive on to the network's goal
+        (30.0, Status.FORWARD),  # free to the crop edge: drive on 2 m
     ],
 )
 def test_a_failure_vote_counts_only_where_the_hallway_is_seen_to_end(
@@ -42,7 +42,7 @@ def test_a_failure_vote_counts_only_where_the_hallway_is_seen_to_end(
     p = policy({"elbow_right": ((1.6, -0.3), FAILS)}, CnnDecision())
     out = p.predict(hallway(end), Command.from_name("elbow_right"))
     assert out.status is expected
-    assert out.goal == pytest.approx((0.0, 0.0) if expected is Status.FAILURE else (1.6, -0.3))
+    assert out.goal == pytest.approx((0.0, 0.0) if expected is Status.FAILURE else (2.0, 0.0))
 
 
 def test_turning_around_and_the_plain_reading_keep_the_networks_failure() -> None:

@@ -132,6 +132,8 @@ class CnnDecision:
     # not seen to end and the output reads forward with the network's goal. v3 voted failure
     # with the hallway free to the crop's edge at the 2 development cannot_follow elbow_right
     # failures of the rotated suite (see the model card)
+    doubt_goal: float = 2.0  # m straight ahead along the hallway axis: where such a doubted
+    # failure drives (the network's goal there is about the robot: it would stand still)
     band: int = 2  # crop cells each side of the centre column (2 × 0.2 m: the robot's width)
     mirror: bool = False  # also read each crop mirrored left ↔ right with the mirrored command
     # and average the two readings' status logits and goals (one network call of twice the
@@ -226,7 +228,7 @@ class CnnPolicy:
         probs = _softmax(logits)
         status: npt.NDArray[np.intp] = np.argmax(probs, axis=1)
         self._wait_for_branch(arr, names, goal, status)
-        self._doubt_failure(arr, names, status)
+        self._doubt_failure(arr, names, goal, status)
         cos, sin = np.cos(turn), np.sin(turn)  # goals back from the turned crop's frame
         goal = np.stack(
             [cos * goal[:, 0] - sin * goal[:, 1], sin * goal[:, 0] + cos * goal[:, 1]], 1
@@ -281,10 +283,16 @@ class CnnPolicy:
                 status[i] = _FORWARD
 
     def _doubt_failure(
-        self, crops: F32Array, names: Sequence[str], status: npt.NDArray[np.intp]
+        self,
+        crops: F32Array,
+        names: Sequence[str],
+        goal: F32Array,
+        status: npt.NDArray[np.intp],
     ) -> None:
         """Turn ``failure`` into ``forward`` (in place) where the way ahead is known free for at
-        least :attr:`CnnDecision.failure_within`; turning around needs nothing ahead."""
+        least :attr:`CnnDecision.failure_within`, with the goal ``doubt_goal`` straight ahead
+        (the network's goal for a failure is about the robot itself); turning around needs
+        nothing ahead."""
         limit, band = self.decision.failure_within, self.decision.band
         if limit is None:
             return
@@ -292,7 +300,7 @@ class CnnPolicy:
             if status[i] != _FAILURE or name == _BACKWARD:
                 continue
             if free_ahead(crops[i], band, self._crop.resolution) >= limit:
-                status[i] = _FORWARD
+                status[i], goal[i] = _FORWARD, (self.decision.doubt_goal, 0.0)
 
     def read(self, crops: F32Array, commands: F32Array) -> tuple[F32Array, F32Array]:
         """Goals ``(N, 2)`` and status logits ``(N, 3)`` as :attr:`decision` reads them: the
