@@ -14,6 +14,7 @@ from dialnav.plan import Command
 from dialnav.types import Pose2D
 
 FAILS = (0.05, 0.25, 0.7)  # the network's status probabilities: failure
+DOUBT = CnnDecision(failure_within=6.2)
 
 
 def hallway(end: float, x: float = 12.0):
@@ -33,21 +34,23 @@ def test_free_ahead_measures_the_known_free_way_to_the_hallway_end_or_the_crop_e
     ("end", "expected"),
     [
         (14.0, Status.FAILURE),  # the end 3 m ahead: the hallway is seen to end
+        (16.0, Status.FAILURE),  # 5 m ahead: still inside the crop
         (30.0, Status.FORWARD),  # free to the crop edge: drive on 2 m
     ],
 )
 def test_a_failure_vote_counts_only_where_the_hallway_is_seen_to_end(
     end: float, expected: Status
 ) -> None:
-    p = policy({"elbow_right": ((1.6, -0.3), FAILS)}, CnnDecision())
+    p = policy({"elbow_right": ((1.6, -0.3), FAILS)}, DOUBT)
     out = p.predict(hallway(end), Command.from_name("elbow_right"))
     assert out.status is expected
     assert out.goal == pytest.approx((0.0, 0.0) if expected is Status.FAILURE else (2.0, 0.0))
 
 
-def test_turning_around_and_the_plain_reading_keep_the_networks_failure() -> None:
+def test_other_commands_and_the_plain_reading_keep_the_networks_failure() -> None:
     open_crop = hallway(30.0)
-    backward = policy({"int-B_backward": ((-2.0, 0.0), FAILS)}, CnnDecision())
-    assert backward.predict(open_crop, Command.from_name("int-B_backward")).status is Status.FAILURE
+    for name in ("int-B_backward", "int-L_left"):  # not corners: the network's failure stands
+        p = policy({name: ((-2.0, 0.0), FAILS)}, DOUBT)
+        assert p.predict(open_crop, Command.from_name(name)).status is Status.FAILURE
     plain = policy({"elbow_right": ((1.6, -0.3), FAILS)}, ARGMAX)
     assert plain.predict(open_crop, Command.from_name("elbow_right")).status is Status.FAILURE

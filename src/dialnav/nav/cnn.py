@@ -115,6 +115,10 @@ _PASSES = {v: k for k, v in _SIDE_TURNS.items()}
 _INDEX = {name: i for i, name in enumerate(COMMAND_NAMES)}
 
 
+# The corner commands: the hallway ends at their intersection, so failure means "it ended here".
+_CORNERS = tuple(n for n in COMMAND_NAMES if n.startswith(("elbow", "end")))
+
+
 @dataclass(frozen=True, slots=True)
 class CnnDecision:
     """How the network's outputs become a status (see :meth:`CnnPolicy.predict_batch`);
@@ -126,14 +130,16 @@ class CnnDecision:
     # than this is not beside the robot yet: its turn (int-L_left, int-R_right) and its pass
     # (int-L_forward, int-R_forward) wait, driving on (without it, 168 of 207 development
     # trials instead of 197: turns fired early enough to aim at a wall)
-    failure_within: float | None = 5.0  # m; a failure (the hallway ends without the command's
-    # intersection) counts only where the way straight ahead (``2 × band`` crop cells about the
-    # centre, along the hallway axis) is known free for less than this; farther, the hallway is
-    # not seen to end and the output reads forward with the network's goal. v3 voted failure
-    # with the hallway free to the crop's edge at the 2 development cannot_follow elbow_right
-    # failures of the rotated suite (see the model card)
+    failure_within: float | None = 6.2  # m; a corner command's failure (the hallway ends
+    # without its corner) counts only where the way straight ahead (``2 × band`` crop cells
+    # about the centre, along the hallway axis) is known free for less than this; farther (6.2
+    # m: free to the crop's edge) the hallway is not seen to end and the output reads forward.
+    # v3 voted failure with the hallway free to the crop's edge at the 2 development
+    # cannot_follow elbow_right failures of the rotated suite (see the model card, round 7)
     doubt_goal: float = 2.0  # m straight ahead along the hallway axis: where such a doubted
     # failure drives (the network's goal there is about the robot: it would stand still)
+    doubt_commands: tuple[str, ...] = _CORNERS  # whose failure is doubted so; with every
+    # command but int-B_backward and 5 m, dead-end failure recall per frame fell below 95%
     band: int = 2  # crop cells each side of the centre column (2 × 0.2 m: the robot's width)
     mirror: bool = False  # also read each crop mirrored left ↔ right with the mirrored command
     # and average the two readings' status logits and goals (one network call of twice the
@@ -297,7 +303,7 @@ class CnnPolicy:
         if limit is None:
             return
         for i, name in enumerate(names):
-            if status[i] != _FAILURE or name == _BACKWARD:
+            if status[i] != _FAILURE or name not in self.decision.doubt_commands:
                 continue
             if free_ahead(crops[i], band, self._crop.resolution) >= limit:
                 status[i], goal[i] = _FORWARD, (self.decision.doubt_goal, 0.0)
@@ -330,9 +336,6 @@ _FORWARD, _TRANSITION, _FAILURE = (
     STATUSES.index(Status.TRANSITION),
     STATUSES.index(Status.FAILURE),
 )
-
-
-_BACKWARD = "int-B_backward"
 
 
 def free_ahead(crop: F32Array, band: int, resolution: float) -> float:
