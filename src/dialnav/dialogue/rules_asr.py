@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 from typing import Final
 
-from dialnav.dialogue.rules_cues import BOUNDARY
+from dialnav.dialogue.rules_cues import BOUNDARY, wordset
 from dialnav.dialogue.rules_glue import glue
 
 __all__ = ["repair"]
@@ -29,77 +29,73 @@ _ALWAYS: Final = {
 }  # fmt: skip
 
 
-def _words(text: str) -> frozenset[str]:
-    return frozenset(text.split())
-
-
-_STRAIGHTISH = _words("trade raid rate trait state")
-_BEFORE_STRAIGHT = _words(
+_STRAIGHTISH = wordset("trade raid rate trait state")
+_BEFORE_STRAIGHT = wordset(
     "go going keep head walk walking continue stay carry its door is ghost just"
 )
-_AFTER_STRAIGHT = _words("ahead head had down on from for past through")
-_DETERMINER = _words("the this that")
-_SIDE_LEFT = _words("red rest progress")
-_SIDE_LEAD = _words(
+_AFTER_STRAIGHT = wordset("ahead head had down on from for past through")
+_DETERMINER = wordset("the this that")
+_SIDE_LEFT = wordset("red rest progress")
+_SIDE_LEAD = wordset(
     "your to turn hang go take make on hard sharp past pass skip around"
 )  # or "a"/"the" after these
-_SIDE_END = _words(
+_SIDE_END = wordset(
     f"{BOUNDARY} side hand at from down into turn here after past is its there then and you when"
     " where once it next no sorry wait i or err good just so okay hope out"
 )
-_FOLLOW_LEAD = _words(f"{BOUNDARY} just you please then and to should turns bends curves")
-_ASK_LEAD = _words(f"{BOUNDARY} you should will youll then just to that")
-_ASK_NEXT = _words("the a an two")
-_BRANCH_LEAD = _words(
+_FOLLOW_LEAD = wordset(f"{BOUNDARY} just you please then and to should turns bends curves")
+_ASK_LEAD = wordset(f"{BOUNDARY} you should will youll then just to that")
+_ASK_NEXT = wordset("the a an two")
+_BRANCH_LEAD = wordset(
     "take pass past skip at turn into down by ignore miss follow along ill get reach see"
 )
-_STRAY_IT_PREV = _words("at the to of past pass reach into")
+_STRAY_IT_PREV = wordset("at the to of past pass reach into")
 # What "it's" and "is" were heard as, and the words after them that make it so.
-_HALL_HEARD = _words("swing palm in little or we whole")  # "hall", "opening", "corridor" misheard
-_HALL_WORDS = _words("hall hallway corridor passage walkway aisle opening")
-_HALL_ACTS = _words("turns bends curves swings opens")
-_COUNTED = _words("the a an next another first second third")
-_TURN_VERBS = _words("take turn go hang make swing hook head bear")
-_LOOK_NEXT = _words("to at for around out like your the left right")
-_HEAD_NEXT = _words("straight down forward ahead up back past")
-_WHOLE_NEXT = _words("ahead the your left right follow and")
-_END_LEAD = _words("the a this that very far its an then and")
-_SIDES = _words("left right")
-_ON_KEEP = _words("the your a an my to top its it this that either both past pass by down up")
-_RIGHT_BY = _words("by in at next there here beside behind past after before near across around")
-_OFF_LEAD = _words("step stepping get getting come coming set setting branch branches peel peels")
-_RIDE_WORDS = _words("up down go get it ride take")
-_FLOOR_NEXT = _words("level floor the one two three four five six seven")
+_HALL_HEARD = wordset("swing palm in little or we whole")  # "hall", "opening", "corridor" misheard
+_HALL_WORDS = wordset("hall hallway corridor passage walkway aisle opening")
+_HALL_ACTS = wordset("turns bends curves swings opens")
+_COUNTED = wordset("the a an next another first second third")
+_TURN_VERBS = wordset("take turn go hang make swing hook head bear")
+_LOOK_NEXT = wordset("to at for around out like your the left right")
+_HEAD_NEXT = wordset("straight down forward ahead up back past")
+_WHOLE_NEXT = wordset("ahead the your left right follow and")
+_END_LEAD = wordset("the a this that very far its an then and")
+_SIDES = wordset("left right")
+_ON_KEEP = wordset("the your a an my to top its it this that either both past pass by down up")
+_RIGHT_BY = wordset("by in at next there here beside behind past after before near across around")
+_OFF_LEAD = wordset("step stepping get getting come coming set setting branch branches peel peels")
+_RIDE_WORDS = wordset("up down go get it ride take")
+_FLOOR_NEXT = wordset("level floor the one two three four five six seven")
 _FLOOR_HEARD: Final = {"prima": "three", "karim": "two", "im": "five"}
-_ELEVATOR = _words("elevator elevators lift stairs")
-_TAKES_THEM = _words(
+_ELEVATOR = wordset("elevator elevators lift stairs")
+_TAKES_THEM = wordset(
     "take took ride use pass past passing skip ignore follow see of by all both between ask tell"
     " find behind beside near"
 )
-_COMPARING = _words("more less other rather further farther longer bigger sooner later")
-_LIGHT_LEAD = _words(
+_COMPARING = wordset("more less other rather further farther longer bigger sooner later")
+_LIGHT_LEAD = wordset(
     "turn turned turning head heading swing hang hook make take bear veer go no sorry mean next"
     " first second third bends"
     " curves turns swings jogs"
 )
-_LIGHT_NOUN = _words("switch switches fixture bulb on off is")
-_FOLLOWED = _words("curve corner bend hall hallway corridor passage walkway aisle")
-_AHEAD_NEXT = _words(f"of {BOUNDARY} a the just")
-_STRAY_SHORT = _words("it i ill and with car want got my the a")
-_PASSING = _words("past pass passing skip by")
-_MY_KEEP = _words("on to off after in")
-_SIDE_KEEP = _words("far very left right")
-_USE_ELEVATOR = _words("find take use ride fake theres see")
-_GO_HEARD = _words("broke build know ill")
-_GO_NEXT = _words("straight left right down ahead forward past")
-_BEFORE_DEAD = _words("the a hall hallway corridor passage walkway aisle it is")
-_ITS_NEXT = _words("the a on in at straight")
+_LIGHT_NOUN = wordset("switch switches fixture bulb on off is")
+_FOLLOWED = wordset("curve corner bend hall hallway corridor passage walkway aisle")
+_AHEAD_NEXT = wordset(f"of {BOUNDARY} a the just")
+_STRAY_SHORT = wordset("it i ill and with car want got my the a")
+_PASSING = wordset("past pass passing skip by")
+_MY_KEEP = wordset("on to off after in")
+_SIDE_KEEP = wordset("far very left right")
+_USE_ELEVATOR = wordset("find take use ride fake theres see")
+_GO_HEARD = wordset("broke build know ill")
+_GO_NEXT = wordset("straight left right down ahead forward past")
+_BEFORE_DEAD = wordset("the a hall hallway corridor passage walkway aisle it is")
+_ITS_NEXT = wordset("the a on in at straight")
 _ITS_HEARD: Final = {
-    "edit": _ITS_NEXT, "lets": _ITS_NEXT, "hard": _words("the a on straight"),
-    "this": _words("the a"),
-    "places": _words("the a on in"), "as": _words("in on"),
+    "edit": _ITS_NEXT, "lets": _ITS_NEXT, "hard": wordset("the a on straight"),
+    "this": wordset("the a"),
+    "places": wordset("the a on in"), "as": wordset("in on"),
 }  # fmt: skip
-_AT_PLACE = _words("end ends t corner bend intersection junction next")
+_AT_PLACE = wordset("end ends t corner bend intersection junction next")
 
 
 # Misrecognitions spread over several words.

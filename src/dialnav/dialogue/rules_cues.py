@@ -5,9 +5,14 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass
 
-__all__ = ["BOUNDARY", "Cue", "CueKind"]
+__all__ = ["BOUNDARY", "Cue", "CueKind", "wordset"]
 
 BOUNDARY = "|"  # the clause-break word of normalised text (punctuation, "and", "then", …)
+
+
+def wordset(words: str) -> frozenset[str]:
+    """The set of the space-separated ``words`` (how every rule module writes its word lists)."""
+    return frozenset(words.split())
 
 
 class CueKind(enum.Enum):

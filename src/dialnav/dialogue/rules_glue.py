@@ -14,46 +14,42 @@ from __future__ import annotations
 
 from typing import Final
 
-from dialnav.dialogue.rules_cues import BOUNDARY
+from dialnav.dialogue.rules_cues import BOUNDARY, wordset
 
 __all__ = ["glue"]
 
 
-def _words(text: str) -> frozenset[str]:
-    return frozenset(text.split())
-
-
-_SIDES = _words("left right")
-_YOUR = _words("the your you")
+_SIDES = wordset("left right")
+_YOUR = wordset("the your you")
 # Words a direction follows ("head to the right", "the bend to your left", "look to your left").
-_TO_SIDE = _words(
+_TO_SIDE = wordset(
     "head heading go going turn turning look corner bend curve around be off out swing hang veer"
     " bear it hall hallway corridor walkway passage aisle step"
 )
 # Singular route nouns a "the" names: "around these corner", "at its first", "on with right".
-_THE_NOUN = _words(
+_THE_NOUN = wordset(
     "t end corner bend curve first second third fourth fifth next left right opening hall hallway"
     " corridor passage walkway aisle elevator lift wall other way"
 )
 _THE_HEARD: Final = {
-    "these": _words("around to past at on into down take follow"),
-    "its": _words("take to at on past into"),
-    "with": _words("on past take at"),
-    "for": _words("at past pass on around round into skip take to"),
-    "a": _words("on to at off hit face into"),  # ("take a left" stays)
-    "that": _words("to at on past all"),  # ("take that right" stays)
+    "these": wordset("around to past at on into down take follow"),
+    "its": wordset("take to at on past into"),
+    "with": wordset("on past take at"),
+    "for": wordset("at past pass on around round into skip take to"),
+    "a": wordset("on to at off hit face into"),  # ("take a left" stays)
+    "that": wordset("to at on past all"),  # ("take that right" stays)
 }
 # Verbs "you" comes before: "until the hit", "the way the came".
-_YOU_VERBS = _words("hit came reach cant can will should need have arrive")
-_FOLLOWED = _words("curve corner bend hall hallway corridor passage walkway aisle")
-_FOLLOW_LEAD = _words(
+_YOU_VERBS = wordset("hit came reach cant can will should need have arrive")
+_FOLLOWED = wordset("curve corner bend hall hallway corridor passage walkway aisle")
+_FOLLOW_LEAD = wordset(
     f"{BOUNDARY} just please then and to should turns bends curves so that there here steps feet"
     " meters yards know"
 )
-_BENDING = _words("bends curves turns")
-_BENDING_ENDING = _BENDING | _words("stops ends splits")
-_DESTINATION = _words("place room office lab door destination")
-_TURNED_NEXT = _words("back around round")
+_BENDING = wordset("bends curves turns")
+_BENDING_ENDING = _BENDING | wordset("stops ends splits")
+_DESTINATION = wordset("place room office lab door destination")
+_TURNED_NEXT = wordset("back around round")
 _PLURAL_ORDINALS: Final = {"seconds": "second", "thirds": "third", "firsts": "first"}
 
 

@@ -15,7 +15,7 @@ import re
 import unicodedata
 
 from dialnav.dialogue.rules_asr import repair
-from dialnav.dialogue.rules_cues import BOUNDARY
+from dialnav.dialogue.rules_cues import BOUNDARY, wordset
 from dialnav.dialogue.rules_numbers import CARDINALS, ORDINALS, join_numbers
 from dialnav.dialogue.rules_right import (
     CORRECTING,
@@ -36,10 +36,6 @@ _ORDINAL_DIGITS = re.compile(r"\b(\d+)(?:st|nd|rd|th)\b")
 _DIGITS = re.compile(r"\b(\d+)\b")
 _PUNCT = re.compile(r"[.,;:!?…]+")
 _OTHER = re.compile(r"[^a-z0-9| ]+")
-
-
-def _wordset(words: str) -> frozenset[str]:
-    return frozenset(words.split())
 
 
 # One-word fixes: ASR homophones, misspellings, split or glued words.
@@ -67,7 +63,7 @@ _BIGRAM_MAP = {
 }  # fmt: skip
 
 # Words that carry no route information.
-_FILLERS = _wordset(
+_FILLERS = wordset(
     "uh uhh um umm uhm uhmm er erm ah ahh hmm hm hmmm mm mhm mmm oh eh okay ok alright yeah yes "
     "yep yup so well please basically just kinda sorta like literally "
     "probably maybe perhaps hey hi hello robot alrighty cool great id"
@@ -79,22 +75,22 @@ _FILLER_BIGRAMS = frozenset(
 _BOUNDARY_WORDS = frozenset({"and", "then", "but", "instead", "afterwards", "also", "plus"})
 
 # Nouns a count can precede: "two hallways", "to halls" (ASR), "for doors" (ASR).
-_COUNT_NOUNS = _wordset(
+_COUNT_NOUNS = wordset(
     "hallways halls doors doorways intersections lefts rights corridors turns openings blocks "
     "walkways aisles passages "
     "floors flights rooms offices junctions branches"
 )
-_BENDS = _wordset("bends curves turns swings jogs veers hooks")
-_RIDE_LEAD = DIRECTION_LEAD | _BENDS | _wordset("going turning heading look looking face")
-_RIDE_NEXT = _wordset("it the up down to elevator them that an a one")
-_REACHED = _wordset("down end further farther anymore")
+_BENDS = wordset("bends curves turns swings jogs veers hooks")
+_RIDE_LEAD = DIRECTION_LEAD | _BENDS | wordset("going turning heading look looking face")
+_RIDE_NEXT = wordset("it the up down to elevator them that an a one")
+_REACHED = wordset("down end further farther anymore")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
-_GO_OPENING = _FILLERS | _wordset("sure at when once i im")  # after an opening "go" ("oh")
+_GO_OPENING = _FILLERS | wordset("sure at when once i im")  # after an opening "go" ("oh")
 _A_SIDE = (["left"], ["right"])
 _ON_YOU = tuple(
     [lead, on] for lead in ("is", "its", "be", "are", "turn", "go", "look") for on in ("on", "to")
 )
-_ALRIGHT_BEFORE = _wordset(
+_ALRIGHT_BEFORE = wordset(
     "your the a to turn make take swing go head hang hook bear veer going turning heading"
     " first second third fourth fifth next mean no sorry on"
 )
@@ -312,7 +308,7 @@ _CONTEXTUAL = (
     | _BOUNDARY_WORDS
     | set(CARDINALS)
     | set(ORDINALS)
-    | _wordset("to too for won lift right mom rear ride laughed hand nose")
+    | wordset("to too for won lift right mom rear ride laughed hand nose")
 )
 _BIGRAM_FIRST = frozenset(first for first, _ in (*_BIGRAM_MAP, *_FILLER_BIGRAMS))
 

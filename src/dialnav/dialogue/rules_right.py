@@ -8,67 +8,63 @@ inserts ("at the t right take a right"). Which one it is depends on the words ar
 
 from __future__ import annotations
 
-from dialnav.dialogue.rules_cues import BOUNDARY
+from dialnav.dialogue.rules_cues import BOUNDARY, wordset
 
 __all__ = ["CORRECTING", "DIRECTION_LEAD", "LANDMARK_NEXT", "opening_acknowledgement", "read_right"]
 
 
-def _wordset(words: str) -> frozenset[str]:
-    return frozenset(words.split())
-
-
 # Words before "right" that make it a direction ("turn right", "your right", "first right").
-DIRECTION_LEAD = _wordset(
+DIRECTION_LEAD = wordset(
     "turn turning heading take make hang hook swing bear veer cut go head keep stay stick a the"
     " your to first that next another hard sharp quick immediate immediately slight slightly back"
 )
 # Words that take back what was just said ("left, no, right"): the word after them is meant.
-CORRECTING = _wordset("mean meant no nope sorry actually rather wait oops")
-LANDMARK_NEXT = _wordset("the a an some")  # what opens a landmark: "right by the fountain"
+CORRECTING = wordset("mean meant no nope sorry actually rather wait oops")
+LANDMARK_NEXT = wordset("the a an some")  # what opens a landmark: "right by the fountain"
 # Words after "right" that make it an intensifier ("right in front", "right at the end").
-_INTENSIFIED = _wordset(
+_INTENSIFIED = wordset(
     "in there here away next beside behind outside inside across by past after before when as be "
     "around at into through on off near ahead opposite up down over now from"
 )
 # A bare "right" between a place or a distance and a new instruction is not a turn of its own.
-_NEW_INSTRUCTION = _wordset("take follow pass skip swing go turn hook hang head youll keep walk")
-_STRAY_AFTER = _wordset("t intersection junction crossing corner meters yards feet steps straight")
+_NEW_INSTRUCTION = wordset("take follow pass skip swing go turn hook hang head youll keep walk")
+_STRAY_AFTER = wordset("t intersection junction crossing corner meters yards feet steps straight")
 # "… of you right (by) the fountain": a place said, then "right" before a landmark (not after a
 # bend: "follow the curve right, the lights are dim there").
-_BY_LEAD = _wordset("you left hallway hall corridor passage walkway aisle office room door")
+_BY_LEAD = wordset("you left hallway hall corridor passage walkway aisle office room door")
 # Words after "right the": a route, so "right" is a turn ("then right the next hallway").
-_ROUTE_NOUN = _wordset(
+_ROUTE_NOUN = wordset(
     "hall hallway corridor passage walkway aisle opening intersection junction end corner bend t"
     " elevator elevators lift stairs next o1 o2 o3 o4 o5 way other side door doors room office"
 )
-_DISCOURSE_VERB = _wordset(
+_DISCOURSE_VERB = wordset(
     "take make go head hang so you ok okay well i youre just now walk stroll keep continue follow"
     " walked proceed face"
 )
-_DISCOURSE_AFTER = _DISCOURSE_VERB | _wordset("skip its youll you pass")
-_DISCOURSE_NEXT = _DISCOURSE_VERB | _wordset(
+_DISCOURSE_AFTER = _DISCOURSE_VERB | wordset("skip its youll you pass")
+_DISCOURSE_NEXT = _DISCOURSE_VERB | wordset(
     f"{BOUNDARY} then first theyre there they sorry is its once next start to back straight look"
     " starting hook swing bear veer it here youll you will itll"
 )
 
 
 # "right" as heard: the word and its homophones, before normalisation maps them
-_RIGHT_HEARD = _wordset("right rite write wright")
+_RIGHT_HEARD = wordset("right rite write wright")
 # Hesitations and connectives after which an opening "right" acknowledges the question.
-_ACK_NEXT = _wordset("so well okay ok alright yeah um umm uh uhm hum hmm er erm")
+_ACK_NEXT = wordset("so well okay ok alright yeah um umm uh uhm hum hmm er erm")
 # A clause with its own subject after "right and (then)": "right, and then it's on the left".
-_CLAUSE_OPENER = _wordset(
+_CLAUSE_OPENER = wordset(
     "when once it its itll theres there i im ive id ill you youll right rite write wright"
 )
 # An aside after the opening "right": "right, I've never been there", "right, if I remember …"
-_ASIDE = _wordset("i im ive id ill if not")
-_OH = _wordset("oh ah ahh")
+_ASIDE = wordset("i im ive id ill if not")
+_OH = wordset("oh ah ahh")
 # Subjects opening their own clause after "right": "right, it's the double doors ahead".
-_SUBJECT = _wordset("it its itll youll theres")
-_SIDES_HEARD = _RIGHT_HEARD | _wordset("left lift")
-_STRAIGHT_ON = _wordset("straight forward ahead forwards")  # (not "down": "right down the hall")
+_SUBJECT = wordset("it its itll youll theres")
+_SIDES_HEARD = _RIGHT_HEARD | wordset("left lift")
+_STRAIGHT_ON = wordset("straight forward ahead forwards")  # (not "down": "right down the hall")
 # After "right and (then)": a hesitation, an aside or a place ("right and then at the corner …")
-_AND_NEXT = _ACK_NEXT | _ASIDE | _wordset("as at room")
+_AND_NEXT = _ACK_NEXT | _ASIDE | wordset("as at room")
 
 
 def opening_acknowledgement(raw: list[str]) -> int:

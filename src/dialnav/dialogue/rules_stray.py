@@ -15,58 +15,56 @@ from __future__ import annotations
 
 from typing import Final
 
+from dialnav.dialogue.rules_cues import wordset
+
 __all__ = ["drop_strays"]
 
 
-def _words(text: str) -> frozenset[str]:
-    return frozenset(text.split())
-
-
 # Words the recogniser inserts (apostrophes are already gone: "i'll" is "ill").
-_LIGHT_IS_RIGHT = _words("the a your to on swing hang hook make take bear veer turn")
-_STRAY: Final = _words("it and the a to for in with i im ill you them my got want car whole light")
-_DETERMINER = _words("the a an your this these")  # not "that", "its": "after that it (it's) right"
-_HALL = _words(
+_LIGHT_IS_RIGHT = wordset("the a your to on swing hang hook make take bear veer turn")
+_STRAY: Final = wordset("it and the a to for in with i im ill you them my got want car whole light")
+_DETERMINER = wordset("the a an your this these")  # not "that", "its": "after that it (it's) right"
+_HALL = wordset(
     "hall halls hallway hallways corridor corridors passage passages walkway walkways aisle aisles"
     " opening openings"
 )
 # What a determiner names on a route: "the [it] opening", "the [whole] t", "the [it] second".
-_NAMED = _HALL | _words(
+_NAMED = _HALL | wordset(
     "intersection junction crossing corner bend curve end t elevator elevators lift stairs first"
     " second third fourth fifth next last left right other way door doors room office far very"
 )
-_PREPOSITION = _words("on at to past pass around into onto through toward towards passing skip")
-_SIDES = _words("left right")
-_MOVING = _words(
+_PREPOSITION = wordset("on at to past pass around into onto through toward towards passing skip")
+_SIDES = wordset("left right")
+_MOVING = wordset(
     "go going goes turn turning stay keep bear veer swing swings bend bends curves jogs come coming"
     " hang head heading get back take make look pass past ignore skip"
 )  # not "follow": "follow it around" is the phrase itself
-_DIRECTION = _SIDES | _words("straight forward around round back ahead to")
-_HALL_DOES = _words("turns bends curves swings opens goes jogs veers splits ends around on to")
-_BEND = _words("corner bend curve")
+_DIRECTION = _SIDES | wordset("straight forward around round back ahead to")
+_HALL_DOES = wordset("turns bends curves swings opens goes jogs veers splits ends around on to")
+_BEND = wordset("corner bend curve")
 # What a verb takes after "the": "take it the second left", "take and the lift".
-_TAKEN = _SIDES | _words("first second third fourth fifth next last")
-_RIDDEN = _words("elevator lift stairs")
-_COUNT = _words("two three four five couple few")
-_COUNTED = _words(
+_TAKEN = _SIDES | wordset("first second third fourth fifth next last")
+_RIDDEN = wordset("elevator lift stairs")
+_COUNT = wordset("two three four five couple few")
+_COUNTED = wordset(
     "halls hallways corridors passages walkways aisles openings lefts rights doors intersections"
 )
-_UNITS = _words("feet foot meters metres yards steps")
-_TAKES_IT = _words("take ride follow bring")  # "take it to two": "it" is the elevator
-_LIGHT_NEXT = _DIRECTION | _DETERMINER | _words("direction on")
-_PASSING = _words("pass past passing skip skipping by ignore")
-_MARKER = _words("no sorry wait oops actually nope")
+_UNITS = wordset("feet foot meters metres yards steps")
+_TAKES_IT = wordset("take ride follow bring")  # "take it to two": "it" is the elevator
+_LIGHT_NEXT = _DIRECTION | _DETERMINER | wordset("direction on")
+_PASSING = wordset("pass past passing skip skipping by ignore")
+_MARKER = wordset("no sorry wait oops actually nope")
 # Fixed compounds: "t junction", "u turn", "in front of", "be facing", "turn around".
 _COMPOUND: Final = {
-    "t": _words("junction intersection"),
-    "u": _words("turn"),
-    "front": _words("of"),
-    "once": _words("you youre your"),
-    "go": _words("any"),
-    "way": _words("left right around"),
-    "after": _words("that"),
-    "be": _words("facing"),
-    "turn": _words("around round"),
+    "t": wordset("junction intersection"),
+    "u": wordset("turn"),
+    "front": wordset("of"),
+    "once": wordset("you youre your"),
+    "go": wordset("any"),
+    "way": wordset("left right around"),
+    "after": wordset("that"),
+    "be": wordset("facing"),
+    "turn": wordset("around round"),
 }
 
 
