@@ -30,8 +30,8 @@ from dialnav.train.nav import (
     load_splits,
     train_nav,
 )
-from dialnav.train.nav_export import export_model
-from dialnav.train.nav_model import build_ensemble, build_model, load_checkpoint, model_args_of
+from dialnav.train.nav_export import checkpoint_metadata, export_model, network_of
+from dialnav.train.nav_model import build_ensemble, load_checkpoint, model_args_of
 
 __all__ = ["member_dir", "train_ensemble"]
 
@@ -69,12 +69,7 @@ def train_ensemble(
     if len({model_args_of(st) for st in states}) != 1:
         raise ModelError(f"the members in {out_dir} are networks of different shapes")
     margs = model_args_of(states[0])
-    nets = []
-    for st in states:
-        net = build_model(margs)
-        net.load_state_dict(st["model"])
-        nets.append(net)
-    model = build_ensemble(nets)
+    model = build_ensemble([network_of(st) for st in states])
     data = Path(data_dir)
     _, val = load_splits(data, load_manifest(data), cfg)
     crop = CropConfig(size=margs.crop, resolution=STORE_CROP.resolution)
@@ -86,11 +81,7 @@ def train_ensemble(
         | {"train_seconds": round(m["train_seconds"], 1)}
         for s, st, m in zip(seeds, states, members, strict=True)
     ]
-    extra = {
-        "model_args": states[0]["model_args"],
-        "data_manifest_hash": states[0]["data"]["manifest_hash"],
-        "train_buildings": len(states[0]["data"]["train"]),
-        "val_buildings": states[0]["data"]["val"],
+    extra = checkpoint_metadata(states[0]) | {
         "val_metrics": metrics,
         "ensemble": info,
         "train_seconds": round(seconds, 1),

@@ -20,25 +20,34 @@ from dialnav.train.nav_model import (
     model_args_of,
 )
 
-__all__ = ["export_model", "export_onnx"]
+__all__ = ["checkpoint_metadata", "export_model", "export_onnx", "network_of"]
 
 
-def export_onnx(checkpoint: str | Path, onnx_path: str | Path) -> Path:
-    """Export a checkpoint to the ONNX artefact :class:`~dialnav.nav.cnn.CnnPolicy` loads."""
-    state = load_checkpoint(checkpoint)
-    args = model_args_of(state)
-    model = build_model(args)
+def network_of(state: dict[str, Any]) -> Any:
+    """The network a loaded checkpoint holds, with its weights."""
+    model = build_model(model_args_of(state))
     model.load_state_dict(state["model"])
-    extra = {
+    return model
+
+
+def checkpoint_metadata(state: dict[str, Any]) -> dict[str, Any]:
+    """What an artefact records of the checkpoint it comes from: network shape, training data
+    and the best epoch's validation metrics and training time."""
+    return {
         "model_args": state["model_args"],
         "data_manifest_hash": state["data"]["manifest_hash"],
         "train_buildings": len(state["data"]["train"]),
         "val_buildings": state["data"]["val"],
         "val_metrics": state["best"],
-        "epoch": state["epoch"],
         "train_seconds": round(state["train_seconds"], 1),
     }
-    return export_model(model, args, extra, onnx_path)
+
+
+def export_onnx(checkpoint: str | Path, onnx_path: str | Path) -> Path:
+    """Export a checkpoint to the ONNX artefact :class:`~dialnav.nav.cnn.CnnPolicy` loads."""
+    state = load_checkpoint(checkpoint)
+    extra = checkpoint_metadata(state) | {"epoch": state["epoch"]}
+    return export_model(network_of(state), model_args_of(state), extra, onnx_path)
 
 
 def export_model(model: Any, args: ModelArgs, extra: dict[str, Any], onnx_path: str | Path) -> Path:
