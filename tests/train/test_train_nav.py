@@ -95,6 +95,9 @@ def test_smoke_training_checkpoints_exports_and_resumes(tiny_data: Path, tmp_pat
     policy = CnnPolicy.load(tmp_path / "nav-cnn.onnx")
     check_policy(policy)
     assert policy.info["data_manifest_hash"] == summary["data"]["manifest_hash"]
+    # The artefact carries the status weights its cross-entropy used (the policy divides them out).
+    assert np.allclose(policy.info["status_weights"], state["status_weights"])
+    assert np.asarray(state["status_weights"]).shape == (10, 3)
     assert (tmp_path / "nav-cnn.onnx").stat().st_size < 5_000_000
     # Resume: two more steps continue from step 3 in a second epoch.
     more = train_nav(

@@ -11,7 +11,8 @@ branch is beside the robot, at a corner 1.5 m before it. Two things remain betwe
 arg-max and a status the executor can drive: the recording drives face along hallways while a
 robot on the planner's path is turned, so each crop is read along the hallway axis; and a side
 turn waits until its branch is within ``fire_ahead`` (see the model card).
-:data:`ARGMAX` (``make_policy("cnn-argmax")``) is the network's plain reading.
+:data:`ARGMAX` (``make_policy("cnn-argmax")``) is the network's plain reading, with the weights of
+its weighted training divided back out of the posterior (:attr:`CnnDecision.unweight`).
 
 With :attr:`CnnDecision.mirror` each crop is also read mirrored left ↔ right with the mirrored
 command (:data:`MIRROR`), and the two readings are averaged (test-time augmentation: the training
@@ -24,7 +25,7 @@ from __future__ import annotations
 import json
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -122,7 +123,8 @@ _CORNERS = tuple(n for n in COMMAND_NAMES if n.startswith(("elbow", "end")))
 @dataclass(frozen=True, slots=True)
 class CnnDecision:
     """How the network's outputs become a status (see :meth:`CnnPolicy.predict_batch`);
-    :data:`ARGMAX` is the plain arg-max of the status head on the crop as given."""
+    :data:`ARGMAX` is the plain arg-max of the unweighted status posterior on the crop as
+    given."""
 
     align: bool = True  # read each crop turned to the hallway axis nearest the heading (the
     # recording drives face along hallways; a robot cutting a corner is turned up to 45°)
@@ -145,12 +147,21 @@ class CnnDecision:
     # and average the two readings' status logits and goals (one network call of twice the
     # batch). Off by default: with v3 it gains per frame, but held out it navigated one real-map
     # trial fewer (8 of 26 against 9) and as many test-building trials (see the model card)
+    unweight: tuple[Status, ...] = ()  # statuses whose training cross-entropy weight (the
+    # artefact's ``status_weights``, per command) is divided back out of the network's posterior:
+    # logit − log w. Weighted training makes the arg-max say an up-weighted status (transition)
+    # too often per frame; :data:`ARGMAX` divides forward's and transition's out (failure keeps
+    # its weight: it buys dead-end recall). Driving does not: the executor needs its transition
+    # votes early, and with them divided out 3 development trials fewer reached their hallway
+    # (see the model card, round 8). An artefact without ``status_weights`` is read as it is.
 
 
-# The network's own reading: arg-max status, crops as given (``make_policy("cnn-argmax")``).
-ARGMAX = CnnDecision(align=False, fire_ahead=None, failure_within=None)
-# The arg-max of the crop and its mirror image read together (``make_policy("cnn-mirror")``).
-MIRROR_ARGMAX = CnnDecision(align=False, fire_ahead=None, failure_within=None, mirror=True)
+# The network's own reading: arg-max of its unweighted posterior, crops as given
+# (``make_policy("cnn-argmax")``).
+_UNWEIGHTED = (Status.FORWARD, Status.TRANSITION)
+ARGMAX = CnnDecision(align=False, fire_ahead=None, failure_within=None, unweight=_UNWEIGHTED)
+# The same of the crop and its mirror image read together (``make_policy("cnn-mirror")``).
+MIRROR_ARGMAX = replace(ARGMAX, mirror=True)
 
 
 class CnnPolicy:
@@ -207,6 +218,12 @@ class CnnPolicy:
             for k, v in meta.items()
             if k != "dialnav.format"
         }
+        weights = np.asarray(info.get("status_weights", np.ones((len(COMMAND_NAMES), 3))))
+        if weights.shape != (len(COMMAND_NAMES), len(STATUSES)) or not (weights > 0).all():
+            raise ModelError(
+                f"{file} has status_weights of shape {weights.shape} (or not all > 0), expected"
+                f" positive weights of shape ({len(COMMAND_NAMES)}, {len(STATUSES)})"
+            )
         return cls(session, crop, info, decision)
 
     @property
@@ -311,16 +328,30 @@ class CnnPolicy:
     def read(self, crops: F32Array, commands: F32Array) -> tuple[F32Array, F32Array]:
         """Goals ``(N, 2)`` and status logits ``(N, 3)`` as :attr:`decision` reads them: the
         network's own (:meth:`raw`), or with ``mirror`` the mean of that and the mirror image's
-        reading (mirrored crop and command, its goal mirrored back)."""
+        reading (mirrored crop and command, its goal mirrored back); less the log training
+        weights of the ``unweight`` statuses."""
+        prior = commands @ self._log_weights()  # (N, 3): each sample's command's log weights
         if not self.decision.mirror:
-            return self.raw(crops, commands)
+            goal, logits = self.raw(crops, commands)
+            return goal, logits - prior
         n = len(crops)
         goal, logits = self.raw(
             np.concatenate([crops, mirror_crops(crops)]),
             np.concatenate([commands, commands[:, MIRROR]]),
         )
         half = np.float32(0.5)
-        return half * (goal[:n] + goal[n:] * _FLIP_Y), half * (logits[:n] + logits[n:])
+        return half * (goal[:n] + goal[n:] * _FLIP_Y), half * (logits[:n] + logits[n:]) - prior
+
+    def _log_weights(self) -> F32Array:
+        """``(10, 3)``: log of the training's status weight of each command × status for the
+        statuses :attr:`CnnDecision.unweight` names, 0 elsewhere (and for an artefact without
+        ``status_weights``)."""
+        out = np.zeros((len(COMMAND_NAMES), len(STATUSES)), dtype=np.float32)
+        weights = self.info.get("status_weights")
+        if weights is not None:
+            cols = [STATUSES.index(s) for s in self.decision.unweight]
+            out[:, cols] = np.log(np.asarray(weights, dtype=np.float32))[:, cols]
+        return out
 
     def raw(self, crops: F32Array, commands: F32Array) -> tuple[F32Array, F32Array]:
         """The network's goals ``(N, 2)`` and status logits ``(N, 3)`` for encoded inputs."""

@@ -308,6 +308,7 @@ def train_nav(
         "format": CHECKPOINT_FORMAT,
         "model_args": asdict(args),
         "config": asdict(cfg),
+        "status_weights": weights.tolist(),  # the policy divides them back out (CnnDecision)
         "data": {
             "dir": str(data),
             "manifest_hash": data_hash,

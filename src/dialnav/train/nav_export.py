@@ -31,13 +31,15 @@ def network_of(state: dict[str, Any]) -> Any:
 
 
 def checkpoint_metadata(state: dict[str, Any]) -> dict[str, Any]:
-    """What an artefact records of the checkpoint it comes from: network shape, training data
-    and the best epoch's validation metrics and training time."""
+    """What an artefact records of the checkpoint it comes from: network shape, training data,
+    the status weights of its cross-entropy (a checkpoint older than them has none), and the
+    best epoch's validation metrics and training time."""
     return {
         "model_args": state["model_args"],
         "data_manifest_hash": state["data"]["manifest_hash"],
         "train_buildings": len(state["data"]["train"]),
         "val_buildings": state["data"]["val"],
+        **({"status_weights": state["status_weights"]} if "status_weights" in state else {}),
         "val_metrics": state["best"],
         "train_seconds": round(state["train_seconds"], 1),
     }
