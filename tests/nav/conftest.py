@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -41,13 +42,18 @@ def scene_crop(name: str) -> npt.NDArray[np.float32]:
     return crop_grid(draw_halls(halls), pose, CFG)
 
 
-@pytest.fixture(scope="session")
-def random_cnn(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """An ONNX artefact of the real network with random weights (contract tests, no training)."""
+def export_random_cnn(path: Path, extra: dict[str, Any]) -> Path:
+    """Write an ONNX artefact of the real network with random weights and metadata ``extra``."""
     pytest.importorskip("torch")
     pytest.importorskip("onnx")
     from dialnav.train.nav import ModelArgs, build_model, export_model
 
     args = ModelArgs()
+    return export_model(build_model(args), args, extra, path)
+
+
+@pytest.fixture(scope="session")
+def random_cnn(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """An ONNX artefact of the real network with random weights (contract tests, no training)."""
     path = tmp_path_factory.mktemp("cnn") / "random.onnx"
-    return export_model(build_model(args), args, {"note": "random weights"}, path)
+    return export_random_cnn(path, {"note": "random weights"})

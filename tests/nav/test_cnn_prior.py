@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from tests.nav.conftest import CFG
+from tests.nav.conftest import CFG, export_random_cnn
 from tests.nav.test_cnn_decision import HALLWAY, Scripted
 
 from dialnav.errors import ModelError
@@ -69,31 +69,15 @@ def test_failure_keeps_its_weight_by_default() -> None:
     assert q.predict(HALLWAY, Command.from_name("int-L_left")).status is Status.FORWARD
 
 
-def test_an_exported_artefact_carries_its_weights(random_cnn_weighted: Path) -> None:
-    p = CnnPolicy.load(random_cnn_weighted)
-    assert np.allclose(p.info["status_weights"], WEIGHTS)
+def test_an_exported_artefact_carries_its_weights(tmp_path: Path) -> None:
+    path = export_random_cnn(tmp_path / "w.onnx", {"status_weights": WEIGHTS.tolist()})
+    assert np.allclose(CnnPolicy.load(path).info["status_weights"], WEIGHTS)
 
 
 @pytest.mark.parametrize(
     "weights", [[[1.0, 1.0]] * 10, [[1.0, 0.0, 1.0]] * 10], ids=["shape", "zero"]
 )
 def test_bad_status_weights_are_a_model_error(tmp_path: Path, weights: list[list[float]]) -> None:
-    pytest.importorskip("torch")
-    pytest.importorskip("onnx")
-    from dialnav.train.nav import ModelArgs, build_model, export_model
-
-    args = ModelArgs()
-    path = export_model(build_model(args), args, {"status_weights": weights}, tmp_path / "x.onnx")
+    path = export_random_cnn(tmp_path / "x.onnx", {"status_weights": weights})
     with pytest.raises(ModelError, match="status_weights"):
         CnnPolicy.load(path)
-
-
-@pytest.fixture(scope="module")
-def random_cnn_weighted(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    pytest.importorskip("torch")
-    pytest.importorskip("onnx")
-    from dialnav.train.nav import ModelArgs, build_model, export_model
-
-    args = ModelArgs()
-    path = tmp_path_factory.mktemp("cnnw") / "weighted.onnx"
-    return export_model(build_model(args), args, {"status_weights": WEIGHTS.tolist()}, path)
