@@ -24,6 +24,7 @@ from dialnav.dialogue.rules_right import (
     opening_acknowledgement,
     read_right,
 )
+from dialnav.dialogue.rules_sounds import resound
 from dialnav.dialogue.rules_stray import drop_strays
 
 __all__ = ["BOUNDARY", "normalize"]
@@ -249,7 +250,7 @@ def _map_words(raw: list[str]) -> list[str]:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
             words.extend(_WORD_MAP.get(w, w).split())
-    words = repair(drop_strays(words))
+    words = repair(drop_strays(resound(words)))
     out: list[str] = []
     i, n = 0, len(words)
     while i < n:

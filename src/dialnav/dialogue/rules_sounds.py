@@ -1,0 +1,143 @@
+"""Sound-alikes of the few words that carry a plan, read from the slot they were heard in.
+
+A speech recogniser that mishears a route word writes an ordinary word that sounds like it:
+"right" as "ride"/"write"/"light"/"night", "left" as "rest"/"red"/"lift"/"laughed", "head" as
+"add"/"have"/"ahead", "by" as "my", "that" as "and"/"net", "of you" as "on you", "err" as "air",
+"scratch that" as "crash and", "bends" as "ends", "door" as "floor", and it splits long words into
+short ones ("two walkways" as "to walk way", "two openings" as "to open in"). Which ordinary word
+it picks changes with the voice and the noise, so listing the words it picked once does not carry
+over to the next speaker. What does carry over is the slot: "take a …", "on your …", "turn …" hold
+a side and nothing else, "pass two …" holds branches, "you'll go … the water cooler" holds "by".
+
+Each rule here is a sound class (words that rhyme with the route word and start with a sound near
+its first) and the slot that only the route word fits; a word of the class in that slot is read as
+the route word, and everywhere else it is kept ("the red door", "ride it up", "go my way").
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Final
+
+from dialnav.dialogue.rules_cues import BOUNDARY, wordset
+
+__all__ = ["resound"]
+
+
+# Sound classes: the route word's rhyme with the onsets a recogniser swaps in.
+_RIGHTISH = re.compile(r"(?:w?r|l|fr|br|wh|n|f)(?:ight|ite|ide|yte)")  # ride, write, light, night
+_LEFTISH = re.compile(r"(?:l|r)(?:eft|est|ed|aft|aughed|ept|eapt)")  # rest, red, laughed, lept
+_HEADISH = r"(?:add|had|have|ahead|ed)"  # "head" with a lost or a gained sound
+
+# Slots a side fills: after a turning verb (and its article), after "on/to your", after an ordinal.
+_TURNING = wordset("take make hang hook swing bear veer turn turning go going head heading")
+_ARTICLE = wordset("a the your another")
+_TO_SIDE = wordset("turn turning go head heading")  # "go to …" (but "going to ride it")
+_ON_TO = wordset("on to")
+_YOUR = wordset("your the you")
+_COUNTED = wordset("first second third fourth fifth next last other")
+# What may follow a side in speech; anything else (a noun: "the red door") keeps the word.
+_SIDE_END = wordset(
+    f"{BOUNDARY} at and then after once when where into onto here there turn side hand down past"
+    " it its is you youll the a on from so no sorry wait err i again out off just"
+)
+_KEEP: Final = {("the", "rest"), ("a", "rest"), ("take", "ride"), ("the", "ride"), ("a", "ride")}
+_RIDDEN = wordset("it up down the them that an a one elevator to")  # "ride it down", "ride up"
+_FLOORS = wordset("up down level floor elevator lift")  # "ride at down to level three"
+
+# Sound-alike phrases, each in the one slot where only the route phrase fits.
+_PHRASES: Final = (
+    # "you gotta have left", "add right at the next opening": "head" before a side at a clause's
+    # start (after its subject), not "we had left it" (an object follows) nor "the left".
+    (
+        re.compile(
+            rf"(?:^|(?<=\| )|(?<=\byou )|(?<=\bi )|(?<=\bthen )|(?<=\bgot )|(?<=\bgotta )"
+            rf"|(?<=\bto )|(?<=\bshould )){_HEADISH}"
+            r" (?=(?:left|right)(?: (?:at|and|then|down|to|into)\b|$))"
+        ),
+        "head ",
+    ),
+    # "you'll go my the water cooler", "go my first left": "by" after a verb of moving on.
+    (
+        re.compile(
+            r"\b(go|walk|walking|going|drive|pass|head|goes|come) my\b"
+            r"(?! (?:way|down|past|up|straight|ahead|forward|along|through|to|into|on)\b)"
+        ),
+        r"\1 by",
+    ),
+    # "after and", "afternet", "after net it's on the left": "after that".
+    (re.compile(r"\bafter(?: (?:and|net|nets|have|at)\b| ?nets?\b|net\b)"), "after that"),
+    # Correction markers: "right air left" (err), "on the left no way right" (wait), "crash that".
+    (re.compile(r"\b(left|right) air (?=(?:left|right)\b)"), r"\1 err "),
+    (re.compile(r"\bno way (?=(?:left|right)\b)"), "no wait "),
+    (re.compile(r"\bcrash (?:that|and|at)\b(?= (?:left|right)\b)"), "scratch that"),
+    # "it's ahead on you", "right in front on you": "of you".
+    (re.compile(r"\b(ahead|front) on (?=you\b)"), r"\1 of "),
+    # "the hall ends to the left": a hallway that ends *to* a side bends there.
+    (
+        re.compile(
+            r"\b(hall|hallway|corridor|passage|walkway|it) ends (?=(?:to|toward|towards) "
+            r"(?:the|your) (?:left|right)\b)"
+        ),
+        r"\1 bends ",
+    ),
+    # "keep falling straight": "keep going" (a verb that keeps its "-ing").
+    (re.compile(r"\bkeep (?!going\b|walking\b)\w+ing (?=straight\b)"), "keep going "),
+)
+
+# A count of branches, split by the recogniser into short words: "to walk way", "to open in".
+_COUNT = r"(?:two|to|too|three|four|for|five|n\d+)"
+_SPLIT_BRANCHES: Final = (
+    (re.compile(rf"\b({_COUNT}) walk (?:a )?ways?\b"), r"\1 walkways"),
+    (re.compile(rf"\b({_COUNT}) open (?:in|ing|inns?|ins|and)\b"), r"\1 openings"),
+    (re.compile(rf"\b({_COUNT}) hall ways?\b"), r"\1 hallways"),
+    (re.compile(rf"\b({_COUNT}) all(?: the)? ways?\b(?= (?:on|to|go)\b)"), r"\1 hallways"),
+)
+
+# "the floor on your left", "it's the floor at the very end": a door, where no ride is talked of.
+_FLOOR_AS_DOOR = re.compile(
+    r"\b(?<=the )(?:(first|second|third|fourth|fifth|last) )?floor"
+    r"(?= (?:on|to) (?:your|the) (?:left|right)\b| at the (?:very )?end\b| straight ahead\b)"
+)
+_RIDING = re.compile(
+    r"\b(?:elevators?|lifts?|stairs|level|levels|upstairs|downstairs|ride|up|down to|floors)\b"
+)
+
+
+def resound(words: list[str]) -> list[str]:
+    """``words`` (lower-case, apostrophes gone) with route words heard as sound-alikes put back."""
+    text = " ".join(_sides(words))
+    for pattern, phrase in (*_PHRASES, *_SPLIT_BRANCHES):
+        text = pattern.sub(phrase, text)
+    if not _RIDING.search(text):
+        text = _FLOOR_AS_DOOR.sub(lambda m: f"{m.group(1) or ''} door".strip(), text)
+    return text.split()
+
+
+def _sides(words: list[str]) -> list[str]:
+    """``words`` with a sound-alike of "left"/"right" read as the side where a side's slot is."""
+    out = list(words)
+    for i, w in enumerate(words):
+        if w in {"left", "right"}:
+            continue
+        side = "right" if _RIGHTISH.fullmatch(w) else "left" if _LEFTISH.fullmatch(w) else None
+        if side is None:
+            continue
+        prev = out[i - 1] if i else BOUNDARY
+        before = out[i - 2] if i > 1 else BOUNDARY
+        nxt = words[i + 1] if i + 1 < len(words) else BOUNDARY
+        slot = (
+            prev in _TURNING
+            or (prev in _ARTICLE and before in _TURNING)
+            or (prev == "to" and before in _TO_SIDE)
+            or (prev in _YOUR and before in _ON_TO)
+            or prev in _COUNTED
+        )
+        ahead = words[i + 1 : i + 4]
+        ridden = w == "ride" and bool(
+            _RIDDEN.intersection(ahead[:1]) or _FLOORS.intersection(ahead)
+        )
+        u_turn = ahead[:2] in (["you", "turn"], ["u", "turn"])  # "make a white you turn"
+        if slot and nxt in _SIDE_END and (prev, w) not in _KEEP and not ridden and not u_turn:
+            out[i] = side
+    return out
