@@ -315,8 +315,14 @@ _BIGRAM_FIRST = frozenset(first for first, _ in (*_BIGRAM_MAP, *_FILLER_BIGRAMS)
 
 
 def _no_repeats(words: list[str]) -> list[str]:
-    """Drop a word said twice in a row ("the the end"): speech recognisers keep stutters."""
-    return [w for i, w in enumerate(words) if i == 0 or w != words[i - 1] or w == BOUNDARY]
+    """Drop a word said twice in a row ("the the end"): speech recognisers keep stutters; and a
+    phrase heard three times or more in a row ("next right next right next right"), a loop the
+    recogniser falls into on noisy audio (twice is kept: "turn left turn left at the next one")."""
+    words = [w for i, w in enumerate(words) if i == 0 or w != words[i - 1] or w == BOUNDARY]
+    return _LOOP.sub(r"\1", " ".join(words)).split()
+
+
+_LOOP = re.compile(r"(?<![^ ])((?:[^ ]+ ){1,3}[^ ]+)(?: \1){2,}(?![^ ])")
 
 
 def _lift_after_the(words: list[str]) -> list[str]:

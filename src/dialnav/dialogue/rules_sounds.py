@@ -47,13 +47,12 @@ _FLOORS = wordset("up down level floor elevator lift")  # "ride at down to level
 
 # Sound-alike phrases, each in the one slot where only the route phrase fits.
 _PHRASES: Final = (
-    # "you gotta have left", "add right at the next opening": "head" before a side at a clause's
-    # start (after its subject), not "we had left it" (an object follows) nor "the left".
+    # "you gotta have left", "add right at the next opening": "head" before a side that ends its
+    # phrase, not "the ahead left" nor "had left it" (an object follows).
     (
         re.compile(
-            rf"(?:^|(?<=\| )|(?<=\byou )|(?<=\bi )|(?<=\bthen )|(?<=\bgot )|(?<=\bgotta )"
-            rf"|(?<=\bto )|(?<=\bshould )){_HEADISH}"
-            r" (?=(?:left|right)(?: (?:at|and|then|down|to|into)\b|$))"
+            rf"(?<!\bthe )(?<!\ba )(?<!\byour )(?<!\bits )\b{_HEADISH}"
+            r" (?=(?:left|right)(?: (?:at|and|then|down|to|into|after|once|when|past|you|i)\b|$))"
         ),
         "head ",
     ),
@@ -76,10 +75,32 @@ _PHRASES: Final = (
     # "the hall ends to the left": a hallway that ends *to* a side bends there.
     (
         re.compile(
-            r"\b(hall|hallway|corridor|passage|walkway|it) ends (?=(?:to|toward|towards) "
+            r"\b(hall|hallway|corridor|passage|walkway|it) ends (?=(?:to|toward|towards|at) "
             r"(?:the|your) (?:left|right)\b)"
         ),
         r"\1 bends ",
+    ),
+    # "it's straight to add": "ahead" with its first sound lost or a "to" gained.
+    (re.compile(r"\bstraight (?:to )?(?:add|had|a head)\b(?= \||$)"), "straight ahead"),
+    # "walk until you get the wall": "hit", whose vowel and stop the recogniser swaps.
+    (
+        re.compile(r"\b(until|till|til) you (?:get|hid|heat|hut|it|had) the wall\b"),
+        r"\1 you hit the wall",
+    ),
+    # "at the seat take a left", "a fatigue junction": "the t" run into the next sound.
+    (
+        re.compile(
+            r"\b(?:at the|a the|at a|a) (?:seat|fatigue|tea|tee)\b"
+            r"(?= (?:junction|intersection|take|turn|go|hang|make|head|swing|hook)\b)"
+        ),
+        "at the t",
+    ),
+    # "when a cord or opens", "the car with more": "corridor" split into short words.
+    (re.compile(r"\b(?:cord or|court or|car door)\b"), "corridor"),
+    # "and end or left", "and end it on your left": "and then", said fast.
+    (
+        re.compile(r"(?<!\bthe )(?<!\ba )\band end (?=(?:or|it|its|go|turn|take|youll|you)\b)"),
+        "and then ",
     ),
     # "keep falling straight": "keep going" (a verb that keeps its "-ing").
     (re.compile(r"\bkeep (?!going\b|walking\b)\w+ing (?=straight\b)"), "keep going "),
