@@ -159,6 +159,12 @@ def _sides(words: list[str]) -> list[str]:
             _RIDDEN.intersection(ahead[:1]) or _FLOORS.intersection(ahead)
         )
         u_turn = ahead[:2] in (["you", "turn"], ["u", "turn"])  # "make a white you turn"
-        if slot and nxt in _SIDE_END and (prev, w) not in _KEEP and not ridden and not u_turn:
+        switched = prev in _ARTICLE and nxt in {"on", "off"}  # "turn the light on"
+        if (
+            slot
+            and nxt in _SIDE_END
+            and (prev, w) not in _KEEP
+            and not (ridden or u_turn or switched)
+        ):
             out[i] = side
     return out
