@@ -73,7 +73,11 @@ def test_resound(heard: str, meant: str) -> None:
     ("plan_in", "text", "plan_out"),
     [
         (["?"], "take a night at the end of the hall", ["?", "end", "right", "?"]),
-        (["?"], "go straight you will go my the cooler it is on your red", ["forward", "goal-L"]),
+        (
+            ["?"],
+            "go straight you will go my the water cooler it is on your red",
+            ["forward", "goal-L"],
+        ),
         (
             ["?"],
             "skip to walk way on your left",
