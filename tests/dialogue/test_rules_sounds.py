@@ -56,6 +56,17 @@ from dialnav.plan import Plan
         ("walk past two open in on your right", "walk past two openings on your right"),
         ("pass to all the way on your right", "pass to hallways on your right"),
         ("all the way to the end", "all the way to the end"),
+        ("pass to hall on your left", "pass two halls on your left"),
+        ("skip to walk away on your right", "skip to walkways on your right"),
+        ("walk to the hall on your left", "walk to the hall on your left"),
+        ("at the first pass it on your right", "at the first passage on your right"),
+        ("pass it on your right", "pass it on your right"),
+        ("hang a let at the end", "hang a left at the end"),
+        ("let me think", "let me think"),
+        ("next lets go", "next lets go"),
+        # an opening that names the destination ("oh, the office") is no step
+        ("go the office turn left", "turn left"),
+        ("go the end turn left", "go the end turn left"),
         # a floor that no ride is talked of is a door
         ("it's the floor at the very end", "it's the door at the very end"),
         ("the second floor on your left", "the second door on your left"),

@@ -26,7 +26,7 @@ __all__ = ["resound"]
 
 # Sound classes: the route word's rhyme with the onsets a recogniser swaps in.
 _RIGHTISH = re.compile(r"(?:w?r|l|fr|br|wh|n|f)(?:ight|ite|ide|yte)")  # ride, write, light, night
-_LEFTISH = re.compile(r"(?:l|r)(?:eft|est|ed|aft|aughed|ept|eapt)")  # rest, red, laughed, lept
+_LEFTISH = re.compile(r"(?:l|r)(?:eft|est|ed|et|aft|aughed|ept|eapt)")  # rest, red, let, laughed
 _HEADISH = r"(?:add|had|have|ahead|ed)"  # "head" with a lost or a gained sound
 
 # Slots a side fills: after a turning verb (and its article), after "on/to your", after an ordinal.
@@ -39,7 +39,8 @@ _COUNTED = wordset("first second third fourth fifth next last other")
 # What may follow a side in speech; anything else (a noun: "the red door") keeps the word.
 _SIDE_END = wordset(
     f"{BOUNDARY} at and then after once when where into onto here there turn side hand down past"
-    " it its is you youll the a on from so no sorry wait err i again out off just"
+    " it its is you youll the a on from so no sorry wait err i again out off just go take keep"
+    " walk head make"
 )
 _KEEP: Final = {("the", "rest"), ("a", "rest"), ("take", "ride"), ("the", "ride"), ("a", "ride")}
 _RIDDEN = wordset("it up down the them that an a one elevator to")  # "ride it down", "ride up"
@@ -109,10 +110,30 @@ _PHRASES: Final = (
 # A count of branches, split by the recogniser into short words: "to walk way", "to open in".
 _COUNT = r"(?:two|to|too|three|four|for|five|n\d+)"
 _SPLIT_BRANCHES: Final = (
-    (re.compile(rf"\b({_COUNT}) walk (?:a )?ways?\b"), r"\1 walkways"),
+    (re.compile(rf"\b({_COUNT}) walk (?:a ways?|ways?|away)\b"), r"\1 walkways"),
     (re.compile(rf"\b({_COUNT}) open (?:in|ing|inns?|ins|and)\b"), r"\1 openings"),
     (re.compile(rf"\b({_COUNT}) hall ways?\b"), r"\1 hallways"),
     (re.compile(rf"\b({_COUNT}) all(?: the)? ways?\b(?= (?:on|to|go)\b)"), r"\1 hallways"),
+    # "pass to hall on your left": two of them, the plural's last sound lost.
+    (
+        re.compile(
+            r"\b(pass|passing|skip|skipping|past|by) (?:to|two|too) (hall|hallway|corridor|walkway"
+            r"|opening|aisle|passage|intersection|junction)\b(?= (?:on|to|go)\b)"
+        ),
+        r"\1 two \2s",
+    ),
+    # "at the first pass it on your right": "passage" split.
+    (
+        re.compile(r"\b(first|second|third|next|the) pass it\b(?= (?:on|to) (?:your|the)\b)"),
+        r"\1 passage",
+    ),
+)
+
+# "oh, the office: turn left …" heard as "go the office turn left": an opening that names the
+# destination, not a step ("go the end" stays: "go to the end").
+_NAMED_OPENING = re.compile(
+    r"^go the (?:office|door|room|lab|library|kitchen|lounge|restroom|bathroom|classroom|desk"
+    r"|elevator|stairs)\b(?= (?:turn|start|take|head|go|make|walk|keep|you|so|just|from)\b)"
 )
 
 # "the floor on your left", "it's the floor at the very end": a door, where no ride is talked of.
@@ -130,6 +151,7 @@ def resound(words: list[str]) -> list[str]:
     text = " ".join(_sides(words))
     for pattern, phrase in (*_PHRASES, *_SPLIT_BRANCHES):
         text = pattern.sub(phrase, text)
+    text = _NAMED_OPENING.sub("", text)
     if not _RIDING.search(text):
         text = _FLOOR_AS_DOOR.sub(lambda m: f"{m.group(1) or ''} door".strip(), text)
     return text.split()
