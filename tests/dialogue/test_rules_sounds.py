@@ -26,6 +26,15 @@ from dialnav.plan import Plan
         ("go ride it down to level one", "go ride it down to level one"),
         ("make a white you turn", "make a white you turn"),  # a u-turn, not a side
         ("i forget the rest", "i forget the rest"),
+        ("after that hook the light and", "after that hook the right and"),
+        # "straight" after a verb of moving on, "turn" before where it turns
+        ("keep going strain down the hall", "keep going straight down the hall"),
+        ("go grade ahead", "go straight ahead"),
+        ("go wait here", "go wait here"),
+        ("the gate down the hall", "the gate down the hall"),
+        ("when you cant go further term right", "when you cant go further turn right"),
+        ("term around first", "turn around first"),
+        ("the term paper", "the term paper"),
         # "head" before a side that ends its phrase
         ("you gotta have left at the end", "you gotta head left at the end"),
         ("off the elevator add right after ten feet", "off the elevator head right after ten feet"),

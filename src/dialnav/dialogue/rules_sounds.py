@@ -28,9 +28,12 @@ __all__ = ["resound"]
 _RIGHTISH = re.compile(r"(?:w?r|l|fr|br|wh|n|f)(?:ight|ite|ide|yte)")  # ride, write, light, night
 _LEFTISH = re.compile(r"(?:l|r)(?:eft|est|ed|et|aft|aughed|ept|eapt)")  # rest, red, let, laughed
 _HEADISH = r"(?:add|had|have|ahead|ed)"  # "head" with a lost or a gained sound
+# "straight" without its first sounds or with another vowel: trade, rate, strain, grade, state
+_STRAIGHTISH = r"(?:s|st|str|sc|tr|t|r|gr)(?:ait|ate|aight|ade|aid|ain|aint|ayed|eight)"
+_TURNISH = r"(?:term|tern|torn|turned)"  # "turn" with its vowel or its end misheard
 
 # Slots a side fills: after a turning verb (and its article), after "on/to your", after an ordinal.
-_TURNING = wordset("take make hang hook swing bear veer turn turning go going head heading")
+_TURNING = wordset("take make hang hook swing bear veer turn turned turning go going head heading")
 _ARTICLE = wordset("a the your another")
 _TO_SIDE = wordset("turn turning go head heading")  # "go to …" (but "going to ride it")
 _ON_TO = wordset("on to")
@@ -57,6 +60,17 @@ _PHRASES: Final = (
         ),
         "head ",
     ),
+    # "go trade ahead", "keep going strain down the hall": "straight" after a verb of moving on.
+    (
+        re.compile(
+            r"\b(go|going|keep|head|walk|walking|continue|stay|carry on)"
+            rf" (?!straight\b){_STRAIGHTISH}"
+            r"(?= (?:ahead|down|on|past|for|through|and|then|until|till|to)\b| \||$)"
+        ),
+        r"\1 straight",
+    ),
+    # "term around", "torn left": "turn" before where it turns.
+    (re.compile(rf"\b{_TURNISH}(?= (?:around|round|back|left|right)\b)"), "turn"),
     # "you'll go my the water cooler", "go my first left": "by" after a verb of moving on.
     (
         re.compile(
