@@ -76,6 +76,10 @@ from dialnav.plan import Plan
         # an opening that names the destination ("oh, the office") is no step
         ("go the office turn left", "turn left"),
         ("go the end turn left", "go the end turn left"),
+        ("ghost two passages on the right", "go past two passages on the right"),
+        ("ghost to your left", "ghost to your left"),
+        ("in front of you as right at the end", "in front of you its right at the end"),
+        ("as far as i know", "as far as i know"),
         # a floor that no ride is talked of is a door
         ("it's the floor at the very end", "it's the door at the very end"),
         ("the second floor on your left", "the second door on your left"),

@@ -117,6 +117,14 @@ _PHRASES: Final = (
         re.compile(r"(?<!\bthe )(?<!\ba )\band end (?=(?:or|it|its|go|turn|take|youll|you)\b)"),
         "and then ",
     ),
+    # "in front of you as right at the end": "it's" with its first sound lost, before a goal.
+    (
+        re.compile(
+            r"\bas (?=right (?:at the end|there|in front|here)\b|straight ahead\b"
+            r"|on (?:your|the) (?:left|right)\b)"
+        ),
+        "its ",
+    ),
     # "keep falling straight": "keep going" (a verb that keeps its "-ing").
     (re.compile(r"\bkeep (?!going\b|walking\b)\w+ing (?=straight\b)"), "keep going "),
 )
@@ -128,6 +136,8 @@ _SPLIT_BRANCHES: Final = (
     (re.compile(rf"\b({_COUNT}) open (?:in|ing|inns?|ins|and)\b"), r"\1 openings"),
     (re.compile(rf"\b({_COUNT}) hall ways?\b"), r"\1 hallways"),
     (re.compile(rf"\b({_COUNT}) all(?: the)? ways?\b(?= (?:on|to|go)\b)"), r"\1 hallways"),
+    # "ghost two passages": "go past" run together before a count of branches.
+    (re.compile(rf"\bghost (?={_COUNT} \w+s\b)"), "go past "),
     # "pass to hall on your left": two of them, the plural's last sound lost.
     (
         re.compile(
