@@ -80,6 +80,11 @@ from dialnav.plan import Plan
         ("ghost to your left", "ghost to your left"),
         ("in front of you as right at the end", "in front of you its right at the end"),
         ("as far as i know", "as far as i know"),
+        ("go past two halls on right from there", "go past two halls on the right from there"),
+        ("get on right away", "get on right away"),
+        ("you have to right", "you have to right"),
+        ("you're gonna goes past two hallways", "you're gonna go past two hallways"),
+        ("it goes past the hall", "it goes past the hall"),
         # a floor that no ride is talked of is a door
         ("it's the floor at the very end", "it's the door at the very end"),
         ("the second floor on your left", "the second door on your left"),

@@ -117,6 +117,22 @@ _PHRASES: Final = (
         re.compile(r"(?<!\bthe )(?<!\ba )\band end (?=(?:or|it|its|go|turn|take|youll|you)\b)"),
         "and then ",
     ),
+    # "two halls on right": the "the" before a side lost (not "on right away", "right there").
+    (
+        re.compile(
+            r"\bon (?=(?:left|right)\b(?! (?:away|now|there|here|after|before|behind|by"
+            r"|next|in|at|outside|inside|when|where|past|beside|near)\b))"
+        ),
+        "on the ",
+    ),
+    # "you're gonna goes past": "go", its "-es" gained.
+    (
+        re.compile(
+            r"\b(gonna|going to|want to|wanna|have to|need to|gotta|got to|will|youll|should|can)"
+            r" goes\b"
+        ),
+        r"\1 go",
+    ),
     # "in front of you as right at the end": "it's" with its first sound lost, before a goal.
     (
         re.compile(
