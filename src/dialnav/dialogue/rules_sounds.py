@@ -30,7 +30,7 @@ _LEFTISH = re.compile(r"(?:l|r)(?:eft|est|ed|et|aft|aughed|ept|eapt)")  # rest, 
 _HEADISH = r"(?:add|had|have|ahead|ed)"  # "head" with a lost or a gained sound
 # "straight" without its first sounds or with another vowel: trade, rate, strain, grade, state
 _STRAIGHTISH = r"(?:s|st|str|sc|tr|t|r|gr)(?:ait|ate|aight|ade|aid|ain|aint|ayed|eight)"
-_TURNISH = r"(?:term|tern|torn|turned)"  # "turn" with its vowel or its end misheard
+_TURNISH = r"(?:term|tern|torn)"  # "turn" with its vowel misheard
 
 # Slots a side fills: after a turning verb (and its article), after "on/to your", after an ordinal.
 _TURNING = wordset("take make hang hook swing bear veer turn turned turning go going head heading")
