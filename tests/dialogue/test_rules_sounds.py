@@ -43,6 +43,11 @@ from dialnav.plan import Plan
         ("you'll go my the water cooler", "you'll go by the water cooler"),
         ("go my way", "go my way"),
         ("walk my down the hall", "walk my down the hall"),
+        ("go my other direction", "go my other direction"),
+        ("take your left left", "take your next left"),
+        ("take a left left", "take a left left"),  # a stutter
+        ("make a left right by the lounge", "make a left right by the lounge"),
+        ("cord or mean left", "cord or mean left"),
         # clause joiners and correction markers
         ("after and it's on the left", "after that it's on the left"),
         ("afternet take a right", "after that take a right"),

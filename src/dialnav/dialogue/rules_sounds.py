@@ -45,9 +45,15 @@ _SIDE_END = wordset(
     " it its is you youll the a on from so no sorry wait err i again out off just go take keep"
     " walk head make"
 )
-_KEEP: Final = {("the", "rest"), ("a", "rest"), ("take", "ride"), ("the", "ride"), ("a", "ride")}
+_KEEP: Final = {("the", "rest"), ("take", "ride"), ("the", "ride"), ("a", "ride")}
 _RIDDEN = wordset("it up down the them that an a one elevator to")  # "ride it down", "ride up"
 _FLOORS = wordset("up down level floor elevator lift")  # "ride at down to level three"
+
+# After "right" these make it an intensifier ("right there", "right by the lounge"), not a side.
+_NOT_A_SIDE = (
+    r"(?:away|now|there|here|after|before|behind|by|next|in|at|outside|inside|when|where|past"
+    r"|beside|near)"
+)
 
 # Sound-alike phrases, each in the one slot where only the route phrase fits.
 _PHRASES: Final = (
@@ -59,6 +65,15 @@ _PHRASES: Final = (
             r" (?=(?:left|right)(?: (?:at|and|then|down|to|into|after|once|when|past|you|i)\b|$))"
         ),
         "head ",
+    ),
+    # "take your left left", "take the left right": "next" (its vowel and its stop) heard as "left"
+    # (not "take a left left", a stutter).
+    (
+        re.compile(
+            r"\b(take|make|hang|hook|swing) (the|your) left (?=(?:left|right)\b"
+            rf"(?! {_NOT_A_SIDE}\b))"
+        ),
+        r"\1 \2 next ",
     ),
     # "go trade ahead", "keep going strain down the hall": "straight" after a verb of moving on.
     (
@@ -75,7 +90,8 @@ _PHRASES: Final = (
     (
         re.compile(
             r"\b(go|walk|walking|going|drive|pass|head|goes|come) my\b"
-            r"(?! (?:way|down|past|up|straight|ahead|forward|along|through|to|into|on)\b)"
+            r"(?! (?:way|down|past|pass|up|straight|ahead|forward|along|through|to|into|on|other"
+            r"|left|right|ride|back|around)\b)"
         ),
         r"\1 by",
     ),
@@ -111,7 +127,10 @@ _PHRASES: Final = (
         "at the t",
     ),
     # "when a cord or opens", "the car with more": "corridor" split into short words.
-    (re.compile(r"\b(?:cord or|court or|car door)\b"), "corridor"),
+    (
+        re.compile(r"\b(a|the|first|next|second|third) (?:cord or|court or|car door)\b"),
+        r"\1 corridor",
+    ),
     # "and end or left", "and end it on your left": "and then", said fast.
     (
         re.compile(r"(?<!\bthe )(?<!\ba )\band end (?=(?:or|it|its|go|turn|take|youll|you)\b)"),
@@ -119,10 +138,7 @@ _PHRASES: Final = (
     ),
     # "two halls on right": the "the" before a side lost (not "on right away", "right there").
     (
-        re.compile(
-            r"\bon (?=(?:left|right)\b(?! (?:away|now|there|here|after|before|behind|by"
-            r"|next|in|at|outside|inside|when|where|past|beside|near)\b))"
-        ),
+        re.compile(rf"\bon (?=(?:left|right)\b(?! {_NOT_A_SIDE}\b))"),
         "on the ",
     ),
     # "you're gonna goes past": "go", its "-es" gained.
