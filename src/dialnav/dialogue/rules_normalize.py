@@ -319,6 +319,8 @@ def _no_repeats(words: list[str]) -> list[str]:
     phrase heard three times or more in a row ("next right next right next right"), a loop the
     recogniser falls into on noisy audio (twice is kept: "turn left turn left at the next one")."""
     words = [w for i, w in enumerate(words) if i == 0 or w != words[i - 1] or w == BOUNDARY]
+    if len(set(words)) > len(words) - 4:
+        return words  # a loop repeats a phrase of two words or more twice over: 4 words at least
     return _LOOP.sub(r"\1", " ".join(words)).split()
 
 

@@ -55,11 +55,13 @@ _NOT_A_SIDE = (
     r"|beside|near)"
 )
 
-# Sound-alike phrases, each in the one slot where only the route phrase fits.
+# Sound-alike phrases, each in the one slot where only the route phrase fits: (the words one of
+# which the phrase needs, its pattern, what it was).
 _PHRASES: Final = (
     # "you gotta have left", "add right at the next opening": "head" before a side that ends its
     # phrase, not "the ahead left" nor "had left it" (an object follows).
     (
+        wordset("add had have ahead ed"),
         re.compile(
             rf"(?<!\bthe )(?<!\ba )(?<!\byour )(?<!\bits )\b{_HEADISH}"
             r" (?=(?:left|right)(?: (?:at|and|then|down|to|into|after|once|when|past|you|i)\b|$))"
@@ -69,6 +71,7 @@ _PHRASES: Final = (
     # "take your left left", "take the left right": "next" (its vowel and its stop) heard as "left"
     # (not "take a left left", a stutter).
     (
+        wordset("left"),
         re.compile(
             r"\b(take|make|hang|hook|swing) (the|your) left (?=(?:left|right)\b"
             rf"(?! {_NOT_A_SIDE}\b))"
@@ -77,6 +80,7 @@ _PHRASES: Final = (
     ),
     # "go trade ahead", "keep going strain down the hall": "straight" after a verb of moving on.
     (
+        wordset("go going keep head walk walking continue stay carry"),
         re.compile(
             r"\b(go|going|keep|head|walk|walking|continue|stay|carry on)"
             rf" (?!straight\b){_STRAIGHTISH}"
@@ -85,9 +89,14 @@ _PHRASES: Final = (
         r"\1 straight",
     ),
     # "term around", "torn left": "turn" before where it turns.
-    (re.compile(rf"\b{_TURNISH}(?= (?:around|round|back|left|right)\b)"), "turn"),
+    (
+        wordset("term tern torn"),
+        re.compile(rf"\b{_TURNISH}(?= (?:around|round|back|left|right)\b)"),
+        "turn",
+    ),
     # "you'll go my the water cooler", "go my first left": "by" after a verb of moving on.
     (
+        wordset("my"),
         re.compile(
             r"\b(go|walk|walking|going|drive|pass|head|goes|come) my\b"
             r"(?! (?:way|down|past|pass|up|straight|ahead|forward|along|through|to|into|on|other"
@@ -96,15 +105,24 @@ _PHRASES: Final = (
         r"\1 by",
     ),
     # "after and", "afternet", "after net it's on the left": "after that".
-    (re.compile(r"\bafter(?: (?:and|net|nets|have|at)\b| ?nets?\b|net\b)"), "after that"),
+    (
+        wordset("after afternet afternets"),
+        re.compile(r"\bafter(?: (?:and|net|nets|have|at)\b| ?nets?\b|net\b)"),
+        "after that",
+    ),
     # Correction markers: "right air left" (err), "on the left no way right" (wait), "crash that".
-    (re.compile(r"\b(left|right) air (?=(?:left|right)\b)"), r"\1 err "),
-    (re.compile(r"\bno way (?=(?:left|right)\b)"), "no wait "),
-    (re.compile(r"\bcrash (?:that|and|at)\b(?= (?:left|right)\b)"), "scratch that"),
+    (wordset("air"), re.compile(r"\b(left|right) air (?=(?:left|right)\b)"), r"\1 err "),
+    (wordset("way"), re.compile(r"\bno way (?=(?:left|right)\b)"), "no wait "),
+    (
+        wordset("crash"),
+        re.compile(r"\bcrash (?:that|and|at)\b(?= (?:left|right)\b)"),
+        "scratch that",
+    ),
     # "it's ahead on you", "right in front on you": "of you".
-    (re.compile(r"\b(ahead|front) on (?=you\b)"), r"\1 of "),
+    (wordset("ahead front"), re.compile(r"\b(ahead|front) on (?=you\b)"), r"\1 of "),
     # "the hall ends to the left": a hallway that ends *to* a side bends there.
     (
+        wordset("ends"),
         re.compile(
             r"\b(hall|hallway|corridor|passage|walkway|it) ends (?=(?:to|toward|towards|at) "
             r"(?:the|your) (?:left|right)\b)"
@@ -112,14 +130,20 @@ _PHRASES: Final = (
         r"\1 bends ",
     ),
     # "it's straight to add": "ahead" with its first sound lost or a "to" gained.
-    (re.compile(r"\bstraight (?:to )?(?:add|had|a head)\b(?= \||$)"), "straight ahead"),
+    (
+        wordset("add had head"),
+        re.compile(r"\bstraight (?:to )?(?:add|had|a head)\b(?= \||$)"),
+        "straight ahead",
+    ),
     # "walk until you get the wall": "hit", whose vowel and stop the recogniser swaps.
     (
+        wordset("wall"),
         re.compile(r"\b(until|till|til) you (?:get|hid|heat|hut|it|had) the wall\b"),
         r"\1 you hit the wall",
     ),
     # "at the seat take a left", "a fatigue junction": "the t" run into the next sound.
     (
+        wordset("seat fatigue tea tee"),
         re.compile(
             r"\b(?:at the|a the|at a|a) (?:seat|fatigue|tea|tee)\b"
             r"(?= (?:junction|intersection|take|turn|go|hang|make|head|swing|hook)\b)"
@@ -128,21 +152,25 @@ _PHRASES: Final = (
     ),
     # "when a cord or opens", "the car with more": "corridor" split into short words.
     (
+        wordset("cord court car"),
         re.compile(r"\b(a|the|first|next|second|third) (?:cord or|court or|car door)\b"),
         r"\1 corridor",
     ),
     # "and end or left", "and end it on your left": "and then", said fast.
     (
+        wordset("end"),
         re.compile(r"(?<!\bthe )(?<!\ba )\band end (?=(?:or|it|its|go|turn|take|youll|you)\b)"),
         "and then ",
     ),
     # "two halls on right": the "the" before a side lost (not "on right away", "right there").
     (
+        wordset("on"),
         re.compile(rf"\bon (?=(?:left|right)\b(?! {_NOT_A_SIDE}\b))"),
         "on the ",
     ),
     # "you're gonna goes past": "go", its "-es" gained.
     (
+        wordset("goes"),
         re.compile(
             r"\b(gonna|going to|want to|wanna|have to|need to|gotta|got to|will|youll|should|can)"
             r" goes\b"
@@ -151,6 +179,7 @@ _PHRASES: Final = (
     ),
     # "in front of you as right at the end": "it's" with its first sound lost, before a goal.
     (
+        wordset("as"),
         re.compile(
             r"\bas (?=right (?:at the end|there|in front|here)\b|straight ahead\b"
             r"|on (?:your|the) (?:left|right)\b)"
@@ -158,20 +187,30 @@ _PHRASES: Final = (
         "its ",
     ),
     # "keep falling straight": "keep going" (a verb that keeps its "-ing").
-    (re.compile(r"\bkeep (?!going\b|walking\b)\w+ing (?=straight\b)"), "keep going "),
+    (
+        wordset("keep"),
+        re.compile(r"\bkeep (?!going\b|walking\b)\w+ing (?=straight\b)"),
+        "keep going ",
+    ),
 )
 
-# A count of branches, split by the recogniser into short words: "to walk way", "to open in".
+# A count of branches, split by the recogniser into short words: "to walk way", "to open in"
+# (laid out as the phrases above).
 _COUNT = r"(?:two|to|too|three|four|for|five|n\d+)"
 _SPLIT_BRANCHES: Final = (
-    (re.compile(rf"\b({_COUNT}) walk (?:a ways?|ways?|away)\b"), r"\1 walkways"),
-    (re.compile(rf"\b({_COUNT}) open (?:in|ing|inns?|ins|and)\b"), r"\1 openings"),
-    (re.compile(rf"\b({_COUNT}) hall ways?\b"), r"\1 hallways"),
-    (re.compile(rf"\b({_COUNT}) all(?: the)? ways?\b(?= (?:on|to|go)\b)"), r"\1 hallways"),
+    (wordset("walk"), re.compile(rf"\b({_COUNT}) walk (?:a ways?|ways?|away)\b"), r"\1 walkways"),
+    (wordset("open"), re.compile(rf"\b({_COUNT}) open (?:in|ing|inns?|ins|and)\b"), r"\1 openings"),
+    (wordset("hall"), re.compile(rf"\b({_COUNT}) hall ways?\b"), r"\1 hallways"),
+    (
+        wordset("all"),
+        re.compile(rf"\b({_COUNT}) all(?: the)? ways?\b(?= (?:on|to|go)\b)"),
+        r"\1 hallways",
+    ),
     # "ghost two passages": "go past" run together before a count of branches.
-    (re.compile(rf"\bghost (?={_COUNT} \w+s\b)"), "go past "),
+    (wordset("ghost"), re.compile(rf"\bghost (?={_COUNT} \w+s\b)"), "go past "),
     # "pass to hall on your left": two of them, the plural's last sound lost.
     (
+        wordset("pass passing skip skipping past by"),
         re.compile(
             r"\b(pass|passing|skip|skipping|past|by) (?:to|two|too) (hall|hallway|corridor|walkway"
             r"|opening|aisle|passage|intersection|junction)\b(?= (?:on|to|go)\b)"
@@ -180,6 +219,7 @@ _SPLIT_BRANCHES: Final = (
     ),
     # "at the first pass it on your right": "passage" split.
     (
+        wordset("pass"),
         re.compile(r"\b(first|second|third|next|the) pass it\b(?= (?:on|to) (?:your|the)\b)"),
         r"\1 passage",
     ),
@@ -204,11 +244,18 @@ _RIDING = re.compile(
 
 def resound(words: list[str]) -> list[str]:
     """``words`` (lower-case, apostrophes gone) with route words heard as sound-alikes put back."""
-    text = " ".join(_sides(words))
-    for pattern, phrase in (*_PHRASES, *_SPLIT_BRANCHES):
-        text = pattern.sub(phrase, text)
-    text = _NAMED_OPENING.sub("", text)
-    if not _RIDING.search(text):
+    words = _sides(words)
+    heard = set(words)
+    text = " ".join(words)
+    for needs, pattern, phrase in (*_PHRASES, *_SPLIT_BRANCHES):
+        if needs.isdisjoint(heard):
+            continue  # most rules cannot match: skip their pass over the text (latency)
+        text, changed = pattern.subn(phrase, text)
+        if changed:
+            heard = set(text.split())
+    if text.startswith("go the "):
+        text = _NAMED_OPENING.sub("", text)
+    if "floor" in heard and not _RIDING.search(text):
         text = _FLOOR_AS_DOOR.sub(lambda m: f"{m.group(1) or ''} door".strip(), text)
     return text.split()
 
