@@ -1,16 +1,18 @@
 """Sound-alikes of the few words that carry a plan, read from the slot they were heard in.
 
 A speech recogniser that mishears a route word writes an ordinary word that sounds like it:
-"right" as "ride"/"write"/"light"/"night", "left" as "rest"/"red"/"lift"/"laughed", "head" as
-"add"/"have"/"ahead", "by" as "my", "that" as "and"/"net", "of you" as "on you", "err" as "air",
-"scratch that" as "crash and", "bends" as "ends", "door" as "floor", and it splits long words into
-short ones ("two walkways" as "to walk way", "two openings" as "to open in"). Which ordinary word
-it picks changes with the voice and the noise, so listing the words it picked once does not carry
-over to the next speaker. What does carry over is the slot: "take a …", "on your …", "turn …" hold
-a side and nothing else, "pass two …" holds branches, "you'll go … the water cooler" holds "by".
+"right" as "ride"/"write"/"light"/"night", "left" as "rest"/"red"/"let"/"laughed", "next" as
+"left", "straight" as "trade"/"strain", "turn" as "term", "head" as "add"/"have"/"ahead", "by" as
+"my", "that" as "and"/"net", "of you" as "on you", "err" as "air", "scratch that" as "crash and",
+"bends" as "ends", "door" as "floor"; it splits long words into short ones ("two walkways" as "to
+walk way", "two openings" as "to open in", "go past" as "ghost") and loses or gains small sounds
+("on the right" as "on right", "go" as "goes"). Which ordinary word it picks changes with the
+voice and the noise, so listing the words it picked once does not carry over to the next speaker.
+What does carry over is the slot: "take a …", "on your …", "turn …" hold a side and nothing else,
+"pass two …" holds branches, "you'll go … the water cooler" holds "by".
 
 Each rule here is a sound class (words that rhyme with the route word and start with a sound near
-its first) and the slot that only the route word fits; a word of the class in that slot is read as
+its first) or a sound-alike phrase, and the slot that only the route word fits; there it is read as
 the route word, and everywhere else it is kept ("the red door", "ride it up", "go my way").
 """
 
