@@ -90,6 +90,21 @@ from dialnav.plan import Plan
         ("you have to right", "you have to right"),
         ("you're gonna goes past two hallways", "you're gonna go past two hallways"),
         ("it goes past the hall", "it goes past the hall"),
+        ("the hallway mans to the left", "the hallway bends to the left"),
+        ("follow the men to the left", "follow the bend to the left"),
+        ("go around the end of your right", "go around the bend to your right"),
+        ("the men to the left", "the men to the left"),
+        ("when you get off hand straight down", "when you get off head straight down"),
+        ("on the left hand straight ahead", "on the left hand straight ahead"),
+        ("after you get off making you turn", "after you get off make a u turn"),
+        ("please take straight", "please keep straight"),
+        ("you need to be on the first take the left", "you need to be on the first take the lift"),
+        ("take the left and then the first right", "take the left and then the first right"),
+        ("at the team take a right", "at the t take a right"),
+        (
+            "past the corridor on the rest once you're there",
+            "past the corridor on the left once you're there",
+        ),
         # a floor that no ride is talked of is a door
         ("it's the floor at the very end", "it's the door at the very end"),
         ("the second floor on your left", "the second door on your left"),
@@ -127,6 +142,16 @@ def test_resound(heard: str, meant: str) -> None:
             ["forward", "int-R", "forward", "?"],
         ),
         (["?"], "the author laughed at a pile of leaves", ["?"]),
+        (
+            ["?"],
+            "head down this way and take a right it at the end of the hall",
+            ["forward", "int-R", "right", "goal-F"],
+        ),
+        (
+            ["?"],
+            "turn right it at the end of the hall right by the desk",
+            ["?", "end", "right", "?"],
+        ),
     ],
 )
 def test_parser_reads_sound_alikes(plan_in: list[str], text: str, plan_out: list[str]) -> None:

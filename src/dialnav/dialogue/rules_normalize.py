@@ -117,11 +117,13 @@ _MEANT = re.compile(
     r"(left|right)\b"
 )
 # "| it straight ahead" (a dropped "'s" in speech) → "its straight ahead"; also after a turn ("take
-# a right it on the left", "turn right it right there in front").
+# a right it on the left", "turn right it right there in front", and "take a right it at the end of
+# the hall" closing the reply, where a stray "it" would leave a turn with nothing after it).
 _IT_IS = re.compile(
     r"(?:^|(?<=\| ))it (?=(?:straight|just|on|in|at|there|ahead|down|up|off)\b)"
     r"|\bit (?=(?:the|a) (?:\w+ ){0,3}?(?:door|doors|room|office|one)\b)"  # "it the door ahead"
     r"|(?:(?<=left )|(?<=right ))it (?=(?:on|straight|just|right there|there|ahead)\b)"
+    r"|(?:(?<=left )|(?<=right ))it (?=at the (?:very )?end of (?:the |this |that )?\w+$)"
     r"|\b(?:it|this) (?:the )?(?=straight ahead\b)"
 )
 # A clause break heard inside a phrase: "its the | double doors", "in | front of you".

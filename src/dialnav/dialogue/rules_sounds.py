@@ -29,10 +29,11 @@ __all__ = ["resound"]
 # Sound classes: the route word's rhyme with the onsets a recogniser swaps in.
 _RIGHTISH = re.compile(r"(?:w?r|l|fr|br|wh|n|f)(?:ight|ite|ide|yte)")  # ride, write, light, night
 _LEFTISH = re.compile(r"(?:l|r)(?:eft|est|ed|et|aft|aughed|ept|eapt)")  # rest, red, let, laughed
-_HEADISH = r"(?:add|had|have|ahead|ed)"  # "head" with a lost or a gained sound
+_HEADISH = r"(?:add|had|have|ahead|ed|hand)"  # "head" with a lost, gained or moved sound
 # "straight" without its first sounds or with another vowel: trade, rate, strain, grade, state
 _STRAIGHTISH = r"(?:s|st|str|sc|tr|t|r|gr)(?:ait|ate|aight|ade|aid|ain|aint|ayed|eight)"
 _TURNISH = r"(?:term|tern|torn)"  # "turn" with its vowel misheard
+_BENDSISH = r"ends|mens|mans|bents|bins"  # "bends" with its first sound lost or its vowel moved
 
 # Slots a side fills: after a turning verb (and its article), after "on/to your", after an ordinal.
 _TURNING = wordset("take make hang hook swing bear veer turn turned turning go going head heading")
@@ -47,7 +48,10 @@ _SIDE_END = wordset(
     " it its is you youll the a on from so no sorry wait err i again out off just go take keep"
     " walk head make"
 )
-_KEEP: Final = {("the", "rest"), ("take", "ride"), ("the", "ride"), ("a", "ride")}
+_KEEP: Final = {("take", "ride"), ("the", "ride"), ("a", "ride")}
+# "the rest" is a side only where a side's own words follow ("on the rest once you're there"), not
+# in "I forget the rest", "I'm fuzzy on the rest".
+_REST_AS_SIDE = wordset("side hand once when where at turn into past down")
 _RIDDEN = wordset("it up down the them that an a one elevator to")  # "ride it down", "ride up"
 _FLOORS = wordset("up down level floor elevator lift")  # "ride at down to level three"
 
@@ -60,13 +64,15 @@ _NOT_A_SIDE = (
 # Sound-alike phrases, each in the one slot where only the route phrase fits: (the words one of
 # which the phrase needs, its pattern, what it was).
 _PHRASES: Final = (
-    # "you gotta have left", "add right at the next opening": "head" before a side that ends its
-    # phrase, not "the ahead left" nor "had left it" (an object follows).
+    # "you gotta have left", "add right at the next opening", "hand straight down": "head" before a
+    # side that ends its phrase or a way straight on, not "the ahead left", "had left it" (an object
+    # follows) nor "the left hand straight ahead".
     (
-        wordset("add had have ahead ed"),
+        wordset("add had have ahead ed hand"),
         re.compile(
-            rf"(?<!\bthe )(?<!\ba )(?<!\byour )(?<!\bits )\b{_HEADISH}"
-            r" (?=(?:left|right)(?: (?:at|and|then|down|to|into|after|once|when|past|you|i)\b|$))"
+            rf"(?<!\bthe )(?<!\ba )(?<!\byour )(?<!\bits )(?<!\bleft )(?<!\bright )\b{_HEADISH}"
+            r" (?=(?:left|right)(?: (?:at|and|then|down|to|into|after|once|when|past|you|i)\b|$)"
+            r"|straight (?:down|ahead|on|and|for)\b)"
         ),
         "head ",
     ),
@@ -122,14 +128,23 @@ _PHRASES: Final = (
     ),
     # "it's ahead on you", "right in front on you": "of you".
     (wordset("ahead front"), re.compile(r"\b(ahead|front) on (?=you\b)"), r"\1 of "),
-    # "the hall ends to the left": a hallway that ends *to* a side bends there.
+    # "the hall ends to the left", "the hallway man's to the left": a hallway "…s to" a side bends.
     (
-        wordset("ends"),
+        wordset(_BENDSISH.replace("|", " ")),
         re.compile(
-            r"\b(hall|hallway|corridor|passage|walkway|it) ends (?=(?:to|toward|towards|at) "
-            r"(?:the|your) (?:left|right)\b)"
+            rf"\b(hall|hallway|corridor|passage|walkway|it) (?:{_BENDSISH})"
+            r" (?=(?:to|toward|towards|at) (?:the|your) (?:left|right)\b)"
         ),
         r"\1 bends ",
+    ),
+    # "follow the men to the left", "go around the end of your right": a bend.
+    (
+        wordset(_BENDSISH.replace("|", " ") + " end men man ben bent"),
+        re.compile(
+            rf"\b(follow|around|round) the (?:{_BENDSISH}|end|men|man|ben|bent)"
+            r" (?:to|of|toward|towards) (?=(?:the|your) (?:left|right)\b)"
+        ),
+        r"\1 the bend to ",
     ),
     # "it's straight to add": "ahead" with its first sound lost or a "to" gained.
     (
@@ -145,9 +160,9 @@ _PHRASES: Final = (
     ),
     # "at the seat take a left", "a fatigue junction": "the t" run into the next sound.
     (
-        wordset("seat fatigue tea tee"),
+        wordset("seat fatigue tea tee team"),
         re.compile(
-            r"\b(?:at the|a the|at a|a) (?:seat|fatigue|tea|tee)\b"
+            r"\b(?:at the|a the|at a|a) (?:seat|fatigue|tea|tee|team)\b"
             r"(?= (?:junction|intersection|take|turn|go|hang|make|head|swing|hook)\b)"
         ),
         "at the t",
@@ -187,6 +202,23 @@ _PHRASES: Final = (
             r"|on (?:your|the) (?:left|right)\b)"
         ),
         "its ",
+    ),
+    # "making you turn": "make a u-turn", its article run into the verb.
+    (
+        wordset("you new"),
+        re.compile(r"\b(?:make|making|do|doing) (?:a )?(?:you|new) turn\b"),
+        "make a u turn",
+    ),
+    # "please take straight": nothing is taken straight on, so "keep".
+    (wordset("take"), re.compile(r"\btake straight\b"), "keep straight"),
+    # "you need to be on the first take the left": "lift" (the elevator) right after a floor.
+    (
+        wordset("left"),
+        re.compile(
+            r"\b((?:on|to) (?:the )?(?:first|second|third|fourth|fifth|sixth|top|ground|level"
+            r" (?:one|two|three|four|five|six))(?: floor)?) take the left\b"
+        ),
+        r"\1 take the lift",
     ),
     # "keep falling straight": "keep going" (a verb that keeps its "-ing").
     (
@@ -291,6 +323,7 @@ def _sides(words: list[str]) -> list[str]:
             slot
             and nxt in _SIDE_END
             and (prev, w) not in _KEEP
+            and (w != "rest" or prev != "the" or nxt in _REST_AS_SIDE)
             and not (ridden or u_turn or switched)
         ):
             out[i] = side
