@@ -105,6 +105,15 @@ from dialnav.plan import Plan
             "past the corridor on the rest once you're there",
             "past the corridor on the left once you're there",
         ),
+        ("when you cant go in further turn left", "when you cant go any further turn left"),
+        ("turn left and the next opening", "turn left at the next opening"),
+        ("take a left and the next right", "take a left and the next right"),
+        (
+            "go left and the next hallway is on your right",
+            "go left and the next hallway is on your right",
+        ),
+        ("where a walkway goes after the left", "where a walkway goes off to the left"),
+        ("after the left turn", "after the left turn"),
         # a floor that no ride is talked of is a door
         ("it's the floor at the very end", "it's the door at the very end"),
         ("the second floor on your left", "the second door on your left"),

@@ -220,6 +220,28 @@ _PHRASES: Final = (
         ),
         r"\1 take the lift",
     ),
+    # "when you can't go in further": "any", its vowel all that was heard.
+    (
+        wordset("further farther"),
+        re.compile(r"\b(cant|can not|cannot) go (?:in|an|and|a|e|then) (further|farther)\b"),
+        r"\1 go any \2",
+    ),
+    # "turn left and the next opening": "at the", its stop heard as "and", before the place a
+    # turn is made at (not "take a left and the next right": two turns).
+    (
+        wordset("and"),
+        re.compile(
+            r"\b(left|right) and the (?=(?:next|first|second|third) (?:opening|intersection|corner"
+            r"|junction|crossing|hall|hallway|corridor|walkway|passage)\b(?! (?:is|on|to)\b))"
+        ),
+        r"\1 at the ",
+    ),
+    # "where a walkway goes after the left": "off to", run together.
+    (
+        wordset("after"),
+        re.compile(r"\b(goes|opens|branches|go|open|branch) after the (?=(?:left|right)\b)"),
+        r"\1 off to the ",
+    ),
     # "keep falling straight": "keep going" (a verb that keeps its "-ing").
     (
         wordset("keep"),
