@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
+from itertools import pairwise
 
 from dialnav.dialogue.rules_asr import repair
 from dialnav.dialogue.rules_cues import BOUNDARY, wordset
@@ -122,8 +123,8 @@ _MEANT = re.compile(
 _IT_IS = re.compile(
     r"(?:^|(?<=\| ))it (?=(?:straight|just|on|in|at|there|ahead|down|up|off)\b)"
     r"|\bit (?=(?:the|a) (?:\w+ ){0,3}?(?:door|doors|room|office|one)\b)"  # "it the door ahead"
-    r"|(?:(?<=left )|(?<=right ))it (?=(?:on|straight|just|right there|there|ahead)\b)"
-    r"|(?:(?<=left )|(?<=right ))it (?=at the (?:very )?end of (?:the |this |that )?\w+$)"
+    r"|(?:(?<=left )|(?<=right ))it (?=(?:on|straight|just|right there|there|ahead)\b"
+    r"|at the (?:very )?end of (?:the |this |that )?\w+$)"
     r"|\b(?:it|this) (?:the )?(?=straight ahead\b)"
 )
 # A clause break heard inside a phrase: "its the | double doors", "in | front of you".
@@ -321,8 +322,8 @@ def _no_repeats(words: list[str]) -> list[str]:
     phrase heard three times or more in a row ("next right next right next right"), a loop the
     recogniser falls into on noisy audio (twice is kept: "turn left turn left at the next one")."""
     words = [w for i, w in enumerate(words) if i == 0 or w != words[i - 1] or w == BOUNDARY]
-    if len(set(words)) > len(words) - 4:
-        return words  # a loop repeats a phrase of two words or more twice over: 4 words at least
+    if len(set(pairwise(words))) > len(words) - 4:
+        return words  # a phrase of k >= 2 words heard 3 times repeats 2k - 1 >= 3 word pairs
     return _LOOP.sub(r"\1", " ".join(words)).split()
 
 

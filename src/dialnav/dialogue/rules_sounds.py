@@ -28,6 +28,7 @@ __all__ = ["resound"]
 
 # Sound classes: the route word's rhyme with the onsets a recogniser swaps in.
 _RIGHTISH = re.compile(r"(?:w?r|l|fr|br|wh|n|f)(?:ight|ite|ide|yte)")  # ride, write, light, night
+_LAST_SOUNDS = frozenset("tde")  # how every word of the two classes ends (a quick filter)
 _LEFTISH = re.compile(r"(?:l|r)(?:eft|est|ed|et|aft|aughed|ept|eapt)")  # rest, red, let, laughed
 _HEADISH = r"(?:add|had|have|ahead|ed|hand)"  # "head" with a lost, gained or moved sound
 # "straight" without its first sounds or with another vowel: trade, rate, strain, grade, state
@@ -61,14 +62,14 @@ _NOT_A_SIDE = (
     r"|beside|near)"
 )
 
-# Sound-alike phrases, each in the one slot where only the route phrase fits: (the words one of
-# which the phrase needs, its pattern, what it was).
+# Sound-alike phrases, each in the one slot where only the route phrase fits: (word sets the phrase
+# needs one word of each of, its pattern, what it was).
 _PHRASES: Final = (
     # "you gotta have left", "add right at the next opening", "hand straight down": "head" before a
     # side that ends its phrase or a way straight on, not "the ahead left", "had left it" (an object
     # follows) nor "the left hand straight ahead".
     (
-        wordset("add had have ahead ed hand"),
+        (wordset("add had have ahead ed hand"),),
         re.compile(
             rf"(?<!\bthe )(?<!\ba )(?<!\byour )(?<!\bits )(?<!\bleft )(?<!\bright )\b{_HEADISH}"
             r" (?=(?:left|right)(?: (?:at|and|then|down|to|into|after|once|when|past|you|i)\b|$)"
@@ -79,7 +80,7 @@ _PHRASES: Final = (
     # "take your left left", "take the left right": "next" (its vowel and its stop) heard as "left"
     # (not "take a left left", a stutter).
     (
-        wordset("left"),
+        (wordset("left"), wordset("take make hang hook swing")),
         re.compile(
             r"\b(take|make|hang|hook|swing) (the|your) left (?=(?:left|right)\b"
             rf"(?! {_NOT_A_SIDE}\b))"
@@ -88,7 +89,7 @@ _PHRASES: Final = (
     ),
     # "go trade ahead", "keep going strain down the hall": "straight" after a verb of moving on.
     (
-        wordset("go going keep head walk walking continue stay carry"),
+        (wordset("go going keep head walk walking continue stay carry"),),
         re.compile(
             r"\b(go|going|keep|head|walk|walking|continue|stay|carry on)"
             rf" (?!straight\b){_STRAIGHTISH}"
@@ -98,13 +99,13 @@ _PHRASES: Final = (
     ),
     # "term around", "torn left": "turn" before where it turns.
     (
-        wordset("term tern torn"),
+        (wordset("term tern torn"),),
         re.compile(rf"\b{_TURNISH}(?= (?:around|round|back|left|right)\b)"),
         "turn",
     ),
     # "you'll go my the water cooler", "go my first left": "by" after a verb of moving on.
     (
-        wordset("my"),
+        (wordset("my"),),
         re.compile(
             r"\b(go|walk|walking|going|drive|pass|head|goes|come) my\b"
             r"(?! (?:way|down|past|pass|up|straight|ahead|forward|along|through|to|into|on|other"
@@ -114,23 +115,23 @@ _PHRASES: Final = (
     ),
     # "after and", "afternet", "after net it's on the left": "after that".
     (
-        wordset("after afternet afternets"),
+        (wordset("after afternet afternets"),),
         re.compile(r"\bafter(?: (?:and|net|nets|have|at)\b| ?nets?\b|net\b)"),
         "after that",
     ),
     # Correction markers: "right air left" (err), "on the left no way right" (wait), "crash that".
-    (wordset("air"), re.compile(r"\b(left|right) air (?=(?:left|right)\b)"), r"\1 err "),
-    (wordset("way"), re.compile(r"\bno way (?=(?:left|right)\b)"), "no wait "),
+    ((wordset("air"),), re.compile(r"\b(left|right) air (?=(?:left|right)\b)"), r"\1 err "),
+    ((wordset("way"),), re.compile(r"\bno way (?=(?:left|right)\b)"), "no wait "),
     (
-        wordset("crash"),
+        (wordset("crash"),),
         re.compile(r"\bcrash (?:that|and|at)\b(?= (?:left|right)\b)"),
         "scratch that",
     ),
     # "it's ahead on you", "right in front on you": "of you".
-    (wordset("ahead front"), re.compile(r"\b(ahead|front) on (?=you\b)"), r"\1 of "),
+    ((wordset("ahead front"),), re.compile(r"\b(ahead|front) on (?=you\b)"), r"\1 of "),
     # "the hall ends to the left", "the hallway man's to the left": a hallway "…s to" a side bends.
     (
-        wordset(_BENDSISH.replace("|", " ")),
+        (wordset(_BENDSISH.replace("|", " ")),),
         re.compile(
             rf"\b(hall|hallway|corridor|passage|walkway|it) (?:{_BENDSISH})"
             r" (?=(?:to|toward|towards|at) (?:the|your) (?:left|right)\b)"
@@ -139,7 +140,10 @@ _PHRASES: Final = (
     ),
     # "follow the men to the left", "go around the end of your right": a bend.
     (
-        wordset(_BENDSISH.replace("|", " ") + " end men man ben bent"),
+        (
+            wordset(_BENDSISH.replace("|", " ") + " end men man ben bent"),
+            wordset("follow around round"),
+        ),
         re.compile(
             rf"\b(follow|around|round) the (?:{_BENDSISH}|end|men|man|ben|bent)"
             r" (?:to|of|toward|towards) (?=(?:the|your) (?:left|right)\b)"
@@ -148,19 +152,19 @@ _PHRASES: Final = (
     ),
     # "it's straight to add": "ahead" with its first sound lost or a "to" gained.
     (
-        wordset("add had head"),
+        (wordset("add had head"),),
         re.compile(r"\bstraight (?:to )?(?:add|had|a head)\b(?= \||$)"),
         "straight ahead",
     ),
     # "walk until you get the wall": "hit", whose vowel and stop the recogniser swaps.
     (
-        wordset("wall"),
+        (wordset("wall"),),
         re.compile(r"\b(until|till|til) you (?:get|hid|heat|hut|it|had) the wall\b"),
         r"\1 you hit the wall",
     ),
     # "at the seat take a left", "a fatigue junction": "the t" run into the next sound.
     (
-        wordset("seat fatigue tea tee team"),
+        (wordset("seat fatigue tea tee team"),),
         re.compile(
             r"\b(?:at the|a the|at a|a) (?:seat|fatigue|tea|tee|team)\b"
             r"(?= (?:junction|intersection|take|turn|go|hang|make|head|swing|hook)\b)"
@@ -169,25 +173,25 @@ _PHRASES: Final = (
     ),
     # "when a cord or opens", "the car with more": "corridor" split into short words.
     (
-        wordset("cord court car"),
+        (wordset("cord court car"),),
         re.compile(r"\b(a|the|first|next|second|third) (?:cord or|court or|car door)\b"),
         r"\1 corridor",
     ),
     # "and end or left", "and end it on your left": "and then", said fast.
     (
-        wordset("end"),
+        (wordset("end"), wordset("and")),
         re.compile(r"(?<!\bthe )(?<!\ba )\band end (?=(?:or|it|its|go|turn|take|youll|you)\b)"),
         "and then ",
     ),
     # "two halls on right": the "the" before a side lost (not "on right away", "right there").
     (
-        wordset("on"),
+        (wordset("on"), wordset("left right")),
         re.compile(rf"\bon (?=(?:left|right)\b(?! {_NOT_A_SIDE}\b))"),
         "on the ",
     ),
     # "you're gonna goes past": "go", its "-es" gained.
     (
-        wordset("goes"),
+        (wordset("goes"),),
         re.compile(
             r"\b(gonna|going to|want to|wanna|have to|need to|gotta|got to|will|youll|should|can)"
             r" goes\b"
@@ -196,7 +200,7 @@ _PHRASES: Final = (
     ),
     # "in front of you as right at the end": "it's" with its first sound lost, before a goal.
     (
-        wordset("as"),
+        (wordset("as"),),
         re.compile(
             r"\bas (?=right (?:at the end|there|in front|here)\b|straight ahead\b"
             r"|on (?:your|the) (?:left|right)\b)"
@@ -205,15 +209,19 @@ _PHRASES: Final = (
     ),
     # "making you turn": "make a u-turn", its article run into the verb.
     (
-        wordset("you new"),
+        (wordset("you new"), wordset("turn")),
         re.compile(r"\b(?:make|making|do|doing) (?:a )?(?:you|new) turn\b"),
         "make a u turn",
     ),
     # "please take straight": nothing is taken straight on, so "keep".
-    (wordset("take"), re.compile(r"\btake straight\b"), "keep straight"),
+    ((wordset("take"), wordset("straight")), re.compile(r"\btake straight\b"), "keep straight"),
     # "you need to be on the first take the left": "lift" (the elevator) right after a floor.
     (
-        wordset("left"),
+        (
+            wordset("left"),
+            wordset("take"),
+            wordset("first second third fourth fifth sixth top ground level"),
+        ),
         re.compile(
             r"\b((?:on|to) (?:the )?(?:first|second|third|fourth|fifth|sixth|top|ground|level"
             r" (?:one|two|three|four|five|six))(?: floor)?) take the left\b"
@@ -222,14 +230,14 @@ _PHRASES: Final = (
     ),
     # "when you can't go in further": "any", its vowel all that was heard.
     (
-        wordset("further farther"),
+        (wordset("further farther"),),
         re.compile(r"\b(cant|can not|cannot) go (?:in|an|and|a|e|then) (further|farther)\b"),
         r"\1 go any \2",
     ),
     # "turn left and the next opening": "at the", its stop heard as "and", before the place a
     # turn is made at (not "take a left and the next right": two turns).
     (
-        wordset("and"),
+        (wordset("and"), wordset("next first second third")),
         re.compile(
             r"\b(left|right) and the (?=(?:next|first|second|third) (?:opening|intersection|corner"
             r"|junction|crossing|hall|hallway|corridor|walkway|passage)\b(?! (?:is|on|to)\b))"
@@ -238,13 +246,13 @@ _PHRASES: Final = (
     ),
     # "where a walkway goes after the left": "off to", run together.
     (
-        wordset("after"),
+        (wordset("after"),),
         re.compile(r"\b(goes|opens|branches|go|open|branch) after the (?=(?:left|right)\b)"),
         r"\1 off to the ",
     ),
     # "keep falling straight": "keep going" (a verb that keeps its "-ing").
     (
-        wordset("keep"),
+        (wordset("keep"),),
         re.compile(r"\bkeep (?!going\b|walking\b)\w+ing (?=straight\b)"),
         "keep going ",
     ),
@@ -254,19 +262,31 @@ _PHRASES: Final = (
 # (laid out as the phrases above).
 _COUNT = r"(?:two|to|too|three|four|for|five|n\d+)"
 _SPLIT_BRANCHES: Final = (
-    (wordset("walk"), re.compile(rf"\b({_COUNT}) walk (?:a ways?|ways?|away)\b"), r"\1 walkways"),
-    (wordset("open"), re.compile(rf"\b({_COUNT}) open (?:in|ing|inns?|ins|and)\b"), r"\1 openings"),
-    (wordset("hall"), re.compile(rf"\b({_COUNT}) hall ways?\b"), r"\1 hallways"),
     (
-        wordset("all"),
+        (wordset("walk"),),
+        re.compile(rf"\b({_COUNT}) walk (?:a ways?|ways?|away)\b"),
+        r"\1 walkways",
+    ),
+    (
+        (wordset("open"),),
+        re.compile(rf"\b({_COUNT}) open (?:in|ing|inns?|ins|and)\b"),
+        r"\1 openings",
+    ),
+    (
+        (wordset("hall"), wordset("way ways")),
+        re.compile(rf"\b({_COUNT}) hall ways?\b"),
+        r"\1 hallways",
+    ),
+    (
+        (wordset("all"),),
         re.compile(rf"\b({_COUNT}) all(?: the)? ways?\b(?= (?:on|to|go)\b)"),
         r"\1 hallways",
     ),
     # "ghost two passages": "go past" run together before a count of branches.
-    (wordset("ghost"), re.compile(rf"\bghost (?={_COUNT} \w+s\b)"), "go past "),
+    ((wordset("ghost"),), re.compile(rf"\bghost (?={_COUNT} \w+s\b)"), "go past "),
     # "pass to hall on your left": two of them, the plural's last sound lost.
     (
-        wordset("pass passing skip skipping past by"),
+        (wordset("pass passing skip skipping past by"),),
         re.compile(
             r"\b(pass|passing|skip|skipping|past|by) (?:to|two|too) (hall|hallway|corridor|walkway"
             r"|opening|aisle|passage|intersection|junction)\b(?= (?:on|to|go)\b)"
@@ -275,7 +295,7 @@ _SPLIT_BRANCHES: Final = (
     ),
     # "at the first pass it on your right": "passage" split.
     (
-        wordset("pass"),
+        (wordset("pass"),),
         re.compile(r"\b(first|second|third|next|the) pass it\b(?= (?:on|to) (?:your|the)\b)"),
         r"\1 passage",
     ),
@@ -303,12 +323,16 @@ def resound(words: list[str]) -> list[str]:
     words = _sides(words)
     heard = set(words)
     text = " ".join(words)
-    for needs, pattern, phrase in (*_PHRASES, *_SPLIT_BRANCHES):
-        if needs.isdisjoint(heard):
-            continue  # most rules cannot match: skip their pass over the text (latency)
+    pending = _set_off(heard, -1)
+    while pending:
+        rule = pending.pop(0)
+        needs, pattern, phrase = _RULES[rule]
+        if any(words.isdisjoint(heard) for words in needs[1:]):
+            continue
         text, changed = pattern.subn(phrase, text)
         if changed:
             heard = set(text.split())
+            pending = _set_off(heard, rule)
     if text.startswith("go the "):
         text = _NAMED_OPENING.sub("", text)
     if "floor" in heard and not _RIDING.search(text):
@@ -316,11 +340,25 @@ def resound(words: list[str]) -> list[str]:
     return text.split()
 
 
+_RULES = (*_PHRASES, *_SPLIT_BRANCHES)
+# The rules each word can set off (by the first word set each needs), so that a reply runs only the
+# few rules whose words it holds (latency: most rules cannot match most replies).
+_SET_OFF: Final[dict[str, tuple[int, ...]]] = {
+    word: tuple(i for i, (needs, _, _) in enumerate(_RULES) if word in needs[0])
+    for word in frozenset().union(*(needs[0] for needs, _, _ in _RULES))
+}
+
+
+def _set_off(heard: set[str], done: int) -> list[int]:
+    """The rules after rule ``done`` that a word ``heard`` sets off, in order."""
+    return sorted({i for w in heard & _SET_OFF.keys() for i in _SET_OFF[w] if i > done})
+
+
 def _sides(words: list[str]) -> list[str]:
     """``words`` with a sound-alike of "left"/"right" read as the side where a side's slot is."""
     out = list(words)
     for i, w in enumerate(words):
-        if w in {"left", "right"}:
+        if w[-1:] not in _LAST_SOUNDS or w in {"left", "right"}:
             continue
         side = "right" if _RIGHTISH.fullmatch(w) else "left" if _LEFTISH.fullmatch(w) else None
         if side is None:
