@@ -32,7 +32,10 @@ _LAST_SOUNDS = frozenset("tde")  # how every word of the two classes ends (a qui
 _LEFTISH = re.compile(r"(?:l|r)(?:eft|est|ed|et|aft|aughed|ept|eapt)")  # rest, red, let, laughed
 _HEADISH = r"(?:add|had|have|ahead|ed|hand)"  # "head" with a lost, gained or moved sound
 # "straight" without its first sounds or with another vowel: trade, rate, strain, grade, state
-_STRAIGHTISH = r"(?:s|st|str|sc|tr|t|r|gr)(?:ait|ate|aight|ade|aid|ain|aint|ayed|eight)"
+_ONSETS = ("s", "st", "str", "sc", "tr", "t", "r", "gr")
+_RHYMES = ("ait", "ate", "aight", "ade", "aid", "ain", "aint", "ayed", "eight")
+_STRAIGHTISH = rf"(?:{'|'.join(_ONSETS)})(?:{'|'.join(_RHYMES)})"
+_STRAIGHTISH_WORDS = frozenset(o + r for o in _ONSETS for r in _RHYMES) - {"straight"}
 _TURNISH = r"(?:term|tern|torn)"  # "turn" with its vowel misheard
 _BENDSISH = r"ends|mens|mans|bents|bins"  # "bends" with its first sound lost or its vowel moved
 
@@ -69,7 +72,7 @@ _PHRASES: Final = (
     # side that ends its phrase or a way straight on, not "the ahead left", "had left it" (an object
     # follows) nor "the left hand straight ahead".
     (
-        (wordset("add had have ahead ed hand"),),
+        (wordset("add had have ahead ed hand"), wordset("left right straight")),
         re.compile(
             rf"(?<!\bthe )(?<!\ba )(?<!\byour )(?<!\bits )(?<!\bleft )(?<!\bright )\b{_HEADISH}"
             r" (?=(?:left|right)(?: (?:at|and|then|down|to|into|after|once|when|past|you|i)\b|$)"
@@ -89,7 +92,7 @@ _PHRASES: Final = (
     ),
     # "go trade ahead", "keep going strain down the hall": "straight" after a verb of moving on.
     (
-        (wordset("go going keep head walk walking continue stay carry"),),
+        (wordset("go going keep head walk walking continue stay carry"), _STRAIGHTISH_WORDS),
         re.compile(
             r"\b(go|going|keep|head|walk|walking|continue|stay|carry on)"
             rf" (?!straight\b){_STRAIGHTISH}"
@@ -128,7 +131,11 @@ _PHRASES: Final = (
         "scratch that",
     ),
     # "it's ahead on you", "right in front on you": "of you".
-    ((wordset("ahead front"),), re.compile(r"\b(ahead|front) on (?=you\b)"), r"\1 of "),
+    (
+        (wordset("ahead front"), wordset("on"), wordset("you")),
+        re.compile(r"\b(ahead|front) on (?=you\b)"),
+        r"\1 of ",
+    ),
     # "the hall ends to the left", "the hallway man's to the left": a hallway "…s to" a side bends.
     (
         (wordset(_BENDSISH.replace("|", " ")),),
@@ -263,7 +270,7 @@ _PHRASES: Final = (
 _COUNT = r"(?:two|to|too|three|four|for|five|n\d+)"
 _SPLIT_BRANCHES: Final = (
     (
-        (wordset("walk"),),
+        (wordset("walk"), wordset("way ways away")),
         re.compile(rf"\b({_COUNT}) walk (?:a ways?|ways?|away)\b"),
         r"\1 walkways",
     ),
@@ -286,7 +293,7 @@ _SPLIT_BRANCHES: Final = (
     ((wordset("ghost"),), re.compile(rf"\bghost (?={_COUNT} \w+s\b)"), "go past "),
     # "pass to hall on your left": two of them, the plural's last sound lost.
     (
-        (wordset("pass passing skip skipping past by"),),
+        (wordset("pass passing skip skipping past by"), wordset("to two too")),
         re.compile(
             r"\b(pass|passing|skip|skipping|past|by) (?:to|two|too) (hall|hallway|corridor|walkway"
             r"|opening|aisle|passage|intersection|junction)\b(?= (?:on|to|go)\b)"
