@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
+from itertools import pairwise
 
 from dialnav.dialogue.rules_asr import repair
 from dialnav.dialogue.rules_cues import BOUNDARY, wordset
@@ -24,6 +25,7 @@ from dialnav.dialogue.rules_right import (
     opening_acknowledgement,
     read_right,
 )
+from dialnav.dialogue.rules_sounds import resound
 from dialnav.dialogue.rules_stray import drop_strays
 
 __all__ = ["BOUNDARY", "normalize"]
@@ -116,11 +118,13 @@ _MEANT = re.compile(
     r"(left|right)\b"
 )
 # "| it straight ahead" (a dropped "'s" in speech) → "its straight ahead"; also after a turn ("take
-# a right it on the left", "turn right it right there in front").
+# a right it on the left", "turn right it right there in front", and "take a right it at the end of
+# the hall" closing the reply, where a stray "it" would leave a turn with nothing after it).
 _IT_IS = re.compile(
     r"(?:^|(?<=\| ))it (?=(?:straight|just|on|in|at|there|ahead|down|up|off)\b)"
     r"|\bit (?=(?:the|a) (?:\w+ ){0,3}?(?:door|doors|room|office|one)\b)"  # "it the door ahead"
-    r"|(?:(?<=left )|(?<=right ))it (?=(?:on|straight|just|right there|there|ahead)\b)"
+    r"|(?:(?<=left )|(?<=right ))it (?=(?:on|straight|just|right there|there|ahead)\b"
+    r"|at the (?:very )?end of (?:the |this |that )?\w+$)"
     r"|\b(?:it|this) (?:the )?(?=straight ahead\b)"
 )
 # A clause break heard inside a phrase: "its the | double doors", "in | front of you".
@@ -249,7 +253,7 @@ def _map_words(raw: list[str]) -> list[str]:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
             words.extend(_WORD_MAP.get(w, w).split())
-    words = repair(drop_strays(words))
+    words = repair(drop_strays(resound(words)))
     out: list[str] = []
     i, n = 0, len(words)
     while i < n:
@@ -314,8 +318,16 @@ _BIGRAM_FIRST = frozenset(first for first, _ in (*_BIGRAM_MAP, *_FILLER_BIGRAMS)
 
 
 def _no_repeats(words: list[str]) -> list[str]:
-    """Drop a word said twice in a row ("the the end"): speech recognisers keep stutters."""
-    return [w for i, w in enumerate(words) if i == 0 or w != words[i - 1] or w == BOUNDARY]
+    """Drop a word said twice in a row ("the the end"): speech recognisers keep stutters; and a
+    phrase heard three times or more in a row ("next right next right next right"), a loop the
+    recogniser falls into on noisy audio (twice is kept: "turn left turn left at the next one")."""
+    words = [w for i, w in enumerate(words) if i == 0 or w != words[i - 1] or w == BOUNDARY]
+    if len(set(pairwise(words))) > len(words) - 4:
+        return words  # a phrase of k >= 2 words heard 3 times repeats 2k - 1 >= 3 word pairs
+    return _LOOP.sub(r"\1", " ".join(words)).split()
+
+
+_LOOP = re.compile(r"(?<![^ ])((?:[^ ]+ ){1,3}[^ ]+)(?: \1){2,}(?![^ ])")
 
 
 def _lift_after_the(words: list[str]) -> list[str]:
