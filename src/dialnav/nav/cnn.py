@@ -177,7 +177,13 @@ class CnnPolicy:
         self._session = session
         self._crop = crop
         self.info = info  # the artefact's metadata (training data, metrics, …)
-        self.decision = decision or CnnDecision()
+        self._decision = decision or CnnDecision()
+        self._prior = _log_weights(info, self._decision.unweight)  # once, not per read
+
+    @property
+    def decision(self) -> CnnDecision:
+        """How the network's outputs are read (fixed at construction)."""
+        return self._decision
 
     @classmethod
     def load(
@@ -218,13 +224,10 @@ class CnnPolicy:
             for k, v in meta.items()
             if k != "dialnav.format"
         }
-        weights = np.asarray(info.get("status_weights", np.ones((len(COMMAND_NAMES), 3))))
-        if weights.shape != (len(COMMAND_NAMES), len(STATUSES)) or not (weights > 0).all():
-            raise ModelError(
-                f"{file} has status_weights of shape {weights.shape} (or not all > 0), expected"
-                f" positive weights of shape ({len(COMMAND_NAMES)}, {len(STATUSES)})"
-            )
-        return cls(session, crop, info, decision)
+        try:
+            return cls(session, crop, info, decision)
+        except ModelError as err:
+            raise ModelError(f"{file}: {err}") from None
 
     @property
     def crop_config(self) -> CropConfig:
@@ -330,7 +333,7 @@ class CnnPolicy:
         network's own (:meth:`raw`), or with ``mirror`` the mean of that and the mirror image's
         reading (mirrored crop and command, its goal mirrored back); less the log training
         weights of the ``unweight`` statuses."""
-        prior = commands @ self._log_weights()  # (N, 3): each sample's command's log weights
+        prior = commands @ self._prior  # (N, 3): each sample's command's log weights
         if not self.decision.mirror:
             goal, logits = self.raw(crops, commands)
             return goal, logits - prior
@@ -341,17 +344,6 @@ class CnnPolicy:
         )
         half = np.float32(0.5)
         return half * (goal[:n] + goal[n:] * _FLIP_Y), half * (logits[:n] + logits[n:]) - prior
-
-    def _log_weights(self) -> F32Array:
-        """``(10, 3)``: log of the training's status weight of each command × status for the
-        statuses :attr:`CnnDecision.unweight` names, 0 elsewhere (and for an artefact without
-        ``status_weights``)."""
-        out = np.zeros((len(COMMAND_NAMES), len(STATUSES)), dtype=np.float32)
-        weights = self.info.get("status_weights")
-        if weights is not None:
-            cols = [STATUSES.index(s) for s in self.decision.unweight]
-            out[:, cols] = np.log(np.asarray(weights, dtype=np.float32))[:, cols]
-        return out
 
     def raw(self, crops: F32Array, commands: F32Array) -> tuple[F32Array, F32Array]:
         """The network's goals ``(N, 2)`` and status logits ``(N, 3)`` for encoded inputs."""
@@ -379,6 +371,24 @@ def free_ahead(crop: F32Array, band: int, resolution: float) -> float:
     ahead = crop[CHANNELS.index("free"), n - 1 :: -1, n - band : n + band]  # rows nearest first
     blocked = np.flatnonzero(~(ahead > 0.5).any(axis=1))
     return float(blocked[0] if len(blocked) else n) * resolution
+
+
+def _log_weights(info: dict[str, Any], unweight: Sequence[Status]) -> F32Array:
+    """``(10, 3)``: log of the training's status weight (``info["status_weights"]``) of each
+    command × status for the statuses in ``unweight``, 0 elsewhere (and for an artefact without
+    them); a :class:`ModelError` for weights of another shape or not all > 0."""
+    out = np.zeros((len(COMMAND_NAMES), len(STATUSES)), dtype=np.float32)
+    if "status_weights" not in info:
+        return out
+    weights = np.asarray(info["status_weights"], dtype=np.float32)
+    if weights.shape != out.shape or not (weights > 0).all():
+        raise ModelError(
+            f"status_weights of shape {weights.shape} (or not all > 0), expected positive"
+            f" weights of shape {out.shape}"
+        )
+    cols = [STATUSES.index(s) for s in unweight]
+    out[:, cols] = np.log(weights)[:, cols]
+    return out
 
 
 def _softmax(logits: F32Array) -> F32Array:
