@@ -13,7 +13,7 @@ from tests.nav.conftest import CFG
 
 from dialnav.data.nav.scene import Hall, draw_halls
 from dialnav.nav import CnnPolicy, Status, crop_grid, hallway_axis
-from dialnav.nav.cnn import ARGMAX, CnnDecision
+from dialnav.nav.cnn_decision import ARGMAX, CnnDecision
 from dialnav.plan import Command
 from dialnav.plan.commands import COMMAND_NAMES
 from dialnav.types import Pose2D

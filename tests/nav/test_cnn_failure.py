@@ -9,7 +9,7 @@ from tests.nav.test_cnn_decision import policy
 
 from dialnav.data.nav.scene import Hall, draw_halls
 from dialnav.nav import Status, crop_grid
-from dialnav.nav.cnn import ARGMAX, CnnDecision, free_ahead
+from dialnav.nav.cnn_decision import ARGMAX, CnnDecision, free_ahead
 from dialnav.plan import Command
 from dialnav.types import Pose2D
 

@@ -12,7 +12,8 @@ from tests.nav.conftest import CFG, SCENES, scene_crop
 from tests.nav.test_cnn_decision import HALLWAY, policy
 
 from dialnav.nav import CnnPolicy, Status, make_policy
-from dialnav.nav.cnn import ARGMAX, MIRROR, MIRROR_ARGMAX, CnnDecision, mirror_crops
+from dialnav.nav.cnn import MIRROR, mirror_crops
+from dialnav.nav.cnn_decision import ARGMAX, MIRROR_ARGMAX, CnnDecision
 from dialnav.plan import Command
 from dialnav.plan.commands import COMMAND_NAMES
 

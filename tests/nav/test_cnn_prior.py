@@ -13,7 +13,7 @@ from tests.nav.test_cnn_decision import HALLWAY, Scripted
 
 from dialnav.errors import ModelError
 from dialnav.nav import CnnPolicy, Status
-from dialnav.nav.cnn import ARGMAX, CnnDecision
+from dialnav.nav.cnn_decision import ARGMAX, CnnDecision
 from dialnav.plan import Command
 from dialnav.plan.commands import COMMAND_NAMES
 

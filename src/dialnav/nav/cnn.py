@@ -5,14 +5,10 @@ command order, so it loads from the file alone. Inputs: ``crop`` ``(B, 3, size, 
 ``command`` ``(B, 10)`` one-hot float32. Outputs: ``goal`` ``(B, 2)`` metres (robot frame) and
 ``status`` ``(B, 3)`` logits in :data:`~dialnav.nav.output.STATUSES` order.
 
-The policy reads the network through a :class:`CnnDecision`. Its labels (``data.nav.labels``,
-the ``executor`` rule) say ``transition`` where the executor turns: at a side branch once the
-branch is beside the robot, at a corner 1.5 m before it. Two things remain between the network's
-arg-max and a status the executor can drive: the recording drives face along hallways while a
-robot on the planner's path is turned, so each crop is read along the hallway axis; and a side
-turn waits until its branch is within ``fire_ahead`` (see the model card).
-:data:`ARGMAX` (``make_policy("cnn-argmax")``) is the network's plain reading, with the weights of
-its weighted training divided back out of the posterior (:attr:`CnnDecision.unweight`).
+The policy reads the network through a :class:`~dialnav.nav.cnn_decision.CnnDecision` (crops read
+along the hallway axis, side turns that wait for their branch, doubted corner failures, the
+training's weights divided out: see :mod:`dialnav.nav.cnn_decision`, whose names this module
+re-exports). :data:`ARGMAX` (``make_policy("cnn-argmax")``) is the network's plain reading.
 
 With :attr:`CnnDecision.mirror` each crop is also read mirrored left ↔ right with the mirrored
 command (:data:`MIRROR`), and the two readings are averaged (test-time augmentation: the training
@@ -25,7 +21,6 @@ from __future__ import annotations
 import json
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -35,7 +30,8 @@ import numpy.typing as npt
 from dialnav._optional import require
 from dialnav.errors import ModelError
 from dialnav.nav.axis import hallway_axis
-from dialnav.nav.crop import CHANNELS, CropConfig, rotate_crop
+from dialnav.nav.cnn_decision import ARGMAX, MIRROR_ARGMAX, CnnDecision, free_ahead, log_weights
+from dialnav.nav.crop import CropConfig, rotate_crop
 from dialnav.nav.output import STATUSES, NavOutput, Status
 from dialnav.nav.policy import check_crops, one_hot, register_policy
 from dialnav.plan import Command
@@ -116,54 +112,6 @@ _PASSES = {v: k for k, v in _SIDE_TURNS.items()}
 _INDEX = {name: i for i, name in enumerate(COMMAND_NAMES)}
 
 
-# The corner commands: the hallway ends at their intersection, so failure means "it ended here".
-_CORNERS = tuple(n for n in COMMAND_NAMES if n.startswith(("elbow", "end")))
-
-
-@dataclass(frozen=True, slots=True)
-class CnnDecision:
-    """How the network's outputs become a status (see :meth:`CnnPolicy.predict_batch`);
-    :data:`ARGMAX` is the plain arg-max of the unweighted status posterior on the crop as
-    given."""
-
-    align: bool = True  # read each crop turned to the hallway axis nearest the heading (the
-    # recording drives face along hallways; a robot cutting a corner is turned up to 45°)
-    fire_ahead: float | None = 1.5  # m; a side branch whose transition goal is farther ahead
-    # than this is not beside the robot yet: its turn (int-L_left, int-R_right) and its pass
-    # (int-L_forward, int-R_forward) wait, driving on (without it, 168 of 207 development
-    # trials instead of 197: turns fired early enough to aim at a wall)
-    failure_within: float | None = 6.2  # m; a corner command's failure (the hallway ends
-    # without its corner) counts only where the way straight ahead (``2 × band`` crop cells
-    # about the centre, along the hallway axis) is known free for less than this; farther (6.2
-    # m: free to the crop's edge) the hallway is not seen to end and the output reads forward.
-    # v3 voted failure with the hallway free to the crop's edge at the 2 development
-    # cannot_follow elbow_right failures of the rotated suite (see the model card, round 7)
-    doubt_goal: float = 2.0  # m straight ahead along the hallway axis: where such a doubted
-    # failure drives (the network's goal there is about the robot: it would stand still)
-    doubt_commands: tuple[str, ...] = _CORNERS  # whose failure is doubted so; with every
-    # command but int-B_backward and 5 m, dead-end failure recall per frame fell below 95%
-    band: int = 2  # crop cells each side of the centre column (2 × 0.2 m: the robot's width)
-    mirror: bool = False  # also read each crop mirrored left ↔ right with the mirrored command
-    # and average the two readings' status logits and goals (one network call of twice the
-    # batch). Off by default: with v3 it gains per frame, but held out it navigated one real-map
-    # trial fewer (8 of 26 against 9) and as many test-building trials (see the model card)
-    unweight: tuple[Status, ...] = ()  # statuses whose training cross-entropy weight (the
-    # artefact's ``status_weights``, per command) is divided back out of the network's posterior:
-    # logit − log w. Weighted training makes the arg-max say an up-weighted status (transition)
-    # too often per frame; :data:`ARGMAX` divides forward's and transition's out (failure keeps
-    # its weight: it buys dead-end recall). Driving does not: the executor needs its transition
-    # votes early, and with them divided out 3 development trials fewer reached their hallway
-    # (see the model card, round 8). An artefact without ``status_weights`` is read as it is.
-
-
-# The network's own reading: arg-max of its unweighted posterior, crops as given
-# (``make_policy("cnn-argmax")``).
-_UNWEIGHTED = (Status.FORWARD, Status.TRANSITION)
-ARGMAX = CnnDecision(align=False, fire_ahead=None, failure_within=None, unweight=_UNWEIGHTED)
-# The same of the crop and its mirror image read together (``make_policy("cnn-mirror")``).
-MIRROR_ARGMAX = replace(ARGMAX, mirror=True)
-
-
 class CnnPolicy:
     """The map-reading CNN behind the :class:`~dialnav.nav.policy.NavPolicy` contract."""
 
@@ -178,7 +126,7 @@ class CnnPolicy:
         self._crop = crop
         self.info = info  # the artefact's metadata (training data, metrics, …)
         self._decision = decision or CnnDecision()
-        self._prior = _log_weights(info, self._decision.unweight)  # once, not per read
+        self._prior = log_weights(info, self._decision.unweight)  # once, not per read
 
     @property
     def decision(self) -> CnnDecision:
@@ -359,36 +307,6 @@ _FORWARD, _TRANSITION, _FAILURE = (
     STATUSES.index(Status.TRANSITION),
     STATUSES.index(Status.FAILURE),
 )
-
-
-def free_ahead(crop: F32Array, band: int, resolution: float) -> float:
-    """How far (m) the way straight ahead of the robot is known free: crop rows above the
-    centre, nearest first, while one of the ``2 × band`` cells about the centre column is mostly
-    free (walls are not looked for: one two map cells thick fills only part of a crop cell, and
-    a slightly turned hallway's side wall crosses the band). The crop's half size when free to
-    its edge."""
-    n = crop.shape[-1] // 2
-    ahead = crop[CHANNELS.index("free"), n - 1 :: -1, n - band : n + band]  # rows nearest first
-    blocked = np.flatnonzero(~(ahead > 0.5).any(axis=1))
-    return float(blocked[0] if len(blocked) else n) * resolution
-
-
-def _log_weights(info: dict[str, Any], unweight: Sequence[Status]) -> F32Array:
-    """``(10, 3)``: log of the training's status weight (``info["status_weights"]``) of each
-    command × status for the statuses in ``unweight``, 0 elsewhere (and for an artefact without
-    them); a :class:`ModelError` for weights of another shape or not all > 0."""
-    out = np.zeros((len(COMMAND_NAMES), len(STATUSES)), dtype=np.float32)
-    if "status_weights" not in info:
-        return out
-    weights = np.asarray(info["status_weights"], dtype=np.float32)
-    if weights.shape != out.shape or not (weights > 0).all():
-        raise ModelError(
-            f"status_weights of shape {weights.shape} (or not all > 0), expected positive"
-            f" weights of shape {out.shape}"
-        )
-    cols = [STATUSES.index(s) for s in unweight]
-    out[:, cols] = np.log(weights)[:, cols]
-    return out
 
 
 def _softmax(logits: F32Array) -> F32Array:
