@@ -16,7 +16,7 @@ from dialnav.eval.trials.person import PersonSpec, SimulatedPerson
 from dialnav.eval.trials.report import report_json, summarise, to_markdown, write_report
 from dialnav.eval.trials.runner import run_suite, run_trial
 from dialnav.eval.trials.scoring import Outcome, intended_outcome
-from dialnav.eval.trials.suites import TrialSpec, WorldRef
+from dialnav.eval.trials.spec import TrialSpec, WorldRef
 from dialnav.plan import plan_to_commands
 from dialnav.types import OccupancyGrid, Pose2D
 from dialnav.world import World, execute_plan, extract_topology, route_plan, save_map

@@ -8,14 +8,9 @@ from tests.eval.trials.conftest import Building
 
 from dialnav.errors import ConfigError
 from dialnav.eval.trials.person import HELD_OUT_SPEAKERS
-from dialnav.eval.trials.suites import (
-    TRIAL_SUITES,
-    PlacementConfig,
-    WorldRef,
-    make_trials,
-    place_trials,
-    trial_suite_ids,
-)
+from dialnav.eval.trials.placement import PlacementConfig, place_trials
+from dialnav.eval.trials.spec import WorldRef
+from dialnav.eval.trials.suites import TRIAL_SUITES, make_trials, trial_suite_ids
 from dialnav.plan import Plan
 from dialnav.world import execute_plan, extract_topology, make_world
 

@@ -14,19 +14,12 @@ from dialnav.eval.trials.person import (
     SimulatedPerson,
     believed_plan,
 )
+from dialnav.eval.trials.placement import PlacementConfig, place_trials
 from dialnav.eval.trials.report import report_json, summarise, to_markdown, write_report
 from dialnav.eval.trials.runner import AgentSpec, SuiteRun, TrialResult, run_suite, run_trial
 from dialnav.eval.trials.scoring import Outcome, TrialScore, driving_distance, score_run
-from dialnav.eval.trials.suites import (
-    TRIAL_SUITES,
-    PlacementConfig,
-    TrialSpec,
-    TrialSuite,
-    WorldRef,
-    make_trials,
-    place_trials,
-    trial_suite_ids,
-)
+from dialnav.eval.trials.spec import TrialSpec, WorldRef
+from dialnav.eval.trials.suites import TRIAL_SUITES, TrialSuite, make_trials, trial_suite_ids
 
 __all__ = [
     "HELD_OUT_FOLD",

@@ -29,7 +29,7 @@ import numpy as np
 from dialnav.errors import ConfigError
 from dialnav.eval.trials.person import SimulatedPerson
 from dialnav.eval.trials.scoring import TrialScore, crash_score, score_run
-from dialnav.eval.trials.suites import TrialSpec, WorldRef
+from dialnav.eval.trials.spec import TrialSpec, WorldRef
 from dialnav.plan import Plan
 from dialnav.types import FloatArray, OccupancyGrid, Pose2D
 from dialnav.world import HallwayGraph, World, extract_topology
