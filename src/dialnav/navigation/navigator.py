@@ -8,12 +8,14 @@ progress. Every wait is bounded by simulated time: the goal's deadline, each rec
 a bounded count of recoveries and failed plans, and a bounded time in which the path to the goal
 (through unknown space, optimistically) may go without getting shorter; after these the result is
 ``blocked``: the goal is unreachable as far as the robot has seen.
+
+Which path to follow (and which routes are closed) is :mod:`~dialnav.navigation.replan`'s;
+the goal's state is a :class:`~dialnav.navigation.goal_run.GoalRun`.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -21,51 +23,14 @@ from dialnav.errors import NavigationError
 from dialnav.navigation.collision import FootprintChecker, grid_points, scan_points
 from dialnav.navigation.config import NavigatorConfig
 from dialnav.navigation.controller import ControlStatus, PurePursuit, heading_error
-from dialnav.navigation.costmap import Costmap, build_costmap, penalize
-from dialnav.navigation.planner import MCPPlanner, Path, Planner, path_cost
-from dialnav.navigation.recovery import Recovery, start_recovery
+from dialnav.navigation.goal_run import GoalRun
+from dialnav.navigation.planner import MCPPlanner, Path, Planner
+from dialnav.navigation.recovery import start_recovery
+from dialnav.navigation.replan import remember_closed, replan
 from dialnav.navigation.result import NavFeedback, NavPhase, NavResult, NavStatus
 from dialnav.types import FloatArray, LaserScan, OccupancyGrid, Pose2D, Twist
 
 __all__ = ["Navigator"]
-
-
-_STOP = Twist()
-
-
-@dataclass(slots=True)
-class _Run:
-    """Mutable state of the active goal."""
-
-    goal: Pose2D
-    use_yaw: bool
-    timeout: float
-    phase: NavPhase = NavPhase.PLANNING
-    start_t: float | None = None
-    last_t: float | None = None
-    last_pose: Pose2D | None = None
-    travelled: float = 0.0
-    path: Path | None = None
-    first_path_length: float = 0.0
-    last_plan_t: float = -math.inf
-    force_replan: bool = False
-    plan_failures: int = 0
-    replans: int = 0
-    recoveries: int = 0
-    stuck_recoveries: int = 0
-    recovery: Recovery | None = None
-    progress_pose: Pose2D | None = None
-    progress_t: float = 0.0
-    last_twist: Twist = _STOP
-    remaining: float = math.inf
-    failure: str = ""
-    inexact_plans: int = 0  # consecutive plans that end short of an impassable goal
-    closest: float = math.inf  # m, the least distance still to drive along a path so far ...
-    closest_t: float = 0.0  # ... and when it last fell by the goal progress distance
-    closed: list[tuple[float, float]] = field(default_factory=list)  # routes seen closed (m)
-    costmap: Costmap | None = None  # the last plan's (before closed routes were penalized)
-    route_pose: Pose2D | None = None  # where the robot last switched to another route ...
-    dithers: int = 0  # ... and how many switches in a row were made near the one before
 
 
 def _check_on_map(goal: Pose2D, grid: OccupancyGrid) -> None:
@@ -79,19 +44,6 @@ def _check_on_map(goal: Pose2D, grid: OccupancyGrid) -> None:
         )
 
 
-def _leaves(new: FloatArray, old: FloatArray, probe: float, gap: float) -> bool:
-    """Whether the polyline ``new`` (``(N, 2)``) strays from ``old`` by more than ``gap`` m on
-    average over its first ``probe`` m: another route, not the same one replanned."""
-    steps = np.hypot(*np.diff(new, axis=0).T)
-    head = new[: 1 + int(np.searchsorted(np.cumsum(steps), probe))]
-    if not old.shape[0]:
-        return True
-    stride = max(1, old.shape[0] // 400)  # a few hundred points of the old path are plenty
-    ref = old[::stride]
-    near = np.hypot(head[:, None, 0] - ref[None, :, 0], head[:, None, 1] - ref[None, :, 1])
-    return float(near.min(axis=1).mean()) > gap
-
-
 class Navigator:
     """Drives to one goal at a time; stepped by the caller, pure (no threads, no sleeps)."""
 
@@ -100,7 +52,7 @@ class Navigator:
         self.planner = planner or MCPPlanner(self.config.planner)
         self._checker = FootprintChecker(self.config.footprint)
         self._controller = self._new_controller()
-        self._run: _Run | None = None
+        self._run: GoalRun | None = None
         self._result: NavResult | None = None
 
     def _new_controller(self) -> PurePursuit:
@@ -133,7 +85,7 @@ class Navigator:
             )
         if within is not None:
             _check_on_map(goal, within)
-        self._run = _Run(goal=goal, use_yaw=use_yaw, timeout=timeout)
+        self._run = GoalRun(goal=goal, use_yaw=use_yaw, timeout=timeout)
         self._result = None
         self._controller = self._new_controller()
 
@@ -193,7 +145,7 @@ class Navigator:
 
     def _decide(
         self,
-        run: _Run,
+        run: GoalRun,
         *,
         pose: Pose2D,
         grid: OccupancyGrid,
@@ -243,7 +195,15 @@ class Navigator:
         ):
             if t - run.last_plan_t < 0.5 * self.config.planner.replan_period and run.plan_failures:
                 return Twist()  # wait for a newer map before planning again
-            if not self._replan(run, pose, grid, t):
+            if not replan(
+                run,
+                pose,
+                grid,
+                t,
+                config=self.config,
+                path_planner=self.planner,
+                controller=self._controller,
+            ):
                 if run.plan_failures >= rec.max_plan_failures:
                     return self._finish(
                         NavStatus.BLOCKED,
@@ -294,91 +254,9 @@ class Navigator:
             parts.append(scan_points(scan, ctl.local_radius))
         return np.concatenate(parts, axis=0)
 
-    def _replan(self, run: _Run, pose: Pose2D, grid: OccupancyGrid, t: float) -> bool:
-        """Plan on the latest map; ``False`` (and the old path dropped) when there is no path."""
-        forced = run.force_replan  # after a recovery or a blocked arc: take the new path
-        run.phase, run.last_plan_t, run.force_replan = NavPhase.PLANNING, t, False
-        run.replans += 1
-        costmap = build_costmap(
-            grid,
-            self.config.footprint,
-            self.config.costmap,
-            include=((pose.x, pose.y), (run.goal.x, run.goal.y)),
-        )
-        run.costmap = costmap
-        self._remember_closed(run, pose, costmap, costmap.passable_radius)
-        if run.closed:
-            planner = self.config.planner
-            costmap = penalize(
-                costmap, np.asarray(run.closed), planner.closed_radius, planner.closed_cost
-            )
-        path = self.planner.plan(costmap, (pose.x, pose.y), (run.goal.x, run.goal.y))
-        if path is None:
-            run.plan_failures += 1
-            run.path = None
-            run.failure = (
-                "the goal is inside or too close to an obstacle"
-                if math.isinf(costmap.cost[costmap.world_to_cell(run.goal.x, run.goal.y)])
-                else "no path to the goal on the map"
-            )
-            return False
-        if run.path is None and run.first_path_length == 0.0:
-            run.first_path_length = path.length
-        run.plan_failures = 0
-        run.inexact_plans = 0 if path.exact_goal else run.inexact_plans + 1
-        planner = self.config.planner
-        if run.path is not None:
-            rest = run.path.points[self._controller.reached_index :]
-            if not forced and run.path.exact_goal == path.exact_goal:
-                current = path_cost(costmap, np.vstack(([pose.x, pose.y], rest)))
-                ratio = planner.switch_ratio * planner.dither_ratio**run.dithers
-                if path_cost(costmap, path.points) > ratio * current:
-                    return True  # keep the current path: it is still passable and not much worse
-            if _leaves(path.points, rest, planner.route_probe, planner.route_gap):
-                near = (
-                    run.route_pose is not None
-                    and pose.distance_to(run.route_pose) < planner.dither_distance
-                )
-                run.dithers = run.dithers + 1 if near else 0
-                run.route_pose = pose
-        run.path = path
-        self._controller.reset()
-        return True
-
-    def _remember_closed(self, run: _Run, pose: Pose2D, costmap: Costmap, below: float) -> None:
-        """Note where the path in use comes nearer an obstacle than ``below`` (m) in front of
-        the robot, near enough there to trust what it sees (see
-        :class:`~dialnav.navigation.config.PlannerConfig`).
-
-        While planning, a path that now crosses impassable cells counts (``below`` the least
-        clearance a path may have: a wall across it, or a gap narrower than the robot that looked
-        wider from afar), not one that has merely narrowed to a tight passage: a doorway about as
-        wide as the robot flickers between wide and tight, and is not closed. A tight passage
-        (below the lethal clearance) counts once the robot has stuck in front of it.
-        """
-        if run.path is None:
-            return
-        rest = run.path.points[self._controller.reached_index :]
-        far = np.hypot(rest[:, 0] - pose.x, rest[:, 1] - pose.y)
-        # Beyond the robot's own footprint: a robot brushing a wall has no closed route.
-        ahead = rest[
-            (far > self.config.footprint.circumscribed_radius)
-            & (far <= self.config.planner.closed_range)
-        ]
-        if not ahead.shape[0]:
-            return
-        rows = np.floor((ahead[:, 1] - costmap.origin_y) / costmap.resolution).astype(np.intp)
-        cols = np.floor((ahead[:, 0] - costmap.origin_x) / costmap.resolution).astype(np.intp)
-        height, width = costmap.shape
-        inside = (rows >= 0) & (rows < height) & (cols >= 0) & (cols < width)
-        clearance = np.full(rows.shape, np.inf)
-        clearance[inside] = costmap.distance[rows[inside], cols[inside]]
-        closest = int(np.argmin(clearance))
-        if clearance[closest] < below:
-            x, y = ahead[closest]
-            run.closed.append((float(x), float(y)))
-
-    def _recover(self, run: _Run, pose: Pose2D, obstacles: FloatArray, t: float, why: str) -> Twist:
+    def _recover(
+        self, run: GoalRun, pose: Pose2D, obstacles: FloatArray, t: float, why: str
+    ) -> Twist:
         """Start the next recovery behaviour, or give up once they are spent."""
         rec = self.config.recovery
         if run.stuck_recoveries >= rec.max_recoveries:
@@ -387,7 +265,14 @@ class Navigator:
             )
         if run.costmap is not None:
             # Stuck before a tight passage: the robot does not fit there; try other ways.
-            self._remember_closed(run, pose, run.costmap, run.costmap.lethal_radius)
+            remember_closed(
+                run,
+                pose,
+                run.costmap,
+                run.costmap.lethal_radius,
+                config=self.config,
+                reached_index=self._controller.reached_index,
+            )
         name = rec.behaviours[run.recoveries % len(rec.behaviours)]
         run.recoveries += 1
         run.stuck_recoveries += 1
