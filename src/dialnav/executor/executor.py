@@ -12,31 +12,26 @@ current command; the last ``window`` outputs are voted on:
   ``failure`` → stop: the plan cannot be executed here, ``forward`` → drive on.
 
 The confirming outputs are read at the heading the robot stopped at, so a robot still braking
-out of a turn does not change which way is "ahead" mid-vote. A turn ends just inside the new
-hallway (``turn_depth`` past the junction, where the goal's branch crosses the axis of the hallway
-the robot stopped in), so a junction soon after it is not driven past unseen; the last turn stops
-at least ``final_depth`` past its junction, where the goal hallway's walls begin on both sides
-(the start of the goal hallway) — if that turn's goal comes first, it drives on down the goal
-hallway (``final_extra`` at most) until they do — and the robot may then drive on
-``finish_distance`` metres along it. A pass (a transition straight on past a branch) may end
-close past its junction, where a policy still counts that branch: the robot then drives on,
-reading the passed command (whose goals point ahead whether or not a branch is there), until it
-is ``pass_depth`` from where the pass was decided, so the next command ("take the next right")
-does not fire on the branch just passed. A turn-around ends facing back down the hallway; where the
-hallway is too narrow to turn on the spot the robot travels on in reverse, reading the map
-facing the way it travels (along the hallway's axis), until it has room to turn.
+out of a turn does not change which way is "ahead" mid-vote. Where a turn ends is
+:class:`~dialnav.executor.turning.Turn`'s; if the last turn's goal comes before the goal
+hallway's walls begin, the robot drives on down the goal hallway (``final_extra`` at most) until
+they do, and may then drive on ``finish_distance`` metres along it. A pass (a transition straight
+on past a branch) may end close past its junction, where a policy still counts that branch: the
+robot then drives on, reading the passed command (whose goals point ahead whether or not a branch
+is there), until it is ``pass_depth`` from where the pass was decided, so the next command ("take
+the next right") does not fire on the branch just passed. Forward goals reach the navigator
+through a :class:`~dialnav.executor.pursuit.GoalPursuit`.
 """
 
 from __future__ import annotations
 
 import math
-from collections import Counter, deque
 from collections.abc import Sequence
-from dataclasses import dataclass
 
-from dialnav.errors import NavigationError
 from dialnav.executor.config import ExecutorConfig
 from dialnav.executor.hallway import in_goal_hallway
+from dialnav.executor.pursuit import GoalPursuit
+from dialnav.executor.record import CommandRecord
 from dialnav.executor.result import (
     CommandLog,
     ExecPhase,
@@ -45,25 +40,19 @@ from dialnav.executor.result import (
     ExecutionResult,
 )
 from dialnav.executor.travel import Travel
-from dialnav.executor.turns import mean_goal, turn_goal, within
-from dialnav.nav import NavOutput, NavPolicy, Status, crop_grid, hallway_axis
+from dialnav.executor.turning import TURN_AROUND, Turn, plan_turn
+from dialnav.executor.turns import within
+from dialnav.executor.votes import Ballot, Vote, majority_of
+from dialnav.nav import NavPolicy, Status, crop_grid, hallway_axis
 from dialnav.navigation import Navigator, NavStatus
 from dialnav.plan import Command, CommandKind
-from dialnav.types import LaserScan, OccupancyGrid, Pose2D, Twist, wrap_angle
+from dialnav.types import LaserScan, OccupancyGrid, Pose2D, Twist
 
 __all__ = ["FINISH_COMMAND", "CommandExecutor"]
 
 # Driving on along a hallway: int-L_forward's goals point ahead whether or not a branch is there,
 # and it fails only where the hallway ends.
 FINISH_COMMAND = Command.from_name("int-L_forward")
-TURN_AROUND = "int-B_backward"  # the turn that must end facing the other way …
-_TURNED_AROUND = math.radians(30.0)  # … to within this of straight back down the hallway
-
-
-@dataclass(frozen=True, slots=True)
-class _Vote:
-    output: NavOutput
-    goal: Pose2D  # the output's goal in the map frame
 
 
 class CommandExecutor:
@@ -85,30 +74,19 @@ class CommandExecutor:
 
     def _reset_run(self) -> None:
         self._index = 0
-        self._log: list[CommandLog] = []
-        self._window: deque[_Vote] = deque(maxlen=self.config.window)
-        self._confirm: list[_Vote] = []
+        self._record = CommandRecord()
+        self._ballot = Ballot(self.config.window, self.config.confirm)
         self._t0: float | None = None
-        self._cmd_t0 = 0.0
-        self._cmd_pose: Pose2D | None = None
-        self._outputs = 0
-        self._goal: Pose2D | None = None
-        self._goal_t = -math.inf
-        self._stuck = 0
+        self._pursuit = GoalPursuit(self.navigator, self.config)
         self._finish_from: Pose2D | None = None
         self._short_of: tuple[Pose2D, float] | None = None  # the last turn's stop line, when
         # its goal came before the goal hallway's walls did: the finish drives on to them
         self._last_pose = Pose2D(0.0, 0.0, 0.0)
         self._now = 0.0
-        self._active_goal: Pose2D | None = None
         self._approached = False  # whether this vote already drove to its last forward goal
-        self._turn_retries = 0  # nearer turn goals tried after the navigator found no path
         self._confirm_yaw = 0.0  # rad; the heading the robot stopped at to confirm (map frame)
-        self._stop_line: tuple[Pose2D, float] | None = None  # the last turn's junction, facing
-        # down the goal hallway, and how far past it to stop (m)
-        self._there_t: float | None = None  # when a turn-around reached its goal (s)
+        self._turn: Turn | None = None  # the turn being driven (TURNING)
         self._travel = Travel()  # reversing on after a turn it had no room for
-        self._turn_heading = 0.0  # rad, map frame: the way a turn leads
         self._passed: tuple[Pose2D, Command] | None = None  # where the last pass was decided
         # and its command, until the robot has driven ``pass_depth`` on from there
 
@@ -136,16 +114,14 @@ class CommandExecutor:
 
     def feedback(self) -> ExecutionFeedback:
         """Which command runs and how the vote stands."""
-        votes = Counter(str(v.output.status) for v in self._window)
         current = self._current()
-        return ExecutionFeedback(
-            self._phase, self._index, current.name if current else None, dict(votes)
-        )
+        name = current.name if current else None
+        return ExecutionFeedback(self._phase, self._index, name, self._ballot.tally())
 
     @property
     def log(self) -> tuple[CommandLog, ...]:
         """Per-command log so far."""
-        return tuple(self._log)
+        return tuple(self._record.entries)
 
     # -- the step -------------------------------------------------------------------------------
     def step(self, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float) -> Twist:
@@ -154,7 +130,8 @@ class CommandExecutor:
             return Twist()
         self._last_pose, self._now = pose, t
         if self._t0 is None:
-            self._t0, self._cmd_t0, self._cmd_pose = t, t, pose
+            self._t0 = t
+            self._record.start(t, pose)
         if t - self._t0 > self.config.deadline:
             return self._stop(ExecStatus.TIMEOUT, "the plan's deadline passed", "timeout")
         if self._phase is ExecPhase.TURNING:
@@ -181,7 +158,7 @@ class CommandExecutor:
     def _current(self) -> Command | None:
         return self._commands[self._index] if self._index < len(self._commands) else None
 
-    def _observe(self, pose: Pose2D, grid: OccupancyGrid, command: Command) -> _Vote:
+    def _observe(self, pose: Pose2D, grid: OccupancyGrid, command: Command) -> Vote:
         pose = self._travel.view(pose)
         if self._phase is ExecPhase.CONFIRMING:
             pose = Pose2D(pose.x, pose.y, self._confirm_yaw)
@@ -189,8 +166,8 @@ class CommandExecutor:
         if self._travel.heading is not None and self._phase is not ExecPhase.CONFIRMING:
             self._travel.follow(pose, hallway_axis(crop, self.policy.crop_config))
         out = self.policy.predict(crop, command)
-        self._outputs += 1
-        return _Vote(out, out.goal_pose(pose))
+        self._record.outputs += 1
+        return Vote(out, out.goal_pose(pose))
 
     def _passing(self, pose: Pose2D) -> Command | None:
         """The pass command to drive on with, while the robot is nearer than ``pass_depth``
@@ -204,7 +181,7 @@ class CommandExecutor:
         return None
 
     def _passing_on(
-        self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+        self, vote: Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
     ) -> Twist:
         """Drive on past the branch just passed; where the hallway ends first, stop: the next
         command reads the map from here."""
@@ -215,19 +192,17 @@ class CommandExecutor:
         return self._pursue(vote.goal, pose, grid, scan, t)
 
     def _driving(
-        self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+        self, vote: Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
     ) -> Twist:
-        self._window.append(vote)
-        forward = next(
-            (v for v in reversed(self._window) if v.output.status is Status.FORWARD), None
-        )
-        majority = _majority(self._window)
-        if len(self._window) == self._window.maxlen and majority is not Status.FORWARD:
+        self._ballot.window.append(vote)
+        forward = self._ballot.newest_forward()
+        majority = majority_of(self._ballot.window)
+        if self._ballot.full and majority is not Status.FORWARD:
             far = forward is not None and pose.distance_to(forward.goal) > self.config.approach_min
             if majority is Status.FAILURE and far and not self._approached and forward:
                 self._approached = True
                 self._phase = ExecPhase.APPROACHING
-                self._go(forward.goal)
+                self._pursuit.go(forward.goal)
                 return self.navigator.step(pose, grid, scan, t)
             self.navigator.cancel()
             self._start_confirming(pose)
@@ -239,39 +214,20 @@ class CommandExecutor:
     def _pursue(
         self, goal: Pose2D, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
     ) -> Twist:
-        """Drive toward a forward goal, replacing the active one when it moved or went stale."""
-        cfg = self.config
-        stale = self._goal is None or t - self._goal_t >= cfg.regoal_period
-        moved = self._goal is not None and self._goal.distance_to(goal) > cfg.regoal_distance
-        if self.navigator.is_done() or stale or moved:
-            result = self.navigator.result()
-            if result is not None and result.status is NavStatus.BLOCKED:
-                self._stuck += 1
-            self._goal, self._goal_t = goal, t
-            try:
-                self._go(goal)
-            except NavigationError as err:
-                return self._stop(ExecStatus.BLOCKED, f"bad goal from the policy: {err}", "blocked")
-        if self._stuck >= cfg.stuck_goals:
-            return self._stop(
-                ExecStatus.BLOCKED,
-                f"{self._stuck} goals in a row could not be reached",
-                "blocked",
-            )
-        twist = self.navigator.step(pose, grid, scan, t)
-        result = self.navigator.result()
-        if result is not None and result.status is NavStatus.REACHED:
-            self._stuck = 0
-        return twist
+        """Drive toward a forward goal (:meth:`GoalPursuit.pursue`); stop where it cannot."""
+        twist = self._pursuit.pursue(goal, pose, grid, scan, t)
+        return (
+            twist if isinstance(twist, Twist) else self._stop(ExecStatus.BLOCKED, twist, "blocked")
+        )
 
     def _approaching(
-        self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+        self, vote: Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
     ) -> Twist:
         """Drive to the last forward goal while still voting; confirm once there (or on a
         transition majority, or when the navigator gives up)."""
-        self._window.append(vote)
+        self._ballot.window.append(vote)
         twist = self.navigator.step(pose, grid, scan, t)
-        if _majority(self._window) is Status.TRANSITION or self.navigator.is_done():
+        if majority_of(self._ballot.window) is Status.TRANSITION or self.navigator.is_done():
             self.navigator.cancel()
             self._start_confirming(pose)
             return Twist()
@@ -280,16 +236,15 @@ class CommandExecutor:
     def _start_confirming(self, pose: Pose2D) -> None:
         """Stop and take ``confirm`` outputs, all read with the heading the robot stopped at: a
         robot still turning as it brakes must not flip which hallway is "ahead" mid-vote."""
-        self._phase, self._confirm = ExecPhase.CONFIRMING, []
+        self._phase, self._ballot.confirming = ExecPhase.CONFIRMING, []
         self._confirm_yaw = self._travel.view(pose).yaw
 
     def _confirming(
-        self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+        self, vote: Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
     ) -> Twist:
-        self._confirm.append(vote)
-        if len(self._confirm) < self.config.confirm:
+        decision = self._ballot.confirm(vote)
+        if decision is None:
             return Twist()
-        decision = _majority(self._confirm)
         if decision is Status.FAILURE:
             command = self._current()
             name = command.name if command else FINISH_COMMAND.name
@@ -299,54 +254,54 @@ class CommandExecutor:
                 "failure",
             )
         if decision is Status.TRANSITION:
-            goal = mean_goal([v.goal for v in self._confirm if v.output.status is decision])
-            stopped = Pose2D(pose.x, pose.y, self._confirm_yaw)
-            crop = crop_grid(grid, stopped, self.policy.crop_config)
-            axis = hallway_axis(crop, self.policy.crop_config)  # the hallway it stopped in
-            along = Pose2D(pose.x, pose.y, wrap_angle(stopped.yaw + axis))
             last = self._index == len(self._commands) - 1
-            turn = turn_goal(along, goal, self.config, last)
-            self._stop_line, self._turn_heading = turn.stop_line, turn.heading
+            crop, cfg = self.policy.crop_config, self.config
+            turn = plan_turn(
+                self._ballot.confirming,
+                pose,
+                self._confirm_yaw,
+                grid,
+                crop=crop,
+                config=cfg,
+                last=last,
+            )
+            around = self._current_is_turnaround()
+            self._turn = Turn(turn.heading, turn.stop_line, around)
             command = self._current()
             if turn.passes and not last and command is not None:
                 self._passed = (pose, command)
-            self._go(turn.goal, use_yaw=self._current_is_turnaround())
+            self._pursuit.go(turn.goal, use_yaw=around)
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)
         self._phase, self._approached = ExecPhase.DRIVING, False
-        self._window.clear()
-        self._window.extend(self._confirm)
-        return self._driving(self._confirm[-1], pose, grid, scan, t)
+        return self._driving(self._ballot.resume(), pose, grid, scan, t)
 
     def _turning(
         self, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
     ) -> Twist:
         twist = self.navigator.step(pose, grid, scan, t)
         result = self.navigator.result()
-        goal = self._active_goal
-        if self._stop_line is not None:
-            # The last turn drives on toward a goal deeper in the hallway (a wide, smooth turn)
-            # and stops once it is far enough past the junction and has left the junction's
-            # open square (or lobby) for the goal hallway itself: walls on both sides.
-            done = self._in_goal_hallway(pose, grid, self._stop_line)
-            if result is not None and not done:
-                # The turn's goal came first (it is a policy goal: as deep as the policy saw):
-                # drive on down the goal hallway until its walls begin (FINISHING).
-                self._short_of = self._stop_line
-        else:
-            done = goal is not None and pose.distance_to(goal) <= self.config.turn_tolerance
-            if goal is not None and self._current_is_turnaround():
-                done = self._turned_around(pose, goal, t, done or result is not None)
+        turn = self._turn
+        assert turn is not None  # TURNING starts with a confirmed transition
+        crop = self.policy.crop_config
+        arrived = result is not None
+        done = turn.over(
+            pose, grid, self._pursuit.active, arrived=arrived, t=t, config=self.config, crop=crop
+        )
+        if turn.stop_line is not None and result is not None and not done:
+            # The turn's goal came first (it is a policy goal: as deep as the policy saw):
+            # drive on down the goal hallway until its walls begin (FINISHING).
+            self._short_of = turn.stop_line
         if done:
             # A turn goal is a mean of policy goals, not a place to hit exactly, and a navigator
             # creeping up on it in a tight corner can stall: near enough is there.
             self.navigator.cancel()
         elif result is None:
             return twist
-        elif result.status is NavStatus.BLOCKED and self._turn_retries < self.config.turn_retries:
+        elif result.status is NavStatus.BLOCKED and turn.retries < self.config.turn_retries:
             # The turn goal may sit in space the map cannot reach yet: aim halfway there.
-            self._turn_retries += 1
-            self._go(within(pose, result.goal, 0.5 * pose.distance_to(result.goal)))
+            turn.retries += 1
+            self._pursuit.go(within(pose, result.goal, 0.5 * pose.distance_to(result.goal)))
             return Twist()
         elif result.status is not NavStatus.REACHED and pose.distance_to(result.goal) > 1.5:
             return self._stop(
@@ -354,24 +309,25 @@ class CommandExecutor:
             )
         self._close_command("transition", pose, t)
         self._index += 1
-        self._window.clear()
-        self._goal, self._approached, self._turn_retries, self._stop_line = None, False, 0, None
-        self._there_t = None
-        self._travel.after_turn(pose.yaw, self._turn_heading)
+        self._ballot.window.clear()
+        self._pursuit.goal, self._approached, self._turn = None, False, None
+        self._travel.after_turn(pose.yaw, turn.heading)
         self._phase = ExecPhase.DRIVING if self._current() is not None else ExecPhase.FINISHING
         return Twist()
 
     def _finishing(
-        self, vote: _Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
+        self, vote: Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
     ) -> Twist:
         cfg = self.config
         if self._finish_from is None:
-            self._finish_from, self._cmd_t0, self._cmd_pose = pose, t, pose
+            self._finish_from = pose
+            self._record.start(t, pose)
         driven = pose.distance_to(self._finish_from)
-        out_of_time = t - self._cmd_t0 > cfg.finish_timeout
+        out_of_time = t - self._record.start_time > cfg.finish_timeout
         distance = cfg.finish_distance
         if self._short_of is not None:
-            if self._in_goal_hallway(pose, grid, self._short_of):
+            crop, walls = self.policy.crop_config, cfg.final_walls
+            if in_goal_hallway(pose, grid, self._short_of, crop, walls):
                 self._short_of = None
             else:
                 distance = max(distance, cfg.final_extra)
@@ -384,53 +340,19 @@ class CommandExecutor:
         aim = self._travel.view(pose).to_parent(gx * scale, gy * scale)
         return self._pursue(Pose2D(*aim, vote.goal.yaw), pose, grid, scan, t)
 
-    def _in_goal_hallway(
-        self, pose: Pose2D, grid: OccupancyGrid, stop_line: tuple[Pose2D, float]
-    ) -> bool:
-        crop, walls = self.policy.crop_config, self.config.final_walls
-        return in_goal_hallway(pose, grid, stop_line, crop, walls)
-
     # -- bookkeeping ------------------------------------------------------------------------------
     @property
     def goal(self) -> Pose2D | None:
         """The goal the navigator is driving to now (map frame), if any."""
-        return None if self.navigator.is_done() else self._active_goal
-
-    def _turned_around(self, pose: Pose2D, goal: Pose2D, t: float, there: bool) -> bool:
-        """Whether a turn-around is over: facing back (within ``_TURNED_AROUND`` of ``goal``'s
-        heading) once ``there``; or, where the hallway is too narrow to turn in,
-        ``turnaround_wait`` s after arriving: the robot then *travels* the other way (it reads
-        the map facing back, see :class:`Travel`) and turns for real once it has room."""
-        if not there:
-            return False
-        if abs(wrap_angle(goal.yaw - pose.yaw)) <= _TURNED_AROUND:
-            return True
-        if self._there_t is None:
-            self._there_t = t
-        return t - self._there_t >= self.config.turnaround_wait
+        return None if self.navigator.is_done() else self._pursuit.active
 
     def _current_is_turnaround(self) -> bool:
         command = self._current()
         return command is not None and command.name == TURN_AROUND
 
-    def _go(self, goal: Pose2D, *, use_yaw: bool = False) -> None:
-        self.navigator.go_to(goal, timeout=self.config.turn_timeout, use_yaw=use_yaw)
-        self._active_goal = goal
-
     def _close_command(self, status: str, pose: Pose2D, t: float) -> None:
         command = self._current()
-        self._log.append(
-            CommandLog(
-                name=command.name if command else "finish",
-                status=status,
-                start_time=self._cmd_t0,
-                end_time=t,
-                start_pose=self._cmd_pose or pose,
-                end_pose=pose,
-                outputs=self._outputs,
-            )
-        )
-        self._cmd_t0, self._cmd_pose, self._outputs = t, pose, 0
+        self._record.close(command.name if command else "finish", status, pose, t)
 
     def _stop(self, status: ExecStatus, reason: str, log_status: str) -> Twist:
         pose = self._last_pose
@@ -438,11 +360,6 @@ class CommandExecutor:
             self._close_command(log_status, pose, self._now)
         self.navigator.cancel()
         self._phase = ExecPhase.STOPPED
-        self._result = ExecutionResult(status, reason, tuple(self._log), pose, self._index)
+        log = tuple(self._record.entries)
+        self._result = ExecutionResult(status, reason, log, pose, self._index)
         return Twist()
-
-
-def _majority(votes: Sequence[_Vote] | deque[_Vote]) -> Status:
-    """The most common status; ties go to ``forward`` (keep driving), then ``transition``."""
-    counts = Counter(v.output.status for v in votes)
-    return max((Status.FORWARD, Status.TRANSITION, Status.FAILURE), key=lambda s: counts[s])
