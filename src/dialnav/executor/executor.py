@@ -15,12 +15,9 @@ The confirming outputs are read at the heading the robot stopped at, so a robot 
 out of a turn does not change which way is "ahead" mid-vote. Where a turn ends is
 :class:`~dialnav.executor.turning.Turn`'s; if the last turn's goal comes before the goal
 hallway's walls begin, the robot drives on down the goal hallway (``final_extra`` at most) until
-they do, and may then drive on ``finish_distance`` metres along it. A pass (a transition straight
-on past a branch) may end close past its junction, where a policy still counts that branch: the
-robot then drives on, reading the passed command (whose goals point ahead whether or not a branch
-is there), until it is ``pass_depth`` from where the pass was decided, so the next command ("take
-the next right") does not fire on the branch just passed. Forward goals reach the navigator
-through a :class:`~dialnav.executor.pursuit.GoalPursuit`.
+they do, and may then drive on ``finish_distance`` metres along it; after a pass the robot drives
+on reading the passed command (:class:`~dialnav.executor.turning.Pass`). Forward goals reach the
+navigator through a :class:`~dialnav.executor.pursuit.GoalPursuit`.
 """
 
 from __future__ import annotations
@@ -40,7 +37,7 @@ from dialnav.executor.result import (
     ExecutionResult,
 )
 from dialnav.executor.travel import Travel
-from dialnav.executor.turning import TURN_AROUND, Turn, plan_turn
+from dialnav.executor.turning import TURN_AROUND, Pass, Turn, plan_turn
 from dialnav.executor.turns import within
 from dialnav.executor.votes import Ballot, Vote, majority_of
 from dialnav.nav import NavPolicy, Status, crop_grid, hallway_axis
@@ -87,8 +84,7 @@ class CommandExecutor:
         self._confirm_yaw = 0.0  # rad; the heading the robot stopped at to confirm (map frame)
         self._turn: Turn | None = None  # the turn being driven (TURNING)
         self._travel = Travel()  # reversing on after a turn it had no room for
-        self._passed: tuple[Pose2D, Command] | None = None  # where the last pass was decided
-        # and its command, until the robot has driven ``pass_depth`` on from there
+        self._passed: Pass | None = None  # the last pass, until ``pass_depth`` on from it
 
     # -- Nav2-style verbs ------------------------------------------------------------------------
     def execute(self, commands: Sequence[Command]) -> None:
@@ -170,15 +166,11 @@ class CommandExecutor:
         return Vote(out, out.goal_pose(pose))
 
     def _passing(self, pose: Pose2D) -> Command | None:
-        """The pass command to drive on with, while the robot is nearer than ``pass_depth``
-        to where it was decided; none once it is that far."""
-        if self._passed is None:
-            return None
-        decided, command = self._passed
-        if pose.distance_to(decided) < self.config.pass_depth:
-            return command
-        self._passed = None
-        return None
+        """The pass command to drive on with (:meth:`Pass.command_near`); none once past it."""
+        command = self._passed.command_near(pose, self.config.pass_depth) if self._passed else None
+        if command is None:
+            self._passed = None
+        return command
 
     def _passing_on(
         self, vote: Vote, pose: Pose2D, grid: OccupancyGrid, scan: LaserScan | None, t: float
@@ -255,21 +247,13 @@ class CommandExecutor:
             )
         if decision is Status.TRANSITION:
             last = self._index == len(self._commands) - 1
-            crop, cfg = self.policy.crop_config, self.config
-            turn = plan_turn(
-                self._ballot.confirming,
-                pose,
-                self._confirm_yaw,
-                grid,
-                crop=crop,
-                config=cfg,
-                last=last,
-            )
-            around = self._current_is_turnaround()
-            self._turn = Turn(turn.heading, turn.stop_line, around)
+            crop, cfg, votes = self.policy.crop_config, self.config, self._ballot.confirming
+            turn = plan_turn(votes, pose, self._confirm_yaw, grid, crop=crop, config=cfg, last=last)
             command = self._current()
+            around = command is not None and command.name == TURN_AROUND
+            self._turn = Turn(turn.heading, turn.stop_line, around)
             if turn.passes and not last and command is not None:
-                self._passed = (pose, command)
+                self._passed = Pass(pose, command)
             self._pursuit.go(turn.goal, use_yaw=around)
             self._phase = ExecPhase.TURNING
             return self.navigator.step(pose, grid, scan, t)
@@ -346,10 +330,6 @@ class CommandExecutor:
         """The goal the navigator is driving to now (map frame), if any."""
         return None if self.navigator.is_done() else self._pursuit.active
 
-    def _current_is_turnaround(self) -> bool:
-        command = self._current()
-        return command is not None and command.name == TURN_AROUND
-
     def _close_command(self, status: str, pose: Pose2D, t: float) -> None:
         command = self._current()
         self._record.close(command.name if command else "finish", status, pose, t)
@@ -360,6 +340,5 @@ class CommandExecutor:
             self._close_command(log_status, pose, self._now)
         self.navigator.cancel()
         self._phase = ExecPhase.STOPPED
-        log = tuple(self._record.entries)
-        self._result = ExecutionResult(status, reason, log, pose, self._index)
+        self._result = ExecutionResult(status, reason, self.log, pose, self._index)
         return Twist()

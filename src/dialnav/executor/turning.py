@@ -7,7 +7,12 @@ the goal's branch crosses that axis), so a junction soon after it is not driven 
 last turn stops at least ``final_depth`` past its junction, where the goal hallway's walls begin on
 both sides (the start of the goal hallway). A turn-around ends facing back down the hallway; where
 the hallway is too narrow to turn on the spot it ends ``turnaround_wait`` s after arriving, and the
-robot travels on in reverse (:class:`~dialnav.executor.travel.Travel`).
+robot travels on in reverse (:class:`~dialnav.executor.travel.Travel`). A pass (a transition
+straight on past a branch) may end close past its junction, where a policy still counts that
+branch: the robot then drives on, reading the passed command (whose goals point ahead whether or
+not a branch is there), until it is ``pass_depth`` from where the pass was decided
+(:class:`Pass`), so the next command ("take the next right") does not fire on the branch just
+passed.
 """
 
 from __future__ import annotations
@@ -21,9 +26,10 @@ from dialnav.executor.hallway import in_goal_hallway
 from dialnav.executor.turns import TurnGoal, mean_goal, turn_goal
 from dialnav.executor.votes import Vote
 from dialnav.nav import CropConfig, Status, crop_grid, hallway_axis
+from dialnav.plan import Command
 from dialnav.types import OccupancyGrid, Pose2D, wrap_angle
 
-__all__ = ["TURN_AROUND", "Turn", "plan_turn"]
+__all__ = ["TURN_AROUND", "Pass", "Turn", "plan_turn"]
 
 TURN_AROUND = "int-B_backward"  # the turn that must end facing the other way …
 _TURNED_AROUND = math.radians(30.0)  # … to within this of straight back down the hallway
@@ -98,3 +104,16 @@ class Turn:
         if self.there_t is None:
             self.there_t = t
         return t - self.there_t >= config.turnaround_wait
+
+
+@dataclass(frozen=True, slots=True)
+class Pass:
+    """A pass just decided: where (map frame), and the command it passed with."""
+
+    decided: Pose2D
+    command: Command
+
+    def command_near(self, pose: Pose2D, depth: float) -> Command | None:
+        """The passed command, while ``pose`` is nearer than ``depth`` (m) to where the pass was
+        decided; none once it is that far."""
+        return self.command if pose.distance_to(self.decided) < depth else None
