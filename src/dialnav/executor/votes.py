@@ -16,6 +16,8 @@ __all__ = ["Ballot", "Vote", "majority_of"]
 
 @dataclass(frozen=True, slots=True)
 class Vote:
+    """One policy output and where its goal lies."""
+
     output: NavOutput
     goal: Pose2D  # the output's goal in the map frame
 
