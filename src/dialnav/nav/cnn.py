@@ -37,6 +37,8 @@ from dialnav.nav.policy import check_crops, one_hot, register_policy
 from dialnav.plan import Command
 from dialnav.plan.commands import COMMAND_NAMES
 
+# ARGMAX, MIRROR_ARGMAX, CnnDecision and free_ahead are cnn_decision's: the policy takes and uses
+# them, and callers (the model card, benchmarks) name them here.
 __all__ = [
     "ARGMAX",
     "DEFAULT_MODEL",
