@@ -120,6 +120,11 @@ def test_cli_trains(tiny_data: Path, tmp_path: Path, capsys: pytest.CaptureFixtu
     assert main([*args, "--max-steps", "2", "--batch", "8", "--threads", "1"]) == 0
     assert "best epoch 1" in capsys.readouterr().out
     assert json.loads((tmp_path / "summary.json").read_text())["step"] == 2
+    noisy = tmp_path / "noisy"
+    args = ["train", "nav", "--data", str(tiny_data), "--out", str(noisy), "--epochs", "1"]
+    assert main([*args, "--max-steps", "2", "--batch", "8", "--map-noise", "0.5"]) == 0
+    assert json.loads((noisy / "summary.json").read_text())["config"]["noise"]["share"] == 0.5
+    assert main([*args, "--map-noise", "2"]) == 2  # not a share: a clear error, no traceback
     assert main(["train", "nav", "--data", str(tmp_path / "none"), "--out", str(tmp_path)]) == 2
 
 

@@ -191,6 +191,14 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--max-steps", type=int, default=0, help="stop after n batches (smoke)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
+        "--map-noise",
+        type=float,
+        default=0.0,
+        metavar="SHARE",
+        help="share of training maps drawn with real-building SLAM artefacts (leaked rays, "
+        "clutter, ragged outlines; default 0: clean maps)",
+    )
+    parser.add_argument(
         "--seeds",
         type=int,
         nargs="+",
@@ -199,7 +207,7 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
     )
 
     def run(args: argparse.Namespace) -> int:
-        from dialnav.train.nav import EXPORT_NAME, TrainConfig, train_nav
+        from dialnav.train.nav import EXPORT_NAME, MapNoise, TrainConfig, train_nav
         from dialnav.train.nav_ensemble import train_ensemble
 
         cfg = TrainConfig(
@@ -210,6 +218,7 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
             threads=args.threads,
             max_steps=args.max_steps,
             seed=args.seed,
+            noise=MapNoise(share=args.map_noise),
         )
         with _Bar() as bar:
             if args.seeds:

@@ -40,10 +40,12 @@ from dialnav.train.nav_model import (
     build_model,
     load_checkpoint,
 )
+from dialnav.train.nav_noise import MapNoise, add_map_noise
 
 __all__ = [
     "CHECKPOINT_FORMAT",
     "EXPORT_NAME",
+    "MapNoise",
     "ModelArgs",
     "TrainConfig",
     "build_model",
@@ -73,6 +75,7 @@ class TrainConfig:
     max_rotation_deg: float = 15.0
     max_shift_m: float = 0.5  # … and sideways offset from the hallway centre (halls to 4 m)
     mirror: float = 0.5  # share of maps mirrored left ↔ right (commands swapped to match)
+    noise: MapNoise = field(default_factory=MapNoise)  # real-building SLAM artefacts (off)
     val_every: int = 6  # every n-th building (by shard order) is held out for validation
     frame_stride: int = 2  # use every n-th recorded frame (10 Hz frames are near-duplicates)
     threads: int = 1  # torch intra-op threads (more spin-wait badly on a busy machine)
@@ -222,6 +225,8 @@ def _batch(
     else:
         rot = shift = torch.zeros(n)
     crops = _cut(torch, stored, out, rot, shift)
+    if augment is not None and augment.noise.share:
+        crops = add_map_noise(torch, crops, augment.noise, out.resolution, gen)
     goals = _move_goals(torch, goals, status, rot, shift)
     if augment is not None and augment.mirror:
         flip = torch.from_numpy(gen.random(n) < augment.mirror)
