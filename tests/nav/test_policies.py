@@ -218,3 +218,18 @@ def test_geometric_policy_forgets_a_branch_it_drove_past(x: float) -> None:
     halls = [Hall(0, 0, 30, 0, 2.0), Hall(15, 0, 15, 10, 2.0)]
     crop = crop_grid(draw_halls(halls), Pose2D(x, 0.0, 0.0), CFG)
     assert GeometricPolicy().predict(crop, Command.from_name("int-L_left")).status is Status.FORWARD
+
+
+@pytest.mark.parametrize("key", ["dialnav.crop", "dialnav.commands"])
+def test_an_artefact_without_its_crop_or_commands_is_a_model_error(
+    random_cnn: Path, tmp_path: Path, key: str
+) -> None:
+    onnx = pytest.importorskip("onnx")
+    model = onnx.load(str(random_cnn))
+    kept = [p for p in model.metadata_props if p.key != key]
+    del model.metadata_props[:]
+    model.metadata_props.extend(kept)
+    path = tmp_path / "stripped.onnx"
+    onnx.save(model, str(path))
+    with pytest.raises(ModelError, match=r"stripped\.onnx lacks readable"):
+        CnnPolicy.load(path)

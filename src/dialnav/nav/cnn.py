@@ -166,14 +166,19 @@ class CnnPolicy:
             raise ModelError(
                 f"{file} has model format {meta.get('dialnav.format')!r}, expected {MODEL_FORMAT!r}"
             )
-        if json.loads(meta["dialnav.commands"]) != list(COMMAND_NAMES):
+        try:
+            info = {
+                k.removeprefix("dialnav."): json.loads(v)
+                for k, v in meta.items()
+                if k != "dialnav.format"
+            }
+            commands, crop = info["commands"], CropConfig(**info["crop"])
+        except (KeyError, TypeError, ValueError) as err:  # ConfigError is a ValueError
+            raise ModelError(
+                f"{file} lacks readable dialnav.commands / dialnav.crop metadata: {err}"
+            ) from None
+        if commands != list(COMMAND_NAMES):
             raise ModelError(f"{file} was trained on other commands than {COMMAND_NAMES}")
-        crop = CropConfig(**json.loads(meta["dialnav.crop"]))
-        info = {
-            k.removeprefix("dialnav."): json.loads(v)
-            for k, v in meta.items()
-            if k != "dialnav.format"
-        }
         try:
             return cls(session, crop, info, decision)
         except ModelError as err:
