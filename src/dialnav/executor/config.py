@@ -36,6 +36,7 @@ class ExecutorConfig:
     turnaround_wait: float = 5.0  # s there trying to face back before, with no room to turn,
     # the robot travels on in reverse (reading the map facing back) until it has room
     turn_tolerance: float = 0.5  # m; a turn (not the last) ends this near its goal
+    turn_near: float = 1.5  # m; a turn the navigator gave up on this near its goal still counts
     finish_distance: float = 0.0  # m driven on along the goal hallway after the last command
     finish_timeout: float = 30.0  # s allowed for that last stretch
     stuck_goals: int = 5  # forward goals in a row the navigator cannot reach before giving up
@@ -65,6 +66,7 @@ class ExecutorConfig:
                 "final_reach",
                 "turnaround_reach",
                 "turn_tolerance",
+                "turn_near",
             ),
             "m",
         )

@@ -287,7 +287,10 @@ class CommandExecutor:
             turn.retries += 1
             self._pursuit.go(within(pose, result.goal, 0.5 * pose.distance_to(result.goal)))
             return Twist()
-        elif result.status is not NavStatus.REACHED and pose.distance_to(result.goal) > 1.5:
+        elif (
+            result.status is not NavStatus.REACHED
+            and pose.distance_to(result.goal) > self.config.turn_near
+        ):
             return self._stop(
                 ExecStatus.BLOCKED, f"could not drive the turn: {result.reason}", str(result.status)
             )
