@@ -51,3 +51,8 @@ class GoalRun:
     costmap: Costmap | None = None  # the last plan's (before closed routes were penalized)
     route_pose: Pose2D | None = None  # where the robot last switched to another route ...
     dithers: int = 0  # ... and how many switches in a row were made near the one before
+
+    @property
+    def elapsed(self) -> float:
+        """Seconds from the goal's first step to its latest (0 before it has stepped)."""
+        return 0.0 if self.start_t is None or self.last_t is None else self.last_t - self.start_t

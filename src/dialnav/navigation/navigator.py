@@ -107,12 +107,11 @@ class Navigator:
         run = self._run
         if run is None:
             return None
-        elapsed = 0.0 if run.start_t is None or run.last_t is None else run.last_t - run.start_t
         return NavFeedback(
             phase=run.phase,
             distance_remaining=run.remaining,
             distance_travelled=run.travelled,
-            elapsed=elapsed,
+            elapsed=run.elapsed,
             replans=run.replans,
             recoveries=run.recoveries,
         )
@@ -288,7 +287,6 @@ class Navigator:
     def _finish(self, status: NavStatus, reason: str, pose: Pose2D | None) -> Twist:
         run = self._run
         assert run is not None
-        elapsed = 0.0 if run.start_t is None or run.last_t is None else run.last_t - run.start_t
         self._result = NavResult(
             status=status,
             reason=reason,
@@ -296,7 +294,7 @@ class Navigator:
             final_pose=pose,
             distance_travelled=run.travelled,
             path_length=run.first_path_length,
-            elapsed=elapsed,
+            elapsed=run.elapsed,
             replans=run.replans,
             recoveries=run.recoveries,
         )
