@@ -93,7 +93,9 @@ def place_trials(
     jitter = math.radians(config.yaw_jitter_deg)
     for n in range(config.trials):
         want = lo + n % (hi - lo + 1)
-        best: tuple[Pose2D, tuple[float, float], Plan, int, int] | None = None
+        best: (
+            tuple[Pose2D, tuple[float, float], Plan, int, int, tuple[float, float], int] | None
+        ) = None
         for attempt in range(config.attempts):
             start = sample_start(graph, gen, config.start_margin_m, jitter)
             goal = sample_goal(graph, gen, config.goal_margin_m)
@@ -111,14 +113,13 @@ def place_trials(
             if not (outcome.ok and outcome.edge == edges[1] and lo <= turns <= hi):
                 continue
             if turns == want or (best is None and attempt >= config.attempts // 2):
-                best = (start, goal, plan, edges[1], edges[0])
+                best = (start, goal, plan, edges[1], edges[0], outcome.entry, turns)
                 if turns == want:
                     break
         if best is None:
             continue
-        start, goal, plan, goal_edge, start_edge = best
+        start, goal, plan, goal_edge, start_edge, entry, turns = best
         used.add((start_edge, goal_edge))
-        entry = execute_plan(graph, start, plan).entry
         person = _draw_person(rng, plan, config, n, mistaken=n in wrong)
         out.append(
             TrialSpec(
@@ -130,7 +131,7 @@ def place_trials(
                 destination=destination_name(rng),
                 person=person,
                 true_plan=plan,
-                turns=_count_turns(plan),
+                turns=turns,
                 goal_edge=goal_edge,
                 goal_entry=(float(entry[0]), float(entry[1])),
             )
