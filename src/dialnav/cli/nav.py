@@ -34,6 +34,7 @@ Train the navigation CNN on a `dialnav data nav` dataset; checkpoints every epoc
 
 examples:
   dialnav train nav --data data/nav --out runs/nav --epochs 5 --stride 2
+  dialnav train nav --data data/nav --out runs/v5 --epochs 12 --stride 2 --map-noise 0.5 --seed 1
   dialnav train nav --data /tmp/tiny --out /tmp/run --epochs 1 --max-steps 5
   dialnav train nav --data data/nav --out runs/nav-ens --epochs 12 --stride 2 --seeds 0 1 2
 """
