@@ -5,8 +5,9 @@ The network: 4 convolutions on the crop, their features concatenated with the on
 status cross-entropy weighted per command × status (:func:`status_weights`) + ``goal_weight`` ×
 goal MSE. Training crops are cut from larger stored crops after a random rotation and sideways
 shift (the paper's augmentation), and half of them mirrored left ↔ right; the labels move with
-them. The convolutions run once per map and are shared
-by all ten commands paired with it.
+them; ``--map-noise`` draws real-building SLAM artefacts into a share of them
+(:mod:`dialnav.train.nav_noise`). The convolutions run once per map and are shared by all ten
+commands paired with it.
 
 Checkpoints (``checkpoint.pt`` every epoch, ``best.pt`` on the best validation score) carry the
 model arguments, training config, data manifest hash and metrics, so training resumes from one
