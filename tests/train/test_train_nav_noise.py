@@ -15,10 +15,15 @@ S = 64
 RES = 0.2
 
 
+def _radius() -> np.ndarray:
+    """Each crop cell's distance from the robot's cell, in cells."""
+    yy, xx = np.mgrid[0:S, 0:S]
+    return np.hypot(yy - (S - 1) / 2, xx - (S - 1) / 2)
+
+
 def _room(radius_cells: float = 10.0, wall: float = 0.3) -> object:
     """Batch of 8 crops: free disc about the robot, a mapped wall ring around it, unknown beyond."""
-    yy, xx = np.mgrid[0:S, 0:S]
-    r = np.hypot(yy - (S - 1) / 2, xx - (S - 1) / 2)
+    r = _radius()
     free = (r < radius_cells).astype(np.float32)
     ring = (r >= radius_cells) & (r < radius_cells + 1.5)
     occ = np.where(ring, wall, 0.0).astype(np.float32)
@@ -50,8 +55,7 @@ def test_leaked_rays_stop_at_a_mapped_wall() -> None:
     crops = _room()
     cfg = MapNoise(share=1.0, rays=24, ray_min_m=0.0, clutter=0.0, ragged=0.0)
     out = add_map_noise(torch, crops, cfg, RES, np.random.default_rng(3))
-    yy, xx = np.mgrid[0:S, 0:S]
-    beyond = torch.from_numpy(np.hypot(yy - (S - 1) / 2, xx - (S - 1) / 2) >= 11.5)
+    beyond = torch.from_numpy(_radius() >= 11.5)
     assert torch.equal(out[:, 1][:, beyond], crops[:, 1][:, beyond])
 
 
@@ -59,8 +63,7 @@ def test_rays_past_ray_min_leak_through_walls_nearer_than_it() -> None:
     crops = _room(radius_cells=4.0)
     cfg = MapNoise(share=1.0, rays=24, ray_min_m=3.0, clutter=0.0, ragged=0.0)
     out = add_map_noise(torch, crops, cfg, RES, np.random.default_rng(4))
-    yy, xx = np.mgrid[0:S, 0:S]
-    beyond = torch.from_numpy(np.hypot(yy - (S - 1) / 2, xx - (S - 1) / 2) >= 6.0)
+    beyond = torch.from_numpy(_radius() >= 6.0)
     gained = out[:, 1][:, beyond] - crops[:, 1][:, beyond]
     assert float(gained.max()) > 0.5  # a thin free spike reaches into the unknown
     assert float(gained.mean()) < 0.05  # … and stays thin
@@ -70,8 +73,7 @@ def test_clutter_keeps_the_robots_own_cell_clear() -> None:
     crops = _room(radius_cells=20.0)
     cfg = MapNoise(share=1.0, rays=0, clutter=1.0, clear_m=1.0, ragged=0.0)
     out = add_map_noise(torch, crops, cfg, RES, np.random.default_rng(5))
-    yy, xx = np.mgrid[0:S, 0:S]
-    near = torch.from_numpy(np.hypot(yy - (S - 1) / 2, xx - (S - 1) / 2) * RES < 1.0)
+    near = torch.from_numpy(_radius() * RES < 1.0)
     assert torch.equal(out[:, 2][:, near], crops[:, 2][:, near])
     assert float((out[:, 2] - crops[:, 2]).max()) >= 0.3  # specks elsewhere
 

@@ -16,9 +16,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cache
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from dialnav.errors import ConfigError
 
@@ -57,7 +59,7 @@ def add_map_noise(
     is metres per crop cell)."""
     b = crops.shape[0]
     chosen = gen.random(b) < cfg.share
-    if not cfg.share or not chosen.any():
+    if not chosen.any():
         return crops
     unknown, free, occ = crops[:, 0].clone(), crops[:, 1].clone(), crops[:, 2].clone()
     part = (chosen[:, None] & (gen.random((b, 3)) < 0.5)).T  # (3, B): rays, clutter, ragged
@@ -71,6 +73,16 @@ def add_map_noise(
     if cfg.ragged and part[2].any():
         unknown, free = _ragged(torch, (unknown, free), part[2], cfg=cfg, gen=gen)
     return torch.stack([unknown, free, occ], dim=1)
+
+
+@cache
+def _radius_cells(size: int) -> npt.NDArray[np.float64]:
+    """(S, S) distance of each crop cell's centre from the robot's, in cells (read-only)."""
+    centre = (size - 1) / 2.0
+    yy, xx = np.mgrid[0:size, 0:size]
+    radius: npt.NDArray[np.float64] = np.hypot(yy - centre, xx - centre)
+    radius.flags.writeable = False
+    return radius
 
 
 def _to_free(torch: Any, unknown: Any, free: Any, mask: Any) -> tuple[Any, Any]:
@@ -124,9 +136,7 @@ def _clutter(
     2 × 2) on a random share of each chosen map's free cells beyond ``clear_m`` of the robot."""
     unknown, free, occ = chans
     b, s, _ = free.shape
-    centre = (s - 1) / 2.0
-    yy, xx = np.mgrid[0:s, 0:s]
-    far = torch.from_numpy(np.hypot(yy - centre, xx - centre) * resolution >= cfg.clear_m)
+    far = torch.from_numpy(_radius_cells(s) * resolution >= cfg.clear_m)
     density = gen.uniform(0.0, cfg.clutter, b) * maps
     seeds = torch.from_numpy(gen.random((b, s, s)) < density[:, None, None])
     grown = torch.nn.functional.max_pool2d(seeds[:, None].float(), 2, stride=1, padding=1)
