@@ -119,7 +119,13 @@ def test_cli_trains(tiny_data: Path, tmp_path: Path, capsys: pytest.CaptureFixtu
     args = ["train", "nav", "--data", str(tiny_data), "--out", str(tmp_path), "--epochs", "1"]
     assert main([*args, "--max-steps", "2", "--batch", "8", "--threads", "1"]) == 0
     assert "best epoch 1" in capsys.readouterr().out
-    assert json.loads((tmp_path / "summary.json").read_text())["step"] == 2
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["step"] == 2
+    assert summary["config"]["turn_labels"] is True
+    fixed = tmp_path / "fixed"
+    args = ["train", "nav", "--data", str(tiny_data), "--out", str(fixed), "--epochs", "1"]
+    assert main([*args, "--max-steps", "1", "--batch", "8", "--fixed-labels"]) == 0
+    assert json.loads((fixed / "summary.json").read_text())["config"]["turn_labels"] is False
     noisy = tmp_path / "noisy"
     args = ["train", "nav", "--data", str(tiny_data), "--out", str(noisy), "--epochs", "1"]
     assert main([*args, "--max-steps", "2", "--batch", "8", "--map-noise", "0.5"]) == 0

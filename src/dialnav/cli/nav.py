@@ -34,7 +34,8 @@ Train the navigation CNN on a `dialnav data nav` dataset; checkpoints every epoc
 
 examples:
   dialnav train nav --data data/nav --out runs/nav --epochs 5 --stride 2
-  dialnav train nav --data data/nav --out runs/v5 --epochs 12 --stride 2 --map-noise 0.5 --seed 1
+  dialnav train nav --data data/nav --out runs/v5 --epochs 12 --stride 2 --map-noise 0.5 --seed 1 \
+    --fixed-labels
   dialnav train nav --data /tmp/tiny --out /tmp/run --epochs 1 --max-steps 5
   dialnav train nav --data data/nav --out runs/nav-ens --epochs 12 --stride 2 --seeds 0 1 2
 """
@@ -200,6 +201,12 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
         "clutter, ragged outlines; default 0: clean maps)",
     )
     parser.add_argument(
+        "--fixed-labels",
+        action="store_true",
+        help="keep each stored status for its turned crop instead of labelling it again at the "
+        "turned heading (how v3–v5 were trained)",
+    )
+    parser.add_argument(
         "--seeds",
         type=int,
         nargs="+",
@@ -220,6 +227,7 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
             max_steps=args.max_steps,
             seed=args.seed,
             noise=MapNoise(share=args.map_noise),
+            turn_labels=not args.fixed_labels,
         )
         with _Bar() as bar:
             if args.seeds:

@@ -5,7 +5,8 @@ The network: 4 convolutions on the crop, their features concatenated with the on
 status cross-entropy weighted per command × status (:func:`status_weights`) + ``goal_weight`` ×
 goal MSE. Training crops are cut from larger stored crops after a random rotation and sideways
 shift (the paper's augmentation), and half of them mirrored left ↔ right; the labels move with
-them; ``--map-noise`` draws real-building SLAM artefacts into a share of them
+them (a turned crop's statuses are labelled again from its drive, :mod:`dialnav.train.nav_turned`,
+unless ``--fixed-labels``); ``--map-noise`` draws real-building SLAM artefacts into a share of them
 (:mod:`dialnav.train.nav_noise`). The convolutions run once per map and are shared by all ten
 commands paired with it.
 
@@ -28,6 +29,7 @@ import numpy as np
 import numpy.typing as npt
 
 from dialnav._optional import require
+from dialnav.data.nav.labels import LabelConfig
 from dialnav.data.nav.record import STORE_CROP, decode_crops
 from dialnav.data.nav.shards import atomic_write, iter_shards, load_manifest, manifest_hash
 from dialnav.errors import ConfigError, DataError, ModelError
@@ -42,6 +44,7 @@ from dialnav.train.nav_model import (
     load_checkpoint,
 )
 from dialnav.train.nav_noise import MapNoise, add_map_noise
+from dialnav.train.nav_turned import turned_labels
 
 __all__ = [
     "CHECKPOINT_FORMAT",
@@ -76,6 +79,8 @@ class TrainConfig:
     max_rotation_deg: float = 15.0
     max_shift_m: float = 0.5  # … and sideways offset from the hallway centre (halls to 4 m)
     mirror: float = 0.5  # share of maps mirrored left ↔ right (commands swapped to match)
+    # label each turned crop again from its drive (False: keep the stored status, as v3–v5 did)
+    turn_labels: bool = True
     noise: MapNoise = field(default_factory=MapNoise)  # real-building SLAM artefacts (off)
     val_every: int = 6  # every n-th building (by shard order) is held out for validation
     frame_stride: int = 2  # use every n-th recorded frame (10 Hz frames are near-duplicates)
@@ -111,6 +116,10 @@ class _Split:
     crops: npt.NDArray[np.uint8]  # (N, 2, 96, 96) stored crops
     goals: npt.NDArray[np.float32]  # (N, 10, 2)
     status: npt.NDArray[np.int64]  # (N, 10)
+    pose: npt.NDArray[np.float64]  # (N, 3) the pose each crop is centred on
+    drive: npt.NDArray[np.intp]  # (N,) index of the frame's drive in ``paths``
+    paths: list[npt.NDArray[np.float64]]  # positions recorded on each drive (every frame)
+    label: LabelConfig  # how the dataset was labelled
     names: list[str] = field(default_factory=list)
 
 
@@ -121,9 +130,15 @@ def load_splits(data_dir: Path, doc: dict[str, Any], cfg: TrainConfig) -> tuple[
         raise DataError(
             f"dataset crops are {doc['crop']}, the trainer expects {STORE_CROP.to_dict()}"
         )
+    if "label" not in doc.get("config", {}):
+        raise DataError(f"{data_dir}'s manifest names no labelling rule (config.label)")
+    label = LabelConfig.from_dict(doc["config"]["label"])
+    paths: list[npt.NDArray[np.float64]] = []
     parts: dict[bool, list[tuple[str, dict[str, np.ndarray]]]] = {True: [], False: []}
     for i, (entry, arrays) in enumerate(iter_shards(data_dir, doc)):
         is_val = len(doc["shards"]) >= 2 and i % cfg.val_every == cfg.val_every - 1
+        paths.append(arrays["pose"][:, :2].astype(np.float64))
+        arrays["drive"] = np.full(len(arrays["pose"]), i, dtype=np.intp)
         parts[is_val].append(
             (entry["name"], {k: v[:: cfg.frame_stride] for k, v in arrays.items()})
         )
@@ -136,9 +151,17 @@ def load_splits(data_dir: Path, doc: dict[str, Any], cfg: TrainConfig) -> tuple[
         parts[False] = [(name, {k: v[:cut] for k, v in arr.items()})]
 
     def join(items: list[tuple[str, dict[str, np.ndarray]]]) -> _Split:
-        cat = {k: np.concatenate([a[k] for _, a in items]) for k in ("crops", "goals", "status")}
+        keys = ("crops", "goals", "status", "pose", "drive")
+        cat = {k: np.concatenate([a[k] for _, a in items]) for k in keys}
         return _Split(
-            cat["crops"], cat["goals"], cat["status"].astype(np.int64), [n for n, _ in items]
+            cat["crops"],
+            cat["goals"],
+            cat["status"].astype(np.int64),
+            cat["pose"].astype(np.float64),
+            cat["drive"],
+            paths,
+            label,
+            [n for n, _ in items],
         )
 
     return join(parts[False]), join(parts[True])
@@ -228,7 +251,18 @@ def _batch(
     crops = _cut(torch, stored, out, rot, shift)
     if augment is not None and augment.noise.share:
         crops = add_map_noise(torch, crops, augment.noise, out.resolution, gen)
-    goals = _move_goals(torch, goals, status, rot, shift)
+    if augment is not None and augment.turn_labels:
+        turned_goals, turned_status = turned_labels(
+            split.paths,
+            split.drive[idx],
+            split.pose[idx],
+            rot=rot.numpy(),
+            shift=shift.numpy(),
+            cfg=split.label,
+        )
+        goals, status = torch.from_numpy(turned_goals), torch.from_numpy(turned_status)
+    else:
+        goals = _move_goals(torch, goals, status, rot, shift)
     if augment is not None and augment.mirror:
         flip = torch.from_numpy(gen.random(n) < augment.mirror)
         return _mirror(torch, crops, goals, status, flip)
