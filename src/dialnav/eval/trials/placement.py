@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import random
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -68,6 +69,18 @@ def _count_turns(plan: Plan) -> int:
     return sum(1 for step in plan.segments[0].steps if step[-1] != "forward")
 
 
+class _Route(NamedTuple):
+    """A drawn route that the trial's plan describes."""
+
+    start: Pose2D
+    goal: tuple[float, float]
+    plan: Plan  # the minimal plan from start to goal
+    start_edge: int  # hallway-graph edges of the start and the goal
+    goal_edge: int
+    entry: tuple[float, float]  # where executing the plan enters the goal hallway
+    turns: int
+
+
 def place_trials(
     world: World,
     graph: HallwayGraph,
@@ -93,9 +106,7 @@ def place_trials(
     jitter = math.radians(config.yaw_jitter_deg)
     for n in range(config.trials):
         want = lo + n % (hi - lo + 1)
-        best: (
-            tuple[Pose2D, tuple[float, float], Plan, int, int, tuple[float, float], int] | None
-        ) = None
+        best: _Route | None = None
         for attempt in range(config.attempts):
             start = sample_start(graph, gen, config.start_margin_m, jitter)
             goal = sample_goal(graph, gen, config.goal_margin_m)
@@ -113,27 +124,26 @@ def place_trials(
             if not (outcome.ok and outcome.edge == edges[1] and lo <= turns <= hi):
                 continue
             if turns == want or (best is None and attempt >= config.attempts // 2):
-                best = (start, goal, plan, edges[1], edges[0], outcome.entry, turns)
+                best = _Route(start, goal, plan, edges[0], edges[1], outcome.entry, turns)
                 if turns == want:
                     break
         if best is None:
             continue
-        start, goal, plan, goal_edge, start_edge, entry, turns = best
-        used.add((start_edge, goal_edge))
-        person = _draw_person(rng, plan, config, n, mistaken=n in wrong)
+        used.add((best.start_edge, best.goal_edge))
+        person = _draw_person(rng, best.plan, config, n, mistaken=n in wrong)
         out.append(
             TrialSpec(
                 id=f"{prefix}/{world.name}/{n:02d}",
                 building=world.name,
                 world=ref,
-                start=start,
-                goal=goal,
+                start=best.start,
+                goal=best.goal,
                 destination=destination_name(rng),
                 person=person,
-                true_plan=plan,
-                turns=turns,
-                goal_edge=goal_edge,
-                goal_entry=(float(entry[0]), float(entry[1])),
+                true_plan=best.plan,
+                turns=best.turns,
+                goal_edge=best.goal_edge,
+                goal_entry=(float(best.entry[0]), float(best.entry[1])),
             )
         )
     return out
