@@ -121,11 +121,11 @@ def test_cli_trains(tiny_data: Path, tmp_path: Path, capsys: pytest.CaptureFixtu
     assert "best epoch 1" in capsys.readouterr().out
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["step"] == 2
-    assert summary["config"]["turn_labels"] is True
-    fixed = tmp_path / "fixed"
-    args = ["train", "nav", "--data", str(tiny_data), "--out", str(fixed), "--epochs", "1"]
-    assert main([*args, "--max-steps", "1", "--batch", "8", "--fixed-labels"]) == 0
-    assert json.loads((fixed / "summary.json").read_text())["config"]["turn_labels"] is False
+    assert summary["config"]["turn_labels"] is False
+    turned = tmp_path / "turned"
+    args = ["train", "nav", "--data", str(tiny_data), "--out", str(turned), "--epochs", "1"]
+    assert main([*args, "--max-steps", "1", "--batch", "8", "--turn-labels"]) == 0
+    assert json.loads((turned / "summary.json").read_text())["config"]["turn_labels"] is True
     noisy = tmp_path / "noisy"
     args = ["train", "nav", "--data", str(tiny_data), "--out", str(noisy), "--epochs", "1"]
     assert main([*args, "--max-steps", "2", "--batch", "8", "--map-noise", "0.5"]) == 0

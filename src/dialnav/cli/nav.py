@@ -34,8 +34,7 @@ Train the navigation CNN on a `dialnav data nav` dataset; checkpoints every epoc
 
 examples:
   dialnav train nav --data data/nav --out runs/nav --epochs 5 --stride 2
-  dialnav train nav --data data/nav --out runs/v5 --epochs 12 --stride 2 --map-noise 0.5 --seed 1 \
-    --fixed-labels
+  dialnav train nav --data data/nav --out runs/v5 --epochs 12 --stride 2 --map-noise 0.5 --seed 1
   dialnav train nav --data /tmp/tiny --out /tmp/run --epochs 1 --max-steps 5
   dialnav train nav --data data/nav --out runs/nav-ens --epochs 12 --stride 2 --seeds 0 1 2
 """
@@ -201,10 +200,10 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
         "clutter, ragged outlines; default 0: clean maps)",
     )
     parser.add_argument(
-        "--fixed-labels",
+        "--turn-labels",
         action="store_true",
-        help="keep each stored status for its turned crop instead of labelling it again at the "
-        "turned heading (how v3–v5 were trained)",
+        help="label each turned training crop again from its drive at the turned heading "
+        "(default: keep the stored status, as v3–v5 were trained)",
     )
     parser.add_argument(
         "--seeds",
@@ -227,7 +226,7 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
             max_steps=args.max_steps,
             seed=args.seed,
             noise=MapNoise(share=args.map_noise),
-            turn_labels=not args.fixed_labels,
+            turn_labels=args.turn_labels,
         )
         with _Bar() as bar:
             if args.seeds:

@@ -4,11 +4,11 @@ The network: 4 convolutions on the crop, their features concatenated with the on
 2 fully-connected layers, then two heads — goal ``(x, y)`` regression and 3-way status. Loss:
 status cross-entropy weighted per command × status (:func:`status_weights`) + ``goal_weight`` ×
 goal MSE. Training crops are cut from larger stored crops after a random rotation and sideways
-shift (the paper's augmentation), and half of them mirrored left ↔ right; the labels move with
-them (a turned crop's statuses are labelled again from its drive, :mod:`dialnav.train.nav_turned`,
-unless ``--fixed-labels``); ``--map-noise`` draws real-building SLAM artefacts into a share of them
-(:mod:`dialnav.train.nav_noise`). The convolutions run once per map and are shared by all ten
-commands paired with it.
+shift (the paper's augmentation), and half of them mirrored left ↔ right; the goals move with
+them, and ``--turn-labels`` labels a turned crop's statuses again at the turned heading
+(:mod:`dialnav.train.nav_turned`); ``--map-noise`` draws real-building SLAM artefacts into a share
+of them (:mod:`dialnav.train.nav_noise`). The convolutions run once per map and are shared by all
+ten commands paired with it.
 
 Checkpoints (``checkpoint.pt`` every epoch, ``best.pt`` on the best validation score) carry the
 model arguments, training config, data manifest hash and metrics, so training resumes from one
@@ -79,8 +79,9 @@ class TrainConfig:
     max_rotation_deg: float = 15.0
     max_shift_m: float = 0.5  # … and sideways offset from the hallway centre (halls to 4 m)
     mirror: float = 0.5  # share of maps mirrored left ↔ right (commands swapped to match)
-    # label each turned crop again from its drive (False: keep the stored status, as v3–v5 did)
-    turn_labels: bool = True
+    # label each turned crop again from its drive at the turned heading (True; better per frame,
+    # drove worse in trials: model card round 10) or keep its stored status (False, as v3–v5)
+    turn_labels: bool = False
     noise: MapNoise = field(default_factory=MapNoise)  # real-building SLAM artefacts (off)
     val_every: int = 6  # every n-th building (by shard order) is held out for validation
     frame_stride: int = 2  # use every n-th recorded frame (10 Hz frames are near-duplicates)

@@ -3,10 +3,13 @@
 A status depends on the robot's heading: a side branch is available only once its recorded centre
 line lies at most ``side_ahead`` ahead along the heading, and a corner only once nothing recorded
 lies ``forward_min`` ahead (:mod:`dialnav.data.nav.labels`). The augmentation turns a crop by up to
-±15°, which moves a branch ~2.5 m to the side by up to ±0.7 m along the heading, so a stored status
-that is kept for the turned crop is wrong near every such boundary: 4% of the training samples at
-±15° (1% at ±5°), nearly all of them at junctions. Here each turned crop is labelled again from its
-drive's recorded positions, at the stored position with the turned heading.
+±15°, which moves a branch ~2.5 m to the side by up to ±0.7 m along the heading, so the stored
+status kept for a turned crop differs from the labeller's at the turned heading near such
+boundaries: for 4.0% of the (frame, command) samples of 600 random training frames at ±15°, 1.1% at
+±5°. The stored status is the status of a robot facing along its recorded drive, i.e. along the
+hallway. With ``TrainConfig.turn_labels`` each turned crop is labelled again from its drive's
+recorded positions, at the stored position with the turned heading. It is off by default: a network
+trained so scores better per frame and drove worse in trials (model card, round 10).
 
 The sideways shift keeps the stored status: it moves the robot along the hallway's width, which
 changes little of what is available, while the labeller (which joins the robot to the recorded
