@@ -21,7 +21,8 @@ suites (measure on these): trials-office-test-v0 (3 held-out buildings x 13 tria
 trials-real-v0 (real maps under --maps, skipped when absent); development suites (tune on these):
 trials-office-train-v0, trials-office-train-rot-v0, trials-office-train-ragged-v0 and
 trials-office-train-lobby-v0 (training-family buildings: upright, rotated, rotated with speckled
-walls, redrawn with large lobbies and wide halls), trials-real-willow-dev-v0 (other trials on the
+walls, redrawn with large lobbies and wide halls), trials-office-train-many-v0 (12 more, rotated
+up to 30 degrees: 156 trials, to compare policies), trials-real-willow-dev-v0 (other trials on the
 real Willow Garage map only; the UT GDC map stays held out)
 
 examples:

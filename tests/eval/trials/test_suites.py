@@ -57,6 +57,7 @@ def test_registry():
     assert trial_suite_ids() == (
         "trials-office-test-v0",
         "trials-office-train-lobby-v0",
+        "trials-office-train-many-v0",
         "trials-office-train-ragged-v0",
         "trials-office-train-rot-v0",
         "trials-office-train-v0",
@@ -74,6 +75,10 @@ def test_registry():
     rotated = TRIAL_SUITES["trials-office-train-rot-v0"].worlds(Path("unused"))
     assert [(r.suite, r.index) for r in rotated] == [("office-train-v0", i) for i in range(4, 8)]
     assert all(10.0 <= abs(r.rotate_deg) <= 30.0 for r in rotated)
+    many = TRIAL_SUITES["trials-office-train-many-v0"].worlds(Path("unused"))
+    # Twelve more training-family buildings, none shared with another development suite.
+    assert [(r.suite, r.index) for r in many] == [("office-train-v0", i) for i in range(16, 28)]
+    assert max(abs(r.rotate_deg) for r in many) == 30.0
     with pytest.raises(ConfigError, match="trials-office-test-v0"):
         make_trials("trials-nowhere-v0")
 

@@ -6,6 +6,8 @@ buildings (39, like the paper's Table VII); ``trials-office-train-v0``,
 ``trials-office-train-ragged-v0`` (rotated, speckled walls) and ``trials-office-train-lobby-v0``
 (training-family buildings drawn with lobbies, wide halls and open offices) are the development
 suites the executor and policies are tuned on, so the test suites stay measurements;
+``trials-office-train-many-v0`` (12 more, rotated up to ±30°: 156 trials) is the large one, where
+two policies a few trials apart can be told apart;
 ``trials-real-willow-dev-v0`` is the development suite for real geometry: other trials on the
 Willow Garage map only, so that ``ut_gdc_floor2`` stays a held-out real building;
 ``trials-real-v0`` places trials on the real
@@ -110,6 +112,17 @@ def _office_train_lobby(_maps: Path) -> tuple[WorldRef, ...]:
     )
 
 
+# Buildings 16-27 of the training family, rotated across the test family's ±30°: the large
+# development suite (156 trials), where two policies' difference of a few trials means something.
+_MANY_ROTATIONS = (-30.0, -25.0, -19.0, -14.0, -8.0, -3.0, 3.0, 8.0, 14.0, 19.0, 25.0, 30.0)
+
+
+def _office_train_many(_maps: Path) -> tuple[WorldRef, ...]:
+    return tuple(
+        WorldRef("office-train-v0", 16 + i, rotate_deg=deg) for i, deg in enumerate(_MANY_ROTATIONS)
+    )
+
+
 def _real(maps: Path) -> tuple[WorldRef, ...]:
     return tuple(WorldRef(map_path=str(maps / m)) for m in REAL_MAPS if (maps / m).is_file())
 
@@ -153,6 +166,12 @@ TRIAL_SUITES: dict[str, TrialSuite] = {
             "development: office-train-v0 buildings 12-15 (3-4 lines) with 2-3 lobbies of 6-9 m,"
             " halls 1.5-4 m, half the offices open, rotated 8-26 degrees x 13 trials",
             _office_train_lobby,
+        ),
+        TrialSuite(
+            "trials-office-train-many-v0",
+            "development: 12 more office-train-v0 buildings (16-27) rotated -30 to 30 degrees"
+            " x 13 trials (156: a difference of a few trials is visible)",
+            _office_train_many,
         ),
         TrialSuite(
             "trials-real-v0",
