@@ -23,7 +23,8 @@ from dialnav.data.nav import (
     encode_crops,
     record_scene,
 )
-from dialnav.errors import ModelError
+from dialnav.data.nav.shards import load_manifest
+from dialnav.errors import DataError, ModelError
 from dialnav.nav import CnnPolicy, CropConfig, check_policy, crop_grid
 from dialnav.nav.cnn import MIRROR
 from dialnav.types import Pose2D
@@ -38,6 +39,7 @@ from dialnav.train.nav import (  # noqa: E402 - after the skips
     _mirror,
     _move_goals,
     load_checkpoint,
+    load_splits,
     status_weights,
     train_nav,
 )
@@ -113,6 +115,15 @@ def test_resuming_on_other_data_is_refused(tiny_data: Path, tmp_path: Path) -> N
     build_dataset(other, NavDataConfig(suite="drawn-v0", buildings=1, source="true"))
     with pytest.raises(ModelError, match="other data"):
         train_nav(other, tmp_path, TrainConfig(epochs=1, batch_maps=16, max_steps=1, threads=1))
+
+
+def test_turned_labels_need_the_datasets_labelling_rule(tiny_data: Path) -> None:
+    doc = load_manifest(tiny_data)
+    doc["config"] = {k: v for k, v in doc["config"].items() if k != "label"}
+    train, _ = load_splits(tiny_data, doc, TrainConfig())  # stored labels need no rule
+    assert train.label is None
+    with pytest.raises(DataError, match="labelling rule"):
+        load_splits(tiny_data, doc, TrainConfig(turn_labels=True))
 
 
 def test_cli_trains(tiny_data: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
