@@ -46,10 +46,15 @@ def export_random_cnn(path: Path, extra: dict[str, Any]) -> Path:
     """Write an ONNX artefact of the real network with random weights and metadata ``extra``."""
     pytest.importorskip("torch")
     pytest.importorskip("onnx")
+    import torch
+
     from dialnav.train.nav import ModelArgs, build_model, export_model
 
     args = ModelArgs()
-    return export_model(build_model(args), args, extra, path)
+    with torch.random.fork_rng():  # the same weights whatever ran before (and no seed leaks out)
+        torch.manual_seed(0)
+        model = build_model(args)
+    return export_model(model, args, extra, path)
 
 
 @pytest.fixture(scope="session")
