@@ -120,7 +120,7 @@ class _Split:
     pose: npt.NDArray[np.float64]  # (N, 3) the pose each crop is centred on
     drive: npt.NDArray[np.intp]  # (N,) index of the frame's drive in ``paths``
     paths: list[npt.NDArray[np.float64]]  # positions recorded on each drive (every frame)
-    label: LabelConfig | None  # how the dataset was labelled (None: its manifest does not say)
+    label: LabelConfig | None  # the rule turned crops are labelled again by (None: stored kept)
     names: list[str] = field(default_factory=list)
 
 
@@ -131,10 +131,12 @@ def load_splits(data_dir: Path, doc: dict[str, Any], cfg: TrainConfig) -> tuple[
         raise DataError(
             f"dataset crops are {doc['crop']}, the trainer expects {STORE_CROP.to_dict()}"
         )
-    rule = doc.get("config", {}).get("label")
-    if cfg.turn_labels and rule is None:
-        raise DataError(f"{data_dir}'s manifest names no labelling rule (config.label) to turn")
-    label = LabelConfig.from_dict(rule) if rule is not None else None
+    label = None
+    if cfg.turn_labels:
+        rule = doc.get("config", {}).get("label")
+        if rule is None:
+            raise DataError(f"{data_dir}'s manifest names no labelling rule (config.label) to turn")
+        label = LabelConfig.from_dict(rule)
     paths: list[npt.NDArray[np.float64]] = []
     parts: dict[bool, list[tuple[str, dict[str, np.ndarray]]]] = {True: [], False: []}
     for i, (entry, arrays) in enumerate(iter_shards(data_dir, doc)):
@@ -253,7 +255,7 @@ def _batch(
     crops = _cut(torch, stored, out, rot, shift)
     if augment is not None and augment.noise.share:
         crops = add_map_noise(torch, crops, augment.noise, out.resolution, gen)
-    if augment is not None and augment.turn_labels and split.label is not None:
+    if augment is not None and split.label is not None:  # --turn-labels
         turned_goals, turned_status = turned_labels(
             split.paths,
             split.drive[idx],
