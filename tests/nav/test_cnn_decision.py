@@ -84,6 +84,30 @@ def test_a_side_turn_waits_until_the_branch_is_beside_the_robot(
     assert again.goal == pytest.approx((4.5, 0.1))
 
 
+@pytest.mark.parametrize(
+    ("branch_x", "expected"),
+    [(-1.7, Status.FORWARD), (-0.5, Status.TRANSITION), (0.8, Status.TRANSITION)],
+)
+def test_a_branch_already_behind_the_robot_is_not_turned_into(
+    branch_x: float, expected: Status
+) -> None:
+    # Just past a T's corner the hallway the robot came up lies behind it on the side it turned
+    # to: the turn there and the pass wait, driving on; a branch beside the robot still fires.
+    answers = {
+        "int-R_right": ((branch_x, -4.5), (0.01, 0.97, 0.02)),
+        "int-R_forward": ((4.8, 0.3), (0.02, 0.96, 0.02)),
+    }
+    p = policy(answers, replace(ARGMAX, fire_ahead=1.5, fire_behind=1.0))
+    out = p.predict(HALLWAY, Command.from_name("int-R_right"))
+    assert out.status is expected
+    assert out.goal == pytest.approx((4.8, 0.3) if expected is Status.FORWARD else (branch_x, -4.5))
+    assert status(p, "int-R_forward") is expected
+    unlimited = policy(answers, replace(ARGMAX, fire_ahead=1.5))  # fire_behind None: any behind
+    assert status(unlimited, "int-R_right") is Status.TRANSITION
+    behind_only = policy(answers, replace(ARGMAX, fire_behind=1.0))  # fire_ahead None: any ahead
+    assert status(behind_only, "int-R_right") is expected
+
+
 def test_a_side_turn_with_no_way_on_does_not_wait() -> None:
     answers = {
         "int-R_right": ((3.0, -4.0), (0.1, 0.85, 0.05)),

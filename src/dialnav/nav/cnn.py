@@ -19,6 +19,7 @@ plain arg-max of that averaged reading; ``cnn`` does not use it by default.
 from __future__ import annotations
 
 import json
+import math
 import os
 from collections.abc import Sequence
 from pathlib import Path
@@ -241,13 +242,17 @@ class CnnPolicy:
         status: npt.NDArray[np.intp],
     ) -> None:
         """Turn ``transition`` into ``forward`` (in place) where the command's side branch is
-        still more than ``fire_ahead`` ahead: a side turn then drives to the forward goal (the
-        pass command's), a pass keeps its own goal, which is the forward goal."""
-        limit = self.decision.fire_ahead
+        still more than ``fire_ahead`` ahead, or more than ``fire_behind`` behind: a side turn
+        then drives to the forward goal (the pass command's), a pass keeps its own goal, which is
+        the forward goal."""
+        ahead, behind = self.decision.fire_ahead, self.decision.fire_behind
+        if ahead is None and behind is None:
+            return
+        limit, back = math.inf if ahead is None else ahead, -math.inf if behind is None else -behind
         pending = [
             i
             for i, n in enumerate(names)
-            if limit is not None and status[i] == _TRANSITION and n in _SIDE_TURNS.keys() | _PASSES
+            if status[i] == _TRANSITION and n in _SIDE_TURNS.keys() | _PASSES
         ]
         if not pending:
             return
@@ -258,9 +263,9 @@ class CnnPolicy:
         status2 = np.argmax(logits2, axis=1)
         for k, i in enumerate(pending):
             if names[i] in _SIDE_TURNS:  # the turn's own goal says where the branch is
-                if goal[i, 0] > limit and status2[k] != _FAILURE:
+                if not back <= goal[i, 0] <= limit and status2[k] != _FAILURE:
                     status[i], goal[i] = _FORWARD, goal2[k]
-            elif status2[k] == _TRANSITION and goal2[k, 0] > limit:
+            elif status2[k] == _TRANSITION and not back <= goal2[k, 0] <= limit:
                 status[i] = _FORWARD
 
     def _doubt_failure(

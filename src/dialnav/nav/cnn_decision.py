@@ -5,12 +5,13 @@ Its labels (``data.nav.labels``, the ``executor`` rule) say ``transition`` where
 turns: at a side branch once the branch is beside the robot, at a corner 1.5 m before it. Two
 things remain between the network's arg-max and a status the executor can drive: the recording
 drives face along hallways while a robot on the planner's path is turned, so each crop is read
-along the hallway axis; and a side turn waits until its branch is within ``fire_ahead`` (see the
-model card). A corner command's failure is doubted where the way ahead is seen free
-(:func:`free_ahead`). :data:`ARGMAX` (``make_policy("cnn-argmax")``) is the network's plain
-reading, with the weights of its weighted training divided back out of the posterior
-(:attr:`CnnDecision.unweight`, the prior of :func:`log_weights`); :data:`MIRROR_ARGMAX`
-(``make_policy("cnn-mirror")``) the same of each crop and its mirror image read together.
+along the hallway axis; and a side turn waits until its branch is within ``fire_ahead`` and no
+more than ``fire_behind`` behind (see the model card). A corner command's failure is doubted
+where the way ahead is seen free (:func:`free_ahead`). :data:`ARGMAX`
+(``make_policy("cnn-argmax")``) is the network's plain reading, with the weights of its weighted
+training divided back out of the posterior (:attr:`CnnDecision.unweight`, the prior of
+:func:`log_weights`); :data:`MIRROR_ARGMAX` (``make_policy("cnn-mirror")``) the same of each
+crop and its mirror image read together.
 """
 
 from __future__ import annotations
@@ -47,6 +48,11 @@ class CnnDecision:
     # than this is not beside the robot yet: its turn (int-L_left, int-R_right) and its pass
     # (int-L_forward, int-R_forward) wait, driving on (without it, 168 of 207 development
     # trials instead of 197: turns fired early enough to aim at a wall)
+    fire_behind: float | None = 1.0  # m; … and one whose goal is farther behind than this was
+    # passed already: its turn and its pass wait too. Just past the corner of a T, the hallway
+    # the robot came up lies ~1.7 m behind it on the side it turned to, and networks trained on
+    # turned crops call it that side's branch (with it, their 3 seeds drive 1,073 of 3 × 363
+    # development trials instead of 1,060; v5 358 either way; see the model card, round 11)
     failure_within: float | None = 6.2  # m; a corner command's failure (the hallway ends
     # without its corner) counts only where the way straight ahead (``2 × band`` crop cells
     # about the centre, along the hallway axis) is known free for less than this; farther (6.2
@@ -74,7 +80,9 @@ class CnnDecision:
 # The network's own reading: arg-max of its unweighted posterior, crops as given
 # (``make_policy("cnn-argmax")``).
 _UNWEIGHTED = (Status.FORWARD, Status.TRANSITION)
-ARGMAX = CnnDecision(align=False, fire_ahead=None, failure_within=None, unweight=_UNWEIGHTED)
+ARGMAX = CnnDecision(
+    align=False, fire_ahead=None, fire_behind=None, failure_within=None, unweight=_UNWEIGHTED
+)
 # The same of the crop and its mirror image read together (``make_policy("cnn-mirror")``).
 MIRROR_ARGMAX = replace(ARGMAX, mirror=True)
 
