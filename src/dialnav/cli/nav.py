@@ -34,7 +34,8 @@ Train the navigation CNN on a `dialnav data nav` dataset; checkpoints every epoc
 
 examples:
   dialnav train nav --data data/nav --out runs/nav --epochs 5 --stride 2
-  dialnav train nav --data data/nav --out runs/v5 --epochs 12 --stride 2 --map-noise 0.5 --seed 1
+  dialnav train nav --data data/nav --out runs/v6 --epochs 12 --stride 2 --map-noise 0.5 --seed 1 \\
+    --turn-labels
   dialnav train nav --data /tmp/tiny --out /tmp/run --epochs 1 --max-steps 5
   dialnav train nav --data data/nav --out runs/nav-ens --epochs 12 --stride 2 --seeds 0 1 2
 """
@@ -203,7 +204,7 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
         "--turn-labels",
         action="store_true",
         help="label each turned training crop again from its drive at the turned heading "
-        "(default: keep the stored status, as v3–v5 were trained)",
+        "(as v6 was trained; default: keep the stored status, as v3–v5 were)",
     )
     parser.add_argument(
         "--seeds",
