@@ -35,14 +35,12 @@ pytest.importorskip("onnxruntime")
 
 from dialnav.train.nav import (  # noqa: E402 - after the skips
     TrainConfig,
-    _cut,
-    _mirror,
-    _move_goals,
     load_checkpoint,
     load_splits,
     status_weights,
     train_nav,
 )
+from dialnav.train.nav_augment import cut_crops, mirror_maps, move_goals  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -62,7 +60,7 @@ def test_augmented_crop_is_the_crop_of_the_moved_robot(rot_deg: float, shift: fl
     from dialnav.data.nav import decode_crops
 
     rot = math.radians(rot_deg)
-    cut = _cut(
+    cut = cut_crops(
         torch,
         torch.from_numpy(decode_crops(stored)),
         CropConfig(),
@@ -77,7 +75,7 @@ def test_augmented_crop_is_the_crop_of_the_moved_robot(rot_deg: float, shift: fl
 def test_goals_move_with_the_robot_and_failures_stay_put() -> None:
     goals = torch.tensor([[[5.0, 0.0], [0.0, 0.0]]])
     status = torch.tensor([[0, 2]])
-    moved = _move_goals(torch, goals, status, torch.tensor([math.pi / 2]), torch.tensor([1.0]))
+    moved = move_goals(torch, goals, status, torch.tensor([math.pi / 2]), torch.tensor([1.0]))
     # Robot 1 m to the left, turned left: the goal 5 m ahead is now 5 m to its right, 1 m on.
     assert moved[0, 0].tolist() == pytest.approx([-1.0, -5.0], abs=1e-5)
     assert moved[0, 1].tolist() == [0.0, 0.0]
@@ -156,7 +154,7 @@ def test_mirrored_maps_carry_the_labels_of_the_mirror_world() -> None:
     left, right = (record_scene(_elbow(s), TrueMapSource()) for s in (1.0, -1.0))
     assert len(left) == len(right)
     assert (left.status != right.status).any()  # the two worlds disagree on left/right commands
-    crops, goals, status = _mirror(
+    crops, goals, status = mirror_maps(
         torch,
         torch.from_numpy(decode_crops(left.crops)),
         torch.from_numpy(left.goals),

@@ -5,10 +5,10 @@ The network: 4 convolutions on the crop, their features concatenated with the on
 status cross-entropy weighted per command × status (:func:`status_weights`) + ``goal_weight`` ×
 goal MSE. Training crops are cut from larger stored crops after a random rotation and sideways
 shift (the paper's augmentation), and half of them mirrored left ↔ right; the goals move with
-them, and ``--turn-labels`` labels a turned crop's statuses again at the turned heading
-(:mod:`dialnav.train.nav_turned`); ``--map-noise`` draws real-building SLAM artefacts into a share
-of them (:mod:`dialnav.train.nav_noise`). The convolutions run once per map and are shared by all
-ten commands paired with it.
+them (:mod:`dialnav.train.nav_augment`), and ``--turn-labels`` labels a turned crop's statuses
+again at the turned heading (:mod:`dialnav.train.nav_turned`); ``--map-noise`` draws
+real-building SLAM artefacts into a share of them (:mod:`dialnav.train.nav_noise`). The
+convolutions run once per map and are shared by all ten commands paired with it.
 
 Checkpoints (``checkpoint.pt`` every epoch, ``best.pt`` on the best validation score) carry the
 model arguments, training config, data manifest hash and metrics, so training resumes from one
@@ -35,6 +35,7 @@ from dialnav.data.nav.shards import atomic_write, iter_shards, load_manifest, ma
 from dialnav.errors import ConfigError, DataError, ModelError
 from dialnav.nav.cnn import MIRROR
 from dialnav.nav.crop import CropConfig
+from dialnav.train.nav_augment import cut_crops, mirror_maps, move_goals
 from dialnav.train.nav_export import export_model, export_onnx
 from dialnav.train.nav_model import (
     CHECKPOINT_FORMAT,
@@ -191,46 +192,6 @@ def status_weights(
     return np.asarray(np.minimum(np.sqrt(1.0 / (3.0 * share)), cap), dtype=np.float32)
 
 
-def _cut(torch: Any, stored: Any, out: CropConfig, rot: Any, shift: Any) -> Any:
-    """Crops ``(B, 3, S, S)`` cut from stored crops for robots rotated by ``rot`` (rad) and shifted
-    sideways by ``shift`` (m) from the stored pose; bilinear resampling."""
-    b = stored.shape[0]
-    half_in = STORE_CROP.half_extent
-    scale = out.half_extent / half_in
-    c, s = torch.cos(rot), torch.sin(rot)
-    # Normalised image coords (u right = -y, v down = -x) of the new crop → the stored crop.
-    theta = torch.zeros(b, 2, 3, dtype=stored.dtype)
-    theta[:, 0, 0] = c * scale
-    theta[:, 0, 1] = s * scale
-    theta[:, 1, 0] = -s * scale
-    theta[:, 1, 1] = c * scale
-    theta[:, 0, 2] = -shift / half_in
-    grid = torch.nn.functional.affine_grid(theta, (b, 3, out.size, out.size), align_corners=False)
-    return torch.nn.functional.grid_sample(
-        stored, grid, mode="bilinear", padding_mode="border", align_corners=False
-    )
-
-
-def _move_goals(torch: Any, goals: Any, status: Any, rot: Any, shift: Any) -> Any:
-    """Goals ``(B, 10, 2)`` seen from the rotated, shifted robot (failure goals stay at 0)."""
-    c, s = torch.cos(rot)[:, None], torch.sin(rot)[:, None]
-    x, y = goals[..., 0], goals[..., 1] - shift[:, None]
-    moved = torch.stack([c * x + s * y, -s * x + c * y], dim=-1)
-    return torch.where((status == 2)[..., None], torch.zeros_like(moved), moved)
-
-
-def _mirror(torch: Any, crops: Any, goals: Any, status: Any, flip: Any) -> tuple[Any, Any, Any]:
-    """Maps ``flip`` (bool ``(B,)``) mirrored left ↔ right as :data:`~dialnav.nav.cnn.MIRROR`
-    says: crop columns reversed (columns run along -y), goal y negated, each command's labels
-    taken from its mirror command."""
-    order = torch.tensor(MIRROR)
-    crops = torch.where(flip[:, None, None, None], crops.flip(-1), crops)
-    mirrored = goals[:, order] * torch.tensor([1.0, -1.0])
-    goals = torch.where(flip[:, None, None], mirrored, goals)
-    status = torch.where(flip[:, None], status[:, order], status)
-    return crops, goals, status
-
-
 def _batch(
     torch: Any,
     split: _Split,
@@ -252,7 +213,7 @@ def _batch(
         shift = torch.from_numpy(gen.uniform(-1, 1, n).astype(np.float32) * augment.max_shift_m)
     else:
         rot = shift = torch.zeros(n)
-    crops = _cut(torch, stored, out, rot, shift)
+    crops = cut_crops(torch, stored, out, rot, shift)
     if augment is not None and augment.noise.share:
         crops = add_map_noise(torch, crops, augment.noise, out.resolution, gen)
     if augment is not None and split.label is not None:  # --turn-labels
@@ -266,10 +227,10 @@ def _batch(
         )
         goals, status = torch.from_numpy(turned_goals), torch.from_numpy(turned_status)
     else:
-        goals = _move_goals(torch, goals, status, rot, shift)
+        goals = move_goals(torch, goals, status, rot, shift)
     if augment is not None and augment.mirror:
         flip = torch.from_numpy(gen.random(n) < augment.mirror)
-        return _mirror(torch, crops, goals, status, flip)
+        return mirror_maps(torch, crops, goals, status, flip)
     return crops, goals, status
 
 

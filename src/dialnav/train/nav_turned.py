@@ -43,8 +43,8 @@ def turned_labels(
     shifted sideways by ``shift`` (m) from the stored ``pose`` ``(B, 3)``.
 
     ``paths[drive[i]]`` ``(M, 2)`` are the positions recorded on frame ``i``'s drive. Goals are in
-    the turned, shifted robot's frame (as :func:`dialnav.train.nav._move_goals` moves stored ones);
-    a failure's goal is 0.
+    the turned, shifted robot's frame (as :func:`dialnav.train.nav_augment.move_goals` moves
+    stored ones); a failure's goal is 0.
     """
     b, n = len(pose), len(COMMAND_NAMES)
     goals = np.zeros((b, n, 2), dtype=np.float32)
