@@ -34,6 +34,7 @@ pytest.importorskip("onnx")
 pytest.importorskip("onnxruntime")
 
 from dialnav.train.nav import (  # noqa: E402 - after the skips
+    MapNoise,
     TrainConfig,
     load_checkpoint,
     load_splits,
@@ -105,6 +106,29 @@ def test_smoke_training_checkpoints_exports_and_resumes(tiny_data: Path, tmp_pat
     )
     assert more["step"] == 5
     assert [h["epoch"] for h in more["history"]] == [1, 2]
+
+
+def test_batches_made_ahead_train_the_same_network(tiny_data: Path, tmp_path: Path) -> None:
+    # The worker thread makes the same batches in the same order (one shared random generator,
+    # with map noise, turned labels and mirroring all drawing from it), so the weights match.
+    states = []
+    for prefetch in (False, True):
+        cfg = TrainConfig(
+            epochs=2,
+            batch_maps=8,
+            max_steps=5,
+            threads=1,
+            noise=MapNoise(share=0.5),
+            turn_labels=True,
+            prefetch=prefetch,
+        )
+        out = tmp_path / f"prefetch-{prefetch}"
+        summary = train_nav(tiny_data, out, cfg)
+        assert summary["step"] == 5
+        states.append(load_checkpoint(out / "checkpoint.pt")["model"])
+    assert states[0].keys() == states[1].keys()
+    for name in states[0]:
+        assert torch.equal(states[0][name], states[1][name]), name
 
 
 def test_resuming_on_other_data_is_refused(tiny_data: Path, tmp_path: Path) -> None:

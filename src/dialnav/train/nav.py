@@ -35,6 +35,7 @@ from dialnav.data.nav.shards import atomic_write, iter_shards, load_manifest, ma
 from dialnav.errors import ConfigError, DataError, ModelError
 from dialnav.nav.cnn import MIRROR
 from dialnav.nav.crop import CropConfig
+from dialnav.train.nav_ahead import ahead
 from dialnav.train.nav_augment import cut_crops, mirror_maps, move_goals
 from dialnav.train.nav_export import export_model, export_onnx
 from dialnav.train.nav_model import (
@@ -89,6 +90,8 @@ class TrainConfig:
     threads: int = 1  # torch intra-op threads (more spin-wait badly on a busy machine)
     seed: int = 0
     max_steps: int = 0  # stop after this many batches in all (0: no limit; smoke runs)
+    prefetch: bool = True  # cut, noise and label the next batch on a second thread meanwhile
+    # (the same batches in the same order; False: one thread does everything, in turn)
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.mirror <= 1.0:
@@ -342,11 +345,15 @@ def train_nav(
         order = gen.permutation(len(train.crops))
         if reporter is not None:
             reporter.epoch(state["epoch"] + 1, steps_per_epoch)
-        for k in range(steps_per_epoch):
-            if cfg.max_steps and state["step"] >= cfg.max_steps:
-                break
+        steps = steps_per_epoch
+        if cfg.max_steps:
+            steps = min(steps, cfg.max_steps - state["step"])
+
+        def make(k: int, order: npt.NDArray[np.intp] = order) -> tuple[Any, Any, Any]:
             idx = order[k * cfg.batch_maps : (k + 1) * cfg.batch_maps]
-            crops, goals, status = _batch(torch, train, idx, out=crop_out, augment=cfg, gen=gen)
+            return _batch(torch, train, idx, out=crop_out, augment=cfg, gen=gen)
+
+        for crops, goals, status in ahead(make, steps, cfg.prefetch):
             goal, logits = _run(torch, model, crops)
             w = weights[torch.arange(N_COMMANDS), status]  # (B, 10): each sample's weight
             ce = (
