@@ -339,6 +339,10 @@ def train_nav(
         sched.load_state_dict(old["scheduler"])
         state.update({k: old[k] for k in ("epoch", "step", "history", "best", "train_seconds")})
     gen = np.random.default_rng([cfg.seed, state["epoch"]])
+
+    def make(idx: npt.NDArray[np.intp]) -> tuple[Any, Any, Any]:
+        return _batch(torch, train, idx, out=crop_out, augment=cfg, gen=gen)
+
     while state["epoch"] < cfg.epochs and not (cfg.max_steps and state["step"] >= cfg.max_steps):
         started = time.perf_counter()
         model.train()
@@ -348,12 +352,8 @@ def train_nav(
         steps = steps_per_epoch
         if cfg.max_steps:
             steps = min(steps, cfg.max_steps - state["step"])
-
-        def make(k: int, order: npt.NDArray[np.intp] = order) -> tuple[Any, Any, Any]:
-            idx = order[k * cfg.batch_maps : (k + 1) * cfg.batch_maps]
-            return _batch(torch, train, idx, out=crop_out, augment=cfg, gen=gen)
-
-        for crops, goals, status in ahead(make, steps, cfg.prefetch):
+        chunks = [order[k * cfg.batch_maps : (k + 1) * cfg.batch_maps] for k in range(steps)]
+        for crops, goals, status in ahead(make, chunks, cfg.prefetch):
             goal, logits = _run(torch, model, crops)
             w = weights[torch.arange(N_COMMANDS), status]  # (B, 10): each sample's weight
             ce = (
