@@ -155,10 +155,13 @@ def test_cli_trains(tiny_data: Path, tmp_path: Path, capsys: pytest.CaptureFixtu
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["step"] == 2
     assert summary["config"]["turn_labels"] is False
+    assert summary["config"]["prefetch"] is True
     turned = tmp_path / "turned"
     args = ["train", "nav", "--data", str(tiny_data), "--out", str(turned), "--epochs", "1"]
-    assert main([*args, "--max-steps", "1", "--batch", "8", "--turn-labels"]) == 0
-    assert json.loads((turned / "summary.json").read_text())["config"]["turn_labels"] is True
+    assert main([*args, "--max-steps", "1", "--batch", "8", "--turn-labels", "--no-prefetch"]) == 0
+    config = json.loads((turned / "summary.json").read_text())["config"]
+    assert config["turn_labels"] is True
+    assert config["prefetch"] is False
     noisy = tmp_path / "noisy"
     args = ["train", "nav", "--data", str(tiny_data), "--out", str(noisy), "--epochs", "1"]
     assert main([*args, "--max-steps", "2", "--batch", "8", "--map-noise", "0.5"]) == 0

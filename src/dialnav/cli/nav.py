@@ -207,6 +207,12 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
         "(as v6 was trained; default: keep the stored status, as v3–v5 were)",
     )
     parser.add_argument(
+        "--no-prefetch",
+        action="store_true",
+        help="make each batch in the training thread, in turn (default: the next batch is made "
+        "on a second thread meanwhile; the same batches, the same weights)",
+    )
+    parser.add_argument(
         "--seeds",
         type=int,
         nargs="+",
@@ -228,6 +234,7 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
             seed=args.seed,
             noise=MapNoise(share=args.map_noise),
             turn_labels=args.turn_labels,
+            prefetch=not args.no_prefetch,
         )
         with _Bar() as bar:
             if args.seeds:
