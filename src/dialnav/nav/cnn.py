@@ -249,10 +249,13 @@ class CnnPolicy:
         if ahead is None and behind is None:
             return
         limit, back = math.inf if ahead is None else ahead, -math.inf if behind is None else -behind
+        # A side turn's own goal says where its branch is: only one out of range needs the pass
+        # command read (its way on); a pass needs the turn command read to know where it is.
         pending = [
             i
             for i, n in enumerate(names)
-            if status[i] == _TRANSITION and n in _SIDE_TURNS.keys() | _PASSES
+            if status[i] == _TRANSITION
+            and (n in _PASSES or (n in _SIDE_TURNS and not back <= goal[i, 0] <= limit))
         ]
         if not pending:
             return
@@ -262,8 +265,8 @@ class CnnPolicy:
         goal2, logits2 = self.read(crops[pending], codes)
         status2 = np.argmax(logits2, axis=1)
         for k, i in enumerate(pending):
-            if names[i] in _SIDE_TURNS:  # the turn's own goal says where the branch is
-                if not back <= goal[i, 0] <= limit and status2[k] != _FAILURE:
+            if names[i] in _SIDE_TURNS:  # out of range: wait, unless there is no way on
+                if status2[k] != _FAILURE:
                     status[i], goal[i] = _FORWARD, goal2[k]
             elif status2[k] == _TRANSITION and not back <= goal2[k, 0] <= limit:
                 status[i] = _FORWARD
