@@ -34,7 +34,7 @@ Train the navigation CNN on a `dialnav data nav` dataset; checkpoints every epoc
 
 examples:
   dialnav train nav --data data/nav --out runs/nav --epochs 5 --stride 2
-  dialnav train nav --data data/nav --out runs/v6 --epochs 12 --stride 2 --map-noise 0.5 --seed 1 \\
+  dialnav train nav --data data/nav --out runs/v7 --epochs 12 --stride 2 --map-noise 0.5 --seed 2 \\
     --turn-labels
   dialnav train nav --data /tmp/tiny --out /tmp/run --epochs 1 --max-steps 5
   dialnav train nav --data data/nav --out runs/nav-ens --epochs 12 --stride 2 --seeds 0 1 2
@@ -204,7 +204,7 @@ def _train(parser: argparse.ArgumentParser) -> Runner:
         "--turn-labels",
         action="store_true",
         help="label each turned training crop again from its drive at the turned heading "
-        "(as v6 was trained; default: keep the stored status, as v3–v5 were)",
+        "(as v6 and v7 were trained; default: keep the stored status, as v3–v5 were)",
     )
     parser.add_argument(
         "--no-prefetch",

@@ -61,7 +61,7 @@ F32Array = npt.NDArray[np.float32]
 MODEL_FORMAT = "dialnav-nav-cnn-v1"
 
 # The shipped weights, in a source checkout.
-DEFAULT_MODEL = Path(__file__).resolve().parents[1] / "assets/models/nav/nav-cnn-v6.onnx"
+DEFAULT_MODEL = Path(__file__).resolve().parents[1] / "assets/models/nav/nav-cnn-v7.onnx"
 
 # Environment variable naming an ONNX file (`dialnav train nav` writes OUT/nav-cnn.onnx) to use
 # instead of the shipped weights, so every command's ``--policy cnn`` can read it (as the parser's

@@ -81,8 +81,8 @@ class TrainConfig:
     max_rotation_deg: float = 15.0
     max_shift_m: float = 0.5  # … and sideways offset from the hallway centre (halls to 4 m)
     mirror: float = 0.5  # share of maps mirrored left ↔ right (commands swapped to match)
-    # label each turned crop again from its drive at the turned heading (True, as v6 was
-    # trained: model card rounds 10–11) or keep its stored status (False, as v3–v5)
+    # label each turned crop again from its drive at the turned heading (True, as v6 and v7
+    # were trained: model card rounds 10–12) or keep its stored status (False, as v3–v5)
     turn_labels: bool = False
     noise: MapNoise = field(default_factory=MapNoise)  # real-building SLAM artefacts (off)
     val_every: int = 6  # every n-th building (by shard order) is held out for validation
