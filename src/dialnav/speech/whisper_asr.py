@@ -45,6 +45,13 @@ class WhisperConfig:
     # Text the decoder sees as "what came before", biasing it towards direction words. On 70
     # generated directions (piper voice) it lifted plan accuracy from 91% to 97%; None = no prompt.
     initial_prompt: str | None = DIRECTIONS_PROMPT
+    # Whisper writes text into noise ("the door is open", "subscribe to our channel"), and its
+    # own no-speech rule sits at the edge there: on 2 s of hiss its no-speech probability was
+    # 0.55-0.60 against the rule's 0.6, and the verdict changed with the CPU. So Silero VAD
+    # (bundled with faster-whisper) must find speech in the audio before Whisper runs; the
+    # audio itself goes to Whisper uncut. It found speech in 80 of 80 piper utterances, clean
+    # and at 20 and 10 dB SNR, and none in 12 hiss clips (4 seeds x 3 levels).
+    speech_gate: bool = True
 
     def __post_init__(self) -> None:
         if self.beam_size < 1:
@@ -87,7 +94,7 @@ class WhisperASR:
         """What was said in ``audio`` (any rate; resampled to 16 kHz)."""
         model = self.load()
         samples = resample(audio, ASR_SAMPLE_RATE).samples
-        if len(samples) == 0:
+        if len(samples) == 0 or (self.config.speech_gate and not _has_speech(samples)):
             return Transcript("", 0.0)
         try:
             segments, _info = model.transcribe(
@@ -109,6 +116,15 @@ class WhisperASR:
         weights = [max(len(s.text), 1) for s in kept]
         logprob = sum(w * s.avg_logprob for w, s in zip(weights, kept, strict=True)) / sum(weights)
         return Transcript(spoken_form(raw), min(1.0, math.exp(logprob)), raw)
+
+
+def _has_speech(samples: Any) -> bool:
+    """Whether Silero VAD (faster-whisper's, default options) finds speech in 16 kHz samples."""
+    vad = require("faster_whisper.vad", "speech")
+    try:
+        return bool(vad.get_speech_timestamps(samples, vad.VadOptions()))
+    except Exception as err:  # onnxruntime raises its own errors with a reason
+        raise SpeechError(f"the speech gate (Silero VAD) failed: {err}") from err
 
 
 def _is_no_speech(segment: Any) -> bool:
