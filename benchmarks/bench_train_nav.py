@@ -1,6 +1,7 @@
 """Training throughput of the navigation CNN: batches made ahead on a worker thread
 (``TrainConfig.prefetch``, the default) against one thread doing everything in turn, on a small
-dataset of drawn scenes built here, with v6's augmentation (map noise, turned labels, mirroring)."""
+dataset of drawn scenes built here, with v6's and v7's augmentation (map noise, turned labels,
+mirroring)."""
 
 from __future__ import annotations
 
