@@ -121,7 +121,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf" (?:floor|level)"
         rf"|(?:take|ride) it (?:to )?(?:the )?(?:o\d+|n\d+)(?: floor| level)?"
         rf"|(?:hop|get|step) (?:on|in)(?= \||$)"
-        rf"|press (?:the )?(?:button )?(?:for )?(?:floor |level )?(?:n\d+|o\d+)"
+        rf"|press (?:the )?(?:button )?(?:for )?(?:the )?(?:floor |level )?(?:n\d+|o\d+)"
         rf"|(?:to|on|onto) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
         rf"|(?:(?:go|get|head|come) )?(?:to|on) (?:floor|level) n\d+"
         r"|o\d+ floor(?! (?:on|to) )",  # ("the fourth floor on your left": a misheard door)
@@ -194,7 +194,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ps",
         CueKind.PASS,
         "",
-        rf"(?:pass|past|passing|skip|skipping|go by|going by|ignore|cross|crossing|miss|after"
+        rf"(?:pass|past|passing|skip|skipping|go by|going by|walk by|walking by|ignore|cross|crossing"
+        rf"|miss|after"
         rf"|count|counting|(?<!right )(?<!left )(?<!start )(?<!starting )by)"
         rf"(?: by)? (?:(?:the|a|an|your|that|its) ){{0,2}}(?:o1 )?"
         rf"(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
@@ -306,6 +307,10 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|ignore it|keep straight|go past it))"
         rf"|(?:at |to )?(?:the |a |an |your )?(?:(?:o(?P<pi_n3>\d+)|next) )?"
         rf"(?P<pi_side8>left|right) opening"
+        # "at the first left, just keep going": a branch one goes on past, said as its side
+        rf"|at (?:the |your )(?:(?:o(?P<pi_n6>\d+)|next) )(?P<pi_side11>left|right)"
+        rf"(?= (?:\| )?(?:dont turn|keep going|stay straight|go straight|continue|carry on"
+        rf"|ignore it|keep straight|go past it|pass it|skip it))"
         rf"|(?:(?:where|when|once) )?(?:theres |there is )?(?:a |the |another )?{BRANCH}s?"
         r" (?:goes off|goes(?: \w+)?|going|heading|leading|opens(?: up)?"
         rf"|branches off|comes in|appears|splits off|leads off|heads off)"

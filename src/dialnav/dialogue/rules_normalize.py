@@ -182,7 +182,7 @@ _WRAPPER = re.compile(
     r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
     r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
-    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|past|start|dont|round)\b)"
+    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|past|start|dont|round|set)\b)"
 )
 # "go the first right" (a dropped "by"): the branch is passed, not taken.
 _GO_BY = re.compile(r"\bgo (?=the (?:o\d+|next) (?:left|right)\b(?! turn))")
@@ -191,6 +191,28 @@ _GO_BY = re.compile(r"\bgo (?=the (?:o\d+|next) (?:left|right)\b(?! turn))")
 _SIDE_SLOT = re.compile(
     r"\bon (?:your |you are |you |that |the |my |new )(?:ride|light|fright|bright)"
     r"(?= \||$| side\b| hand\b| (?:youll|you|theres|its|it|is|the|there)\b)"
+)
+# Ordinary English said another way, read as the phrase the phrase table knows: "glance left" is
+# "look left", the hall "wraps around" is "bends", "leave the first right alone" is "skip the first
+# right", "the door facing you" is "in front of you", "hit the button for three" is "press".
+_PARAPHRASES = tuple(
+    (re.compile(pattern), canonical)
+    for pattern, canonical in (
+        (r"\b(?:glance|peek|peer)(?: over)?\b", "look"),
+        (r"\b(?:wraps|kinks|doglegs|dog legs)(?: back)?(?: around| round)?\b", "bends"),
+        (r"\b(?:go|goes|going|stay|stick|keep) with(?= (?:\w+ ){0,3}?(?:around|round|bend|curve|corner)\b)", "follow"),
+        (r"\b(?:stick|keep|sticking) with (?=it|that)\b", "stay with "),
+        (
+            r"(?:^|(?<=\| ))(?:on|to) (?:your|the) (left|right)(?: side)? (?:theres|there is|is|are"
+            r"|you have) (?:the |an? )?(elevators?|elevator bank)\b(?! (?:on|to) )",
+            r"the \2 is on your \1",
+        ),
+        (r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)alone\b", r"skip \1\2"),
+        (r"\bskip over\b", "skip"),
+        (r"\b(?:turn about|about turn)\b", "turn around"),
+        (r"\bfacing you\b", "in front of you"),
+        (r"\b(?:hit|push|punch|tap)(?= (?:the |a )?button)", "press"),
+    )
 )
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
@@ -207,8 +229,10 @@ def normalize(text: str) -> str:
     s = _DIGITS.sub(r" n\1 ", s)
     s = _PUNCT.sub(" | ", s)
     s = _OTHER.sub(" ", s)
-    words = _map_words(s.split())
-    s = _WRAPPER.sub("", " ".join(words))
+    s = " ".join(_map_words(s.split()))
+    for pattern, canonical in _PARAPHRASES:
+        s = pattern.sub(canonical, s)
+    s = _WRAPPER.sub("", s)
     s = _HEDGE.sub("", s)
     s = _JOINER.sub("|", s)
     s = _ORDINAL_FIX.sub("", s)

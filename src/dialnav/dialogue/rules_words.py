@@ -46,7 +46,7 @@ COPULA = (
     r"|would be|is|are|thats|which is)"
 )
 # Verbs that start a new instruction: a goal phrase ("it's … on your left") never spans one.
-ACTION = r"(?:go|turn|take|walk|head|keep|ignore|skip|make|hang|follow)"
+ACTION = r"(?:go|turn|take|walk|head|keep|ignore|skip|make|hang|follow|set(?= off))"
 # What a hallway does: a goal phrase never spans one ("that's easy, the corridor bends left").
 BENDS = r"(?:bends|curves|turns|jogs|swings|veers)"
 MOVE_VERB = (
@@ -57,7 +57,8 @@ MOVE_VERB = (
 )
 TURN_VERB = (
     r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|goes|head|keep|stay|stick|hug|going|heading"
-    r"|turning|walking|walk|taking|hanging|making|turned|branch off|peel off|turn off|face)"
+    r"|turning|walking|walk|taking|hanging|making|turned|branch off|peel off|turn off|face|set off"
+    r"|setting off|start off|starting off|head off|heading off)"
 )
 ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
 STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"
