@@ -194,8 +194,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "ps",
         CueKind.PASS,
         "",
-        rf"(?:pass|past|passing|skip|skipping|go by|going by|walk by|walking by|ignore|cross|crossing"
-        rf"|miss|after"
+        rf"(?:pass|past|passing|skip|skipping|go by|going by|walk by|walking by|ignore|cross"
+        rf"|crossing|miss|after"
         rf"|count|counting|(?<!right )(?<!left )(?<!start )(?<!starting )by)"
         rf"(?: by)? (?:(?:the|a|an|your|that|its) ){{0,2}}(?:o1 )?"
         rf"(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"

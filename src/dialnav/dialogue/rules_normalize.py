@@ -200,7 +200,11 @@ _PARAPHRASES = tuple(
     for pattern, canonical in (
         (r"\b(?:glance|peek|peer)(?: over)?\b", "look"),
         (r"\b(?:wraps|kinks|doglegs|dog legs)(?: back)?(?: around| round)?\b", "bends"),
-        (r"\b(?:go|goes|going|stay|stick|keep) with(?= (?:\w+ ){0,3}?(?:around|round|bend|curve|corner)\b)", "follow"),
+        (
+            r"\b(?:go|goes|going|stay|stick|keep) with"
+            r"(?= (?:\w+ ){0,3}?(?:around|round|bend|curve|corner)\b)",
+            "follow",
+        ),
         (r"\b(?:stick|keep|sticking) with (?=it|that)\b", "stay with "),
         (
             r"(?:^|(?<=\| ))(?:on|to) (?:your|the) (left|right)(?: side)? (?:theres|there is|is|are"
