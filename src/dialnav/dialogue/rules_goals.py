@@ -86,7 +86,7 @@ GOAL_AHEAD: Final = (
     r"|(?:youll |you will )?(?:run|bump|walk|go|head)(?: right| straight)? into it"
     r"|(?:run|bump)(?: right| straight| fright| light| it)? into(?: \w+)?(?= \||$)"
     r"|(?<!straight )(?<!go )(?<!walk )a?head (?:a |uh |the )?little ways?"  # "it's ahead a bit"
-    r"|youll find it"
+    r"|youll find it|(?:hit|meet|reach|face|see) it head on|head on(?= \||$)"
     r"|you will find it|youll see it|you will see it|(?:youll |you will )?be facing it"
 )
 

@@ -124,6 +124,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|press (?:the )?(?:button )?(?:for )?(?:the )?(?:floor |level )?(?:n\d+|o\d+)"
         rf"|(?:to|on|onto) (?:the )?(?:o\d+|top|next|ground|basement) (?:floor|level)"
         rf"|(?:(?:go|get|head|come) )?(?:to|on) (?:floor|level) n\d+"
+        r"|(?:go|head|get|come) (?:up|down) there(?: first)?"  # ("it's on five, so go up there")
         r"|o\d+ floor(?! (?:on|to) )",  # ("the fourth floor on your left": a misheard door)
     ),
     (
@@ -139,7 +140,12 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf" (?:the )?{ELEVATOR}|out of the {ELEVATOR}|off (?:of )?(?:the )?{ELEVATOR}",
     ),
     # "when you step out": of the elevator, said as the time of the next step, not as a movement
-    ("ot", CueKind.OFF_ELEVATOR, "when", r"(?:once|when|after) you (?:get|step) out"),
+    (
+        "ot",
+        CueKind.OFF_ELEVATOR,
+        "when",
+        r"(?:once|when|after|as soon as) you (?:get|step|come|walk) out(?! of (?!the elevator))",
+    ),
     ("ow", CueKind.OFF_ELEVATOR, "weak", r"(?:get|step) out"),
     (
         "fe",
@@ -204,7 +210,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: (?:(?:on|to) (?:(?!left|right)\w+ ){{0,2}}?|your |the )?(?P<ps_side2>left|right)"
         rf"(?: side)?{NAMES_GOAL})?"
         rf"|(?:go |walk )?(?:past|pass) the (?:o1 |next )?{ON_SIDE}(?P<ps_side4>left|right)"
-        rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?P<ps_noun2>{BRANCH}s?)"
+        rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?:(?P<ps_side5>left|right) )?"
+        rf"(?P<ps_noun2>{BRANCH}s?|turns?|openings?)"
         rf" (?:(?:go|going|goes|do)(?: by| like)?|pass)"
         rf"(?: {ON_SIDE}(?P<ps_side3>left|right))?",
     ),

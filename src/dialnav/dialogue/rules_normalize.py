@@ -85,7 +85,7 @@ _COUNT_NOUNS = wordset(
 _BENDS = wordset("bends curves turns swings jogs veers hooks")
 _RIDE_LEAD = DIRECTION_LEAD | _BENDS | wordset("going turning heading look looking face")
 _RIDE_NEXT = wordset("it the up down to elevator them that an a one")
-_REACHED = wordset("down end further farther anymore")
+_REACHED = wordset("down end further farther anymore can")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
 _GO_OPENING = _FILLERS | wordset("sure at when once i im")  # after an opening "go" ("oh")
 _A_SIDE = (["left"], ["right"])
@@ -98,7 +98,7 @@ _ALRIGHT_BEFORE = wordset(
 )
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
-    r"|the other way|or sorry|or no|or wait|err|(?:all|or|how) (?:sorry|no)"
+    r"|the other way|or sorry|or no|or wait|or rather|err|(?:all|or|how) (?:sorry|no)"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been"  # ASR: "i been"
     r"|i(?= (?:left|right)\b))"  # "it's on your right, I (mean) left"
 )
@@ -159,6 +159,7 @@ _JOINER = re.compile(
 # Hedges that say nothing about the route ("if I remember right" is not a turn).
 _HEDGE = re.compile(
     r"\b(?:to (?:get|go) to the elevators?(?= \||$)|getting to the elevators?"  # "…, go left"
+    r"|(?:^|(?<=\| ))to (?:get to|reach|find) the elevators?"
     r"|(?:if )?(?:(?!left|right)\w+ ){0,2}?(?:remember|recall)(?: it)?(?: right| correctly)"
     r"|if (?:\w+ )?(?:remember|recall)|if im (?:right|not mistaken)|if i right"
     r"|i want to say|let me think|i (?:skipped|forgot) that|i think|i guess|if memory serves"
@@ -182,7 +183,8 @@ _WRAPPER = re.compile(
     r"|might|may|must)"
     r" (?=(?:go|take|turn|walk|make|head|see|pass|hang|find|be|have|get|continue|keep|follow|exit"
     r"|leave|hook|cross|ride|use|enter|do|bear|veer|stay|climb|skip|move|drive|branch|swing"
-    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|past|start|dont|round|set)\b)"
+    r"|face|stroll|a|make|u|ignore|count|let|look|hang|pass|past|start|dont|round|set|slip|duck"
+    r"|pop|cut|pivot|peel|hit|press|push|glance)\b)"
 )
 # "go the first right" (a dropped "by"): the branch is passed, not taken.
 _GO_BY = re.compile(r"\bgo (?=the (?:o\d+|next) (?:left|right)\b(?! turn))")
@@ -211,8 +213,11 @@ _PARAPHRASES = tuple(
             r"|you have) (?:the |an? )?(elevators?|elevator bank)\b(?! (?:on|to) )",
             r"the \2 is on your \1",
         ),
-        (r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)alone\b", r"skip \1\2"),
+        (r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)(fix )?alone\b", r"skip \1\2\3"),
         (r"\bskip over\b", "skip"),
+        (r"\b(up|down) in (?:it|that|the elevator) (?=to\b)", r"\1 "),
+        (r"\bat the (?:end |far |back )?wall\b", "at the end"),
+        (r"(?<!as )\bfar as you can\b", "as far as you can"),
         (r"\b(?:turn about|about turn)\b", "turn around"),
         (r"\bfacing you\b", "in front of you"),
         (r"\b(?:hit|push|punch|tap)(?= (?:the |a )?button)", "press"),
@@ -233,10 +238,7 @@ def normalize(text: str) -> str:
     s = _DIGITS.sub(r" n\1 ", s)
     s = _PUNCT.sub(" | ", s)
     s = _OTHER.sub(" ", s)
-    s = " ".join(_map_words(s.split()))
-    for pattern, canonical in _PARAPHRASES:
-        s = pattern.sub(canonical, s)
-    s = _WRAPPER.sub("", s)
+    s = _WRAPPER.sub("", " ".join(_map_words(s.split())))
     s = _HEDGE.sub("", s)
     s = _JOINER.sub("|", s)
     s = _ORDINAL_FIX.sub("", s)
@@ -255,6 +257,8 @@ def normalize(text: str) -> str:
     s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub(r"\g<new>", s)
+    for pattern, canonical in _PARAPHRASES:  # after the corrections: "leave the first right, no,
+        s = pattern.sub(canonical, s)  # left alone"
     s = _GO_BY.sub("go by ", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
     return s.strip(" |")
