@@ -76,7 +76,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.MOVE,
         "pass",
         r"(?:dont|do not) (?:turn|take it|take that)|ignore (?:it|that|this|them)"
-        r"|(?:stay|keep|go|continue|head|keep going|keep walking)(?: it)? straight|go with it"
+        r"|(?:stay|keep|go|continue|head|keep going|keep walking|go on|keep on)(?: it)? straight"
+        r"|go with it"
         r"|(?:walk|go|drive) (?:past|by) it|pass it|keep going|keep(?= \||$)"
         r"|carry on(?! (?:to |towards? )?(?:the |your )?(?:left|right))",
     ),
@@ -311,13 +312,14 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:the |a |an |your )?(?:(?:o(?P<pi_n4>\d+)|next) )?opening"
         rf" {ON_SIDE}(?P<pi_side9>left|right)"
         rf"(?= (?:\| )?(?:dont turn|keep going|stay straight|go straight|continue straight|carry on"
-        rf"|ignore it|keep straight|go past it))"
+        rf"|ignore it|keep straight|go past it|go on straight|keep on))"
         rf"|(?:at |to )?(?:the |a |an |your )?(?:(?:o(?P<pi_n3>\d+)|next) )?"
         rf"(?P<pi_side8>left|right) opening"
         # "at the first left, just keep going": a branch one goes on past, said as its side
-        rf"|at (?:the |your )(?:(?:o(?P<pi_n6>\d+)|next) )(?P<pi_side11>left|right)"
+        rf"|at (?:the |your )(?:(?:o(?P<pi_n6>\d+)|next) )?(?P<pi_side11>left|right)"
+        rf"(?: turn| opening| branch| turnoff)?"
         rf"(?= (?:\| )?(?:dont turn|keep going|stay straight|go straight|continue|carry on"
-        rf"|ignore it|keep straight|go past it|pass it|skip it))"
+        rf"|ignore it|keep straight|go past it|pass it|skip it|go on straight|keep on))"
         rf"|(?:(?:where|when|once) )?(?:theres |there is )?(?:a |the |another )?{BRANCH}s?"
         r" (?:goes off|goes(?: \w+)?|going|heading|leading|opens(?: up)?"
         rf"|branches off|comes in|appears|splits off|leads off|heads off)"
@@ -345,6 +347,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.TURN,
         "verb",
         rf"{TURN_VERB}(?: a| an| the| your| it| to the| to your| on the| off to the| over to the"
+        rf"| towards the| toward the| towards your| toward your"
         rf"| back to the| back to your| back| to| on your)?(?: o(?P<tv_n>\d+)| next| another)?"
         rf"(?: hard| sharp| quick| immediate)? (?P<tv_side>left|right)(?! u turn)"
         rf"(?: turn(?! around| back| round)| hand turn)?"

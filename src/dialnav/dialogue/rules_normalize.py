@@ -99,6 +99,7 @@ _ALRIGHT_BEFORE = wordset(
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way|or sorry|or no|or wait|or rather|err|(?:all|or|how) (?:sorry|no)"
+    r"|(?:i |i \| |ive |i ve |night |or |eye )?meant to say"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been"  # ASR: "i been"
     r"|i(?= (?:left|right)\b))"  # "it's on your right, I (mean) left"
 )
@@ -215,6 +216,9 @@ _PARAPHRASES = tuple(
         ),
         (r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)(fix )?alone\b", r"skip \1\2\3"),
         (r"\bskip over\b", "skip"),
+        (r"(?<!\ba )\bround\b(?! (?:trip|table|of))", "around"),
+        (r"\b(?:keep|stay) on (?=it\b|that\b)", "stay with "),
+        (r"\b(?:come|walk|go|get) (?:up to|upon) it\b", "run into it"),
         (r"\b(up|down) in (?:it|that|the elevator) (?=to\b)", r"\1 "),
         (r"\bat the (?:end |far |back )?wall\b", "at the end"),
         (r"(?<!as )\bfar as you can\b", "as far as you can"),
