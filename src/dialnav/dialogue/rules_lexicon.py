@@ -187,6 +187,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|(?:go|head|walk|come|drive|move|turn|go right|come right|head straight) back"
         r"(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
         r"|back the way you came|the way you came|behind you|(?:go )?backwards?|reverse"
+        r"|retrace (?:your|my) steps"
         r"|(?:spin|flip|swing|whip|turn yourself) a?round|opposite direction|wrong way"
         r"|(?:face|facing) the other way",
     ),
@@ -306,7 +307,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"{BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
         rf"|(?:the |a |an )?{BRANCH} {ON_SIDE}(?P<pi_side6>left|right)(?: side)?"
         rf"|(?:where )?(?:the )?(?:halls|hallways|corridors|passages|walkways|aisles|paths)"
-        rf" (?:meet|cross|intersect|join)"
+        rf" (?:meet|cross|intersect|join)|(?:where|when) (?:it|the {HALL}) opens up"
         rf"|at (?:the |a |an |that |this |its )?(?:(?:o(?P<pi_n5>\d+)|next) )?opening"
         rf"(?: {ON_SIDE}(?P<pi_side10>left|right))?"
         rf"|(?:the |a |an |your )?(?:(?:o(?P<pi_n4>\d+)|next) )?opening"

@@ -216,6 +216,11 @@ _PARAPHRASES = tuple(
         ),
         (r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)(fix )?alone\b", r"skip \1\2\3"),
         (r"\bskip over\b", "skip"),
+        (
+            r"\b(when|once|as soon as|until|till) you (?:come to|arrive at|make it to)\b(?! n\d)",
+            r"\1 you get to",
+        ),
+        (r"\b(?:when|once|as soon as) you pass (?=(?:a|an|the) )", "at "),
         (r"(?<!\ba )\bround\b(?! (?:trip|table|of))", "around"),
         (r"\b(?:keep|stay) on (?=it\b|that\b)", "stay with "),
         (r"\b(?:come|walk|go|get) (?:up to|upon) it\b", "run into it"),
