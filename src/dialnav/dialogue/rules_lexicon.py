@@ -76,7 +76,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.MOVE,
         "pass",
         r"(?:dont|do not) (?:turn|take it|take that)|ignore (?:it|that|this|them)"
-        r"|(?:stay|keep|go|continue|head|keep going|keep walking|go on|keep on)(?: it)? straight"
+        r"|(?:stay|keep|go|continue|head|keep going|keep walking|go on|keep on|carry)(?: it)?"
+        r" straight"
         r"|go with it"
         r"|(?:walk|go|drive) (?:past|by) it|pass it|keep going|keep(?= \||$)"
         r"|carry on(?! (?:to |towards? )?(?:the |your )?(?:left|right))",
@@ -208,7 +209,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: by)? (?:(?:the|a|an|your|that|its) ){{0,2}}(?:o1 )?"
         rf"(?:(?:n|o)(?P<ps_n>\d+) |next |another )?"
         rf"(?:(?P<ps_side>left|right) )?"
-        rf"(?P<ps_noun>{BRANCH}s?|lefts?|rights?|branches|openings?|turns?)"
+        rf"(?P<ps_noun>{BRANCH}s?|lefts?|rights?|branches|openings?|turns?"
+        rf"|(?:(?<=left )|(?<=right ))turnings?)"
         rf"(?: (?:(?:on|to) (?:(?!left|right)\w+ ){{0,2}}?|your |the )?(?P<ps_side2>left|right)"
         rf"(?: side)?{NAMES_GOAL})?"
         rf"|(?:go |walk )?(?:past|pass) the (?:o1 |next )?{ON_SIDE}(?P<ps_side4>left|right)"
@@ -229,7 +231,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.ELBOW,
         "",
         rf"(?:the )?(?:{HALL}|it|itll|that|this)(?: {HALL})? (?:kind of |sort of |then |up )?"
-        rf"(?:bends|curves|turns|veers|hooks|swings|jogs|goes"
+        rf"(?:bends|curves|turns|veers|hooks|swings|jogs|bears|goes"
         rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
         rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
         rf"|(?:the )?(?:{HALL}|it|that) (?:bends|curves|turns|curve|bend)"
@@ -313,14 +315,15 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|(?:the |a |an |your )?(?:(?:o(?P<pi_n4>\d+)|next) )?opening"
         rf" {ON_SIDE}(?P<pi_side9>left|right)"
         rf"(?= (?:\| )?(?:dont turn|keep going|stay straight|go straight|continue straight|carry on"
-        rf"|ignore it|keep straight|go past it|go on straight|keep on))"
+        rf"|ignore it|keep straight|go past it|go on straight|keep on|carry straight))"
         rf"|(?:at |to )?(?:the |a |an |your )?(?:(?:o(?P<pi_n3>\d+)|next) )?"
         rf"(?P<pi_side8>left|right) opening"
         # "at the first left, just keep going": a branch one goes on past, said as its side
         rf"|at (?:the |your )(?:(?:o(?P<pi_n6>\d+)|next) )?(?P<pi_side11>left|right)"
         rf"(?: turn| opening| branch| turnoff)?"
         rf"(?= (?:\| )?(?:dont turn|keep going|stay straight|go straight|continue|carry on"
-        rf"|ignore it|keep straight|go past it|pass it|skip it|go on straight|keep on))"
+        rf"|ignore it|keep straight|go past it|pass it|skip it|go on straight|keep on"
+        rf"|carry straight))"
         rf"|(?:(?:where|when|once) )?(?:theres |there is )?(?:a |the |another )?{BRANCH}s?"
         r" (?:goes off|goes(?: \w+)?|going|heading|leading|opens(?: up)?"
         rf"|branches off|comes in|appears|splits off|leads off|heads off)"

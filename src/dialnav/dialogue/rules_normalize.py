@@ -82,7 +82,7 @@ _COUNT_NOUNS = wordset(
     "walkways aisles passages "
     "floors flights rooms offices junctions branches"
 )
-_BENDS = wordset("bends curves turns swings jogs veers hooks")
+_BENDS = wordset("bends curves turns swings jogs veers hooks bears")
 _RIDE_LEAD = DIRECTION_LEAD | _BENDS | wordset("going turning heading look looking face")
 _RIDE_NEXT = wordset("it the up down to elevator them that an a one")
 _REACHED = wordset("down end further farther anymore can")
@@ -98,7 +98,7 @@ _ALRIGHT_BEFORE = wordset(
 )
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
-    r"|the other way|or sorry|or no|or wait|or rather|err|(?:all|or|how) (?:sorry|no)"
+    r"|the other way|or sorry|or no|or wait|or rather|make that|err|(?:all|or|how) (?:sorry|no)"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?meant to say"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been"  # ASR: "i been"
     r"|i(?= (?:left|right)\b))"  # "it's on your right, I (mean) left"
@@ -216,6 +216,7 @@ _PARAPHRASES = tuple(
         ),
         (r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)(fix )?alone\b", r"skip \1\2\3"),
         (r"\bskip over\b", "skip"),
+        (r"\bthe bottom(?= of (?:the|this|that) \w+| \||$)", "the end"),
         (
             r"\b(when|once|as soon as|until|till) you (?:come to|arrive at|make it to)\b(?! n\d)",
             r"\1 you get to",

@@ -48,7 +48,7 @@ COPULA = (
 # Verbs that start a new instruction: a goal phrase ("it's … on your left") never spans one.
 ACTION = r"(?:go|turn|take|walk|head|keep|ignore|skip|make|hang|follow|set(?= off))"
 # What a hallway does: a goal phrase never spans one ("that's easy, the corridor bends left").
-BENDS = r"(?:bends|curves|turns|jogs|swings|veers)"
+BENDS = r"(?:bends|curves|turns|jogs|swings|veers|bears)"
 MOVE_VERB = (
     r"(?:go|goes|going(?! to (?!the |a |an |your |that ))|walk|walking|walked|head|heading|drive"
     r"|driving|move|moving|continue|continuing"
