@@ -234,7 +234,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|bears|goes"
         rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
         rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
-        rf"|(?:the )?(?:{HALL}|it|that) (?:bends|curves|turns|curve|bend)"
+        rf"|(?:the )?(?:{HALL}|it|that) (?:bends|curves|turns|curve|bend)(?: around| a corner)?"
         r"(?= \||$|(?: \w+){0,2}? (?:follow|of it|load|ill it|go with it)\b"
         r"| and| go| stay| youll| you| them| then| just| so| ill| with)"
         rf"|(?:(?:itll|it|will) )?(?:jogs?|(?<=will )(?:bend|curve))(?: around)?(?: to)?"

@@ -99,6 +99,7 @@ _ALRIGHT_BEFORE = wordset(
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|the other way|or sorry|or no|or wait|or rather|make that|err|(?:all|or|how) (?:sorry|no)"
+    r"|(?:im|i am) sorry"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?meant to say"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been"  # ASR: "i been"
     r"|i(?= (?:left|right)\b))"  # "it's on your right, I (mean) left"
@@ -204,7 +205,7 @@ _PARAPHRASES = tuple(
         (r"\b(?:glance|peek|peer)(?: over)?\b", "look"),
         (r"\b(?:wraps|kinks|doglegs|dog legs)(?: back)?(?: around| round)?\b", "bends"),
         (
-            r"\b(?:go|goes|going|stay|stick|keep) with"
+            r"\b(?:go|goes|going|stay|stick|keep)(?: along)? with"
             r"(?= (?:\w+ ){0,3}?(?:around|round|bend|curve|corner)\b)",
             "follow",
         ),
@@ -216,6 +217,13 @@ _PARAPHRASES = tuple(
         ),
         (r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)(fix )?alone\b", r"skip \1\2\3"),
         (r"\bskip over\b", "skip"),
+        (r"\bpass up\b(?! to)", "pass"),
+        (r"\b(?:keep|go|carry) on (going|walking)\b", r"keep \1"),
+        (r"\b(bend|curve|corner) a?round (?=(?:to )?(?:the |your )?(?:left|right)\b)", r"\1 "),
+        (r"\b(turn|spin|swing) right (?:back )?around\b(?! the| a| that)", r"\1 around"),
+        (r"(?<=left )right (?:away|now)\b", ""),  # ("turn right right away" is one "right" by now)
+        (r"\bmake your way (?:(up|down) )?to\b", r"get \1 to"),
+        (r"(?<=\w) (?:that )?you (?:see|come to|reach|hit)(?= (?:on|to) )", ""),
         (r"\bthe bottom(?= of (?:the|this|that) \w+| \||$)", "the end"),
         (
             r"\b(when|once|as soon as|until|till) you (?:come to|arrive at|make it to)\b(?! n\d)",
