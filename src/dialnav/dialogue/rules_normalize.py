@@ -217,6 +217,11 @@ _PARAPHRASES = tuple(
         ),
         (r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)(fix )?alone\b", r"skip \1\2\3"),
         (r"\bskip over\b", "skip"),
+        (
+            r"\b(go|walk|head|going|walking|heading) right"
+            r" (?=(?:down )?to the (?:very |far )?end\b)",
+            r"\1 ",
+        ),
         (r"\bpass up\b(?! to)", "pass"),
         (r"\b(?:keep|go|carry) on (going|walking)\b", r"keep \1"),
         (r"\b(bend|curve|corner) a?round (?=(?:to )?(?:the |your )?(?:left|right)\b)", r"\1 "),
