@@ -218,6 +218,15 @@ _PARAPHRASES = tuple(
         (r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)(fix )?alone\b", r"skip \1\2\3"),
         (r"\bskip over\b", "skip"),
         (
+            r"\b(hallway|hall|corridor|passage|walkway|aisle|opening) (?:that|which)"
+            r" (?:goes|leads|heads|runs) (?:off )?(?:to )?(?:the )?(left|right)\b",
+            r"\1 on the \2",
+        ),
+        (
+            r"\b(when|once|after) you(?:ve| have) (?:got|gotten|stepped|come) (off|out)\b",
+            r"\1 you get \2",
+        ),
+        (
             r"\b(go|walk|head|going|walking|heading) right"
             r" (?=(?:down )?to the (?:very |far )?end\b)",
             r"\1 ",
@@ -226,7 +235,6 @@ _PARAPHRASES = tuple(
         (r"\b(?:keep|go|carry) on (going|walking)\b", r"keep \1"),
         (r"\b(bend|curve|corner) a?round (?=(?:to )?(?:the |your )?(?:left|right)\b)", r"\1 "),
         (r"\b(turn|spin|swing) right (?:back )?around\b(?! the| a| that)", r"\1 around"),
-        (r"(?<=left )right (?:away|now)\b", ""),  # ("turn right right away" is one "right" by now)
         (r"\bmake your way (?:(up|down) )?to\b", r"get \1 to"),
         (r"(?<=\w) (?:that )?you (?:see|come to|reach|hit)(?= (?:on|to) )", ""),
         (r"\bthe bottom(?= of (?:the|this|that) \w+| \||$)", "the end"),
@@ -246,6 +254,8 @@ _PARAPHRASES = tuple(
         (r"\b(?:hit|push|punch|tap)(?= (?:the |a )?button)", "press"),
     )
 )
+# "swing a left right away", "turn right right away": the second "right" says when.
+_RIGHT_AWAY = re.compile(r"\b(left|right)(?: \|)? right (?:away|now)\b")
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
 
@@ -261,6 +271,7 @@ def normalize(text: str) -> str:
     s = _DIGITS.sub(r" n\1 ", s)
     s = _PUNCT.sub(" | ", s)
     s = _OTHER.sub(" ", s)
+    s = _RIGHT_AWAY.sub(r"\1", s)
     s = _WRAPPER.sub("", " ".join(_map_words(s.split())))
     s = _HEDGE.sub("", s)
     s = _JOINER.sub("|", s)
