@@ -200,58 +200,89 @@ _SIDE_SLOT = re.compile(
 # "look left", the hall "wraps around" is "bends", "leave the first right alone" is "skip the first
 # right", "the door facing you" is "in front of you", "hit the button for three" is "press".
 _PARAPHRASES = tuple(
-    (re.compile(pattern), canonical)
-    for pattern, canonical in (
-        (r"\b(?:glance|peek|peer)(?: over)?\b", "look"),
-        (r"\b(?:wraps|kinks|doglegs|dog legs)(?: back)?(?: around| round)?\b", "bends"),
+    (tuple(triggers.split("/")), re.compile(pattern), canonical)
+    for triggers, pattern, canonical in (
+        # (words one of which the phrase holds, so the pattern runs only where it can match)
+        ("glance/peek/peer", r"\b(?:glance|peek|peer)(?: over)?\b", "look"),
         (
+            "wraps/kinks/dog",
+            r"\b(?:wraps|kinks|doglegs|dog legs)(?: back)?(?: around| round)?\b",
+            "bends",
+        ),
+        (
+            " with ",
             r"\b(?:go|goes|going|stay|stick|keep)(?: along)? with"
             r"(?= (?:\w+ ){0,3}?(?:around|round|bend|curve|corner)\b)",
             "follow",
         ),
-        (r"\b(?:stick|keep|sticking) with (?=it|that)\b", "stay with "),
+        (" with ", r"\b(?:stick|keep|sticking) with (?=it|that)\b", "stay with "),
         (
+            "elevator",
             r"(?:^|(?<=\| ))(?:on|to) (?:your|the) (left|right)(?: side)? (?:theres|there is|is|are"
             r"|you have) (?:the |an? )?(elevators?|elevator bank)\b(?! (?:on|to) )",
             r"the \2 is on your \1",
         ),
-        (r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)(fix )?alone\b", r"skip \1\2\3"),
-        (r"\bskip over\b", "skip"),
         (
+            "alone",
+            r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)(fix )?alone\b",
+            r"skip \1\2\3",
+        ),
+        ("skip over", r"\bskip over\b", "skip"),
+        (
+            "that /which ",
             r"\b(hallway|hall|corridor|passage|walkway|aisle|opening) (?:that|which)"
             r" (?:goes|leads|heads|runs) (?:off )?(?:to )?(?:the )?(left|right)\b",
             r"\1 on the \2",
         ),
         (
+            "youve/you have",
             r"\b(when|once|after) you(?:ve| have) (?:got|gotten|stepped|come) (off|out)\b",
             r"\1 you get \2",
         ),
         (
+            " right to/ right down to",
             r"\b(go|walk|head|going|walking|heading) right"
             r" (?=(?:down )?to the (?:very |far )?end\b)",
             r"\1 ",
         ),
-        (r"\bpass up\b(?! to)", "pass"),
-        (r"\b(?:keep|go|carry) on (going|walking)\b", r"keep \1"),
-        (r"\b(bend|curve|corner) a?round (?=(?:to )?(?:the |your )?(?:left|right)\b)", r"\1 "),
-        (r"\b(turn|spin|swing) right (?:back )?around\b(?! the| a| that)", r"\1 around"),
-        (r"\bmake your way (?:(up|down) )?to\b", r"get \1 to"),
-        (r"(?<=\w) (?:that )?you (?:see|come to|reach|hit)(?= (?:on|to) )", ""),
-        (r"\bthe bottom(?= of (?:the|this|that) \w+| \||$)", "the end"),
+        ("pass up", r"\bpass up\b(?! to)", "pass"),
+        (" on going/ on walking", r"\b(?:keep|go|carry) on (going|walking)\b", r"keep \1"),
         (
+            "round ",
+            r"\b(bend|curve|corner) a?round (?=(?:to )?(?:the |your )?(?:left|right)\b)",
+            r"\1 ",
+        ),
+        (
+            "right back/right around",
+            r"\b(turn|spin|swing) right (?:back )?around\b(?! the| a| that)",
+            r"\1 around",
+        ),
+        ("your way", r"\bmake your way (?:(up|down) )?to\b", r"get \1 to"),
+        (
+            "you see/you come/you reach/you hit",
+            r"(?<=\w) (?:that )?you (?:see|come to|reach|hit)(?= (?:on|to) )",
+            "",
+        ),
+        ("bottom", r"\bthe bottom(?= of (?:the|this|that) \w+| \||$)", "the end"),
+        (
+            "you come/you arrive/you make",
             r"\b(when|once|as soon as|until|till) you (?:come to|arrive at|make it to)\b(?! n\d)",
             r"\1 you get to",
         ),
-        (r"\b(?:when|once|as soon as) you pass (?=(?:a|an|the) )", "at "),
-        (r"(?<!\ba )\bround\b(?! (?:trip|table|of))", "around"),
-        (r"\b(?:keep|stay) on (?=it\b|that\b)", "stay with "),
-        (r"\b(?:come|walk|go|get) (?:up to|upon) it\b", "run into it"),
-        (r"\b(up|down) in (?:it|that|the elevator) (?=to\b)", r"\1 "),
-        (r"\bat the (?:end |far |back )?wall\b", "at the end"),
-        (r"(?<!as )\bfar as you can\b", "as far as you can"),
-        (r"\b(?:turn about|about turn)\b", "turn around"),
-        (r"\bfacing you\b", "in front of you"),
-        (r"\b(?:hit|push|punch|tap)(?= (?:the |a )?button)", "press"),
+        ("you pass", r"\b(?:when|once|as soon as) you pass (?=(?:a|an|the) )", "at "),
+        ("round", r"(?<!\ba )\bround\b(?! (?:trip|table|of))", "around"),
+        (" on it/ on that", r"\b(?:keep|stay) on (?=it\b|that\b)", "stay with "),
+        (" it", r"\b(?:come|walk|go|get) (?:up to|upon) it\b", "run into it"),
+        (
+            " in it/ in that/ in the elevator",
+            r"\b(up|down) in (?:it|that|the elevator) (?=to\b)",
+            r"\1 ",
+        ),
+        ("wall", r"\bat the (?:end |far |back )?wall\b", "at the end"),
+        ("far as", r"(?<!as )\bfar as you can\b", "as far as you can"),
+        ("about", r"\b(?:turn about|about turn)\b", "turn around"),
+        ("facing you", r"\bfacing you\b", "in front of you"),
+        ("button", r"\b(?:hit|push|punch|tap)(?= (?:the |a )?button)", "press"),
     )
 )
 # "swing a left right away", "turn right right away": the second "right" says when.
@@ -291,8 +322,9 @@ def normalize(text: str) -> str:
     s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub(r"\g<new>", s)
-    for pattern, canonical in _PARAPHRASES:  # after the corrections: "leave the first right, no,
-        s = pattern.sub(canonical, s)  # left alone"
+    for triggers, pattern, canonical in _PARAPHRASES:  # after the corrections: "leave the first
+        if any(t in s for t in triggers):  # right, no, left alone"
+            s = pattern.sub(canonical, s)
     s = _GO_BY.sub("go by ", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
     return s.strip(" |")
