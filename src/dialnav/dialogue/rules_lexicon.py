@@ -67,7 +67,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "pn",
         CueKind.PASS,
         "",
-        rf"(?:dont|do not|never) (?:turn|take|go)(?: at| down| into)? (?:the |a |your )?"
+        rf"(?:dont|do not|never) (?:turn|take|go)(?: at| down| into)?"
+        rf" (?:the |a |your |that |this )?"
         rf"(?:o1 |next )?(?:n(?P<pn_n>\d+) )?(?:(?P<pn_side>left|right)s?(?: {BRANCH}s?| turn)?"
         rf"|{BRANCH} {ON_SIDE}(?P<pn_side2>left|right))",
     ),
@@ -236,7 +237,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:bends|curves|turns|veers|hooks|swings|jogs|bears|goes"
         rf"|(?<=will |itll )(?:bend|curve|jog|veer|hook|swing|turn))(?: around)?"
         rf"(?: to)?(?: the| your| my)? (?P<eh_side>left|right)"
-        rf"|(?:the )?(?:{HALL}|it|that) (?:bends|curves|turns|curve|bend)(?: around| a corner)?"
+        rf"|(?:the )?(?:{HALL}|it|that) (?:bends|curves|turns|curve|bend)"
+        rf"(?: around| a corner| a bit| a little| slightly)?"
         r"(?= \||$|(?: \w+){0,2}? (?:follow|of it|load|ill it|go with it)\b"
         r"| and| go| stay| youll| you| them| then| just| so| ill| with)"
         rf"|(?:(?:itll|it|will) )?(?:jogs?|(?<=will )(?:bend|curve))(?: around)?(?: to)?"

@@ -204,6 +204,7 @@ _PARAPHRASES = tuple(
     for triggers, pattern, canonical in (
         # (words one of which the phrase holds, so the pattern runs only where it can match)
         ("glance/peek/peer", r"\b(?:glance|peek|peer)(?: over)?\b", "look"),
+        ("veers off", r"\bveers off\b", "veers"),
         (
             "wraps/kinks/dog",
             r"\b(?:wraps|kinks|doglegs|dog legs)(?: back)?(?: around| round)?\b",
@@ -236,8 +237,9 @@ _PARAPHRASES = tuple(
         ),
         (
             "youve/you have",
-            r"\b(when|once|after) you(?:ve| have) (?:got|gotten|stepped|come) (off|out)\b",
-            r"\1 you get \2",
+            r"\b(when|once|after) you(?:ve| have) (?:got|gotten|stepped|come) (off|out)\b"
+            r"|\b(when|once|after) you(?:ve| have)? (?:left|exited) (?=(?:the |an? )?elevator)",
+            lambda m: f"{m[1] or m[3]} you get {m[2] or 'off'} ",
         ),
         (
             " right to/ right down to",
@@ -286,7 +288,9 @@ _PARAPHRASES = tuple(
     )
 )
 # "swing a left right away", "turn right right away": the second "right" says when.
-_RIGHT_AWAY = re.compile(r"\b(left|right)(?: \|)? right (?:away|now)\b")
+_RIGHT_AWAY = re.compile(r"\b(left|right)(?: +\|)? +right +(?:away|now)\b")
+# "turn left, hmm, right": a side reconsidered, as "no" says it.
+_HMM = re.compile(r"\b(left|right)((?: +\|)? +)h+m+((?: +\|)? +)(?=(?:left|right)\b)(?!\1)")
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
 
@@ -303,6 +307,7 @@ def normalize(text: str) -> str:
     s = _PUNCT.sub(" | ", s)
     s = _OTHER.sub(" ", s)
     s = _RIGHT_AWAY.sub(r"\1", s)
+    s = _HMM.sub(r"\1\2no\3", s)
     s = _WRAPPER.sub("", " ".join(_map_words(s.split())))
     s = _HEDGE.sub("", s)
     s = _JOINER.sub("|", s)
