@@ -98,7 +98,8 @@ _ALRIGHT_BEFORE = wordset(
 )
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
-    r"|the other way|or sorry|or no|or wait|or rather|make that|err|(?:all|or|how) (?:sorry|no)"
+    r"|the other way|or sorry|or no|or wait|or rather|make that|whoops|err"
+    r"|(?:all|or|how) (?:sorry|no)"
     r"|(?:im|i am) sorry"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?meant to say"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?mean|(?:i|eye|ive|or) been"  # ASR: "i been"

@@ -58,7 +58,7 @@ MOVE_VERB = (
 TURN_VERB = (
     r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|goes|head|keep|stay|stick|hug|going|heading"
     r"|turning|walking|walk|taking|hanging|making|turned|branch off|peel off|turn off|face|set off"
-    r"|setting off|start off|starting off|head off|heading off|pivot|rotate|step|steer)"
+    r"|setting off|start off|starting off|head off|heading off|go off|pivot|rotate|step|steer)"
 )
 ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
 STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"
