@@ -48,7 +48,7 @@ class Doubt(enum.Enum):
 
 _WORD = re.compile(r"[a-z]+")
 # "scratch that", "my bad": corrections said without a correcting word of their own
-_CORRECTING_PHRASES = re.compile(r"\b(?:scratch that|my bad)\b")
+_CORRECTING_PHRASES = re.compile(r"\b(?:scratch that|my bad|make that|or rather)\b")
 
 
 def doubt_of(

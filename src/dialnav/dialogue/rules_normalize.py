@@ -86,7 +86,7 @@ _BENDS = wordset("bends curves turns swings jogs veers hooks bears")
 _RIDE_LEAD = DIRECTION_LEAD | _BENDS | wordset("going turning heading look looking face")
 _RIDE_NEXT = wordset("it the up down to elevator them that an a one")
 _REACHED = wordset("down end further farther anymore can")
-_CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad"})
+_CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad", "make that"})
 _GO_OPENING = _FILLERS | wordset("sure at when once i im")  # after an opening "go" ("oh")
 _A_SIDE = (["left"], ["right"])
 _ON_YOU = tuple(
@@ -226,7 +226,7 @@ _PARAPHRASES = tuple(
         ),
         (
             "alone",
-            r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)(fix )?alone\b",
+            r"\bleave (the |that |this |your )?((?:\w+ ){1,3}?)(fix )?(?:\| )?alone\b",
             r"skip \1\2\3",
         ),
         ("skip over", r"\bskip over\b", "skip"),

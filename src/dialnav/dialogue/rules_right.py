@@ -19,7 +19,7 @@ DIRECTION_LEAD = wordset(
     " your to first that next another hard sharp quick immediate immediately slight slightly back"
 )
 # Words that take back what was just said ("left, no, right"): the word after them is meant.
-CORRECTING = wordset("mean meant no nope sorry actually rather wait oops whoops that")
+CORRECTING = wordset("mean meant no nope sorry actually rather wait oops whoops")
 LANDMARK_NEXT = wordset("the a an some")  # what opens a landmark: "right by the fountain"
 # Words after "right" that make it an intensifier ("right in front", "right at the end").
 _INTENSIFIED = wordset(

@@ -1,0 +1,148 @@
+"""RuleParser: ordinary English said another way (``rules_normalize._PARAPHRASES`` and the phrase
+table's wider word classes), with the readings a near miss must keep."""
+
+from __future__ import annotations
+
+import pytest
+
+from dialnav.dialogue import RuleParser
+from dialnav.dialogue.rules_normalize import normalize
+from dialnav.plan import Plan
+
+PARSER = RuleParser()
+
+SAID_ANOTHER_WAY = [
+    ("go straight, then glance left, it's there", "[forward, goal-L]"),
+    (
+        "go straight and then walk right by the hallway on your left, and it's on your right",
+        "[forward, int-L, forward, goal-R]",
+    ),
+    ("go straight, the hallway wraps around to the left, go with it", "[forward, elbow, left, ?]"),
+    (
+        "go straight, go with the bend to the left, and it's on your right",
+        "[forward, elbow, left, goal-R]",
+    ),
+    (
+        "go straight, leave the first left alone, and it's on your right",
+        "[forward, int-L, forward, goal-R]",
+    ),
+    (
+        "turn off to the left and leave the first right, sorry, I meant left, alone",
+        "[left, int-L, forward, ?]",
+    ),
+    ("turn about, and it's on your right", "[turn-around, goal-R]"),
+    ("at the first left, just keep going, and it's on your right", "[?, int-L, forward, goal-R]"),
+    ("go straight and it's the door facing you", "[forward, goal-F]"),
+    (
+        "hit the button for the fifth, when you get off go left, it's on your left",
+        "[?, change-floor, left, goal-L]",
+    ),
+    (
+        "you're gonna set off to your right. okay, then at the corner, go left.",
+        "[right, elbow, left, ?]",
+    ),
+    (
+        "stay with the hallway around the corner, then it's on your left",
+        "[forward, elbow, either, goal-L]",
+    ),
+    (
+        "go straight and on your right there's the elevator, take it up to three",
+        "[forward, goal-R, change-floor, ?]",
+    ),
+    ("go straight, at the wall, go left, and it's on your left", "[forward, end, left, goal-L]"),
+    ("go straight and you'll hit it head on", "[forward, goal-F]"),
+    (
+        "take the elevator to three, when you come out, go left, it's on your right",
+        "[?, change-floor, left, goal-R]",
+    ),
+    ("it's on the third floor, so go up there first", "[?, change-floor, ?]"),
+    (
+        "start walking straight and let two passages on the right go by",
+        "[forward, int-R, forward, int-R, forward, ?]",
+    ),
+    ("go straight, the hallway bends round to the left, keep on it", "[forward, elbow, left, ?]"),
+    ("go straight and you'll come right up to it", "[forward, goal-F]"),
+    (
+        "go straight, turn left, I meant to say right, and it's on your right",
+        "[forward, int-R, right, goal-R]",
+    ),
+    ("when you come to a junction, go left, it's on your right", "[?, int-L, left, goal-R]"),
+    (
+        "when you pass an opening on the left, don't take it, it's on your right",
+        "[?, int-L, forward, goal-R]",
+    ),
+    ("go left and retrace your steps, it's on your left", "[left, turn-around, goal-L]"),
+    (
+        "go straight, at the bottom of the hallway, go left, it's on your right",
+        "[forward, end, left, goal-R]",
+    ),
+    (
+        "go straight, turn left, sorry, make that right, it's on your right",
+        "[forward, int-R, right, goal-R]",
+    ),
+    (
+        "go straight, the hallway bears left, follow it, it's on your right",
+        "[forward, elbow, left, goal-R]",
+    ),
+    (
+        "go straight, keep going, past the left turning, it's on your right",
+        "[forward, int-L, forward, goal-R]",
+    ),
+    (
+        "swing a left, right away. take the next left. it's on your right",
+        "[left, int-L, left, goal-R]",
+    ),
+    (
+        "go straight, go by the hallway that goes left, it's on your right",
+        "[forward, int-L, forward, goal-R]",
+    ),
+    ("take the elevator to three. when you've got off, go left", "[?, change-floor, left, ?]"),
+    (
+        "once you've left the elevator, turn left, it's on your right",
+        "[?, change-floor, left, goal-R]",
+    ),
+    (
+        "go straight, go right to the end and turn left, it's on your right",
+        "[forward, end, left, goal-R]",
+    ),
+    ("go straight, turn right back around, it's on your right", "[forward, turn-around, goal-R]"),
+    ("go straight, turn left, hmm, right, it's on your right", "[forward, int-R, right, goal-R]"),
+    (
+        "go straight, turn left, whoops, right, it's on your right",
+        "[forward, int-R, right, goal-R]",
+    ),
+    ("you'll make your way to five, i forget the rest", "[?, change-floor, ?]"),
+]
+
+# Near misses: words a paraphrase must not take.
+KEPT = [
+    (
+        "you're gonna turn right right away, then turn left, it's on your left",
+        "[right, int-L, left, goal-L]",
+    ),
+    ("the corridor goes off to the right, you're gonna keep straight", "[?, int-R, forward, ?]"),
+    ("the hall curves left, stay with it, it's on your right", "[?, elbow, left, goal-R]"),
+    (
+        "at the first left opening carry on it, then it's ahead a little ways",
+        "[?, int-L, forward, goal-F]",
+    ),
+    (
+        "go past the walkway on the left so there's an elevator to your left",
+        "[forward, int-L, forward, goal-L, change-floor, ?]",
+    ),
+    ("start by turning right, then it's straight ahead", "[right, goal-F]"),
+]
+
+
+@pytest.mark.parametrize(("text", "plan"), SAID_ANOTHER_WAY + KEPT)
+def test_paraphrase(text: str, plan: str) -> None:
+    assert str(PARSER.parse(Plan.unknown(), text).plan) == plan
+
+
+def test_turn_left_hmm_left_is_no_correction() -> None:
+    assert "no" not in normalize("turn left, hmm, left again").split()
+
+
+def test_a_paraphrase_needs_its_trigger_word() -> None:
+    assert normalize("go round the corner") == "go around the corner"
+    assert normalize("a round of applause") == "around of applause"  # ("a round": the old fix)
