@@ -11,6 +11,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from dialnav.cli.registry import Runner, command
 from dialnav.data.dialogue.corpus import build_corpus
 from dialnav.data.dialogue.generate import CorpusConfig
+from dialnav.data.dialogue.phrasings import load_phrasings
 from dialnav.data.dialogue.sample import Sample
 from dialnav.data.dialogue.shards import prepare_dir
 from dialnav.data.dialogue.speakers import SPEAKER_NAMES, make_speakers
@@ -27,6 +28,8 @@ examples:
   dialnav data dialogue --out data/dialogue
   dialnav data dialogue --out /tmp/small --samples 2000 --seed 7 --force
   dialnav data dialogue --out /tmp/two --speakers ada bea --samples 500
+  dialnav data dialogue --out /tmp/new-phrasing --samples 12000 --seed 20 \
+      --phrasings eval_sets/phrasings-v1.json --phrasings-set i
 """
 
 
@@ -40,15 +43,26 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--speakers", nargs="+", metavar="NAME", help="only these speakers")
     parser.add_argument("--no-noise", action="store_true", help="typed text only (no ASR channel)")
     parser.add_argument("--force", action="store_true", help="overwrite a non-empty output folder")
+    parser.add_argument(
+        "--phrasings",
+        type=Path,
+        metavar="FILE",
+        help="hand-written phrasings (JSON) that replace the rare variants of the slots they name",
+    )
+    parser.add_argument("--phrasings-set", metavar="NAME", help="which set of --phrasings")
 
     def run(args: argparse.Namespace) -> int:
         if str(args.out).strip() in ("", "."):
             raise ConfigError("--out must name a folder for the corpus, e.g. data/dialogue")
+        if (args.phrasings is None) != (args.phrasings_set is None):
+            raise ConfigError("--phrasings and --phrasings-set go together")
+        phrasings = load_phrasings(args.phrasings, args.phrasings_set) if args.phrasings else ()
         config = CorpusConfig(
             samples=args.samples,
             seed=args.seed,
             speakers=tuple(args.speakers) if args.speakers else None,
             noise=not args.no_noise,
+            phrasings=phrasings,
         )
         make_speakers(list(config.speakers) if config.speakers else None)  # fail before the bar
         prepare_dir(args.out, force=args.force)

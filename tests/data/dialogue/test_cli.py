@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -25,6 +26,8 @@ def test_generates_and_prints_the_report(
     [
         (["--speakers", "ada", "zork"], "unknown speaker 'zork'"),
         (["--samples", "0"], "samples must be at least 1"),
+        (["--phrasings", "eval_sets/phrasings-v1.json"], "--phrasings and --phrasings-set go"),
+        (["--phrasings", "nowhere.json", "--phrasings-set", "a"], "cannot read phrasings file"),
     ],
 )
 def test_bad_input_is_one_line(
@@ -47,3 +50,14 @@ def test_non_empty_folder_without_force(tmp_path: Path, capsys: pytest.CaptureFi
 def test_empty_out_is_an_error(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["data", "dialogue", "--out", "", "--samples", "10"]) == 2
     assert "--out" in capsys.readouterr().err
+
+
+def test_a_phrasing_set_is_recorded_in_the_manifest(tmp_path: Path) -> None:
+    shipped = Path(__file__).resolve().parents[3] / "eval_sets" / "phrasings-v1.json"
+    out = tmp_path / "c"
+    args = ["--samples", "200", "--phrasings", str(shipped), "--phrasings-set", "i"]
+    assert main(["data", "dialogue", "--out", str(out), *args]) == 0
+    config = json.loads((out / "manifest.json").read_text(encoding="utf-8"))["config"]
+    assert {slot: t for slot, t in config["phrasings"]}["goal-F"][0] == (
+        "it's straight ahead at the end"
+    )

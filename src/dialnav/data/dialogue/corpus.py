@@ -51,7 +51,9 @@ def build_corpus(
 ) -> dict[str, Any]:
     """Generate ``config`` into ``out``; returns the manifest (also written, last)."""
     prepare_dir(out, force=force)
-    speakers = make_speakers(list(config.speakers) if config.speakers is not None else None)
+    speakers = make_speakers(
+        list(config.speakers) if config.speakers is not None else None, dict(config.phrasings)
+    )
     channel = AsrChannel.load()
     log = GenerationLog()
     samples: list[Sample] = []

@@ -19,6 +19,7 @@ from dialnav.data.dialogue.compose import digitise, repeat_word, style
 from dialnav.data.dialogue.followon import LATER_TURN
 from dialnav.data.dialogue.names import destination
 from dialnav.data.dialogue.noise import AsrChannel, normalize
+from dialnav.data.dialogue.phrasings import Phrasings
 from dialnav.data.dialogue.realize import Talk
 from dialnav.data.dialogue.sample import Sample
 from dialnav.data.dialogue.speakers import Speaker, make_speakers
@@ -53,6 +54,7 @@ class CorpusConfig:
     noise: bool = True  # spoken samples go through the ASR channel (False: typed style only)
     remake_repeats: bool = True  # remake transcripts whose wording another fold already has
     mix: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_MIX))
+    phrasings: Phrasings = ()  # hand-written variants replacing the rare ones (:mod:`phrasings`)
 
     def __post_init__(self) -> None:
         if self.samples < 1:
@@ -79,7 +81,9 @@ def generate(
     log: GenerationLog | None = None,
 ) -> Iterator[Sample]:
     """Yield ``config.samples`` samples; the same config yields the same samples in order."""
-    speakers = make_speakers(list(config.speakers) if config.speakers is not None else None)
+    speakers = make_speakers(
+        list(config.speakers) if config.speakers is not None else None, dict(config.phrasings)
+    )
     channel = channel if channel is not None else AsrChannel.load()
     log = log if log is not None else GenerationLog()
     rng = random.Random(f"dialnav-corpus-{config.seed}")

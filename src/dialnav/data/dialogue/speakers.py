@@ -11,6 +11,7 @@ from __future__ import annotations
 import bisect
 import random
 import zlib
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Final
 
@@ -113,8 +114,8 @@ class Speaker:
         return self.slots[slot].pick(rng)
 
 
-def _slot(rng: random.Random, pool: Pool, fold: int) -> Slot:
-    options = list(pool.for_fold(fold))
+def _slot(rng: random.Random, pool: Pool, fold: int, variants: tuple[str, ...] | None) -> Slot:
+    options = list(pool.for_fold(fold) if variants is None else pool.shared + variants)
     rng.shuffle(options)
     frac = rng.uniform(0.3, 0.75)
     k = min(len(options), max(2, round(len(options) * frac)))
@@ -127,8 +128,11 @@ def _slot(rng: random.Random, pool: Pool, fold: int) -> Slot:
     return Slot(tuple(chosen), tuple(cum))
 
 
-def make_speaker(index: int) -> Speaker:
-    """The speaker at ``index`` of :data:`SPEAKER_NAMES` (its style depends only on its name)."""
+def make_speaker(index: int, phrasings: Mapping[str, tuple[str, ...]] | None = None) -> Speaker:
+    """The speaker at ``index`` of :data:`SPEAKER_NAMES` (its style depends only on its name).
+
+    ``phrasings`` (slot → templates, :mod:`phrasings`) replace the fold's rare variants of the
+    slots they name."""
     if not 0 <= index < len(SPEAKER_NAMES):
         raise ConfigError(f"speaker index {index} out of range 0..{len(SPEAKER_NAMES) - 1}")
     name = SPEAKER_NAMES[index]
@@ -137,7 +141,8 @@ def make_speaker(index: int) -> Speaker:
     archetype = sorted(ARCHETYPES)[(index // N_FOLDS + index) % len(ARCHETYPES)]
     ranges = ARCHETYPES[archetype]
     habit = {k: rng.uniform(*v) for k, v in ranges.items()}
-    slots = {k: _slot(rng, p, fold) for k, p in sorted({**ROUTE, **TALK}.items())}
+    extra = phrasings or {}
+    slots = {k: _slot(rng, p, fold, extra.get(k)) for k, p in sorted({**ROUTE, **TALK}.items())}
     halls = tuple(rng.sample(_HALLS, rng.choice((1, 1, 2, 3))))
     modals = tuple(rng.sample(_MODALS, rng.randint(1, 4)))
     talk = habit["talk"]
@@ -164,15 +169,17 @@ def make_speaker(index: int) -> Speaker:
     )
 
 
-def make_speakers(names: list[str] | None = None) -> tuple[Speaker, ...]:
+def make_speakers(
+    names: list[str] | None = None, phrasings: Mapping[str, tuple[str, ...]] | None = None
+) -> tuple[Speaker, ...]:
     """All speakers, or those named (raises :class:`ConfigError` for an unknown name)."""
     if names is None:
-        return tuple(make_speaker(i) for i in range(len(SPEAKER_NAMES)))
+        return tuple(make_speaker(i, phrasings) for i in range(len(SPEAKER_NAMES)))
     out = []
     for name in names:
         if name not in SPEAKER_NAMES:
             raise ConfigError(f"unknown speaker {name!r}; speakers are: {', '.join(SPEAKER_NAMES)}")
-        out.append(make_speaker(SPEAKER_NAMES.index(name)))
+        out.append(make_speaker(SPEAKER_NAMES.index(name), phrasings))
     if not out:
         raise ConfigError("no speakers selected; name at least one of: " + ", ".join(SPEAKER_NAMES))
     return tuple(out)
