@@ -58,6 +58,4 @@ def test_a_phrasing_set_is_recorded_in_the_manifest(tmp_path: Path) -> None:
     args = ["--samples", "200", "--phrasings", str(shipped), "--phrasings-set", "i"]
     assert main(["data", "dialogue", "--out", str(out), *args]) == 0
     config = json.loads((out / "manifest.json").read_text(encoding="utf-8"))["config"]
-    assert {slot: t for slot, t in config["phrasings"]}["goal-F"][0] == (
-        "it's straight ahead at the end"
-    )
+    assert dict(config["phrasings"])["goal-F"][0] == ("it's straight ahead at the end")
