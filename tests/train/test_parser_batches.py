@@ -35,7 +35,7 @@ def _encoded(lengths: list[int], ids: list[int] | None = None) -> EncodedSamples
 )
 def test_hint_noise_shares(noise: HintNoise, kept: float, withheld: float) -> None:
     rng = random.Random(0)
-    shown = [noisy_hint(HINT, noise, rng) for _ in range(4000)]
+    shown = [noisy_hint(HINT, noise, rng, 40) for _ in range(4000)]
     assert np.mean([s == hint_ids(HINT) for s in shown]) == pytest.approx(kept, abs=0.03)
     assert np.mean([s == [BOS] for s in shown]) == pytest.approx(withheld, abs=0.03)
     assert all(s[0] == BOS for s in shown)
@@ -43,10 +43,19 @@ def test_hint_noise_shares(noise: HintNoise, kept: float, withheld: float) -> No
 
 def test_a_corrupted_hint_differs_from_the_hint() -> None:
     rng = random.Random(1)
-    shown = [noisy_hint(HINT, HintNoise(0.0, 1.0), rng) for _ in range(200)]
+    shown = [noisy_hint(HINT, HintNoise(0.0, 1.0), rng, 40) for _ in range(200)]
     # a replaced concept may draw the same one by chance; nearly all differ
     assert np.mean([s != hint_ids(HINT) for s in shown]) > 0.9
     assert all(s[0] == BOS and len(s) > 1 for s in shown)
+
+
+def test_a_hint_longer_than_the_network_can_write_is_withheld() -> None:
+    # a rule reading of 41+ concepts (a long reply read with spurious steps) crashed training
+    long = Plan.parse("[forward, " + ", ".join(["int-L", "forward"] * 21) + ", ?]")
+    assert len(long) > 40
+    rng = random.Random(2)
+    assert all(noisy_hint(long, HintNoise(0.0, 0.0), rng, 40) == [BOS] for _ in range(20))
+    assert noisy_hint(HINT, HintNoise(0.0, 0.0), rng, len(HINT)) == hint_ids(HINT)
 
 
 def test_lexicon_keeps_the_most_frequent_pieces() -> None:

@@ -196,7 +196,9 @@ def train_parser(
     try:
         while step < total:
             for rows in batches(encoded, cfg.batch, rng)[: total - step]:
-                shown = [noisy_hint(hints[i], cfg.hint_noise, rng) for i in rows]
+                shown = [
+                    noisy_hint(hints[i], cfg.hint_noise, rng, cfg.decoder.max_plan) for i in rows
+                ]
                 memory, pad, ids, plan_in, hint, seq = tensors(torch, encoded, samples, shown, rows)
                 logits = model(memory, pad, ids, plan_in, hint, seq[:, :-1])
                 loss = loss_fn(logits.reshape(-1, len(VOCAB)), seq[:, 1:].reshape(-1))

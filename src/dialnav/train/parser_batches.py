@@ -40,10 +40,13 @@ class HintNoise:
     corrupt: float = 0.05
 
 
-def noisy_hint(hint: Plan, noise: HintNoise, rng: random.Random) -> list[int]:
-    """The hint's ids as one training sample shows them (see :class:`HintNoise`)."""
+def noisy_hint(hint: Plan, noise: HintNoise, rng: random.Random, longest: int) -> list[int]:
+    """The hint's ids as one training sample shows them (see :class:`HintNoise`).
+
+    A hint of more than ``longest`` concepts is withheld, as the run-time parser withholds one
+    the network could not write (it has no positions for it)."""
     u = rng.random()
-    if u < noise.withhold:
+    if u < noise.withhold or len(hint) > longest:
         return hint_ids(None)
     tokens = list(hint.tokens)
     if u < noise.withhold + noise.corrupt:
