@@ -14,7 +14,7 @@ from dialnav.data.dialogue.generate import CorpusConfig
 from dialnav.data.dialogue.phrasings import load_phrasings
 from dialnav.data.dialogue.sample import Sample
 from dialnav.data.dialogue.shards import prepare_dir
-from dialnav.data.dialogue.speakers import SPEAKER_NAMES, make_speakers
+from dialnav.data.dialogue.speakers import SPEAKER_NAMES
 from dialnav.errors import ConfigError
 
 DESCRIPTION = f"""\
@@ -64,7 +64,7 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
             noise=not args.no_noise,
             phrasings=phrasings,
         )
-        make_speakers(list(config.speakers) if config.speakers else None)  # fail before the bar
+        config.speaker_styles()  # an unknown speaker fails before the bar
         prepare_dir(args.out, force=args.force)
         console = Console(stderr=True)
         columns = (

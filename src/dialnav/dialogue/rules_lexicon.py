@@ -29,6 +29,7 @@ from dialnav.dialogue.rules_words import (
     DOOR,
     ELEVATOR,
     FLOORISH,
+    GOES_ON,
     HALL,
     MOVE_VERB,
     ON_SIDE,
@@ -215,10 +216,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: (?:(?:on|to) (?:(?!left|right)\w+ ){{0,2}}?|your |the )?(?P<ps_side2>left|right)"
         rf"(?: side)?{NAMES_GOAL})?"
         rf"|(?:go |walk )?(?:past|pass) the (?:o1 |next )?{ON_SIDE}(?P<ps_side4>left|right)"
-        rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n3>\d+) )?(?P<ps_noun3>{BRANCH}s?|turns?|openings?)"
-        rf" {ON_SIDE}(?P<ps_side6>left|right) (?:go|going|goes|pass)(?: by)?"
         rf"|let (?:the |a )?(?:o1 )?(?:n(?P<ps_n2>\d+) )?(?:(?P<ps_side5>left|right) )?"
-        rf"(?P<ps_noun2>{BRANCH}s?|turns?|openings?)"
+        rf"(?P<ps_noun2>{BRANCH}s?|turns?|openings?)(?: {ON_SIDE}(?P<ps_side6>left|right))?"
         rf" (?:(?:go|going|goes|do)(?: by| like)?|pass)"
         rf"(?: {ON_SIDE}(?P<ps_side3>left|right))?",
     ),
@@ -319,17 +318,13 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?: {ON_SIDE}(?P<pi_side10>left|right))?"
         rf"|(?:the |a |an |your )?(?:(?:o(?P<pi_n4>\d+)|next) )?opening"
         rf" {ON_SIDE}(?P<pi_side9>left|right)"
-        rf"(?= (?:\| )?(?:dont turn|keep going|stay straight|go straight|continue straight|carry on"
-        rf"|ignore it|keep straight|go past it|go on straight|keep on|carry straight))"
+        rf"(?= (?:\| )?{GOES_ON})"
         rf"|(?:at |to )?(?:the |a |an |your )?(?:(?:o(?P<pi_n3>\d+)|next) )?"
         rf"(?P<pi_side8>left|right) opening"
         # "at the first left, just keep going": a branch one goes on past, said as its side
         rf"|at (?:the |your )(?:(?:o(?P<pi_n6>\d+)|next) )?(?P<pi_side11>left|right)"
         rf"(?: turn| opening| branch| turnoff)?"
-        rf"(?= (?:\| )?(?:youll |you will |you )?(?:just )?(?:dont turn|keep going|stay straight"
-        rf"|go straight|continue|carry on|ignore it|keep straight|go past it|pass it|skip it"
-        rf"|go on straight|keep on"
-        rf"|carry straight))"
+        rf"(?= (?:\| )?{GOES_ON})"
         rf"|(?:(?:where|when|once) )?(?:theres |there is )?(?:a |the |another )?{BRANCH}s?"
         r" (?:goes off|goes(?: \w+)?|going|heading|leading|opens(?: up)?"
         rf"|branches off|comes in|appears|splits off|leads off|heads off)"

@@ -217,7 +217,11 @@ _PARAPHRASES = tuple(
             r"(?= (?:\w+ ){0,3}?(?:around|round|bend|curve|corner)\b)",
             "follow",
         ),
-        (" with ", r"\b(?:stick|keep|sticking) with (?=it|that)\b", "stay with "),
+        (
+            " with / on it/ on that",
+            r"\b(?:stick|keep|sticking) with (?=it|that)\b|\b(?:keep|stay) on (?=it\b|that\b)",
+            "stay with ",
+        ),
         (
             "elevator",
             r"(?:^|(?<=\| ))(?:on|to) (?:your|the) (left|right)(?: side)? (?:theres|there is|is|are"
@@ -274,7 +278,6 @@ _PARAPHRASES = tuple(
         ),
         ("you pass", r"\b(?:when|once|as soon as) you pass (?=(?:a|an|the) )", "at "),
         ("round", r"(?<!\ba )\bround\b(?! (?:trip|table|of))", "around"),
-        (" on it/ on that", r"\b(?:keep|stay) on (?=it\b|that\b)", "stay with "),
         (" it", r"\b(?:come|walk|go|get) (?:up to|upon) it\b", "run into it"),
         (
             " in it/ in that/ in the elevator",

@@ -15,6 +15,7 @@ __all__ = [
     "DOOR",
     "ELEVATOR",
     "FLOORISH",
+    "GOES_ON",
     "HALL",
     "MOVE_VERB",
     "ON_SIDE",
@@ -59,6 +60,12 @@ TURN_VERB = (
     r"(?:turn|take|make|hang|hook|swing|bear|veer|cut|go|goes|head|keep|stay|stick|hug|going|heading"
     r"|turning|walking|walk|taking|hanging|making|turned|branch off|peel off|turn off|face|set off"
     r"|setting off|start off|starting off|head off|heading off|go off|pivot|rotate|step|steer)"
+)
+# What is said right after a branch one passes ("at the opening on your left, keep going").
+GOES_ON = (
+    r"(?:youll |you will |you )?(?:just )?(?:dont turn|keep going|stay straight|go straight"
+    r"|continue|carry on|ignore it|keep straight|go past it|pass it|skip it|go on straight|keep on"
+    r"|carry straight)"
 )
 ELEVATOR = r"(?:elevators?|elevator bank|escalators?)"
 STAIRS = r"(?:stairs|staircase|stairwell|stairway|steps)"

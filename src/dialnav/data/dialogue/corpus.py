@@ -14,7 +14,6 @@ from dialnav.data.dialogue.generate import GENERATOR_VERSION, CorpusConfig, Gene
 from dialnav.data.dialogue.noise import AsrChannel
 from dialnav.data.dialogue.sample import Sample
 from dialnav.data.dialogue.shards import MANIFEST, prepare_dir, write_atomic, write_shards
-from dialnav.data.dialogue.speakers import make_speakers
 from dialnav.data.dialogue.stats import corpus_stats, speaker_stats, stats_markdown
 from dialnav.errors import DataError
 
@@ -51,9 +50,7 @@ def build_corpus(
 ) -> dict[str, Any]:
     """Generate ``config`` into ``out``; returns the manifest (also written, last)."""
     prepare_dir(out, force=force)
-    speakers = make_speakers(
-        list(config.speakers) if config.speakers is not None else None, dict(config.phrasings)
-    )
+    speakers = config.speaker_styles()
     channel = AsrChannel.load()
     log = GenerationLog()
     samples: list[Sample] = []

@@ -65,6 +65,12 @@ class CorpusConfig:
         if any(w < 0 for w in self.mix.values()) or sum(self.mix.values()) <= 0:
             raise ConfigError(f"mix weights must be >= 0 and not all zero, got {self.mix}")
 
+    def speaker_styles(self) -> tuple[Speaker, ...]:
+        """The speakers this corpus draws from, with its phrasings (:class:`ConfigError` for an
+        unknown speaker name)."""
+        names = list(self.speakers) if self.speakers is not None else None
+        return make_speakers(names, dict(self.phrasings))
+
 
 @dataclass(slots=True)
 class GenerationLog:
@@ -81,9 +87,7 @@ def generate(
     log: GenerationLog | None = None,
 ) -> Iterator[Sample]:
     """Yield ``config.samples`` samples; the same config yields the same samples in order."""
-    speakers = make_speakers(
-        list(config.speakers) if config.speakers is not None else None, dict(config.phrasings)
-    )
+    speakers = config.speaker_styles()
     channel = channel if channel is not None else AsrChannel.load()
     log = log if log is not None else GenerationLog()
     rng = random.Random(f"dialnav-corpus-{config.seed}")
