@@ -9,6 +9,7 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
 from dialnav.cli.registry import Runner, command
+from dialnav.data.dialogue.asr_collect import CollectConfig
 from dialnav.data.dialogue.corpus import build_corpus
 from dialnav.data.dialogue.generate import CorpusConfig
 from dialnav.data.dialogue.phrasings import load_phrasings
@@ -94,10 +95,11 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
 
 ASR_DESCRIPTION = """\
 Measure the ASR noise channel: speak generated utterances with real voices (piper joe, espeak-ng;
-clean and with 15/8 dB white noise), recognise them with Whisper base, and fit substitution,
-deletion and insertion rates by word alignment. Writes asr_pairs.jsonl, tts_asr.jsonl (the real
-TTS → ASR samples, a shard of their own in every corpus) and asr_channel.json. Needs the [speech]
-extra; downloads nothing.
+clean and with 15/8 dB white noise), recognise them with Whisper base as dialnav hears (with its
+directions prompt), and fit substitution, deletion and insertion rates by word alignment on the
+pairs of folds 0-3 (fold 4's are its held-out tts-asr shard). Writes asr_pairs.jsonl,
+tts_asr.jsonl (the real TTS → ASR samples, a shard of their own in every corpus) and
+asr_channel.json. Needs the [speech] extra; downloads nothing.
 
 examples:
   dialnav data dialogue-asr --out src/dialnav/data/dialogue/assets --force
@@ -113,11 +115,13 @@ examples:
 )
 def _setup_asr(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--out", required=True, type=Path, help="output folder for the assets")
-    parser.add_argument("--utterances", type=int, default=240, help="how many (default 240)")
+    parser.add_argument(
+        "--utterances", type=int, default=CollectConfig().utterances, help="how many (default 1200)"
+    )
     parser.add_argument("--force", action="store_true", help="overwrite existing assets")
 
     def run(args: argparse.Namespace) -> int:
-        from dialnav.data.dialogue.asr_collect import CollectConfig, collect, write_assets
+        from dialnav.data.dialogue.asr_collect import collect, write_assets
 
         if args.utterances < 1:
             raise ConfigError(f"--utterances must be at least 1, got {args.utterances}")

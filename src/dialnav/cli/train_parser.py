@@ -12,6 +12,7 @@ from typing import Any
 
 from dialnav.cli.common import phase_progress, task_progress
 from dialnav.cli.registry import Runner, command
+from dialnav.data.dialogue.pools import HELD_OUT_FOLD
 from dialnav.errors import DialnavError
 
 DESCRIPTION = """\
@@ -28,7 +29,7 @@ examples:
   dialnav train parser --corpus data-out/dialogue --out runs/smoke --max-samples 200 --max-steps 5
 """
 
-HELD_OUT = 4
+HELD_OUT = HELD_OUT_FOLD
 
 
 @command("train", "parser", help="train the neural parser (ONNX export)", description=DESCRIPTION)

@@ -3,7 +3,9 @@ made up (route-bearing words are not deleted, inserted, or substituted except by
 
 from __future__ import annotations
 
+import json
 import random
+from importlib import resources
 
 import pytest
 from hypothesis import given, settings
@@ -93,8 +95,12 @@ def test_fitted_table_keeps_only_safe_confusions_and_insertions() -> None:
     heard_for_that = CHANNEL.words["that"].subs[0]
     assert heard_for_that  # the other confusions of "that" stay
     assert not {"left", "not"} & set(heard_for_that)
-    assert CHANNEL.words["next"].subs[0] == ()  # "left" and "and" (a dropped "next") are gone
-    assert CHANNEL.words["next"].sub > 0.05  # the rate itself is still the fitted one
+    assert CHANNEL.words["next"].subs[0] == ()  # "left" (a route word) and the rest are gone
+    fitted = json.loads(
+        (resources.files("dialnav.data.dialogue") / "assets" / "asr_channel.json").read_text()
+    )
+    # the rate itself is still the fitted one
+    assert CHANNEL.words["next"].sub == pytest.approx(fitted["words"]["next"]["sub"])
 
 
 @pytest.mark.parametrize(

@@ -5,7 +5,10 @@ Voices: piper (en_US joe) and espeak-ng, through :mod:`dialnav.speech`; recognis
 15 dB and 8 dB SNR (a quiet and a busy hallway), because people are not studio recordings.
 Nothing is downloaded: the voice and the model come from installed wheels (``[speech]`` extra).
 
-Regenerate the shipped assets (a few minutes on a laptop CPU)::
+The channel is fitted on the pairs of folds 0-3 only: fold 4's pairs are its held-out ``tts-asr``
+shard, so no word confusion heard there reaches the corpus the shipped parser trains on.
+
+Regenerate the shipped assets (26 minutes on 2 CPU cores)::
 
     dialnav data dialogue-asr --out src/dialnav/data/dialogue/assets --force
 """
@@ -23,6 +26,7 @@ import numpy as np
 from dialnav._optional import require
 from dialnav.data.dialogue.asr_fit import fit_channel
 from dialnav.data.dialogue.generate import CorpusConfig, generate
+from dialnav.data.dialogue.pools import HELD_OUT_FOLD
 from dialnav.data.dialogue.sample import Sample
 from dialnav.data.dialogue.shards import write_atomic
 from dialnav.errors import DataError
@@ -43,7 +47,7 @@ CONDITIONS: tuple[tuple[str, float | None], ...] = (
 class CollectConfig:
     """How many utterances to speak and recognise, drawn from which seed's corpus."""
 
-    utterances: int = 240
+    utterances: int = 1200  # 240 per fold: one sample is 0.4 points of a fold's shard
     seed: int = 1000  # not the default corpus seed: these sentences are new
     max_chars: int = 220  # long utterances take long to speak and say little more
 
@@ -100,18 +104,25 @@ def collect(
 
 
 def write_assets(out: Path, pairs: list[dict[str, Any]], samples: list[Sample]) -> dict[str, Any]:
-    """Write ``asr_pairs.jsonl``, ``tts_asr.jsonl`` and the fitted ``asr_channel.json``."""
+    """Write ``asr_pairs.jsonl``, ``tts_asr.jsonl`` and ``asr_channel.json``, fitted on the pairs
+    of every fold but the held-out one (:class:`DataError` if none is left)."""
+    fitted = [p for p, s in zip(pairs, samples, strict=True) if s.fold != HELD_OUT_FOLD]
+    if not fitted:
+        raise DataError(f"every pair is of held-out fold {HELD_OUT_FOLD}: nothing to fit on")
     conditions: dict[str, dict[str, Any]] = {}
     for voice, snr in sorted(set(CONDITIONS), key=str):
-        sub = [(p["ref"], p["hyp"]) for p in pairs if p["voice"] == voice and p["snr_db"] == snr]
+        sub = [(p["ref"], p["hyp"]) for p in fitted if p["voice"] == voice and p["snr_db"] == snr]
         if sub:
             fit = fit_channel(sub)
             key = f"{voice}@{'clean' if snr is None else f'{snr:g}dB'}"
             conditions[key] = {"utterances": fit["utterances"], "wer": fit["wer"]}
     table = fit_channel(
-        [(p["ref"], p["hyp"]) for p in pairs],
+        [(p["ref"], p["hyp"]) for p in fitted],
         meta={
             "source": "tts-asr fit: piper en_US-joe-medium + espeak-ng en-us, Whisper base int8",
+            "fitted_on": (
+                f"the pairs of folds other than {HELD_OUT_FOLD} ({len(fitted)} of {len(pairs)})"
+            ),
             "conditions": conditions,
         },
     )

@@ -11,9 +11,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["N_FOLDS", "Pool"]
+__all__ = ["HELD_OUT_FOLD", "N_FOLDS", "Pool"]
 
 N_FOLDS = 5
+# The test fold: the shipped parser never trains, calibrates or fits its ASR channel on it.
+HELD_OUT_FOLD = 4
 
 
 @dataclass(frozen=True, slots=True)
