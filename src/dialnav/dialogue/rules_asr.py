@@ -26,6 +26,8 @@ _ALWAYS: Final = {
     "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
     "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "coroner": "corner",
     "clean": "then", "flour": "floor", "ghost": "go", "isle": "aisle",
+    "thaimin": "mean", "dome": "go", "caridorm": "corridor", "caridor": "corridor",
+    "carridor": "corridor",
 }  # fmt: skip
 
 
@@ -96,6 +98,7 @@ _ITS_HEARD: Final = {
     "places": wordset("the a on in"), "as": wordset("in on"),
 }  # fmt: skip
 _AT_PLACE = wordset("end ends t corner bend intersection junction next")
+_VEER_NEXT = wordset(f"{BOUNDARY} and then at into once after from")
 
 
 # Misrecognitions spread over several words.
@@ -104,11 +107,18 @@ _PHRASES = re.compile(
     r"|(?P<corridors>karim or)"
     r"|(?P<hang>hangar)|(?P<hook>hooker)"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
-    r"|(?<=i )get (?:the|a) rest))\b"
+    r"|(?<=i )get (?:the|a) rest)"
+    r"|(?P<corridor2>car (?:reward|report|over|more|remote|radar|ridor))"
+    r"|(?P<intersection>(?:end|in|an) or section|(?<=at the )section)"
+    r"|(?P<deadend>(?<=at the )(?:men|man|bed|event) (?:and|end|in))"
+    r"|(?P<follow>(?:(?<=turns )|(?<=bends )|(?<=curves ))it"
+    r"(?= (?:\||then\b|and\b|so\b|after\b|from\b|until\b|till\b)|$)))\b"
 )
 _PHRASE_FOR = {
     "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
     "hook": "hook a", "passage": "passage", "forget": "i forget the rest",
+    "corridor2": "corridor", "intersection": "intersection", "deadend": "dead end",
+    "follow": "follow it",
 }  # fmt: skip
 
 
@@ -264,7 +274,7 @@ def _one(
         return "on"  # "the help desk my your right": "on" heard as "my"
     if w == "my":
         return "that" if prev == "after" else "the"  # "on my right", "after my" (after that)
-    if w in {"of", "ill", "load"} and nxt == "it" and prev in _FOLLOW_LEAD:
+    if w in {"of", "ill", "load", "ouch", "aro"} and nxt == "it" and prev in _FOLLOW_LEAD:
         return "follow"  # "the hallway turns, just of it"
     if w == "key" and nxt in {"going", "walking", "straight", "on"}:
         return "keep"
@@ -276,7 +286,22 @@ def _one(
         return "left"  # "it's on your rest", "hang a red at …"
     if w in {"were", "bare"} and nxt in {"left", "right"}:
         return "veer" if w == "were" else "bear"
-    if w in {"new", "you"} and nxt == "turn" and prev in {"a", "the", "make", "do", "an"}:
+    if (
+        w == "be"
+        and nxt in _SIDES
+        and prev in {"and", "please", "then", "just"}
+        and (after in _VEER_NEXT)
+    ):
+        return "veer"  # "go ahead and be right, and then …" (but "it'll be right there")
+    if w == "elevators" and nxt == "kind" and after == "of":
+        return "are"  # "the lights lift's kind of dim there"
+    if w == "par" and nxt in {"by", "till", "until", "all", "straight", "past", "down"}:
+        return "go"  # "let two walkways par by"
+    if (
+        w in {"new", "you", "view", "few"}
+        and nxt == "turn"
+        and prev in {"a", "the", "make", "do", "an"}
+    ):
         return "u"  # "make a you turn"
     if w in {"never", "then"} and prev in _BEFORE_DEAD and nxt in {"end", "ends", "ahead", "had"}:
         return "dead"  # "at the never end"

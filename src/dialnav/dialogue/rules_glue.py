@@ -38,6 +38,10 @@ _THE_HEARD: Final = {
     "for": wordset("at past pass on around round into skip take to"),
     "a": wordset("on to at off hit face into"),  # ("take a left" stays)
     "that": wordset("to at on past all"),  # ("take that right" stays)
+    "to": wordset("past pass passing skip by on"),  # "go past to opening" ("go to the left" stays)
+    "are": wordset("at past pass skip by take on"),  # "at are t"
+    "and": wordset("on"),  # "on and right side"
+    "little": wordset("past pass"),  # "pass little hall on your left"
 }
 # Verbs "you" comes before: "until the hit", "the way the came".
 _YOU_VERBS = wordset("hit came reach cant can will should need have arrive")
@@ -51,6 +55,30 @@ _BENDING_ENDING = _BENDING | wordset("stops ends splits")
 _DESTINATION = wordset("place room office lab door destination")
 _TURNED_NEXT = wordset("back around round")
 _PLURAL_ORDINALS: Final = {"seconds": "second", "thirds": "third", "firsts": "first"}
+# What "on" is heard as before "your/the left/right", and the words such a side follows.
+_ON_HEARD = wordset("more normal under along in an and long")
+_PLACED = wordset(
+    "is its be are hall hallway walkway corridor opening passage aisle door doors office room one"
+    " place elevator elevators lifts there closet lab first second third next"
+)
+# Verbs "going to"/"gonna" comes before: "you're to pass", "you're going can pass".
+_GOING_VERBS = wordset(
+    "pass go take turn make keep see skip walk head need have hit run find reach come get stay"
+    " follow hang want"
+)
+_AFTER_THAT_NEXT = wordset(
+    "take turn go head hang hook make swing bear veer keep walk i im its youll you theres"
+)
+_FACE_NEXT = wordset(f"{BOUNDARY} then and i ive past right left so go turn take once after")
+_RIGHT_IN_FRONT = wordset("and then person it an at on under")
+_SCRATCH_HEARD = wordset("the have head it than at")
+_OFF_LEAD = wordset("are get gets step stepping getting")
+_ELEVATOR = wordset("elevator elevators lift")
+_TO_HEARD = wordset("can counter adopt")
+# Words the recogniser inserts between a determiner and its route noun: "the going hall".
+_STRAY_AFTER_THE = wordset("going there it are get you and to make in car")
+_STRAY_NOUN = _THE_NOUN | wordset("dead door doors office room halls hallways corridors")
+_NUMBER_WORDS = wordset("one two three four five six seven eight nine ten")
 
 
 def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
@@ -64,7 +92,7 @@ def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "the"  # "around these corner", "on a left", "at for t", "take with lift"
     if w == "the" and nxt in _YOU_VERBS:
         return "you"  # "until the hit the wall"
-    if w in {"of", "load", "go"} and nxt in {"the", "this"} and after in _FOLLOWED:
+    if w in {"of", "load", "go", "ouch", "aro"} and nxt in {"the", "this"} and after in _FOLLOWED:
         if w != "go" and prev in _FOLLOW_LEAD:
             return "follow"  # "so of the hallway around", "then load the curve"
         if w == "go" and nxt == "the":
@@ -93,4 +121,63 @@ def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "turn"  # "make a u turned", "turned back"
     if w in _PLURAL_ORDINALS and prev == "the":
         return _PLURAL_ORDINALS[w]  # "the seconds right"
+    return _glue_more(w, prev, nxt, after)
+
+
+def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
+    """More of :func:`glue` (the thirteenth session's 1,200 real pairs heard as dialnav hears)."""
+    if w in _ON_HEARD and nxt in {"your", "the"} and after in _SIDES and prev in _PLACED:
+        return "on"  # "it's more your right", "the walkway normal your left", "under the left"
+    if w == "under" and nxt in _SIDES and prev in _PLACED:
+        return "on your"  # "the room is under left"
+    if w in _RIGHT_IN_FRONT and prev == "right" and nxt == "front":
+        return "in"  # "it's right and front of you"
+    if w in _SCRATCH_HEARD and prev == "scratch":
+        return "that"  # "left, scratch have, right"
+    if w in {"is", "phase"} and prev == "about" and nxt in _FACE_NEXT:
+        return "face"  # "do an about is"
+    if w == "to" and prev == "are" and nxt in _GOING_VERBS:
+        return "going to"  # "you're to pass two halls": "gonna" heard as "to"
+    if (
+        w in {"can", "the", "a", "after", "counter", "adopt"}
+        and prev == "going"
+        and (nxt in _GOING_VERBS)
+    ):
+        return "to"  # "you're going can pass the first opening"
+    if w == "the" and prev == "after" and nxt in _AFTER_THAT_NEXT:
+        return "that"  # "after the take the second opening"
+    if w == "a" and prev == "go" and nxt in {"the", "first", "second", "third", "next"}:
+        return "by"  # "go a the first right"
+    if w in {"alter", "own", "old"} and nxt == "the" and after == "way":
+        return "all"  # "go alter the way down"
+    if w in {"go", "of", "up"} and prev in _OFF_LEAD and nxt == "the" and after in _ELEVATOR:
+        return "off"  # "once you're go the elevator"
+    if w == "our" and prev in {"no", "wait"} and nxt in _SIDES:
+        return "sorry"  # "go right, no, our left"
+    if w in {"on", "ive"} and prev in _SIDES and nxt == "no":
+        return ""  # "uh" heard: "turn left on no right"
+    if w == "or" and prev in {"to", "up", "down"} and (nxt in _NUMBER_WORDS or _counted(nxt)):
+        return "level"  # "go up to or five"
+    if w in _TO_HEARD and nxt in {"your", "the"} and after in _SIDES:
+        return "to"  # "there's an elevator can your left", "look counter your left"
+    if w == "to" and prev == "on" and nxt in {"the", "your"} and after in _SIDES:
+        return ""  # inserted: "it'll be on to the left"
+    if w in _STRAY_AFTER_THE and prev in {"the", "a"} and nxt in _STRAY_NOUN:
+        return ""  # inserted: "the going hall bends", "at the it dead end"
+    if w == "it" and prev == "around" and nxt == "to":
+        return ""  # inserted: "follow the hall around it to the right"
+    if (w == "you" and prev == "mean" and nxt in _SIDES) or (
+        w == "and" and prev in {"take", "pass", "past", "skip", "into"} and nxt in {"the", "a"}
+    ):
+        return ""  # inserted: "i mean you right", "take and the corridor on your right"
+    if w == "ice" and nxt == "mean":
+        return "i"
+    if w == "looked" and nxt in {"to", "at", "left", "right"}:
+        return "look"  # "then looked to your left"
+    if w == "hallways" and nxt in _BENDING_ENDING:
+        return "hallway"  # "the hallways turns"
     return None
+
+
+def _counted(word: str) -> bool:
+    return word[:1] in {"n", "o"} and word[1:].isdigit()
