@@ -29,7 +29,7 @@ _TO_SIDE = wordset(
 # Singular route nouns a "the" names: "around these corner", "at its first", "on with right".
 _THE_NOUN = wordset(
     "t end corner bend curve first second third fourth fifth next left right opening hall hallway"
-    " corridor passage walkway aisle elevator lift wall other way"
+    " corridor passage walkway aisle elevator lift wall other way dead intersection junction"
 )
 _THE_HEARD: Final = {
     "these": wordset("around to past at on into down take follow"),
@@ -38,10 +38,11 @@ _THE_HEARD: Final = {
     "for": wordset("at past pass on around round into skip take to"),
     "a": wordset("on to at off hit face into"),  # ("take a left" stays)
     "that": wordset("to at on past all"),  # ("take that right" stays)
-    "to": wordset("past pass passing skip by on"),  # "go past to opening" ("go to the left" stays)
+    "to": wordset("past pass passing skip by on at to"),  # "go past to opening", "at to t"
     "are": wordset("at past pass skip by take on"),  # "at are t"
-    "and": wordset("on"),  # "on and right side"
-    "little": wordset("past pass"),  # "pass little hall on your left"
+    "and": wordset("on past pass"),  # "on and right side", "go past and hall on the left"
+    "little": wordset("past pass skip into take"),  # "pass little hall on your left"
+    "it": wordset("at"),  # "at it t" ("go past it, next …" stays)
 }
 # Verbs "you" comes before: "until the hit", "the way the came".
 _YOU_VERBS = wordset("hit came reach cant can will should need have arrive")
@@ -59,7 +60,8 @@ _PLURAL_ORDINALS: Final = {"seconds": "second", "thirds": "third", "firsts": "fi
 _ON_HEARD = wordset("more normal under along in an and long")
 _PLACED = wordset(
     "is its be are hall hallway walkway corridor opening passage aisle door doors office room one"
-    " place elevator elevators lifts there closet lab first second third next"
+    " place elevator elevators lifts there closet lab first second third next by halls hallways"
+    " walkways corridors openings table"
 )
 # Verbs "going to"/"gonna" comes before: "you're to pass", "you're going can pass".
 _GOING_VERBS = wordset(
@@ -71,7 +73,7 @@ _AFTER_THAT_NEXT = wordset(
 )
 _FACE_NEXT = wordset(f"{BOUNDARY} then and i ive past right left so go turn take once after")
 _RIGHT_IN_FRONT = wordset("and then person it an at on under")
-_SCRATCH_HEARD = wordset("the have head it than at")
+_SCRATCH_HEARD = wordset("the have head it than at night")
 _OFF_LEAD = wordset("are get gets step stepping getting")
 _ELEVATOR = wordset("elevator elevators lift")
 _TO_HEARD = wordset("can counter adopt")
@@ -79,6 +81,9 @@ _TO_HEARD = wordset("can counter adopt")
 _STRAY_AFTER_THE = wordset("going there it are get you and to make in car")
 _STRAY_NOUN = _THE_NOUN | wordset("dead door doors office room halls hallways corridors")
 _NUMBER_WORDS = wordset("one two three four five six seven eight nine ten")
+_ORDINAL_WORDS = wordset("first second third fourth fifth")  # not "next, it's right there"
+_HALLS = wordset("hall hallway corridor passage walkway aisle opening")
+_HALLS_SAID = _HALLS | wordset("halls hallways walkways corridors openings")
 
 
 def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
@@ -134,7 +139,7 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "in"  # "it's right and front of you"
     if w in _SCRATCH_HEARD and prev == "scratch":
         return "that"  # "left, scratch have, right"
-    if w in {"is", "phase"} and prev == "about" and nxt in _FACE_NEXT:
+    if w in {"is", "phase", "a"} and prev == "about" and nxt in _FACE_NEXT:
         return "face"  # "do an about is"
     if w == "to" and prev == "are" and nxt in _GOING_VERBS:
         return "going to"  # "you're to pass two halls": "gonna" heard as "to"
@@ -170,12 +175,67 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
         w == "and" and prev in {"take", "pass", "past", "skip", "into"} and nxt in {"the", "a"}
     ):
         return ""  # inserted: "i mean you right", "take and the corridor on your right"
-    if w == "ice" and nxt == "mean":
-        return "i"
+    if w in {"ice", "my"} and nxt == "mean":
+        return "i"  # "go left, my mean right"
+    if w == "your" and nxt in _SIDES and prev in _PLACED - _HALLS_SAID:
+        return "on your"  # "on" dropped: "the room is your right", "the first corridor your left"
+    if (
+        w == "at"
+        and prev in {"around", "corner", "bend", "curve"}
+        and nxt in _YOUR
+        and (after in _SIDES)
+    ):
+        return "to"  # "follow the hall around at the right"
+    if w == "after" and nxt == "the" and after in {"t", "dead", "end"}:
+        return "at"  # "after the t take a left": you cannot go past a t or a dead end
+    if w == "scratch" and nxt in _SIDES:
+        return "scratch that"  # "that" dropped: "on the right, scratch, left"
+    if w == "all" and prev in _SIDES and nxt in _SIDES:
+        return "actually"  # "it's on your right, all, left"
+    if w == "its" and (prev == "follow" or nxt in _BENDING_ENDING):
+        return "it"  # "follow it's around the corner", "then it's bends, go with it"
+    if w == "ends" and prev == "the":
+        return "end"  # "at the ends of the walkway"
+    if w == "must" and prev == "right" and nxt in {"a", "the"}:
+        return "by"  # "the next left, right must a bulletin board"
+    if w == "a" and prev == "no" and nxt == "other":
+        return "the"  # "left, no, a other way"
+    if w == "there" and ((nxt == "far" and after == "as") or (prev == "far" and nxt == "i")):
+        return "as"  # "that's there far as i know"
     if w == "looked" and nxt in {"to", "at", "left", "right"}:
         return "look"  # "then looked to your left"
     if w == "hallways" and nxt in _BENDING_ENDING:
         return "hallway"  # "the hallways turns"
+    return _stray(w, prev, nxt, after)
+
+
+def _stray(w: str, prev: str, nxt: str, after: str) -> str | None:
+    """``""`` for a word the recogniser inserted between these neighbours, else ``None``."""
+    ordinal = prev in _ORDINAL_WORDS
+    if w in {"it", "all", "after"} and ordinal and nxt in _SIDES | {"opening"}:
+        return ""  # "at the first it opening", "the second all right" (but "first, going left")
+    if w == "going" and ((prev == "off" and nxt == "the") or (prev == "turn" and nxt in _SIDES)):
+        return ""  # "off going the elevator", "you're gonna turn going left"
+    if w in {"it", "after"} and prev in {"back", "turn"} and nxt in {"around", "back"}:
+        return ""  # "turn back it around", "turn after back around"
+    if w == "it" and prev == "other" and nxt == "way":
+        return ""  # "the other it way"
+    if w == "there" and (
+        (prev in _HALLS and nxt == "on")
+        or (prev == "no" and nxt in {"sorry", "i", "wait"})
+        or (prev == "go" and nxt == "ahead")
+    ):
+        return ""  # "go past the hallway there on the right", "no there sorry", "go there ahead"
+    if w == "the" and prev == "level":
+        return ""  # "go down to level the one"
+    if w == "and" and (
+        (prev == "dead" and nxt == "end") or (prev == "right" and nxt == "in" and after == "front")
+    ):
+        return ""  # "at the dead and end", "the elevators are right and in front of you"
+    if w == "a" and ((nxt == "i" and after == "mean") or prev in {"level", "remember"}):
+        return ""  # "on the right a i mean left", "get to level a one", "if i remember a right"
+    if w == "make" and nxt == "on":
+        return ""  # "it's make on your right"
     return None
 
 
