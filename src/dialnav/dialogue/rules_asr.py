@@ -27,7 +27,8 @@ _ALWAYS: Final = {
     "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "coroner": "corner",
     "clean": "then", "flour": "floor", "ghost": "go", "isle": "aisle",
     "thaimin": "mean", "dome": "go", "caridorm": "corridor", "caridor": "corridor",
-    "carridor": "corridor",
+    "carridor": "corridor", "afternap": "after that", "buy": "by", "alleymaker": "elevator",
+    "alligator": "elevator", "iles": "aisles",
 }  # fmt: skip
 
 
@@ -111,6 +112,8 @@ _PHRASES = re.compile(
     r"|(?P<corridor2>car (?:reward|report|over|more|remote|radar|ridor))"
     r"|(?P<intersection>(?:end|in|an) or section|(?<=at the )section)"
     r"|(?P<deadend>(?<=at the )(?:men|man|bed|event) (?:and|end|in))"
+    r"|(?P<end>(?<=the far )and|(?<=the dead )(?:and|an|in)(?! end\b))"
+    r"|(?P<no>(?<=left )i know(?= right\b)|(?<=right )i know(?= left\b))"
     r"|(?P<follow>(?:(?<=turns )|(?<=bends )|(?<=curves ))it"
     r"(?= (?:\||then\b|and\b|so\b|after\b|from\b|until\b|till\b)|$)))\b"
 )
@@ -118,7 +121,7 @@ _PHRASE_FOR = {
     "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
     "hook": "hook a", "passage": "passage", "forget": "i forget the rest",
     "corridor2": "corridor", "intersection": "intersection", "deadend": "dead end",
-    "follow": "follow it",
+    "follow": "follow it", "end": "end", "no": "no",
 }  # fmt: skip
 
 
@@ -242,6 +245,8 @@ def _one(
         return "straight"  # "go trade ahead", "it's the door state head"
     if w == "end" and prev == BOUNDARY and nxt in _HEAD_NEXT:
         return "head"  # "end straight down the hallway" opening a clause
+    if w == "end" and prev in {"so", "and"} and nxt in _TURN_VERBS - {"head"}:
+        return "then"  # "go down this hallway so end swing right"
     if (
         w == "we"
         and prev == "the"
@@ -262,7 +267,7 @@ def _one(
         return "all"  # "take that wall the way to the end"
     if w in {"at", "for"} and prev == "where" and nxt in {"stops", "ends", "splits", "bends"}:
         return "it"  # "where at stops"
-    if w in {"feet", "d"} and prev in {"the", "a", "these"}:
+    if w in {"feet", "d", "ti", "teeth"} and prev in {"the", "a", "these"}:
         return "t"  # "at the feet junction"
     if w in {"eye", "dial"} and (prev in _DETERMINER or prev in _COUNTED):
         return "aisle"

@@ -135,6 +135,8 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "on"  # "it's more your right", "the walkway normal your left", "under the left"
     if w == "under" and nxt in _SIDES and prev in _PLACED:
         return "on your"  # "the room is under left"
+    if w == "around" and nxt == "your" and after in _SIDES and prev in _PLACED:
+        return "on"  # "pass the hallway around your right" (but "around the corner")
     if w in _RIGHT_IN_FRONT and prev == "right" and nxt == "front":
         return "in"  # "it's right and front of you"
     if w in _SCRATCH_HEARD and prev == "scratch":
@@ -186,7 +188,7 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
         and (after in _SIDES)
     ):
         return "to"  # "follow the hall around at the right"
-    if w == "after" and nxt == "the" and after in {"t", "dead", "end"}:
+    if w == "after" and nxt == "the" and after in {"t", "dead", "end", "tea", "tee", "ti", "teeth"}:
         return "at"  # "after the t take a left": you cannot go past a t or a dead end
     if w == "scratch" and nxt in _SIDES:
         return "scratch that"  # "that" dropped: "on the right, scratch, left"
