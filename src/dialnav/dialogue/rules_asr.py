@@ -28,7 +28,7 @@ _ALWAYS: Final = {
     "clean": "then", "flour": "floor", "ghost": "go", "isle": "aisle",
     "thaimin": "mean", "dome": "go", "caridorm": "corridor", "caridor": "corridor",
     "carridor": "corridor", "afternap": "after that", "buy": "by", "alleymaker": "elevator",
-    "alligator": "elevator", "iles": "aisles",
+    "alligator": "elevator", "iles": "aisles", "sit": "it",
 }  # fmt: skip
 
 
@@ -108,12 +108,14 @@ _PHRASES = re.compile(
     r"|(?P<corridors>karim or)"
     r"|(?P<hang>hangar)|(?P<hook>hooker)"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
-    r"|(?<=i )get (?:the|a) rest)"
+    r"|(?<=i )get (?:the|a) rest|(?<=i )to the rest)"
     r"|(?P<corridor2>car (?:reward|report|over|more|remote|radar|ridor))"
     r"|(?P<intersection>(?:end|in|an) or section|(?<=at the )section)"
     r"|(?P<deadend>(?<=at the )(?:men|man|bed|event) (?:and|end|in))"
     r"|(?P<end>(?<=the far )and|(?<=the dead )(?:and|an|in)(?! end\b))"
     r"|(?P<no>(?<=left )i know(?= right\b)|(?<=right )i know(?= left\b))"
+    r"|(?P<stray>(?:(?<=the first )|(?<=the second )|(?<=the third )|(?<=the next ))going"
+    r"(?= (?:left|right)\b))"
     r"|(?P<follow>(?:(?<=turns )|(?<=bends )|(?<=curves ))it"
     r"(?= (?:\||then\b|and\b|so\b|after\b|from\b|until\b|till\b)|$)))\b"
 )
@@ -121,7 +123,7 @@ _PHRASE_FOR = {
     "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
     "hook": "hook a", "passage": "passage", "forget": "i forget the rest",
     "corridor2": "corridor", "intersection": "intersection", "deadend": "dead end",
-    "follow": "follow it", "end": "end", "no": "no",
+    "follow": "follow it", "end": "end", "no": "no", "stray": "",
 }  # fmt: skip
 
 

@@ -38,11 +38,13 @@ _THE_HEARD: Final = {
     "for": wordset("at past pass on around round into skip take to"),
     "a": wordset("on to at off hit face into"),  # ("take a left" stays)
     "that": wordset("to at on past all"),  # ("take that right" stays)
-    "to": wordset("past pass passing skip by on at to"),  # "go past to opening", "at to t"
+    "to": wordset(
+        "past pass passing skip by on at to all around"
+    ),  # "go past to opening", "at to t"
     "are": wordset("at past pass skip by take on"),  # "at are t"
-    "and": wordset("on past pass"),  # "on and right side", "go past and hall on the left"
+    "and": wordset("on past pass at around"),  # "on and right side", "at and end"
     "little": wordset("past pass skip into take"),  # "pass little hall on your left"
-    "it": wordset("at"),  # "at it t" ("go past it, next …" stays)
+    "it": wordset("at around"),  # "at it t", "around it corner" ("go past it, next …" stays)
 }
 # Verbs "you" comes before: "until the hit", "the way the came".
 _YOU_VERBS = wordset("hit came reach cant can will should need have arrive")
@@ -69,20 +71,22 @@ _GOING_VERBS = wordset(
     " follow hang want"
 )
 _AFTER_THAT_NEXT = wordset(
-    "take turn go head hang hook make swing bear veer keep walk i im its youll you theres"
+    "take turn go head hang hook make swing bear veer keep walk i im its youll you theres branch"
+    " follow at duck stay"
 )
-_FACE_NEXT = wordset(f"{BOUNDARY} then and i ive past right left so go turn take once after")
+_FACE_NEXT = wordset(f"{BOUNDARY} then and i ive past right left so go turn take once after when")
 _RIGHT_IN_FRONT = wordset("and then person it an at on under")
 _SCRATCH_HEARD = wordset("the have head it than at night")
 _OFF_LEAD = wordset("are get gets step stepping getting")
 _ELEVATOR = wordset("elevator elevators lift")
 _TO_HEARD = wordset("can counter adopt")
 # Words the recogniser inserts between a determiner and its route noun: "the going hall".
-_STRAY_AFTER_THE = wordset("going there it are get you and to make in car")
+_STRAY_AFTER_THE = wordset("going there it are get you and to make in car hundred all")
 _STRAY_NOUN = _THE_NOUN | wordset("dead door doors office room halls hallways corridors")
 _NUMBER_WORDS = wordset("one two three four five six seven eight nine ten")
 _ORDINAL_WORDS = wordset("first second third fourth fifth")  # not "next, it's right there"
 _HALLS = wordset("hall hallway corridor passage walkway aisle opening")
+_PASSING = wordset("past pass passing skip")
 _HALLS_SAID = _HALLS | wordset("halls hallways walkways corridors openings")
 
 
@@ -118,7 +122,11 @@ def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "it"  # "ignore at", "ride at down"
     if w == "for" and prev == "it" and nxt in _BENDING:
         return "where it"  # "follow it for bends"
-    if w == "in" and prev in _DESTINATION and (nxt in {"my", "right", "left"} or after in _SIDES):
+    if (
+        w == "in"
+        and prev in _DESTINATION
+        and (nxt in {"my", "right", "left"} or (after in _SIDES and nxt not in {"the", "your"}))
+    ):
         return "is"  # "the place in my new left", "the lab in right by the stairs"
     if w == "out" and nxt == "face" and prev in {BOUNDARY, "to", "an", "a", "do"}:
         return "about"  # "do an out face"
@@ -133,8 +141,8 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
     """More of :func:`glue` (the thirteenth session's 1,200 real pairs heard as dialnav hears)."""
     if w in _ON_HEARD and nxt in {"your", "the"} and after in _SIDES and prev in _PLACED:
         return "on"  # "it's more your right", "the walkway normal your left", "under the left"
-    if w == "under" and nxt in _SIDES and prev in _PLACED:
-        return "on your"  # "the room is under left"
+    if w == "under" and nxt in _SIDES and prev in _PLACED | {"on"}:
+        return "your" if prev == "on" else "on your"  # "the room is under left", "on under left"
     if w == "around" and nxt == "your" and after in _SIDES and prev in _PLACED:
         return "on"  # "pass the hallway around your right" (but "around the corner")
     if w in _RIGHT_IN_FRONT and prev == "right" and nxt == "front":
@@ -159,7 +167,7 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "all"  # "go alter the way down"
     if w in {"go", "of", "up"} and prev in _OFF_LEAD and nxt == "the" and after in _ELEVATOR:
         return "off"  # "once you're go the elevator"
-    if w == "our" and prev in {"no", "wait"} and nxt in _SIDES:
+    if w in {"our", "we"} and prev in {"no", "wait"} and nxt in _SIDES:
         return "sorry"  # "go right, no, our left"
     if w in {"on", "ive"} and prev in _SIDES and nxt == "no":
         return ""  # "uh" heard: "turn left on no right"
@@ -200,6 +208,17 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "end"  # "at the ends of the walkway"
     if w == "must" and prev == "right" and nxt in {"a", "the"}:
         return "by"  # "the next left, right must a bulletin board"
+    if w in {"know", "must"} and prev == "go" and nxt in {"the", "two", "three", "on", "a"}:
+        return "by"  # "go know the first left", "let two halls go must on your left"
+    if (
+        w == "are"
+        and prev in {"then", "to", "and", "just", "so"}
+        and nxt in {"the", "it"}
+        and (after in _FOLLOWED or after == "around")
+    ):
+        return "follow"  # "then are the hall around to the right"
+    if w == "so" and prev in {"youll", "to"} and nxt in _SIDES | {"through", "by", "past"}:
+        return "go"  # "you're going to so left", "you'll so through a set of doors"
     if w == "a" and prev == "no" and nxt == "other":
         return "the"  # "left, no, a other way"
     if w == "there" and ((nxt == "far" and after == "as") or (prev == "far" and nxt == "i")):
@@ -236,8 +255,14 @@ def _stray(w: str, prev: str, nxt: str, after: str) -> str | None:
         return ""  # "at the dead and end", "the elevators are right and in front of you"
     if w == "a" and ((nxt == "i" and after == "mean") or prev in {"level", "remember"}):
         return ""  # "on the right a i mean left", "get to level a one", "if i remember a right"
-    if w == "make" and nxt == "on":
-        return ""  # "it's make on your right"
+    if w == "make" and (nxt in {"on", "facing"} or (prev in _PASSING and nxt == "the")):
+        return ""  # "it's make on your right", "go past make the opening" ("make that left" stays)
+    if w == "the" and prev == "to" and nxt in _GOING_VERBS - {"go", "turn"}:
+        return ""  # "you're gonna the pass the hall"
+    if w == "there" and nxt in {"the", "your"} and prev in {"on", "take", "pass", "past"}:
+        return ""  # "at the opening on there the right"
+    if w == "im" and prev == "one" and nxt == "eighty":
+        return ""  # "do a one i'm eighty"
     return None
 
 
