@@ -28,7 +28,7 @@ _ALWAYS: Final = {
     "clean": "then", "flour": "floor", "ghost": "go", "isle": "aisle",
     "thaimin": "mean", "dome": "go", "caridorm": "corridor", "caridor": "corridor",
     "carridor": "corridor", "afternap": "after that", "buy": "by", "alleymaker": "elevator",
-    "alligator": "elevator", "iles": "aisles", "sit": "it",
+    "alligator": "elevator", "iles": "aisles", "sit": "it", "mend": "bend",
 }  # fmt: skip
 
 
@@ -114,6 +114,7 @@ _PHRASES = re.compile(
     r"|(?P<deadend>(?<=at the )(?:men|man|bed|event) (?:and|end|in))"
     r"|(?P<end>(?<=the far )and|(?<=the dead )(?:and|an|in)(?! end\b))"
     r"|(?P<no>(?<=left )i know(?= right\b)|(?<=right )i know(?= left\b))"
+    r"|(?P<eighty>(?<=one )a (?:d|b|be))"
     r"|(?P<stray>(?:(?<=the first )|(?<=the second )|(?<=the third )|(?<=the next ))going"
     r"(?= (?:left|right)\b))"
     r"|(?P<follow>(?:(?<=turns )|(?<=bends )|(?<=curves ))it"
@@ -123,7 +124,7 @@ _PHRASE_FOR = {
     "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
     "hook": "hook a", "passage": "passage", "forget": "i forget the rest",
     "corridor2": "corridor", "intersection": "intersection", "deadend": "dead end",
-    "follow": "follow it", "end": "end", "no": "no", "stray": "",
+    "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
 }  # fmt: skip
 
 
@@ -305,7 +306,7 @@ def _one(
     if w == "par" and nxt in {"by", "till", "until", "all", "straight", "past", "down"}:
         return "go"  # "let two walkways par by"
     if (
-        w in {"new", "you", "view", "few"}
+        w in {"new", "you", "view", "few", "huge"}
         and nxt == "turn"
         and prev in {"a", "the", "make", "do", "an"}
     ):

@@ -221,6 +221,8 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "go"  # "you're going to so left", "you'll so through a set of doors"
     if w == "a" and prev == "no" and nxt == "other":
         return "the"  # "left, no, a other way"
+    if w == "under" and prev == "the" and nxt in {"direction", "way"}:
+        return "other"  # "go the under direction"
     if w == "there" and ((nxt == "far" and after == "as") or (prev == "far" and nxt == "i")):
         return "as"  # "that's there far as i know"
     if w == "looked" and nxt in {"to", "at", "left", "right"}:
