@@ -204,7 +204,7 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "actually"  # "it's on your right, all, left"
     if w == "its" and (prev == "follow" or nxt in _BENDING_ENDING):
         return "it"  # "follow it's around the corner", "then it's bends, go with it"
-    if w == "ends" and prev == "the":
+    if w == "ends" and prev == "the" and nxt == "of":
         return "end"  # "at the ends of the walkway"
     if w == "must" and prev == "right" and nxt in {"a", "the"}:
         return "by"  # "the next left, right must a bulletin board"
