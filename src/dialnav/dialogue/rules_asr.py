@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 from typing import Final
 
-from dialnav.dialogue.rules_cues import BOUNDARY, wordset
+from dialnav.dialogue.rules_cues import BOUNDARY, ELEVATOR_WORDS, HALL_WORDS, PASSING, wordset
 from dialnav.dialogue.rules_glue import glue
 
 __all__ = ["repair"]
@@ -55,7 +55,6 @@ _BRANCH_LEAD = wordset(
 _STRAY_IT_PREV = wordset("at the to of past pass reach into")
 # What "it's" and "is" were heard as, and the words after them that make it so.
 _HALL_HEARD = wordset("swing palm in little or we whole")  # "hall", "opening", "corridor" misheard
-_HALL_WORDS = wordset("hall hallway corridor passage walkway aisle opening")
 _HALL_ACTS = wordset("turns bends curves swings opens")
 _COUNTED = wordset("the a an next another first second third")
 _TURN_VERBS = wordset("take turn go hang make swing hook head bear")
@@ -70,7 +69,6 @@ _OFF_LEAD = wordset("step stepping get getting come coming set setting branch br
 _RIDE_WORDS = wordset("up down go get it ride take")
 _FLOOR_NEXT = wordset("level floor the one two three four five six seven")
 _FLOOR_HEARD: Final = {"prima": "three", "karim": "two", "im": "five"}
-_ELEVATOR = wordset("elevator elevators lift stairs")
 _TAKES_THEM = wordset(
     "take took ride use pass past passing skip ignore follow see of by all both between ask tell"
     " find behind beside near"
@@ -85,7 +83,6 @@ _LIGHT_NOUN = wordset("switch switches fixture bulb on off is")
 _FOLLOWED = wordset("curve corner bend hall hallway corridor passage walkway aisle")
 _AHEAD_NEXT = wordset(f"of {BOUNDARY} a the just")
 _STRAY_SHORT = wordset("it i ill and with car want got my the a")
-_PASSING = wordset("past pass passing skip by")
 _MY_KEEP = wordset("on to off after in")
 _SIDE_KEEP = wordset("far very left right")
 _USE_ELEVATOR = wordset("find take use ride fake theres see")
@@ -200,7 +197,7 @@ def _one(
         return ""  # an inserted word: "the door straight with ahead"
     if w in _HALL_HEARD and prev in _COUNTED and nxt in {"on", "to"} and branch_lead:
         return "hall"  # "pass the swing on your left", "go past the in on your right"
-    if w == "up" and prev == "the" and nxt in _HALL_WORDS:
+    if w == "up" and prev == "the" and nxt in HALL_WORDS:
         return ""  # "pass the up hallway on your left"
     if w == "the" and prev in {"at", "if"} and nxt in _TURN_VERBS:
         return "the t"  # the "t" dropped: "at the take the right"
@@ -228,9 +225,9 @@ def _one(
         (side_lead and nxt in _SIDE_END) or (prev in _LIGHT_LEAD and nxt not in _LIGHT_NOUN)
     ):
         return "right"  # "it's on your light", "swing light", "left, no light"
-    if w in _STRAY_SHORT and prev in _PASSING and nxt in {"the", "a", "an", "your"}:
+    if w in _STRAY_SHORT and prev in PASSING and nxt in {"the", "a", "an", "your"}:
         return ""  # an inserted word: "walk past and the left turn", "keep going past i the first"
-    if w == "with" and prev in _PASSING and (nxt in {"first", "next"} or _is_ordinal(nxt)):
+    if w == "with" and prev in PASSING and (nxt in {"first", "next"} or _is_ordinal(nxt)):
         return "the"  # "go by with first left"
     if w in _STRAY_SHORT - {"a", "the"} and prev in _TURN_VERBS and nxt in _SIDES:
         return ""  # an inserted word: "turn i'll left"
@@ -337,7 +334,7 @@ def _one(
         return "fourth"  # "get to the before"
     if w == "half" and prev in _OFF_LEAD:
         return "off"  # "stepping half"
-    if w in {"to", "for"} and prev in _USE_ELEVATOR and nxt in _ELEVATOR:
+    if w in {"to", "for"} and prev in _USE_ELEVATOR and nxt in ELEVATOR_WORDS:
         return "the"  # "find to elevator"
     if w in _GO_HEARD and prev not in {"you", "i", "dont"} and _go_follows(nxt, after):
         return "go"  # "broke with it", "i'll straight ahead"

@@ -5,7 +5,7 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass
 
-__all__ = ["BOUNDARY", "Cue", "CueKind", "wordset"]
+__all__ = ["BOUNDARY", "ELEVATOR_WORDS", "HALL_WORDS", "PASSING", "Cue", "CueKind", "wordset"]
 
 BOUNDARY = "|"  # the clause-break word of normalised text (punctuation, "and", "then", …)
 
@@ -13,6 +13,12 @@ BOUNDARY = "|"  # the clause-break word of normalised text (punctuation, "and", 
 def wordset(words: str) -> frozenset[str]:
     """The set of the space-separated ``words`` (how every rule module writes its word lists)."""
     return frozenset(words.split())
+
+
+# Words both repair passes read (:mod:`rules_asr`, :mod:`rules_glue`).
+HALL_WORDS = wordset("hall hallway corridor passage walkway aisle opening")
+PASSING = wordset("past pass passing skip by")
+ELEVATOR_WORDS = wordset("elevator elevators lift stairs")
 
 
 class CueKind(enum.Enum):

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from typing import Final
 
-from dialnav.dialogue.rules_cues import BOUNDARY, wordset
+from dialnav.dialogue.rules_cues import BOUNDARY, ELEVATOR_WORDS, HALL_WORDS, PASSING, wordset
 
 __all__ = ["glue"]
 
@@ -78,16 +78,13 @@ _FACE_NEXT = wordset(f"{BOUNDARY} then and i ive past right left so go turn take
 _RIGHT_IN_FRONT = wordset("and then person it an at on under")
 _SCRATCH_HEARD = wordset("the have head it than at night")
 _OFF_LEAD = wordset("are get gets step stepping getting")
-_ELEVATOR = wordset("elevator elevators lift")
 _TO_HEARD = wordset("can counter adopt")
 # Words the recogniser inserts between a determiner and its route noun: "the going hall".
 _STRAY_AFTER_THE = wordset("going there it are get you and to make in car hundred all")
 _STRAY_NOUN = _THE_NOUN | wordset("dead door doors office room halls hallways corridors")
 _NUMBER_WORDS = wordset("one two three four five six seven eight nine ten")
 _ORDINAL_WORDS = wordset("first second third fourth fifth")  # not "next, it's right there"
-_HALLS = wordset("hall hallway corridor passage walkway aisle opening")
-_PASSING = wordset("past pass passing skip")
-_HALLS_SAID = _HALLS | wordset("halls hallways walkways corridors openings")
+_HALLS_SAID = HALL_WORDS | wordset("halls hallways walkways corridors openings")
 
 
 def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
@@ -165,7 +162,7 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "by"  # "go a the first right"
     if w in {"alter", "own", "old"} and nxt == "the" and after == "way":
         return "all"  # "go alter the way down"
-    if w in {"go", "of", "up"} and prev in _OFF_LEAD and nxt == "the" and after in _ELEVATOR:
+    if w in {"go", "of", "up"} and prev in _OFF_LEAD and nxt == "the" and after in ELEVATOR_WORDS:
         return "off"  # "once you're go the elevator"
     if w in {"our", "we"} and prev in {"no", "wait"} and nxt in _SIDES:
         return "sorry"  # "go right, no, our left"
@@ -244,7 +241,7 @@ def _stray(w: str, prev: str, nxt: str, after: str) -> str | None:
     if w == "it" and prev == "other" and nxt == "way":
         return ""  # "the other it way"
     if w == "there" and (
-        (prev in _HALLS and nxt == "on")
+        (prev in HALL_WORDS and nxt == "on")
         or (prev == "no" and nxt in {"sorry", "i", "wait"})
         or (prev == "go" and nxt == "ahead")
     ):
@@ -257,7 +254,7 @@ def _stray(w: str, prev: str, nxt: str, after: str) -> str | None:
         return ""  # "at the dead and end", "the elevators are right and in front of you"
     if w == "a" and ((nxt == "i" and after == "mean") or prev in {"level", "remember"}):
         return ""  # "on the right a i mean left", "get to level a one", "if i remember a right"
-    if w == "make" and (nxt in {"on", "facing"} or (prev in _PASSING and nxt == "the")):
+    if w == "make" and (nxt in {"on", "facing"} or (prev in PASSING and nxt == "the")):
         return ""  # "it's make on your right", "go past make the opening" ("make that left" stays)
     if w == "the" and prev == "to" and nxt in _GOING_VERBS - {"go", "turn"}:
         return ""  # "you're gonna the pass the hall"
