@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import json
+import logging
 import sys
-from collections.abc import Callable
+from collections import Counter
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -21,6 +24,7 @@ __all__ = [
     "print_json",
     "print_plan_summary",
     "read_text_arg",
+    "warn_once",
     "write_json_atomic",
 ]
 
@@ -99,3 +103,34 @@ def write_json_atomic(path: Path, value: Any) -> None:
     except OSError as err:
         raise DialnavError(f"cannot write {path}: {err.strerror}") from err
     write_atomic(path, json.dumps(value, indent=2, ensure_ascii=False) + "\n")
+
+
+class _FirstOnly(logging.Filter):
+    """Lets the first record of each message template through and counts the rest."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.count: Counter[str] = Counter()
+        self.first: dict[str, str] = {}
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        key = str(record.msg)
+        self.count[key] += 1
+        self.first.setdefault(key, record.getMessage())
+        return self.count[key] == 1
+
+
+@contextmanager
+def warn_once(logger: str = "dialnav.dialogue") -> Iterator[None]:
+    """Within the block, each warning of ``logger`` is printed once; on leaving, one line says how
+    many more of it there were (a batch job truncating thousands of long transcripts)."""
+    log = logging.getLogger(logger)
+    once = _FirstOnly()
+    log.addFilter(once)
+    try:
+        yield
+    finally:
+        log.removeFilter(once)
+        for key, n in once.count.items():
+            if n > 1:
+                log.warning("%d more like that: %s", n - 1, once.first[key])

@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from dialnav.cli.common import phase_progress, task_progress
+from dialnav.cli.common import phase_progress, task_progress, warn_once
 from dialnav.cli.registry import Runner, command
 from dialnav.dialogue import PARSERS
 from dialnav.errors import DialnavError
@@ -107,7 +107,7 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
             raise DialnavError(f"corpus folder {args.corpus} does not exist")
         if (args.fold is not None or args.neural_cv is not None) and args.corpus is None:
             raise DialnavError("--fold and --neural-cv need --corpus")
-        with task_progress(Console(stderr=True)) as bar:
+        with warn_once(), task_progress(Console(stderr=True)) as bar:
             trainers = {}
             if args.neural_cv is not None:
                 trainers["neural"] = neural_trainer(

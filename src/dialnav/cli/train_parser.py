@@ -10,7 +10,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from dialnav.cli.common import phase_progress, task_progress
+from dialnav.cli.common import phase_progress, task_progress, warn_once
 from dialnav.cli.registry import Runner, command
 from dialnav.data.dialogue.pools import HELD_OUT_FOLD
 from dialnav.errors import DialnavError
@@ -83,7 +83,7 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
             max_samples=args.max_samples or base.max_samples,
         )
         console = Console(stderr=True)
-        with task_progress(console) as bar:
+        with warn_once(), task_progress(console) as bar:
             progress = phase_progress(bar)
             try:
                 record = (
