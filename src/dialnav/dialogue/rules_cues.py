@@ -54,5 +54,3 @@ class Cue:
     n: int | None = None
     flag: str = ""
 
-
-# "on your left", "to the far right": the side of a door, a goal or a branch.
