@@ -53,4 +53,3 @@ class Cue:
     side: str | None = None
     n: int | None = None
     flag: str = ""
-
