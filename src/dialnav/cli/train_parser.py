@@ -29,8 +29,6 @@ examples:
   dialnav train parser --corpus data-out/dialogue --out runs/smoke --max-samples 200 --max-steps 5
 """
 
-HELD_OUT = HELD_OUT_FOLD
-
 
 @command("train", "parser", help="train the neural parser (ONNX export)", description=DESCRIPTION)
 def _setup(parser: argparse.ArgumentParser) -> Runner:
@@ -68,12 +66,12 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
         from dialnav.train.parser import ParserTrainConfig, train_parser
         from dialnav.train.parser_gate import calibrate_model
 
-        if HELD_OUT in args.folds:
-            raise DialnavError(f"fold {HELD_OUT} is held out for evaluation; train on 0-3")
-        if args.calibrate_on is not None and args.calibrate_on in [*args.folds, HELD_OUT]:
+        if HELD_OUT_FOLD in args.folds:
+            raise DialnavError(f"fold {HELD_OUT_FOLD} is held out for evaluation; train on 0-3")
+        if args.calibrate_on is not None and args.calibrate_on in [*args.folds, HELD_OUT_FOLD]:
             raise DialnavError(
                 f"--calibrate-on {args.calibrate_on} must be a fold held out from training "
-                f"(folds {args.folds}) and not the test fold {HELD_OUT}"
+                f"(folds {args.folds}) and not the test fold {HELD_OUT_FOLD}"
             )
         base = ParserTrainConfig()
         cfg = ParserTrainConfig(
@@ -146,7 +144,7 @@ def score_held_out(corpus: Path, model: Path, limit: int, seed: int = 0) -> dict
     from dialnav.dialogue.neural import NeuralParser
     from dialnav.eval.parser import TTS_ASR, Score
 
-    samples = load_corpus(corpus, folds=[HELD_OUT])
+    samples = load_corpus(corpus, folds=[HELD_OUT_FOLD])
     asr = [s for s in samples if s.source == TTS_ASR]
     rest = [s for s in samples if s.source != TTS_ASR]
     random.Random(seed).shuffle(rest)
@@ -158,7 +156,11 @@ def score_held_out(corpus: Path, model: Path, limit: int, seed: int = 0) -> dict
         "neural-alone": NeuralParser.load(model, replace(neural.config, hint=False)),
         "rule": RuleParser(),
     }
-    out: dict[str, Any] = {"fold": HELD_OUT, "samples": len(chosen), "tts_asr_samples": len(asr)}
+    out: dict[str, Any] = {
+        "fold": HELD_OUT_FOLD,
+        "samples": len(chosen),
+        "tts_asr_samples": len(asr),
+    }
     for name, parser in parsers.items():
         per_category, tts = Score(), Score()
         for s in chosen:

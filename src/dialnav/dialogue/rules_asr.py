@@ -14,8 +14,16 @@ from __future__ import annotations
 import re
 from typing import Final
 
-from dialnav.dialogue.rules_cues import BOUNDARY, ELEVATOR_WORDS, HALL_WORDS, PASSING, wordset
+from dialnav.dialogue.rules_cues import (
+    BOUNDARY,
+    ELEVATOR_WORDS,
+    HALL_WORDS,
+    ORDINAL_WORDS,
+    PASSING,
+    wordset,
+)
 from dialnav.dialogue.rules_glue import glue
+from dialnav.dialogue.rules_numbers import is_number
 
 __all__ = ["repair"]
 
@@ -97,16 +105,17 @@ _ITS_HEARD: Final = {
 }  # fmt: skip
 _AT_PLACE = wordset("end ends t corner bend intersection junction next")
 _VEER_NEXT = wordset(f"{BOUNDARY} and then at into once after from")
+_THEN_TURNS = _TURN_VERBS - {"head"}  # "so end swing right" (but "so end straight": head)
 
 
 # Misrecognitions spread over several words.
 _PHRASES = re.compile(
-    r"\b(?:(?P<corridor>car with more)|(?P<ahead>a head(?= of\b)|(?<=straight )a head)"
+    r"\b(?:(?P<corridor>car (?:with more|reward|report|over|more|remote|radar|ridor))"
+    r"|(?P<ahead>a head(?= of\b)|(?<=straight )a head)"
     r"|(?P<corridors>karim or)"
     r"|(?P<hang>hangar)|(?P<hook>hooker)"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
     r"|(?<=i )get (?:the|a) rest|(?<=i )to the rest)"
-    r"|(?P<corridor2>car (?:reward|report|over|more|remote|radar|ridor))"
     r"|(?P<intersection>(?:end|in|an) or section|(?<=at the )section)"
     r"|(?P<deadend>(?<=at the )(?:men|man|bed|event) (?:and|end|in))"
     r"|(?P<end>(?<=the far )and|(?<=the dead )(?:and|an|in)(?! end\b))"
@@ -120,7 +129,7 @@ _PHRASES = re.compile(
 _PHRASE_FOR = {
     "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
     "hook": "hook a", "passage": "passage", "forget": "i forget the rest",
-    "corridor2": "corridor", "intersection": "intersection", "deadend": "dead end",
+    "intersection": "intersection", "deadend": "dead end",
     "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
 }  # fmt: skip
 
@@ -147,9 +156,11 @@ def repair(words: list[str]) -> list[str]:
             and nxt in _TURN_VERBS
         ):
             fixed = "t" if nxt != "turn" else w  # "at the you take the left" (not "a you turn")
-        elif w == "most" and (prev in {"the", "last", "a"} or _is_ordinal(prev)):
+        elif w == "most" and (prev in {"the", "last", "a"} or prev in ORDINAL_WORDS):
             fixed = "door"  # "the last most ahead"
-        elif w == "more" and (prev in {"the", "a", "next", "another", "last"} or _is_ordinal(prev)):
+        elif w == "more" and (
+            prev in {"the", "a", "next", "another", "last"} or prev in ORDINAL_WORDS
+        ):
             # "take the first more on your left" (corridor) / "it's the third more on the left"
             fixed = "corridor" if _BRANCH_LEAD.intersection(out[-4:]) else "door"
         else:
@@ -207,7 +218,7 @@ def _one(
         return "ahead"  # "it's head of you", "it's had a little ways"
     if w == "left" and prev in {"after", "done"}:
         return "that"  # "once you've done left" (that)
-    if w == "look" and (prev == "next" or _is_ordinal(prev)) and nxt not in _LOOK_NEXT:
+    if w == "look" and (prev == "next" or prev in ORDINAL_WORDS) and nxt not in _LOOK_NEXT:
         return "left"  # "take the first look"
     if w in {"head", "had"} and prev in {"door", "doors", "room", "office"}:
         return "ahead"  # "the last door head"
@@ -227,13 +238,13 @@ def _one(
         return "right"  # "it's on your light", "swing light", "left, no light"
     if w in _STRAY_SHORT and prev in PASSING and nxt in {"the", "a", "an", "your"}:
         return ""  # an inserted word: "walk past and the left turn", "keep going past i the first"
-    if w == "with" and prev in PASSING and (nxt in {"first", "next"} or _is_ordinal(nxt)):
+    if w == "with" and prev in PASSING and (nxt in {"first", "next"} or nxt in ORDINAL_WORDS):
         return "the"  # "go by with first left"
     if w in _STRAY_SHORT - {"a", "the"} and prev in _TURN_VERBS and nxt in _SIDES:
         return ""  # an inserted word: "turn i'll left"
     if w in _STRAY_SHORT and prev == "t" and nxt in {"junction", "intersection"}:
         return ""  # an inserted word: "at the t it junction"
-    if w in _STRAY_SHORT and (prev == "next" or _is_ordinal(prev)) and nxt in _SIDES:
+    if w in _STRAY_SHORT and (prev == "next" or prev in ORDINAL_WORDS) and nxt in _SIDES:
         return ""  # an inserted word: "skip the first it left"
     if w == "with" and nxt in _SIDES and prev not in {"go", "along"}:
         return ""  # an inserted word: "turn with right"
@@ -245,7 +256,7 @@ def _one(
         return "straight"  # "go trade ahead", "it's the door state head"
     if w == "end" and prev == BOUNDARY and nxt in _HEAD_NEXT:
         return "head"  # "end straight down the hallway" opening a clause
-    if w == "end" and prev in {"so", "and"} and nxt in _TURN_VERBS - {"head"}:
+    if w == "end" and prev in {"so", "and"} and nxt in _THEN_TURNS:
         return "then"  # "go down this hallway so end swing right"
     if (
         w == "we"
@@ -318,13 +329,17 @@ def _one(
         return "on"  # "the first room long the right"
     if w == "on" and prev == "front" and nxt in {"you", "the", "your"}:
         return "of"  # "right in front on you"
-    if w in {"half", "has", "if"} and nxt == "the" and (after in _AT_PLACE or _is_ordinal(after)):
+    if (
+        w in {"half", "has", "if"}
+        and nxt == "the"
+        and (after in _AT_PLACE or after in ORDINAL_WORDS)
+    ):
         return "at"  # "half the end of the hall"
     if w in _ITS_HEARD and nxt in _ITS_HEARD[w]:
         return "is" if w in {"places", "as"} and prev != BOUNDARY else "its"  # "edit the door …"
     if w in {"tired", "after"} and prev in _RIDE_WORDS and _floor_follows(nxt, after):
         return "to"  # "ride it up tired level five"
-    if w == "flow" and (nxt in _FLOOR_NEXT or _is_number(nxt)):
+    if w == "flow" and (nxt in _FLOOR_NEXT or is_number(nxt)):
         return "floor"  # "go to flow four"
     if w in _FLOOR_HEARD and prev in {"level", "floor"}:
         return _FLOOR_HEARD[w]  # "level prima" (three)
@@ -400,18 +415,10 @@ def _followed_thing(nxt: str, after: str) -> bool:
 def _floor_follows(nxt: str, after: str) -> bool:
     """Whether a floor is named next: "level five", "three", "the fifth" (not "the kitchen")."""
     if nxt == "the":
-        return _is_ordinal(after) or after in {"top", "ground", "lobby", "basement", "floor"}
+        return after in ORDINAL_WORDS or after in {"top", "ground", "lobby", "basement", "floor"}
     return nxt in _FLOOR_NEXT or nxt.isdigit()
 
 
 def _go_follows(nxt: str, after: str) -> bool:
     """Whether "go" fits before ``nxt`` ``after``: "go straight", "go with it", "go to your"."""
     return nxt in _GO_NEXT or (nxt, after) in {("with", "it"), ("to", "your"), ("to", "the")}
-
-
-def _is_number(word: str) -> bool:
-    return word[:1] == "n" and word[1:].isdigit()
-
-
-def _is_ordinal(word: str) -> bool:
-    return word in {"first", "second", "third", "fourth", "fifth", "sixth"}

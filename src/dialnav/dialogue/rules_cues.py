@@ -5,7 +5,16 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass
 
-__all__ = ["BOUNDARY", "ELEVATOR_WORDS", "HALL_WORDS", "PASSING", "Cue", "CueKind", "wordset"]
+__all__ = [
+    "BOUNDARY",
+    "ELEVATOR_WORDS",
+    "HALL_WORDS",
+    "ORDINAL_WORDS",
+    "PASSING",
+    "Cue",
+    "CueKind",
+    "wordset",
+]
 
 BOUNDARY = "|"  # the clause-break word of normalised text (punctuation, "and", "then", …)
 
@@ -19,6 +28,7 @@ def wordset(words: str) -> frozenset[str]:
 HALL_WORDS = wordset("hall hallway corridor passage walkway aisle opening")
 PASSING = wordset("past pass passing skip by")
 ELEVATOR_WORDS = wordset("elevator elevators lift stairs")
+ORDINAL_WORDS = wordset("first second third fourth fifth sixth")
 
 
 class CueKind(enum.Enum):

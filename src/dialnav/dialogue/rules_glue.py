@@ -14,7 +14,15 @@ from __future__ import annotations
 
 from typing import Final
 
-from dialnav.dialogue.rules_cues import BOUNDARY, ELEVATOR_WORDS, HALL_WORDS, PASSING, wordset
+from dialnav.dialogue.rules_cues import (
+    BOUNDARY,
+    ELEVATOR_WORDS,
+    HALL_WORDS,
+    ORDINAL_WORDS,
+    PASSING,
+    wordset,
+)
+from dialnav.dialogue.rules_numbers import is_counted
 
 __all__ = ["glue"]
 
@@ -83,8 +91,9 @@ _TO_HEARD = wordset("can counter adopt")
 _STRAY_AFTER_THE = wordset("going there it are get you and to make in car hundred all")
 _STRAY_NOUN = _THE_NOUN | wordset("dead door doors office room halls hallways corridors")
 _NUMBER_WORDS = wordset("one two three four five six seven eight nine ten")
-_ORDINAL_WORDS = wordset("first second third fourth fifth")  # not "next, it's right there"
-_HALLS_SAID = HALL_WORDS | wordset("halls hallways walkways corridors openings")
+# Where "your left" is "on your left": "the room is your right" (not "down the passage your right").
+_PLACED_NOT_HALL = _PLACED - HALL_WORDS - wordset("halls hallways walkways corridors openings")
+_GOING_NOT_MOVE = _GOING_VERBS - {"go", "turn"}  # "gonna the pass" (but "to the go", "to the turn")
 
 
 def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
@@ -131,11 +140,12 @@ def glue(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "turn"  # "make a u turned", "turned back"
     if w in _PLURAL_ORDINALS and prev == "the":
         return _PLURAL_ORDINALS[w]  # "the seconds right"
-    return _glue_more(w, prev, nxt, after)
+    return _misheard(w, prev, nxt, after)
 
 
-def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
-    """More of :func:`glue` (the thirteenth session's 1,200 real pairs heard as dialnav hears)."""
+def _misheard(w: str, prev: str, nxt: str, after: str) -> str | None:
+    """The rest of :func:`glue`: small words as Whisper mishears them with dialnav's directions
+    prompt ("on" as "more", "that" as "the", "by" as "know"; real pairs of folds 0-3)."""
     if w in _ON_HEARD and nxt in {"your", "the"} and after in _SIDES and prev in _PLACED:
         return "on"  # "it's more your right", "the walkway normal your left", "under the left"
     if w == "under" and nxt in _SIDES and prev in _PLACED | {"on"}:
@@ -168,7 +178,7 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
         return "sorry"  # "go right, no, our left"
     if w in {"on", "ive"} and prev in _SIDES and nxt == "no":
         return ""  # "uh" heard: "turn left on no right"
-    if w == "or" and prev in {"to", "up", "down"} and (nxt in _NUMBER_WORDS or _counted(nxt)):
+    if w == "or" and prev in {"to", "up", "down"} and (nxt in _NUMBER_WORDS or is_counted(nxt)):
         return "level"  # "go up to or five"
     if w in _TO_HEARD and nxt in {"your", "the"} and after in _SIDES:
         return "to"  # "there's an elevator can your left", "look counter your left"
@@ -184,7 +194,7 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
         return ""  # inserted: "i mean you right", "take and the corridor on your right"
     if w in {"ice", "my"} and nxt == "mean":
         return "i"  # "go left, my mean right"
-    if w == "your" and nxt in _SIDES and prev in _PLACED - _HALLS_SAID:
+    if w == "your" and nxt in _SIDES and prev in _PLACED_NOT_HALL:
         return "on your"  # "on" dropped: "the room is your right", "the first corridor your left"
     if (
         w == "at"
@@ -231,8 +241,7 @@ def _glue_more(w: str, prev: str, nxt: str, after: str) -> str | None:
 
 def _stray(w: str, prev: str, nxt: str, after: str) -> str | None:
     """``""`` for a word the recogniser inserted between these neighbours, else ``None``."""
-    ordinal = prev in _ORDINAL_WORDS
-    if w in {"it", "all", "after"} and ordinal and nxt in _SIDES | {"opening"}:
+    if w in {"it", "all", "after"} and prev in ORDINAL_WORDS and nxt in _SIDES | {"opening"}:
         return ""  # "at the first it opening", "the second all right" (but "first, going left")
     if w == "going" and ((prev == "off" and nxt == "the") or (prev == "turn" and nxt in _SIDES)):
         return ""  # "off going the elevator", "you're gonna turn going left"
@@ -256,14 +265,10 @@ def _stray(w: str, prev: str, nxt: str, after: str) -> str | None:
         return ""  # "on the right a i mean left", "get to level a one", "if i remember a right"
     if w == "make" and (nxt in {"on", "facing"} or (prev in PASSING and nxt == "the")):
         return ""  # "it's make on your right", "go past make the opening" ("make that left" stays)
-    if w == "the" and prev == "to" and nxt in _GOING_VERBS - {"go", "turn"}:
+    if w == "the" and prev == "to" and nxt in _GOING_NOT_MOVE:
         return ""  # "you're gonna the pass the hall"
     if w == "there" and nxt in {"the", "your"} and prev in {"on", "take", "pass", "past"}:
         return ""  # "at the opening on there the right"
     if w == "im" and prev == "one" and nxt == "eighty":
         return ""  # "do a one i'm eighty"
     return None
-
-
-def _counted(word: str) -> bool:
-    return word[:1] in {"n", "o"} and word[1:].isdigit()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Final
 
-__all__ = ["CARDINALS", "ORDINALS", "join_numbers"]
+__all__ = ["CARDINALS", "ORDINALS", "is_counted", "is_number", "join_numbers"]
 
 CARDINALS: Final = {
     "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
@@ -18,6 +18,16 @@ ORDINALS: Final = {
     "first": 1, "second": 2, "third": 3, "fourth": 4, "forth": 4, "fifth": 5, "sixth": 6,
     "seventh": 7, "eighth": 8, "ninth": 9, "tenth": 10,
 }  # fmt: skip
+
+
+def is_number(word: str) -> bool:
+    """Whether ``word`` is a number written in digits (normalised ``n<digits>``: "5" → n5)."""
+    return word[:1] == "n" and word[1:].isdigit()
+
+
+def is_counted(word: str) -> bool:
+    """Whether ``word`` is a number or ordinal written in digits (``n<digits>``, ``o<digits>``)."""
+    return word[:1] in {"n", "o"} and word[1:].isdigit()
 
 
 def join_numbers(words: list[str]) -> list[str]:
