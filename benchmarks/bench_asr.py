@@ -4,8 +4,9 @@ The turn (0.5 s of room, the utterance, 1 s of room) is already recorded; one me
 voice-activity detection over the turn plus recognition of the cut utterance, which is what the
 person waits for after the endpointer fires. (The endpointer's hangover, 0.8 s of silence, comes
 before that and is a setting, not computation.) Models are loaded once, before timing.
-Bar: p95 ≤ 1.0 s for Whisper base (beam 1 with the directions prompt, the default). Baselines
-in the same process: Whisper beam 5, Whisper without the prompt, and pocketsphinx.
+Bar: p95 ≤ 1.0 s for Whisper base as shipped (beam 5, directions prompt, denoiser). Baselines
+in the same process: the previous default (greedy, no denoiser), Whisper without the prompt,
+and pocketsphinx.
 """
 
 from __future__ import annotations
@@ -66,8 +67,8 @@ def main() -> None:
         f"({len(words(TEXT))} words)"
     )
     engines: dict[str, ASR] = {
-        "whisper beam 1": WhisperASR(),  # the default: greedy, directions prompt
-        "whisper beam 5": WhisperASR(WhisperConfig(beam_size=5)),
+        "whisper": WhisperASR(),  # the default: beam 5, directions prompt, denoiser
+        "whisper greedy, raw": WhisperASR(WhisperConfig(beam_size=1, denoise=None)),
         "whisper no prompt": WhisperASR(WhisperConfig(initial_prompt=None)),
         "pocketsphinx": PocketsphinxASR(),
     }
@@ -83,10 +84,8 @@ def main() -> None:
             f"{name}: load {load:.2f} s; end of utterance → transcript p50 {p50 * 1000:.0f} ms, "
             f"p95 {p95[name] * 1000:.0f} ms over {RUNS} runs; heard: {text!r}"
         )
-    default = p95["whisper beam 1"]
+    default = p95["whisper"]
     verdict = "meets" if default <= BAR_P95_S else "MISSES"
-    print(f"whisper beam 1 p95 {default:.3f} s {verdict} the {BAR_P95_S:.1f} s bar")
-    for baseline in ("whisper beam 5", "whisper no prompt", "pocketsphinx"):
-        report_ratio(
-            f"p95 whisper beam 1 vs {baseline}", default * 1000, p95[baseline] * 1000, "ms"
-        )
+    print(f"whisper p95 {default:.3f} s {verdict} the {BAR_P95_S:.1f} s bar")
+    for baseline in ("whisper greedy, raw", "whisper no prompt", "pocketsphinx"):
+        report_ratio(f"p95 whisper vs {baseline}", default * 1000, p95[baseline] * 1000, "ms")

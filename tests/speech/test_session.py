@@ -143,4 +143,8 @@ def test_speech_channel_speaks_and_recognises() -> None:
 
 
 def test_speech_channel_with_real_engines(piper: TTS, whisper: ASR) -> None:
-    assert SpeechChannel(piper, whisper)("It's on your left.") == "it's on your left"
+    # Beam 5 with the directions prompt ("it is on your right") writes the contraction out.
+    assert SpeechChannel(piper, whisper)("It's on your left.") in {
+        "it's on your left",
+        "it is on your left",
+    }

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 from pathlib import Path
 
@@ -102,14 +103,16 @@ def add_sphinx_lm(parser: argparse._ActionsContainer) -> None:
 def build_asr(
     name: str,
     model_cache: Path | None,
-    beam_size: int = 1,
+    beam_size: int | None = None,
     sphinx_lm: Path | None = None,
     whisper_prompt: bool = True,
 ) -> ASR:
     """The recogniser ``name`` configured from the CLI flags."""
     if name == "whisper":
         prompt = DIRECTIONS_PROMPT if whisper_prompt else None
-        config = WhisperConfig(cache_dir=model_cache, beam_size=beam_size, initial_prompt=prompt)
+        config = WhisperConfig(cache_dir=model_cache, initial_prompt=prompt)
+        if beam_size is not None:
+            config = dataclasses.replace(config, beam_size=beam_size)
         return make_asr(name, config)
     if name == "pocketsphinx":
         return make_asr(name, SphinxConfig(language_model=sphinx_lm))
@@ -206,7 +209,12 @@ def _transcribe(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("wav", nargs="?", type=Path, help="a WAV file (any PCM rate)")
     parser.add_argument("--mic", action="store_true", help="listen to the microphone instead")
     parser.add_argument("--engine", choices=sorted(ASR_ENGINES), default=DEFAULT_ASR)
-    parser.add_argument("--beam-size", type=int, default=1, help="Whisper beam width")
+    parser.add_argument(
+        "--beam-size",
+        type=int,
+        default=None,
+        help=f"Whisper beam width (default {WhisperConfig().beam_size})",
+    )
     parser.add_argument("--no-vad", action="store_true", help="recognise the whole file")
     parser.add_argument("--json", action="store_true", help="print one line of JSON")
     add_model_cache(parser)
