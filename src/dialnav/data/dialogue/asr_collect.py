@@ -1,14 +1,15 @@
 """Real TTS → ASR pairs: generated utterances spoken by real voices, recognised, fitted.
 
 Voices: piper (en_US joe) and espeak-ng, through :mod:`dialnav.speech`; recogniser: Whisper base
-(faster-whisper, CPU int8). A third of the audio is clean, the rest has white noise added at
+as shipped (faster-whisper, CPU int8, denoiser, greedy and beam 5 where greedy is unsure). A
+third of the audio is clean, the rest has white noise added at
 15 dB and 8 dB SNR (a quiet and a busy hallway), because people are not studio recordings.
 Nothing is downloaded: the voice and the model come from installed wheels (``[speech]`` extra).
 
 The channel is fitted on the pairs of folds 0-3 only: fold 4's pairs are its held-out ``tts-asr``
 shard, so no word confusion heard there reaches the corpus the shipped parser trains on.
 
-Regenerate the shipped assets (26 minutes on 2 CPU cores)::
+Regenerate the shipped assets (35 minutes on 2 CPU cores)::
 
     dialnav data dialogue-asr --out src/dialnav/data/dialogue/assets --force
 """
