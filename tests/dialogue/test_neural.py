@@ -167,7 +167,10 @@ def test_decoding_follows_the_logits_where_the_grammar_allows() -> None:
     assert result.question == "Got it. Thanks!"
 
 
-@pytest.mark.parametrize("text", ["", "   ", "🙂🙂🙂", "\x00\x01\x1b\x7f\t\n", "¿?!…"])
+@pytest.mark.parametrize(
+    "text",
+    ["", "   ", "🙂🙂🙂", "\x00\x01\x1b\x7f\t\n", "¿?!…", "\x00\x01\x1b[2J", "\x1b[31m\x1b[0m"],
+)
 def test_text_without_words_keeps_the_plan(text: str) -> None:
     plan = Plan.parse("[forward, int-L, left, ?]")
     decoder = _Decoder(np.zeros((1, len(VOCAB)), dtype=np.float32))

@@ -27,6 +27,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -79,6 +80,16 @@ _ID = {tok: i for i, tok in enumerate(VOCAB)}
 def encoder_text(plan: Plan) -> str:
     """The current plan as the encoder's first segment: its concepts, space-separated."""
     return " ".join(plan.tokens)
+
+
+# Terminal escape sequences ("\x1b[2J" clears the screen, "\x1b[31m" turns text red) are
+# commands to a terminal, not words: their letters and digits must not reach the network.
+_ESCAPES = re.compile(r"\x1b(?:\[[0-?]*[ -/]*[@-~]|[@-Z\\-_])")
+
+
+def without_escapes(text: str) -> str:
+    """``text`` with terminal escape sequences taken out."""
+    return _ESCAPES.sub(" ", text)
 
 
 def has_words(text: str) -> bool:
@@ -270,7 +281,7 @@ class NeuralParser:
         """The updated plan, category and follow-up question after ``text``."""
         text = truncate(text if isinstance(text, str) else "", self.config.max_tokens)
         # lone surrogates (undecodable command-line bytes) cannot reach the tokenizer
-        text = text.encode("utf-8", "replace").decode("utf-8")
+        text = without_escapes(text.encode("utf-8", "replace").decode("utf-8"))
         if not has_words(text):
             return result_for(plan_in, self.config.destination)
         return result_for(self.read(plan_in, text), self.config.destination)
