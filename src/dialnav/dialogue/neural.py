@@ -27,7 +27,6 @@ from __future__ import annotations
 import json
 import logging
 import os
-import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -36,7 +35,7 @@ import numpy as np
 
 from dialnav._optional import require
 from dialnav.dialogue.plan_grammar import END_OF_PLAN, allowed_next
-from dialnav.dialogue.protocol import MAX_INPUT_TOKENS, ParseResult, result_for, truncate
+from dialnav.dialogue.protocol import MAX_INPUT_TOKENS, ParseResult, reply_text, result_for
 from dialnav.dialogue.rules import RuleParser
 from dialnav.dialogue.rules_doubt import Doubt
 from dialnav.errors import ModelError, PlanError
@@ -80,16 +79,6 @@ _ID = {tok: i for i, tok in enumerate(VOCAB)}
 def encoder_text(plan: Plan) -> str:
     """The current plan as the encoder's first segment: its concepts, space-separated."""
     return " ".join(plan.tokens)
-
-
-# Terminal escape sequences ("\x1b[2J" clears the screen, "\x1b[31m" turns text red) are
-# commands to a terminal, not words: their letters and digits must not reach the network.
-_ESCAPES = re.compile(r"\x1b(?:\[[0-?]*[ -/]*[@-~]|[@-Z\\-_])")
-
-
-def without_escapes(text: str) -> str:
-    """``text`` with terminal escape sequences taken out."""
-    return _ESCAPES.sub(" ", text)
 
 
 def has_words(text: str) -> bool:
@@ -279,9 +268,9 @@ class NeuralParser:
 
     def parse(self, plan_in: Plan, text: str) -> ParseResult:
         """The updated plan, category and follow-up question after ``text``."""
-        text = truncate(text if isinstance(text, str) else "", self.config.max_tokens)
+        text = reply_text(text, self.config.max_tokens)
         # lone surrogates (undecodable command-line bytes) cannot reach the tokenizer
-        text = without_escapes(text.encode("utf-8", "replace").decode("utf-8"))
+        text = text.encode("utf-8", "replace").decode("utf-8")
         if not has_words(text):
             return result_for(plan_in, self.config.destination)
         return result_for(self.read(plan_in, text), self.config.destination)

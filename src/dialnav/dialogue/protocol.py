@@ -13,7 +13,7 @@ from typing import Protocol, runtime_checkable
 
 from dialnav.plan import Category, Plan, category, follow_up
 
-__all__ = ["MAX_INPUT_TOKENS", "ParseResult", "Parser", "result_for", "truncate"]
+__all__ = ["MAX_INPUT_TOKENS", "ParseResult", "Parser", "reply_text", "result_for", "truncate"]
 
 log = logging.getLogger("dialnav.dialogue")
 
@@ -78,3 +78,16 @@ def truncate(text: str, max_tokens: int = MAX_INPUT_TOKENS) -> str:
             )
             return text[: match.start()]
     return text
+
+
+# Terminal escape sequences ("\x1b[2J" clears the screen, "\x1b[31m" turns text red) are
+# commands to a terminal, not words: their letters and digits must not reach a parser.
+_ESCAPES = re.compile(r"\x1b(?:\[[0-?]*[ -/]*[@-~]|[@-Z\\-_])")
+
+
+def reply_text(text: object, max_tokens: int = MAX_INPUT_TOKENS) -> str:
+    """What a parser reads of a reply: ``""`` for a non-string, terminal escape sequences taken
+    out, cut after ``max_tokens`` tokens (:func:`truncate`)."""
+    if not isinstance(text, str):
+        return ""
+    return truncate(_ESCAPES.sub(" ", text), max_tokens)

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from dialnav.dialogue.protocol import ParseResult, result_for, truncate
+from dialnav.dialogue.protocol import ParseResult, reply_text, result_for, truncate
 from dialnav.dialogue.rules_builder import build_plan
 from dialnav.dialogue.rules_correct import correct
 from dialnav.dialogue.rules_cues import Cue
@@ -65,7 +65,7 @@ class RuleParser:
     def judge(self, plan_in: Plan, text: str) -> tuple[ParseResult, Doubt | None]:
         """:meth:`parse`'s result and why that reading is doubtful (``None``: it is sure; see
         :mod:`rules_doubt`)."""
-        text = truncate(text if isinstance(text, str) else "", self.config.max_tokens)
+        text = reply_text(text, self.config.max_tokens)
         words = normalize(text)
         cues = scan(words)
         plan = fit(plan_in, build_plan(cues), words, cues)

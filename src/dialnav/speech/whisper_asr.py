@@ -109,13 +109,12 @@ class WhisperASR:
 
     def transcribe(self, audio: Audio) -> Transcript:
         """What was said in ``audio`` (any rate; resampled to 16 kHz)."""
-        model = self.load()
+        model, cfg = self.load(), self.config
         heard = resample(audio, ASR_SAMPLE_RATE)
-        if len(heard) == 0 or (self.config.speech_gate and not _has_speech(heard.samples)):
+        if len(heard) == 0 or (cfg.speech_gate and not _has_speech(heard.samples)):
             return Transcript("", 0.0)
-        if self.config.denoise is not None:
-            heard = suppress_noise(heard, self.config.denoise)
-        cfg = self.config
+        if cfg.denoise is not None:
+            heard = suppress_noise(heard, cfg.denoise)
         if cfg.sure_greedy is not None and cfg.beam_size > 1:
             greedy = self._decode(model, heard, 1)
             if greedy.confidence >= cfg.sure_greedy:
