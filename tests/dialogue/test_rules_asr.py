@@ -40,6 +40,13 @@ from dialnav.plan import Plan
         ("next look to your left", "next look to your left"),
         ("it's on the left right by the sink", "it's on the left right by the sink"),
         ("once you've done left turn right", "once you've done that turn right"),
+        ("so hook a lot", "so hook a left"),
+        ("it took a lot of turns", "it took a lot of turns"),  # no turn verb before "a lot"
+        ("take a lot of turns", "take a lot of turns"),
+        ("it's the foot door", "it's the fourth door"),
+        ("at the foot of the stairs", "at the foot of the stairs"),
+        ("at the key take a left", "at the t take a left"),
+        ("the key is on the desk", "the key is on the desk"),
     ],
 )
 def test_repair(heard: str, meant: str) -> None:
@@ -152,6 +159,9 @@ def test_repair(heard: str, meant: str) -> None:
         ("oh sorry right away go down this hall", "[forward, ?]"),
         ("go to the end and turn right i and mean left", "[forward, end, left, ?]"),
         ("at the t take it right go no left", "[?, end, left, ?]"),
+        ("you can take a lot you know", "[left, ?]"),  # real Whisper hearing "take a left"
+        ("i think it's a had a little ways", "[?, goal-F]"),
+        ("at the team take a left", "[?, end, left, ?]"),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:

@@ -111,7 +111,8 @@ _THEN_TURNS = _TURN_VERBS - {"head"}  # "so end swing right" (but "so end straig
 # Misrecognitions spread over several words.
 _PHRASES = re.compile(
     r"\b(?:(?P<corridor>car (?:with more|reward|report|over|more|remote|radar|ridor))"
-    r"|(?P<ahead>a head(?= of\b)|(?<=straight )a head)"
+    r"|(?P<ahead>a head(?= of\b)|(?<=straight )a head"
+    r"|(?<=its )a (?:had|head)(?= a little\b| there\b| \||$))"
     r"|(?P<corridors>karim or)"
     r"|(?P<hang>hangar)|(?P<hook>hooker)"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
@@ -292,6 +293,12 @@ def _one(
         return "that" if prev == "after" else "the"  # "on my right", "after my" (after that)
     if w in {"of", "ill", "load", "ouch", "aro"} and nxt == "it" and prev in _FOLLOW_LEAD:
         return "follow"  # "the hallway turns, just of it"
+    if w in {"key", "team"} and prev == "the" and out_before in {"at", "if"}:
+        return "t"  # "at the key, go ahead and take a left"
+    if w == "lot" and prev == "a" and out_before in _TURN_VERBS and nxt not in {"of", "more"}:
+        return "left"  # "hook a lot" (but "take a lot of turns")
+    if w == "foot" and prev in {"the", "its"} and nxt in {"door", "room", "office", "one"}:
+        return "fourth"  # "it's the foot door on your left"
     if w == "key" and nxt in {"going", "walking", "straight", "on"}:
         return "keep"
     if w == "ask" and nxt in _ASK_NEXT and prev in _ASK_LEAD:
