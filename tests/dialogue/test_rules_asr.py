@@ -47,6 +47,16 @@ from dialnav.plan import Plan
         ("at the foot of the stairs", "at the foot of the stairs"),
         ("at the key take a left", "at the t take a left"),
         ("the key is on the desk", "the key is on the desk"),
+        ("pass two holes on your left", "pass two halls on your left"),
+        ("go past the open on your left", "go past the opening on your left"),
+        ("pass the first open into the left", "pass the first opening to the left"),
+        ("the door is open on your left", "the door is open on your left"),
+        ("it's the worst rate ahead", "it's the door straight ahead"),
+        ("at the dead turn left", "at the dead end turn left"),
+        ("it ends go with it", "it bends go with it"),
+        ("where it ends go left", "where it ends go left"),
+        ("spend around", "spin around"),
+        ("follow the curb right", "follow the curve right"),
     ],
 )
 def test_repair(heard: str, meant: str) -> None:
@@ -162,6 +172,8 @@ def test_repair(heard: str, meant: str) -> None:
         ("you can take a lot you know", "[left, ?]"),  # real Whisper hearing "take a left"
         ("i think it's a had a little ways", "[?, goal-F]"),
         ("at the team take a left", "[?, end, left, ?]"),
+        ("ok so it ends go with it then so it's on your right", "[?, elbow, either, goal-R]"),
+        ("then at the dead turn left", "[?, end, left, ?]"),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:

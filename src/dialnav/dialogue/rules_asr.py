@@ -31,7 +31,8 @@ __all__ = ["repair"]
 # Misrecognitions with no other meaning in directions: always the route word.
 _ALWAYS: Final = {
     "straighter": "straight", "straighten": "straight", "trata": "straight",
-    "events": "bends", "hull": "hall", "hole": "hall", "visit": "is", "ruby": "is", "rubin": "is",
+    "events": "bends", "hull": "hall", "hole": "hall", "holes": "halls", "curb": "curve",
+    "visit": "is", "ruby": "is", "rubin": "is",
     "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "coroner": "corner",
     "clean": "then", "flour": "floor", "ghost": "go", "isle": "aisle",
     "thaimin": "mean", "dome": "go", "caridorm": "corridor", "caridor": "corridor",
@@ -108,6 +109,7 @@ _VEER_NEXT = wordset(f"{BOUNDARY} and then at into once after from")
 _THEN_TURNS = _TURN_VERBS - {"head"}  # "so end swing right" (but "so end straight": head)
 
 
+_A_SIDE = r"(?:the|your) (?:left|right)\b"
 # Misrecognitions spread over several words.
 _PHRASES = re.compile(
     r"\b(?:(?P<corridor>car (?:with more|reward|report|over|more|remote|radar|ridor))"
@@ -115,6 +117,9 @@ _PHRASES = re.compile(
     r"|(?<=its )a (?:had|head)(?= a little\b| there\b| \||$))"
     r"|(?P<corridors>karim or)"
     r"|(?P<hang>hangar)|(?P<hook>hooker)"
+    rf"|(?P<opening>(?:(?<=the )|(?<=first )|(?<=next ))open(?= on {_A_SIDE}))"
+    rf"|(?P<opening_to>(?:(?<=the )|(?<=first )|(?<=next ))open (?:in)?to(?= {_A_SIDE}))"
+    r"|(?P<door_straight>(?<=the )worst rate)"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
     r"|(?<=i )get (?:the|a) rest|(?<=i )to the rest)"
     r"|(?P<intersection>(?:end|in|an) or section|(?<=at the )section)"
@@ -129,7 +134,8 @@ _PHRASES = re.compile(
 )
 _PHRASE_FOR = {
     "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
-    "hook": "hook a", "passage": "passage", "forget": "i forget the rest",
+    "hook": "hook a", "passage": "passage", "opening": "opening", "opening_to": "opening to",
+    "door_straight": "door straight", "forget": "i forget the rest",
     "intersection": "intersection", "deadend": "dead end",
     "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
 }  # fmt: skip
@@ -297,6 +303,12 @@ def _one(
         return "t"  # "at the key, go ahead and take a left"
     if w == "lot" and prev == "a" and out_before in _TURN_VERBS and nxt not in {"of", "more"}:
         return "left"  # "hook a lot" (but "take a lot of turns")
+    if w == "dead" and prev == "the" and nxt in _TURN_VERBS | {"you", "youll"}:
+        return "dead end"  # "at the dead turn left" ("end" not heard)
+    if w == "ends" and (nxt == "follow" or (nxt in {"go", "stay", "stick"} and after == "with")):
+        return "bends"  # "it ends, go with it" (but "where the hall ends go left")
+    if w == "spend" and nxt in {"around", "round"}:
+        return "spin"
     if w == "foot" and prev in {"the", "its"} and nxt in {"door", "room", "office", "one"}:
         return "fourth"  # "it's the foot door on your left"
     if w == "key" and nxt in {"going", "walking", "straight", "on"}:
