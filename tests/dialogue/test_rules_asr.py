@@ -57,6 +57,11 @@ from dialnav.plan import Plan
         ("where it ends go left", "where it ends go left"),
         ("spend around", "spin around"),
         ("follow the curb right", "follow the curve right"),
+        ("after mat swing left", "after that swing left"),
+        ("when the corridor net ends", "when the corridor dead ends"),
+        ("it means go with it", "it bends go with it"),
+        ("before anything come out face", "before anything about face"),
+        ("come out face left", "come out face left"),
     ],
 )
 def test_repair(heard: str, meant: str) -> None:
@@ -174,6 +179,11 @@ def test_repair(heard: str, meant: str) -> None:
         ("at the team take a left", "[?, end, left, ?]"),
         ("ok so it ends go with it then so it's on your right", "[?, elbow, either, goal-R]"),
         ("then at the dead turn left", "[?, end, left, ?]"),
+        (
+            "at the net and turn left after net it's the fourth room on the right",
+            "[?, end, left, goal-R]",
+        ),
+        ("good question i'm out face", "[turn-around, ?]"),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:

@@ -36,7 +36,8 @@ _ALWAYS: Final = {
     "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "coroner": "corner",
     "clean": "then", "flour": "floor", "ghost": "go", "isle": "aisle",
     "thaimin": "mean", "dome": "go", "caridorm": "corridor", "caridor": "corridor",
-    "carridor": "corridor", "afternap": "after that", "buy": "by", "alleymaker": "elevator",
+    "carridor": "corridor", "afternap": "after that", "afternet": "after that", "buy": "by",
+    "alleymaker": "elevator",
     "alligator": "elevator", "iles": "aisles", "sit": "it", "mend": "bend",
 }  # fmt: skip
 
@@ -120,10 +121,11 @@ _PHRASES = re.compile(
     rf"|(?P<opening>(?:(?<=the )|(?<=first )|(?<=next ))open(?= on {_A_SIDE}))"
     rf"|(?P<opening_to>(?:(?<=the )|(?<=first )|(?<=next ))open (?:in)?to(?= {_A_SIDE}))"
     r"|(?P<door_straight>(?<=the )worst rate)"
+    r"|(?P<about_face>(?:im |come )?out face(?! (?:left|right|forward|ahead|straight)\b))"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
     r"|(?<=i )get (?:the|a) rest|(?<=i )to the rest)"
     r"|(?P<intersection>(?:end|in|an) or section|(?<=at the )section)"
-    r"|(?P<deadend>(?<=at the )(?:men|man|bed|event) (?:and|end|in))"
+    r"|(?P<deadend>(?<=at the )(?:men|man|bed|event|net) (?:and|end|in))"
     r"|(?P<end>(?<=the far )and|(?<=the dead )(?:and|an|in)(?! end\b))"
     r"|(?P<no>(?<=left )i know(?= right\b)|(?<=right )i know(?= left\b))"
     r"|(?P<eighty>(?<=one )a (?:d|b|be))"
@@ -135,7 +137,7 @@ _PHRASES = re.compile(
 _PHRASE_FOR = {
     "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
     "hook": "hook a", "passage": "passage", "opening": "opening", "opening_to": "opening to",
-    "door_straight": "door straight", "forget": "i forget the rest",
+    "door_straight": "door straight", "about_face": "about face", "forget": "i forget the rest",
     "intersection": "intersection", "deadend": "dead end",
     "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
 }  # fmt: skip
@@ -305,7 +307,13 @@ def _one(
         return "left"  # "hook a lot" (but "take a lot of turns")
     if w == "dead" and prev == "the" and nxt in _TURN_VERBS | {"you", "youll"}:
         return "dead end"  # "at the dead turn left" ("end" not heard)
-    if w == "ends" and (nxt == "follow" or (nxt in {"go", "stay", "stick"} and after == "with")):
+    if w in {"mat", "net"} and prev == "after":
+        return "that"  # "after mat, swing left"
+    if w == "net" and nxt in {"end", "ends", "ahead"}:
+        return "dead"  # "when the corridor net ends", "the lifts are net ahead"
+    if w in {"ends", "means"} and (
+        nxt == "follow" or (nxt in {"go", "stay", "stick"} and after == "with")
+    ):
         return "bends"  # "it ends, go with it" (but "where the hall ends go left")
     if w == "spend" and nxt in {"around", "round"}:
         return "spin"
