@@ -62,6 +62,7 @@ from dialnav.plan import Plan
         ("it means go with it", "it bends go with it"),
         ("before anything come out face", "before anything about face"),
         ("come out face left", "come out face left"),
+        ("go left crash mat right", "go left scratch that right"),
     ],
 )
 def test_repair(heard: str, meant: str) -> None:

@@ -120,7 +120,7 @@ _PHRASES = re.compile(
     r"|(?P<hang>hangar)|(?P<hook>hooker)"
     rf"|(?P<opening>(?:(?<=the )|(?<=first )|(?<=next ))open(?= on {_A_SIDE}))"
     rf"|(?P<opening_to>(?:(?<=the )|(?<=first )|(?<=next ))open (?:in)?to(?= {_A_SIDE}))"
-    r"|(?P<door_straight>(?<=the )worst rate)"
+    r"|(?P<door_straight>(?<=the )worst rate)|(?P<scratch>crash (?:mat|that|have))"
     r"|(?P<about_face>(?:im |come )?out face(?! (?:left|right|forward|ahead|straight)\b))"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
     r"|(?<=i )get (?:the|a) rest|(?<=i )to the rest)"
@@ -137,7 +137,8 @@ _PHRASES = re.compile(
 _PHRASE_FOR = {
     "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
     "hook": "hook a", "passage": "passage", "opening": "opening", "opening_to": "opening to",
-    "door_straight": "door straight", "about_face": "about face", "forget": "i forget the rest",
+    "door_straight": "door straight", "about_face": "about face", "scratch": "scratch that",
+    "forget": "i forget the rest",
     "intersection": "intersection", "deadend": "dead end",
     "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
 }  # fmt: skip
