@@ -63,6 +63,10 @@ from dialnav.plan import Plan
         ("before anything come out face", "before anything about face"),
         ("come out face left", "come out face left"),
         ("go left crash mat right", "go left scratch that right"),
+        ("head right and then a straight head", "head right and then its straight ahead"),
+        ("then a straight stretch", "then a straight stretch"),
+        ("go right after the bid is straight ahead", "go right after that it is straight ahead"),
+        ("go right after the pass the opening", "go right after that pass the opening"),
     ],
 )
 def test_repair(heard: str, meant: str) -> None:
@@ -185,6 +189,8 @@ def test_repair(heard: str, meant: str) -> None:
             "[?, end, left, goal-R]",
         ),
         ("good question i'm out face", "[turn-around, ?]"),
+        ("head right and then a straight head", "[right, goal-F]"),
+        ("go right after the pass the opening on the right", "[right, int-R, forward, ?]"),
     ],
 )
 def test_misheard_routes(text: str, plan: str) -> None:

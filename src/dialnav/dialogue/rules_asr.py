@@ -121,6 +121,9 @@ _PHRASES = re.compile(
     rf"|(?P<opening>(?:(?<=the )|(?<=first )|(?<=next ))open(?= on {_A_SIDE}))"
     rf"|(?P<opening_to>(?:(?<=the )|(?<=first )|(?<=next ))open (?:in)?to(?= {_A_SIDE}))"
     r"|(?P<door_straight>(?<=the )worst rate)|(?P<scratch>crash (?:mat|that|have))"
+    r"|(?P<its>(?:(?<=then )|(?<=and )|(?<=\| ))(?:a|into|in a)(?= straight (?:ahead|head)\b))"
+    r"|(?P<after_it>after the (?:bit|bid|vid) is)"
+    r"|(?P<after_that>after the(?= (?:pass|take|go|head|make|follow|keep|walk|skip|hang|hook)\b))"
     r"|(?P<about_face>(?:im |come )?out face(?! (?:left|right|forward|ahead|straight)\b))"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
     r"|(?<=i )get (?:the|a) rest|(?<=i )to the rest)"
@@ -138,6 +141,7 @@ _PHRASE_FOR = {
     "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
     "hook": "hook a", "passage": "passage", "opening": "opening", "opening_to": "opening to",
     "door_straight": "door straight", "about_face": "about face", "scratch": "scratch that",
+    "its": "its", "after_it": "after that it is", "after_that": "after that",
     "forget": "i forget the rest",
     "intersection": "intersection", "deadend": "dead end",
     "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
