@@ -71,3 +71,22 @@ def test_speech_lm_builds_an_arpa_file(tmp_path: Path) -> None:
     text = out.read_text()
     assert text.count("\\data\\") == 1
     assert " left" in text
+
+
+@pytest.mark.parametrize("denoised", [True, False])
+def test_denoise_flag_sets_the_whisper_config(denoised: bool) -> None:
+    from dialnav.cli.speech import build_asr
+    from dialnav.speech import WhisperASR
+
+    asr = build_asr("whisper", None, denoise=denoised)
+    assert isinstance(asr, WhisperASR)
+    assert (asr.config.denoise is not None) == denoised
+    assert asr.name == ("whisper+prompt" if denoised else "whisper+prompt+raw")
+
+
+def test_denoise_is_a_flag_of_transcribe_talk_and_eval_speech() -> None:
+    from dialnav.cli.main import build_parser
+
+    for argv in (["transcribe", "x.wav"], ["talk"], ["eval", "speech", "--out", "o"]):
+        assert build_parser().parse_args([*argv, "--no-denoise"]).denoise is False
+        assert build_parser().parse_args(argv).denoise is True

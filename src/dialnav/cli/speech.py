@@ -84,12 +84,19 @@ def add_model_cache(parser: argparse._ActionsContainer) -> None:
 
 
 def add_sphinx_lm(parser: argparse._ActionsContainer) -> None:
-    """``--sphinx-lm`` (directions language model for pocketsphinx), ``--whisper-prompt``."""
+    """``--sphinx-lm`` (directions language model for pocketsphinx), ``--whisper-prompt`` and
+    ``--denoise``."""
     parser.add_argument(
         "--whisper-prompt",
         action=argparse.BooleanOptionalAction,
         default=True,
         help="tell Whisper it hears directions, a prompt of direction words (default: on)",
+    )
+    parser.add_argument(
+        "--denoise",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="turn steady background noise down before Whisper hears it (default: on)",
     )
     parser.add_argument(
         "--sphinx-lm",
@@ -106,11 +113,15 @@ def build_asr(
     beam_size: int | None = None,
     sphinx_lm: Path | None = None,
     whisper_prompt: bool = True,
+    *,
+    denoise: bool = True,
 ) -> ASR:
     """The recogniser ``name`` configured from the CLI flags."""
     if name == "whisper":
         prompt = DIRECTIONS_PROMPT if whisper_prompt else None
         config = WhisperConfig(cache_dir=model_cache, initial_prompt=prompt)
+        if not denoise:
+            config = dataclasses.replace(config, denoise=None)
         if beam_size is not None:
             config = dataclasses.replace(config, beam_size=beam_size)
         return make_asr(name, config)
@@ -176,6 +187,7 @@ def talk_with_audio(dialogue: StepDialogue, args: argparse.Namespace, timeout_s:
             args.model_cache,
             sphinx_lm=args.sphinx_lm,
             whisper_prompt=args.whisper_prompt,
+            denoise=args.denoise,
         ),
         tts=make_tts(args.tts) if sink is not None else None,
         sink=sink,
@@ -240,7 +252,12 @@ def _transcribe(parser: argparse.ArgumentParser) -> Runner:
             info: dict[str, object] = {"silence": True, "text": None}
         else:
             asr = build_asr(
-                args.engine, args.model_cache, args.beam_size, args.sphinx_lm, args.whisper_prompt
+                args.engine,
+                args.model_cache,
+                args.beam_size,
+                args.sphinx_lm,
+                args.whisper_prompt,
+                denoise=args.denoise,
             )
             heard = asr.transcribe(speech)
             info = {
@@ -359,7 +376,11 @@ def _eval(parser: argparse.ArgumentParser) -> Runner:
         voices = [make_tts(v) for v in (args.voice or TTS_ENGINES)]
         asrs = [
             build_asr(
-                a, args.model_cache, sphinx_lm=args.sphinx_lm, whisper_prompt=args.whisper_prompt
+                a,
+                args.model_cache,
+                sphinx_lm=args.sphinx_lm,
+                whisper_prompt=args.whisper_prompt,
+                denoise=args.denoise,
             )
             for a in (args.asr or ASR_ENGINES)
         ]

@@ -98,8 +98,10 @@ class WhisperASR:
 
     def __init__(self, config: WhisperConfig | None = None) -> None:
         self.config = config or WhisperConfig()
-        # Reports tell prompted and plain runs apart by name.
+        # Reports tell prompted and plain runs, and runs without the denoiser, apart by name.
         self.name = "whisper" if self.config.initial_prompt is None else "whisper+prompt"
+        if self.config.denoise is None:
+            self.name += "+raw"  # (no noise suppression)
 
     def load(self) -> Any:
         """The loaded model (assembling and loading it on the first call)."""
