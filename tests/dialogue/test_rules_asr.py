@@ -67,6 +67,9 @@ from dialnav.plan import Plan
         ("then a straight stretch", "then a straight stretch"),
         ("go right after the bid is straight ahead", "go right after that it is straight ahead"),
         ("go right after the pass the opening", "go right after that pass the opening"),
+        ("at the first tile on your left", "at the first hall on your left"),
+        ("pass the first door on your right", "pass the first door on your right"),
+        ("it's the first tile on your left", "it's the first tile on your left"),  # no branch verb
     ],
 )
 def test_repair(heard: str, meant: str) -> None:

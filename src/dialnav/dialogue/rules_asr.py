@@ -107,7 +107,15 @@ _ITS_HEARD: Final = {
 }  # fmt: skip
 _AT_PLACE = wordset("end ends t corner bend intersection junction next")
 _VEER_NEXT = wordset(f"{BOUNDARY} and then at into once after from")
-_THEN_TURNS = _TURN_VERBS - {"head"}  # "so end swing right" (but "so end straight": head)
+_THEN_TURNS = _TURN_VERBS - {"head"}
+# What "the first … on your right" names besides a branch; any other word there is a misheard one.
+_COUNTED_NOUNS = HALL_WORDS | wordset(
+    "halls hallways corridors passages walkways aisles openings door doors doorway doorways room"
+    " rooms office offices lab labs one ones turn turns left right lefts rights intersection"
+    " junction crossing corner bend curve elevator elevators lift lifts stairs stairwell exit"
+    " entrance floor level time thing set way spot classroom bathroom restroom kitchen cubicle"
+    " window desk sign painting poster"
+)  # "so end swing right" (but "so end straight": head)
 
 
 _A_SIDE = r"(?:the|your) (?:left|right)\b"
@@ -308,6 +316,15 @@ def _one(
         return "follow"  # "the hallway turns, just of it"
     if w in {"key", "team"} and prev == "the" and out_before in {"at", "if"}:
         return "t"  # "at the key, go ahead and take a left"
+    if (
+        (prev in ORDINAL_WORDS or prev == "next")
+        and out_before == "the"
+        and nxt in {"on", "to"}
+        and after in {"your", "the"}
+        and branch_lead
+        and w not in _COUNTED_NOUNS
+    ):
+        return "hall"  # "at the first i'll on your right", "pass the first tile on your left"
     if w == "lot" and prev == "a" and out_before in _TURN_VERBS and nxt not in {"of", "more"}:
         return "left"  # "hook a lot" (but "take a lot of turns")
     if w == "dead" and prev == "the" and nxt in _TURN_VERBS | {"you", "youll"}:
