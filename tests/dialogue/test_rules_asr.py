@@ -70,6 +70,9 @@ from dialnav.plan import Plan
         ("at the first tile on your left", "at the first hall on your left"),
         ("pass the first door on your right", "pass the first door on your right"),
         ("it's the first tile on your left", "it's the first tile on your left"),  # no branch verb
+        ("it is down their head of view", "it is down there ahead of you"),
+        ("their head of the department", "their head of the department"),
+        ("no the runner way right", "no the other way right"),
     ],
 )
 def test_repair(heard: str, meant: str) -> None:

@@ -131,6 +131,8 @@ _PHRASES = re.compile(
     r"|(?P<door_straight>(?<=the )worst rate)|(?P<scratch>crash (?:mat|that|have))"
     r"|(?P<its>(?:(?<=then )|(?<=and )|(?<=\| ))(?:a|into|in a)(?= straight (?:ahead|head)\b))"
     r"|(?P<after_it>after the (?:bit|bid|vid) is)"
+    r"|(?P<there_ahead>their head(?= of (?:you|view)\b))|(?P<of_you>(?<=head of )view)"
+    r"|(?P<other_way>(?<=the )runner way)"
     r"|(?P<after_that>after the(?= (?:pass|take|go|head|make|follow|keep|walk|skip|hang|hook)\b))"
     r"|(?P<about_face>(?:im |come )?out face(?! (?:left|right|forward|ahead|straight)\b))"
     r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
@@ -150,6 +152,7 @@ _PHRASE_FOR = {
     "hook": "hook a", "passage": "passage", "opening": "opening", "opening_to": "opening to",
     "door_straight": "door straight", "about_face": "about face", "scratch": "scratch that",
     "its": "its", "after_it": "after that it is", "after_that": "after that",
+    "there_ahead": "there ahead", "of_you": "you", "other_way": "other way",
     "forget": "i forget the rest",
     "intersection": "intersection", "deadend": "dead end",
     "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
