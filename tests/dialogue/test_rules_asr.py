@@ -73,6 +73,18 @@ from dialnav.plan import Plan
         ("it is down their head of view", "it is down there ahead of you"),
         ("their head of the department", "their head of the department"),
         ("no the runner way right", "no the other way right"),
+        ("follow the hallway around turn right", "follow the hallway around to the right"),
+        (
+            "follow it around turn right at the next hallway",
+            "follow it around turn right at the next hallway",
+        ),
+        ("pass it opening on the left", "pass the opening on the left"),
+        ("after that as the opening on the right", "after that pass the opening on the right"),
+        (
+            "head left and end the elevator is straight ahead",
+            "head left and then the elevator is straight ahead",
+        ),
+        ("head left afternoon follow the hallway", "head left after that follow the hallway"),
     ],
 )
 def test_repair(heard: str, meant: str) -> None:

@@ -37,6 +37,7 @@ _ALWAYS: Final = {
     "clean": "then", "flour": "floor", "ghost": "go", "isle": "aisle",
     "thaimin": "mean", "dome": "go", "caridorm": "corridor", "caridor": "corridor",
     "carridor": "corridor", "afternap": "after that", "afternet": "after that", "buy": "by",
+    "afternoon": "after that",
     "alleymaker": "elevator",
     "alligator": "elevator", "iles": "aisles", "sit": "it", "mend": "bend",
 }  # fmt: skip
@@ -332,7 +333,15 @@ def _one(
         return "left"  # "hook a lot" (but "take a lot of turns")
     if w == "dead" and prev == "the" and nxt in _TURN_VERBS | {"you", "youll"}:
         return "dead end"  # "at the dead turn left" ("end" not heard)
-    if w in {"mat", "net"} and prev == "after":
+    if w == "turn" and prev == "around" and nxt in _SIDES and out_before in _FOLLOWED:
+        return "to the"  # espeak: "follow the hallway around turn right" (around to the right)
+    if w == "it" and prev in PASSING and nxt in HALL_WORDS:
+        return "the"  # "pass it opening on the left"
+    if w == "as" and nxt == "the" and after in HALL_WORDS and prev in {"that", "and", BOUNDARY}:
+        return "pass"  # "after that, as the opening on the right"
+    if w == "end" and prev == "and" and nxt in {"the", "turn", "take", "go"}:
+        return "then"  # "and end the elevator is straight ahead" (and then)
+    if w in {"mat", "net", "not"} and prev == "after":
         return "that"  # "after mat, swing left"
     if w == "net" and nxt in {"end", "ends", "ahead"}:
         return "dead"  # "when the corridor net ends", "the lifts are net ahead"
