@@ -36,10 +36,9 @@ _ALWAYS: Final = {
     "runway": "way", "rammel": "level", "re": "sorry", "assing": "the", "coroner": "corner",
     "clean": "then", "flour": "floor", "ghost": "go", "isle": "aisle",
     "thaimin": "mean", "dome": "go", "caridorm": "corridor", "caridor": "corridor",
-    "carridor": "corridor", "afternap": "after that", "afternet": "after that", "buy": "by",
-    "afternoon": "after that",
-    "alleymaker": "elevator",
-    "alligator": "elevator", "iles": "aisles", "sit": "it", "mend": "bend",
+    "carridor": "corridor", "afternap": "after that", "afternet": "after that",
+    "afternoon": "after that", "buy": "by", "alleymaker": "elevator", "alligator": "elevator",
+    "iles": "aisles", "sit": "it", "mend": "bend",
 }  # fmt: skip
 
 
@@ -108,7 +107,7 @@ _ITS_HEARD: Final = {
 }  # fmt: skip
 _AT_PLACE = wordset("end ends t corner bend intersection junction next")
 _VEER_NEXT = wordset(f"{BOUNDARY} and then at into once after from")
-_THEN_TURNS = _TURN_VERBS - {"head"}
+_THEN_TURNS = _TURN_VERBS - {"head"}  # "so end swing right" (but "so end straight": head)
 # What "the first … on your right" names besides a branch; any other word there is a misheard one.
 _COUNTED_NOUNS = HALL_WORDS | wordset(
     "halls hallways corridors passages walkways aisles openings door doors doorway doorways room"
@@ -116,10 +115,10 @@ _COUNTED_NOUNS = HALL_WORDS | wordset(
     " junction crossing corner bend curve elevator elevators lift lifts stairs stairwell exit"
     " entrance floor level time thing set way spot classroom bathroom restroom kitchen cubicle"
     " window desk sign painting poster"
-)  # "so end swing right" (but "so end straight": head)
+)
+_A_SIDE = r"(?:the|your) (?:left|right)\b"  # "the left", "your right"
 
 
-_A_SIDE = r"(?:the|your) (?:left|right)\b"
 # Misrecognitions spread over several words.
 _PHRASES = re.compile(
     r"\b(?:(?P<corridor>car (?:with more|reward|report|over|more|remote|radar|ridor))"
