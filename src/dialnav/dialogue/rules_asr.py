@@ -116,7 +116,7 @@ _COUNTED_NOUNS = HALL_WORDS | wordset(
     " entrance floor level time thing set way spot classroom bathroom restroom kitchen cubicle"
     " window desk sign painting poster"
 )
-_A_SIDE = r"(?:the|your) (?:left|right)\b"  # "the left", "your right"
+_SIDE_PHRASE = r"(?:the|your) (?:left|right)\b"  # "the left", "your right"
 
 
 # Misrecognitions spread over several words.
@@ -126,8 +126,8 @@ _PHRASES = re.compile(
     r"|(?<=its )a (?:had|head)(?= a little\b| there\b| \||$))"
     r"|(?P<corridors>karim or)"
     r"|(?P<hang>hangar)|(?P<hook>hooker)"
-    rf"|(?P<opening>(?:(?<=the )|(?<=first )|(?<=next ))open(?= on {_A_SIDE}))"
-    rf"|(?P<opening_to>(?:(?<=the )|(?<=first )|(?<=next ))open (?:in)?to(?= {_A_SIDE}))"
+    rf"|(?P<opening>(?:(?<=the )|(?<=first )|(?<=next ))open(?= on {_SIDE_PHRASE}))"
+    rf"|(?P<opening_to>(?:(?<=the )|(?<=first )|(?<=next ))open (?:in)?to(?= {_SIDE_PHRASE}))"
     r"|(?P<door_straight>(?<=the )worst rate)|(?P<scratch>crash (?:mat|that|have))"
     r"|(?P<its>(?:(?<=then )|(?<=and )|(?<=\| ))(?:a|into|in a)(?= straight (?:ahead|head)\b))"
     r"|(?P<after_it>after the (?:bit|bid|vid) is)"
@@ -241,8 +241,10 @@ def _one(
         return "at"  # "if the take a left"
     if w in {"head", "had"} and prev in {"its", "is", "straight", "dead"} and nxt in _AHEAD_NEXT:
         return "ahead"  # "it's head of you", "it's had a little ways"
-    if w == "left" and prev in {"after", "done"}:
-        return "that"  # "once you've done left" (that)
+    if (w == "left" and prev in {"after", "done"}) or (
+        w in {"mat", "net", "not"} and prev == "after"
+    ):
+        return "that"  # "once you've done left", "after mat, swing left" (that)
     if w == "look" and (prev == "next" or prev in ORDINAL_WORDS) and nxt not in _LOOK_NEXT:
         return "left"  # "take the first look"
     if w in {"head", "had"} and prev in {"door", "doors", "room", "office"}:
@@ -281,8 +283,12 @@ def _one(
         return "straight"  # "go trade ahead", "it's the door state head"
     if w == "end" and prev == BOUNDARY and nxt in _HEAD_NEXT:
         return "head"  # "end straight down the hallway" opening a clause
-    if w == "end" and prev in {"so", "and"} and nxt in _THEN_TURNS:
-        return "then"  # "go down this hallway so end swing right"
+    if (
+        w == "end"
+        and prev in {"so", "and"}
+        and (nxt in _THEN_TURNS or (prev, nxt) == ("and", "the"))
+    ):
+        return "then"  # "go down this hallway so end swing right", "and end the elevator is …"
     if (
         w == "we"
         and prev == "the"
@@ -305,6 +311,8 @@ def _one(
         return "it"  # "where at stops"
     if w in {"feet", "d", "ti", "teeth"} and prev in {"the", "a", "these"}:
         return "t"  # "at the feet junction"
+    if w in {"key", "team"} and prev == "the" and out_before in {"at", "if"}:
+        return "t"  # "at the key, go ahead and take a left"
     if w in {"eye", "dial"} and (prev in _DETERMINER or prev in _COUNTED):
         return "aisle"
     if w == "after" and prev in {"get", "off", "come"} and nxt in {"the", "a", "an"}:
@@ -317,8 +325,6 @@ def _one(
         return "that" if prev == "after" else "the"  # "on my right", "after my" (after that)
     if w in {"of", "ill", "load", "ouch", "aro"} and nxt == "it" and prev in _FOLLOW_LEAD:
         return "follow"  # "the hallway turns, just of it"
-    if w in {"key", "team"} and prev == "the" and out_before in {"at", "if"}:
-        return "t"  # "at the key, go ahead and take a left"
     if (
         (prev in ORDINAL_WORDS or prev == "next")
         and out_before == "the"
@@ -338,10 +344,6 @@ def _one(
         return "the"  # "pass it opening on the left"
     if w == "as" and nxt == "the" and after in HALL_WORDS and prev in {"that", "and", BOUNDARY}:
         return "pass"  # "after that, as the opening on the right"
-    if w == "end" and prev == "and" and nxt in {"the", "turn", "take", "go"}:
-        return "then"  # "and end the elevator is straight ahead" (and then)
-    if w in {"mat", "net", "not"} and prev == "after":
-        return "that"  # "after mat, swing left"
     if w == "net" and nxt in {"end", "ends", "ahead"}:
         return "dead"  # "when the corridor net ends", "the lifts are net ahead"
     if w in {"ends", "means"} and (
