@@ -112,6 +112,12 @@ SAID_ANOTHER_WAY = [
         "[forward, int-R, right, goal-R]",
     ),
     ("you'll make your way to five, i forget the rest", "[?, change-floor, ?]"),
+    # the sixteenth session: new phrasings (dev sets i and j)
+    (
+        "it's on four, go down in the elevator, then off the elevator, walk straight",
+        "[?, change-floor, forward, ?]",
+    ),
+    ("head up on the elevator to three, then turn left", "[?, change-floor, left, ?]"),
 ]
 
 # Near misses: words a paraphrase must not take.

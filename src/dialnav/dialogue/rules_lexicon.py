@@ -104,7 +104,10 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "",
         rf"(?:take|ride|use|get in|get on|get into|hop in|hop on|catch|board|jump in|climb)"
         rf"(?: the| an| a| one of the| that| those)? (?:{ELEVATOR}|{STAIRS})"
-        rf"(?: (?:up|down))?(?: (?:to )?(?:the )?{FLOORISH}(?: floor| level)?)?",
+        rf"(?: (?:up|down))?(?: (?:to )?(?:the )?{FLOORISH}(?: floor| level)?)?"
+        # "go up in the elevator", "head down on the lift to three"
+        rf"|(?:go|head|ride|come|get|travel) (?:up|down) (?:in|on|with|using) (?:the |an |a )?"
+        rf"{ELEVATOR}(?: (?:to )?(?:the )?{FLOORISH}(?: floor| level)?)?",
     ),
     (
         "rs",
