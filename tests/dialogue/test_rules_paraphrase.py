@@ -118,10 +118,12 @@ SAID_ANOTHER_WAY = [
         "[?, change-floor, forward, ?]",
     ),
     ("head up on the elevator to three, then turn left", "[?, change-floor, left, ?]"),
+    ("at the junction ahead, take a right, it's on your left", "[?, int-R, right, goal-L]"),
 ]
 
 # Near misses: words a paraphrase must not take.
 KEPT = [
+    ("go to the junction ahead and turn left", "[forward, int-L, left, ?]"),
     (
         "you're gonna turn right right away, then turn left, it's on your left",
         "[right, int-L, left, goal-L]",

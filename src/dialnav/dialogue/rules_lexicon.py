@@ -310,6 +310,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"(?:(?:o(?P<pi_n>\d+)|next) )?(?:(?P<pi_side>left|right) )?"
         rf"(?:intersection|junction|crossing|crossroads|cross hall|four way|n4 way|branch(?! off))"
         rf"(?: (?:on|to) (?:your|the) (?P<pi_side2>left|right){NAMES_GOAL})?"
+        rf"(?: (?:up |just )?ahead(?! of))?"  # "at the junction ahead": where, not a movement
         rf"|(?:(?P<pi_to2>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n2>\d+)|next) (?:(?P<pi_side3>left|right) )?|(?P<pi_side4>left|right) )"
         rf"{BRANCH}(?: (?:on|to) (?:your|the) (?P<pi_side5>left|right))?"
