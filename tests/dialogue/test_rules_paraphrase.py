@@ -119,10 +119,19 @@ SAID_ANOTHER_WAY = [
     ),
     ("head up on the elevator to three, then turn left", "[?, change-floor, left, ?]"),
     ("at the junction ahead, take a right, it's on your left", "[?, int-R, right, goal-L]"),
+    (
+        "go straight, then take the hallway going off to the left, it's on your right",
+        "[forward, int-L, left, goal-R]",
+    ),
+    (
+        "go straight, take the hallway going off to the left, hold on, it's right",
+        "[forward, int-R, right, ?]",
+    ),
 ]
 
 # Near misses: words a paraphrase must not take.
 KEPT = [
+    ("where the hall goes off to the right, carry on straight", "[?, int-R, forward, ?]"),
     ("go to the junction ahead and turn left", "[forward, int-L, left, ?]"),
     (
         "you're gonna turn right right away, then turn left, it's on your left",

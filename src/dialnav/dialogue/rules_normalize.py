@@ -98,7 +98,7 @@ _ALRIGHT_BEFORE = wordset(
 )
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
-    r"|the other way|or sorry|or no|or wait|or rather|make that|whoops|err"
+    r"|the other way|or sorry|or no|or wait|or rather|make that|whoops|err|hold on|hang on"
     r"|(?:all|or|how) (?:sorry|no)"
     r"|(?:im|i am) sorry"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?meant to say"
@@ -234,6 +234,12 @@ _PARAPHRASES = tuple(
             r"skip \1\2\3",
         ),
         ("skip over", r"\bskip over\b", "skip"),
+        (
+            "ing off",  # "take the hallway going off to the left"
+            r"\b(take (?:the|that|this) (?:\w+ )?(?:hallway|hall|corridor|passage|walkway|aisle))"
+            r" (?:going|leading|heading|branching|running) off (?:to )?(?:the |your )?(left|right)\b",
+            r"\1 on the \2",
+        ),
         (
             "that /which ",
             r"\b(hallway|hall|corridor|passage|walkway|aisle|opening) (?:that|which)"
