@@ -127,6 +127,7 @@ SAID_ANOTHER_WAY = [
         "go straight, take the hallway going off to the left, hold on, it's right",
         "[forward, int-R, right, ?]",
     ),
+    ("turn left, then you'll find the elevators to your left", "[left, goal-L, change-floor, ?]"),
 ]
 
 # Near misses: words a paraphrase must not take.

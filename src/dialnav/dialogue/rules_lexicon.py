@@ -170,7 +170,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "eb",
         CueKind.ELEVATOR_AT,
         "",
-        rf"(?:theres an? |there is an? |youll see (?:the |an )?|you will see (?:the |an )?)?"
+        rf"(?:theres an? |there is an? |(?:youll|you will) (?:see|find|spot|notice) (?:the |an )?)?"
         rf"(?:the )?{ELEVATOR}(?: (?:is|are|will be|should be|ll be|re))?"
         rf"|(?:the )?{STAIRS} (?:is|are|will be|should be)",
     ),
