@@ -17,6 +17,7 @@ from itertools import pairwise
 
 from dialnav.dialogue.rules_asr import repair
 from dialnav.dialogue.rules_cues import BOUNDARY, wordset
+from dialnav.dialogue.rules_dropped import restore_dropped
 from dialnav.dialogue.rules_numbers import CARDINALS, ORDINALS, join_numbers
 from dialnav.dialogue.rules_right import (
     CORRECTING,
@@ -236,8 +237,9 @@ _PARAPHRASES = tuple(
         ("skip over", r"\bskip over\b", "skip"),
         (
             "ing off",  # "take the hallway going off to the left"
-            r"\b(take (?:the|that|this) (?:\w+ )?(?:hallway|hall|corridor|passage|walkway|aisle))"
-            r" (?:going|leading|heading|branching|running) off (?:to )?(?:the |your )?(left|right)\b",
+            r"\b(take (?:the|that|this|a) (?:\w+ )?(?:hallway|hall|corridor|passage|walkway|aisle))"
+            r" (?:going|leading|heading|branching|running)(?: off)? (?:to )?(?:the |your )?"
+            r"(left|right)\b",
             r"\1 on the \2",
         ),
         (
@@ -366,7 +368,7 @@ def _map_words(raw: list[str]) -> list[str]:
             words.append("right")  # ASR "on your alright"
         elif w not in _FILLERS:  # first, so "after uh that" is "after that"
             words.extend(_WORD_MAP.get(w, w).split())
-    words = repair(drop_strays(resound(words)))
+    words = repair(drop_strays(restore_dropped(resound(words))))
     out: list[str] = []
     i, n = 0, len(words)
     while i < n:

@@ -1,0 +1,39 @@
+"""RuleParser: small words a speech recogniser dropped (``rules_dropped``), and the look-alikes
+that must keep their reading."""
+
+from __future__ import annotations
+
+import pytest
+
+from dialnav.dialogue import RuleParser
+from dialnav.plan import Plan
+
+PARSER = RuleParser()
+
+HEARD = [
+    (
+        "go straight and take the third corridor your right then it's on your left",
+        "[forward, int-R, forward, int-R, forward, int-R, right, goal-L]",
+    ),
+    ("go around the corner to left and it's right front of you", "[forward, elbow, left, goal-F]"),
+    ("follow this all way down and go left", "[forward, end, left, ?]"),
+    ("take it the end and make a left", "[?, end, left, ?]"),
+    ("take a right and keep following around, it's on your left", "[right, elbow, either, goal-L]"),
+    ("ton around, the walkway curve right, go with it", "[turn-around, elbow, right, ?]"),
+    ("make a u ton and it's the door on right", "[turn-around, goal-R]"),
+    ("you're going to takes the next right", "[forward, int-R, right, ?]"),
+    ("go straight and you'll run straight it", "[forward, goal-F]"),
+    ("take the elevator up to three, off that elevator go left", "[?, change-floor, left, ?]"),
+    ("go left and that's as far as know", "[left, ?]"),
+]
+
+KEPT = [
+    ("turn right in front of the lab, it's on your left", "[right, goal-L]"),
+    ("go straight, the hallways on your left are closed, it's on your right", "[forward, goal-R]"),
+    ("go down the hall swing left and it's on your right", "[forward, int-L, left, goal-R]"),
+]
+
+
+@pytest.mark.parametrize(("text", "plan"), HEARD + KEPT)
+def test_dropped_words(text: str, plan: str) -> None:
+    assert PARSER.parse(Plan.unknown(), text).plan == Plan.parse(plan)
