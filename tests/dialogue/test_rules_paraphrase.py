@@ -128,6 +128,17 @@ SAID_ANOTHER_WAY = [
         "[forward, int-R, right, ?]",
     ),
     ("turn left, then you'll find the elevators to your left", "[left, goal-L, change-floor, ?]"),
+    ("take the next left and you'll be staring straight at it", "[forward, int-L, left, goal-F]"),
+    ("go straight and duck right into the side hallway", "[forward, int-R, right, ?]"),
+    ("make a right, my bad, left, and it's on your right", "[left, goal-R]"),
+    ("turn right, er, left at the intersection, it's on your left", "[?, int-L, left, goal-L]"),
+    ("go straight, it's on the left, sorry, other way, right", "[forward, goal-R]"),
+    ("start off by turning around, it's on your left", "[turn-around, goal-L]"),
+    (
+        "go straight, there are two hallways on the left, go past them, it's on your right",
+        "[forward, int-L, forward, int-L, forward, goal-R]",
+    ),
+    ("take a left, ugh, i always mix these up, right", "[right, ?]"),
 ]
 
 # Near misses: words a paraphrase must not take.

@@ -321,6 +321,8 @@ def _one(
         return BOUNDARY  # "after (that) turn right": a dropped "that"
     if w == "my" and nxt in {"your", "the", "you", "new", "a"} and prev not in _MY_KEEP:
         return "on"  # "the help desk my your right": "on" heard as "my"
+    if w == "my" and nxt in {"bad", "mistake", "fault"}:
+        return "my"  # "left, my bad, right": a correction
     if w == "my":
         return "that" if prev == "after" else "the"  # "on my right", "after my" (after that)
     if w in {"of", "ill", "load", "ouch", "aro"} and nxt == "it" and prev in _FOLLOW_LEAD:

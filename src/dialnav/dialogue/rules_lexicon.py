@@ -185,7 +185,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "bk",
         CueKind.BACK,
         "",
-        r"turn(?:ed)? (?:back |all (?:the )?way )?a?round|turn n180(?: degrees?)?"
+        r"turn(?:ed|ing)? (?:back |all (?:the )?way )?a?round|turn n180(?: degrees?)?"
         r"|(?:go|goes|going|head|walk|build|broke) (?:the )?other (?:direction|way)|double back"
         r"|(?:do|make|pull|take|hang) an? (?:n180|u turn(?! around))|u turn(?! around)|about face"
         r"|(?:(?:do|make|pull|take|hang|hook|still|doing)(?: an?| the| to the)? )?n180"

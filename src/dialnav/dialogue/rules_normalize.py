@@ -99,7 +99,8 @@ _ALRIGHT_BEFORE = wordset(
 )
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
-    r"|the other way|or sorry|or no|or wait|or rather|make that|whoops|err|hold on|hang on"
+    r"|(?:the )?other way|or sorry|or no|or wait|or rather|make that|whoops|err|hold on|hang on"
+    r"|ugh|i always (?:mix|get) (?:these|them|those|that) (?:up|mixed up|confused)"
     r"|(?:all|or|how) (?:sorry|no)"
     r"|(?:im|i am) sorry"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?meant to say"
@@ -236,6 +237,19 @@ _PARAPHRASES = tuple(
         ),
         ("skip over", r"\bskip over\b", "skip"),
         (
+            "staring/looking",  # "you'll be staring straight at it"
+            r"\b(?:youll be |you will be |youll find yourself )?(?:staring|looking)"
+            r" (?:straight |right |directly )?at it\b",
+            "its straight ahead",
+        ),
+        (
+            "go past them/pass them/skip them",  # "there are two halls on the left, go past them"
+            r"\bthere (?:are|is) (n\d+) (\w+) on (?:the|your) (left|right) \|"
+            r" (?:youll want to |you want to |you need to |you have to )?"
+            r"(?:go past|pass|skip|walk past) (?:them|those)\b",
+            r"go past \1 \2 on your \3",
+        ),
+        (
             "ing off",  # "take the hallway going off to the left"
             r"\b(take (?:the|that|this|a) (?:\w+ )?(?:hallway|hall|corridor|passage|walkway|aisle))"
             r" (?:going|leading|heading|branching|running)(?: off)? (?:to )?(?:the |your )?"
@@ -302,7 +316,9 @@ _PARAPHRASES = tuple(
 # "swing a left right away", "turn right right away": the second "right" says when.
 _RIGHT_AWAY = re.compile(r"\b(left|right)(?: +\|)? +right +(?:away|now)\b")
 # "turn left, hmm, right": a side reconsidered, as "no" says it.
-_HMM = re.compile(r"\b(left|right)((?: +\|)? +)h+m+((?: +\|)? +)(?=(?:left|right)\b)(?!\1)")
+_HMM = re.compile(
+    r"\b(left|right)((?: +\|)? +)(?:h+m+|e+r+|u+h+)((?: +\|)? +)(?=(?:left|right)\b)(?!\1)"
+)
 _SPACES = re.compile(r" +")
 _BOUNDARIES = re.compile(r"(?:\| )+")
 

@@ -15,8 +15,9 @@ __all__ = ["CORRECTING", "DIRECTION_LEAD", "LANDMARK_NEXT", "opening_acknowledge
 
 # Words before "right" that make it a direction ("turn right", "your right", "first right").
 DIRECTION_LEAD = wordset(
-    "turn turning heading take make hang hook swing bear veer cut go head keep stay stick a the"
-    " your to first that next another hard sharp quick immediate immediately slight slightly back"
+    "turn turning heading take make hang hook swing bear veer cut duck go head keep stay stick a"
+    " the your to first that next another hard sharp quick immediate immediately slight slightly"
+    " back"
 )
 # Words that take back what was just said ("left, no, right"): the word after them is meant.
 CORRECTING = wordset("mean meant no nope sorry actually rather wait oops whoops")
