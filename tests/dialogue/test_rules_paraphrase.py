@@ -139,6 +139,14 @@ SAID_ANOTHER_WAY = [
         "[forward, int-L, forward, int-L, forward, goal-R]",
     ),
     ("take a left, ugh, i always mix these up, right", "[right, ?]"),
+    ("go straight, then there's a bend, just go along with it", "[forward, elbow, either, ?]"),
+    (
+        "go straight, there's a walkway on your left, go on past it, it's on your right",
+        "[forward, int-L, forward, goal-R]",
+    ),
+    ("go straight, where the hallway runs out, take the right", "[forward, end, right, ?]"),
+    ("face the opposite way, it's on your left", "[turn-around, goal-L]"),
+    ("at the first cross hallway, cut left, it's on your right", "[?, int-L, left, goal-R]"),
 ]
 
 # Near misses: words a paraphrase must not take.

@@ -186,7 +186,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         CueKind.BACK,
         "",
         r"turn(?:ed|ing)? (?:back |all (?:the )?way )?a?round|turn n180(?: degrees?)?"
-        r"|(?:go|goes|going|head|walk|build|broke) (?:the )?other (?:direction|way)|double back"
+        r"|(?:go|goes|going|head|walk|build|broke|face|facing) (?:the )?(?:other|opposite)"
+        r" (?:direction|way)|double back"
         r"|(?:do|make|pull|take|hang) an? (?:n180|u turn(?! around))|u turn(?! around)|about face"
         r"|(?:(?:do|make|pull|take|hang|hook|still|doing)(?: an?| the| to the)? )?n180"
         r"|back the (?:other|opposite) (?:way|direction)|u (?!that|it|this)\w+ turn(?! around)"
@@ -291,7 +292,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         rf"|t (?:junction|intersection)"
         rf"|(?:the |a )?fork)"
         rf"|(?:where |until |till )?(?:it|the {HALL}|(?<=where |until )(?:turn|go|for|that))"
-        rf" (?:dead )?(?:ends|stops|splits|starts)|where (?:dead )?(?:ends|stops)"
+        rf" (?:dead )?(?:ends|stops|splits|starts|runs out|gives out)"
+        rf"|where (?:dead )?(?:ends|stops)"
         rf"|(?<=you )go any (?:further|farther)"
         rf"|(?:(?:until|till|when|once) (?:you )?)?(?P<pe_to2>run out(?: of| \w+)?|hit the"
         rf"|as far as|cant go any|cant(?= any)|can not go any|cant go straight"
@@ -308,7 +310,8 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         "int",
         rf"(?:(?P<pi_to>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"
         rf"(?:(?:o(?P<pi_n>\d+)|next) )?(?:(?P<pi_side>left|right) )?"
-        rf"(?:intersection|junction|crossing|crossroads|cross hall|four way|n4 way|branch(?! off))"
+        rf"(?:intersection|junction|crossing|crossroads|cross {HALL}|four way|n4 way"
+        rf"|branch(?! off))"
         rf"(?: (?:on|to) (?:your|the) (?P<pi_side2>left|right){NAMES_GOAL})?"
         rf"(?: (?:up |just )?ahead(?! of))?"  # "at the junction ahead": where, not a movement
         rf"|(?:(?P<pi_to2>at|to|reach|get to|hit|until|till|into) )?(?:the |a |an |your )?"

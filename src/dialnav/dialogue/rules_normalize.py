@@ -243,6 +243,20 @@ _PARAPHRASES = tuple(
             "its straight ahead",
         ),
         (
+            "theres a/there is a",  # "there's a hall on your left, go on past it"
+            r"\bthere(?:s| is) (?:a|an) (\w+) on (?:the|your) (left|right) \|"
+            r" (?:youll want to |you want to |you need to |you have to |youll |you |just )?"
+            r"(?:go on past|go past|pass|skip|walk past|keep going past|ignore) it\b",
+            r"go past the \1 on your \2",
+        ),
+        (
+            # "there's a bend, just go along with it"
+            "theres a bend/theres a curve/theres a corner",
+            r"\bthere(?:s| is) (?:a|an) (bend|curve|corner) \| (?:youll |you |just )?"
+            r"(?:go along with it|go with it|follow it|stay with it|go around it)\b",
+            r"follow the \1",
+        ),
+        (
             "go past them/pass them/skip them",  # "there are two halls on the left, go past them"
             r"\bthere (?:are|is) (n\d+) (\w+) on (?:the|your) (left|right) \|"
             r" (?:youll want to |you want to |you need to |you have to )?"
