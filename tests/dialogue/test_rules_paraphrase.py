@@ -147,10 +147,26 @@ SAID_ANOTHER_WAY = [
     ("go straight, where the hallway runs out, take the right", "[forward, end, right, ?]"),
     ("face the opposite way, it's on your left", "[turn-around, goal-L]"),
     ("at the first cross hallway, cut left, it's on your right", "[?, int-L, left, goal-R]"),
+    ("turn left and that's about as far as i can get you", "[left, ?]"),
+    ("swing round to the right, it's on your left", "[right, goal-L]"),
+    (
+        "go straight and swing round to the left with the walkway, it's on your left",
+        "[forward, elbow, left, goal-L]",
+    ),
+    (
+        "go straight, give the first right a miss, it's on your left",
+        "[forward, int-R, forward, goal-L]",
+    ),
+    (
+        "go straight and carry on past the turning on your left, it's on your right",
+        "[forward, int-L, forward, goal-R]",
+    ),
+    ("turn right, no, my mistake, left, it's on your left", "[left, goal-L]"),
 ]
 
 # Near misses: words a paraphrase must not take.
 KEPT = [
+    ("start by turning around, it's on your right", "[turn-around, goal-R]"),
     ("where the hall goes off to the right, carry on straight", "[?, int-R, forward, ?]"),
     ("go to the junction ahead and turn left", "[forward, int-L, left, ?]"),
     (

@@ -62,7 +62,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"|not the (?:right|best) person"
         r"|somewhere(?! (?:around|near|by|close to|next to) (?:the|a|an|some)\b)"
         r"(?: over)?(?: there| around| here)?|(?:thats|that is) (?:as far as|all)"
-        r" i (?:know|remember)",
+        r" i (?:know|remember)|(?:about |as )?(?:as )?far as i (?:can )?(?:get|take) you",
     ),
     (
         "pn",

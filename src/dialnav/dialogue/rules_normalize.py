@@ -101,6 +101,7 @@ _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|(?:the )?other way|or sorry|or no|or wait|or rather|make that|whoops|err|hold on|hang on"
     r"|ugh|i always (?:mix|get) (?:these|them|those|that) (?:up|mixed up|confused)"
+    r"|my mistake|my fault"
     r"|(?:all|or|how) (?:sorry|no)"
     r"|(?:im|i am) sorry"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?meant to say"
@@ -236,6 +237,19 @@ _PARAPHRASES = tuple(
             r"skip \1\2\3",
         ),
         ("skip over", r"\bskip over\b", "skip"),
+        # British: "give the first right a miss", "the next turning on your left"
+        ("a miss", r"\bgive ((?:\w+ ){1,4}?)a miss\b", r"skip \1"),
+        (
+            "turning",  # (one taken is read as a turn already: "take the turning on the left")
+            r"(?<!take )(?<!takes )(?<!fake )(?<!\bi )\b(the|a|next|o\d+|n\d+) turning(s?)\b"
+            r"(?! (?:a?round|back|left|right|to)\b)",
+            r"\1 hallway\2",
+        ),
+        (
+            "swing around to/swing round to",  # "swing round to the left (with the hall)"
+            r"\bswing a?round (to (?:the|your) (?:left|right))( with (?:the \w+|it))?",
+            lambda m: ("follow the hall around " if m[2] else "swing ") + m[1],
+        ),
         (
             "staring/looking",  # "you'll be staring straight at it"
             r"\b(?:youll be |you will be |youll find yourself )?(?:staring|looking)"
