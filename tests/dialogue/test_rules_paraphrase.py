@@ -162,10 +162,30 @@ SAID_ANOTHER_WAY = [
         "[forward, int-L, forward, goal-R]",
     ),
     ("turn right, no, my mistake, left, it's on your left", "[left, goal-L]"),
+    ("go straight and spin back around, it's on your right", "[forward, turn-around, goal-R]"),
+    (
+        "there's gonna be two aisles on your left, just keep going past them, it's on your right",
+        "[forward, int-L, forward, int-L, forward, goal-R]",
+    ),
+    (
+        "hit the hallway in front of you and keep going straight, then hang a left when you hit "
+        "the next aisle",
+        "[forward, int-L, left, ?]",
+    ),
+    ("turn left and just follow it around where it curves", "[left, elbow, either, ?]"),
+    ("head down the walkway and then it hooks right up there", "[forward, elbow, right, ?]"),
+    (
+        "there's a hall on your right, just walk on by it, it's on your left",
+        "[forward, int-R, forward, goal-L]",
+    ),
 ]
 
 # Near misses: words a paraphrase must not take.
 KEPT = [
+    (
+        "go straight, follow it where it bends right by the restrooms",
+        "[forward, elbow, either, ?]",
+    ),
     ("start by turning around, it's on your right", "[turn-around, goal-R]"),
     ("where the hall goes off to the right, carry on straight", "[?, int-R, forward, ?]"),
     ("go to the junction ahead and turn left", "[forward, int-L, left, ?]"),

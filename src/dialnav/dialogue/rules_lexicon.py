@@ -195,7 +195,7 @@ RULES: Final[tuple[tuple[str, CueKind, str, str], ...]] = (
         r"(?: around)?(?! (?:to |towards )?(?:the |your )(?:left|right))"
         r"|back the way you came|the way you came|behind you|(?:go )?backwards?|reverse"
         r"|retrace (?:your|my) steps"
-        r"|(?:spin|flip|swing|whip|turn yourself) a?round|opposite direction|wrong way"
+        r"|(?:spin|flip|swing|whip|turn yourself)(?: back)? a?round|opposite direction|wrong way"
         r"|(?:face|facing) the other way",
     ),
     (

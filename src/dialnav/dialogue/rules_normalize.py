@@ -28,6 +28,7 @@ from dialnav.dialogue.rules_right import (
 )
 from dialnav.dialogue.rules_sounds import resound
 from dialnav.dialogue.rules_stray import drop_strays
+from dialnav.dialogue.rules_words import HALL
 
 __all__ = ["BOUNDARY", "normalize"]
 
@@ -237,6 +238,20 @@ _PARAPHRASES = tuple(
             r"skip \1\2\3",
         ),
         ("skip over", r"\bskip over\b", "skip"),
+        # casual: "hit the hall in front of you", "hang a left when you hit the next aisle"
+        (
+            "hit the",
+            rf"\bhit the ((?:\w+ )?{HALL} in front of you)\b"
+            rf"|\b(?:when|once|where) you hit the (next {HALL}|{HALL} (?:on|to) (?:your|the)"
+            r" (?:left|right))\b",
+            lambda m: f"go down the {m[1]}" if m[1] else f"at the {m[2]}",
+        ),
+        # "follow it around where it curves": one bend; "it hooks right up there"
+        (
+            "where it/as it",
+            r"\b(follow it a?round) (?:where|as) it (?:curves|bends|turns|goes)\b",
+            r"\1",
+        ),
         # British: "give the first right a miss", "the next turning on your left"
         ("a miss", r"\bgive ((?:\w+ ){1,4}?)a miss\b", r"skip \1"),
         (
@@ -259,8 +274,9 @@ _PARAPHRASES = tuple(
         (
             "theres a/there is a",  # "there's a hall on your left, go on past it"
             r"\bthere(?:s| is) (?:a|an) (\w+) on (?:the|your) (left|right) \|"
-            r" (?:youll want to |you want to |you need to |you have to |youll |you |just )?"
-            r"(?:go on past|go past|pass|skip|walk past|keep going past|ignore) it\b",
+            r" (?:youll want to |you want to |you need to |you have to |youll |you |just |id )*"
+            r"(?:go on past|go past|pass|skip|walk past|keep going past|ignore|walk on by"
+            r"|walk by|go on by|go by) it\b",
             r"go past the \1 on your \2",
         ),
         (
@@ -271,10 +287,13 @@ _PARAPHRASES = tuple(
             r"follow the \1",
         ),
         (
-            "go past them/pass them/skip them",  # "there are two halls on the left, go past them"
-            r"\bthere (?:are|is) (n\d+) (\w+) on (?:the|your) (left|right) \|"
-            r" (?:youll want to |you want to |you need to |you have to )?"
-            r"(?:go past|pass|skip|walk past) (?:them|those)\b",
+            # "there are two halls on the left, go past them"
+            "past them/pass them/skip them/by them",
+            r"\bthere(?: are| is|s be| will be| are going to be|s going to be) (n\d+) (\w+)"
+            r" on (?:the|your) (left|right) \|"
+            r" (?:youll want to |you want to |you need to |you have to |just |youll |you )*"
+            r"(?:go past|pass|skip|walk past|keep going past|go on past|walk on by)"
+            r" (?:them|those)\b",
             r"go past \1 \2 on your \3",
         ),
         (

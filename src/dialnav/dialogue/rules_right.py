@@ -22,6 +22,8 @@ DIRECTION_LEAD = wordset(
 # Words that take back what was just said ("left, no, right"): the word after them is meant.
 CORRECTING = wordset("mean meant no nope sorry actually rather wait oops whoops")
 LANDMARK_NEXT = wordset("the a an some")  # what opens a landmark: "right by the fountain"
+_BENDING = wordset("bends curves hooks veers swings jogs bears")  # "it hooks right up there"
+_PLACING = wordset("by next past beside near before after at")
 # Words after "right" that make it an intensifier ("right in front", "right at the end").
 _INTENSIFIED = wordset(
     "in there here away next beside behind outside inside across by past after before when as be "
@@ -157,6 +159,8 @@ def read_right(prev: str, nxt: str, after: str, *, reached: bool = False) -> lis
         return ["right"]  # ("scratch that, right after that": a direction)
     if nxt == "next" and after != "to":
         return ["right"]  # "skip the first right next …"; only "right next to" is emphasis
+    if prev in _BENDING and nxt not in _PLACING:
+        return ["right"]  # "it hooks right up there": the way it bends (not "bends right by …")
     if nxt in LANDMARK_NEXT and prev in _BY_LEAD and after not in _ROUTE_NOUN:
         return []  # "it's ahead of you right the fountain": "right by", "by" lost
     if nxt in _INTENSIFIED and not (nxt in {"at", "after", "past", "on"} and after in {"the"}):
