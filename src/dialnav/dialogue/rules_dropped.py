@@ -17,6 +17,7 @@ from typing import Final
 
 __all__ = ["restore_dropped"]
 
+_HALL = r"(?:hallway|hall|corridor|passage|walkway|aisle)"
 _HALLISH = r"(?:hallway|hall|corridor|passage|walkway|aisle|opening|door|room|office)"
 _ORDINAL = r"(?:first|second|third|fourth|fifth|sixth|o\d+)"
 
@@ -50,7 +51,7 @@ _RESTORE: Final = tuple(
         (r"\bas far as (?:i )?know\b|\bas far as i\b(?= \||$)", "as far as i know"),
         # "hit the intersections", "when you see a hallways on your left"
         (r"\bthe intersections\b", "the intersection"),
-        (r"\ba (hallway|hall|corridor|passage|walkway|aisle)s\b", r"a \1"),
+        (rf"\ba ({_HALL})s\b", r"a \1"),
         # "take it the end", "follow it the end"
         (r"\b((?:take|follow) (?:it|this|that)) (?=the (?:very |far )?end\b)", r"\1 to "),
         # "keep following around", "where curves"
@@ -64,10 +65,10 @@ _RESTORE: Final = tuple(
         # "you're going to takes the next right" (not "it takes a while")
         (r"(?<!\bit )(?<!\bthat )\btakes (?=(?:the|a|an) )", "take "),
         # "take the hallways going off to the left": one hallway is taken
-        (r"\b(take the \w*?(?:hallway|hall|corridor|passage|walkway|aisle))s\b", r"\1"),
+        (rf"\b(take the \w*?{_HALL})s\b", r"\1"),
         # "the walkway curve right, go with it"
         (
-            r"\b((?:hallway|hall|corridor|passage|walkway|aisle) )(curve|bend)"
+            rf"\b({_HALL} )(curve|bend)"
             r"(?= (?:to the |to your |around to the )?(?:left|right)\b)",
             r"\1\2s",
         ),
