@@ -14,6 +14,7 @@ from dialnav.errors import ConfigError, DataError
 
 ROOT = Path(__file__).resolve().parents[3]
 SHIPPED = ROOT / "eval_sets" / "phrasings-v1.json"
+SHIPPED_SETS = (SHIPPED, ROOT / "eval_sets" / "phrasings-v2.json")
 
 
 def test_a_set_replaces_the_rare_variants_of_the_slots_it_names() -> None:
@@ -55,8 +56,9 @@ def test_bad_phrasings_are_named(phrasings: dict, problem: str) -> None:
 
 
 def test_the_shipped_sets_load(tmp_path: Path) -> None:
-    for name in json.loads(SHIPPED.read_text(encoding="utf-8"))["sets"]:
-        assert load_phrasings(SHIPPED, name)
+    for path in SHIPPED_SETS:
+        for name in json.loads(path.read_text(encoding="utf-8"))["sets"]:
+            assert load_phrasings(path, name)
     with pytest.raises(ConfigError, match="no phrasing set 'zz'"):
         load_phrasings(SHIPPED, "zz")
     bad = tmp_path / "bad.json"
