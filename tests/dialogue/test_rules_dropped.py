@@ -1,5 +1,5 @@
-"""RuleParser: small words a speech recogniser dropped (``rules_dropped``), and the look-alikes
-that must keep their reading."""
+"""RuleParser: small words a speech recogniser dropped (``rules_dropped``) or heard as others
+("northern the right"), and the look-alikes that must keep their reading."""
 
 from __future__ import annotations
 
@@ -25,12 +25,26 @@ HEARD = [
     ("go straight and you'll run straight it", "[forward, goal-F]"),
     ("take the elevator up to three, off that elevator go left", "[?, change-floor, left, ?]"),
     ("go left and that's as far as know", "[left, ?]"),
+    (
+        "follow the hallway around to the left, it will be northern the right",
+        "[forward, elbow, left, goal-R]",
+    ),
+    ("about a's, after that take the next right", "[turn-around, int-R, right, ?]"),
+    (
+        "take a left and pass the lift side hallway, it's on your right",
+        "[left, int-L, forward, goal-R]",
+    ),
 ]
 
 KEPT = [
     ("turn right in front of the lab, it's on your left", "[right, goal-L]"),
     ("go straight, the hallways on your left are closed, it's on your right", "[forward, goal-R]"),
     ("go down the hall swing left and it's on your right", "[forward, int-L, left, goal-R]"),
+    (
+        "take the lift to four, out of the lift turn around, it's on your right",
+        "[?, change-floor, turn-around, goal-R]",
+    ),
+    ("it's about as far as the kitchen, on your left", "[?, goal-L]"),
 ]
 
 

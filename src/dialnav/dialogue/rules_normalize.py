@@ -238,6 +238,9 @@ _PARAPHRASES = tuple(
             r"skip \1\2\3",
         ),
         ("skip over", r"\bskip over\b", "skip"),
+        # heard: "it's northern the right" (on the right), "about a's, …" (about face)
+        ("northern", r"\bnorthern (the|your) (?=(?:left|right)\b)", r"on \1 "),
+        ("about as", r"(?:^|(?<=\| ))about as(?= \||$)", "about face"),
         # casual: "hit the hall in front of you", "hang a left when you hit the next aisle"
         (
             "hit the",
@@ -515,7 +518,8 @@ def _lift_after_the(words: list[str]) -> list[str]:
         if w == "lift" and i and out[i - 1] in {"the", "your"}:
             on_side = i >= 2 and out[i - 2] in {"on", "to"}
             boarding = i >= 3 and out[i - 3] in {"get", "hop", "jump", "step"}
-            out[i] = "left" if on_side and not boarding else "elevator"
+            sided = out[i + 1 : i + 2] in (["side"], ["hand"])  # "pass the lift side hallway"
+            out[i] = "left" if (on_side or sided) and not boarding else "elevator"
     return out
 
 
