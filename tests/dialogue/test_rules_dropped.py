@@ -30,6 +30,14 @@ HEARD = [
         "[forward, elbow, left, goal-R]",
     ),
     ("about a's, after that take the next right", "[turn-around, int-R, right, ?]"),
+    ("go straight, then it's the first office true your left", "[forward, goal-L]"),
+    ("go straight, it's the fourth room always the right", "[forward, goal-R]"),
+    (
+        "turn left, you'll go despite the printer, it will be right handed front of you",
+        "[left, goal-F]",
+    ),
+    ("follow it around the corner drop the right", "[forward, elbow, right, ?]"),
+    ("i a's right and go, after that take the next left", "[right, int-L, left, ?]"),
     (
         "take a left and pass the lift side hallway, it's on your right",
         "[left, int-L, forward, goal-R]",
@@ -45,6 +53,7 @@ KEPT = [
         "[?, change-floor, turn-around, goal-R]",
     ),
     ("it's about as far as the kitchen, on your left", "[?, goal-L]"),
+    ("go straight and enter room 120, it's on your left", "[forward, goal-L]"),
 ]
 
 

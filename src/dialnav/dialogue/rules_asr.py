@@ -38,7 +38,7 @@ _ALWAYS: Final = {
     "thaimin": "mean", "dome": "go", "caridorm": "corridor", "caridor": "corridor",
     "carridor": "corridor", "afternap": "after that", "afternet": "after that",
     "afternoon": "after that", "buy": "by", "alleymaker": "elevator", "alligator": "elevator",
-    "iles": "aisles", "sit": "it", "mend": "bend",
+    "iles": "aisles", "sit": "it", "mend": "bend", "despite": "by",
 }  # fmt: skip
 
 

@@ -241,6 +241,17 @@ _PARAPHRASES = tuple(
         # heard: "it's northern the right" (on the right), "about a's, …" (about face)
         ("northern", r"\bnorthern (the|your) (?=(?:left|right)\b)", r"on \1 "),
         ("about as", r"(?:^|(?<=\| ))about as(?= \||$)", "about face"),
+        # "the first office true your left", "the fourth room always the right" (on)
+        ("true /always ", r"\b(?:true|always) (?=(?:the|your) (?:left|right)\b)", "on "),
+        ("handed/eating", r"\b(?:handed|eating) (?=front of\b)", "in "),
+        ("drop the", r"\bdrop (?=the (?:left|right)\b)", "to "),
+        ("knowing", r"\bknowing (?=(?:left|right|straight)\b)", "going "),
+        ("enter", r"\benter (?=(?:the (?:left|right)|level|floor|miss)\b)", "to "),
+        (  # "i a's right and go" (face right and go)
+            "as left/as right",
+            r"(?:^|(?<=\| )|(?<=\bi )|(?<=\blike ))as (?=(?:left|right) (?:and |\| )go\b)",
+            "face ",
+        ),
         # casual: "hit the hall in front of you", "hang a left when you hit the next aisle"
         (
             "hit the",
