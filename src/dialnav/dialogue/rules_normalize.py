@@ -260,7 +260,7 @@ _PARAPHRASES = tuple(
             r" (?:left|right))\b",
             lambda m: f"go down the {m[1]}" if m[1] else f"at the {m[2]}",
         ),
-        # "follow it around where it curves": one bend; "it hooks right up there"
+        # "follow it around where it curves": one bend, said twice
         (
             "where it/as it",
             r"\b(follow it a?round) (?:where|as) it (?:curves|bends|turns|goes)\b",
