@@ -204,6 +204,13 @@ _SIDE_SLOT = re.compile(
 # Ordinary English said another way, read as the phrase the phrase table knows: "glance left" is
 # "look left", the hall "wraps around" is "bends", "leave the first right alone" is "skip the first
 # right", "the door facing you" is "in front of you", "hit the button for three" is "press".
+# "(you'll want to) go on past", "just walk on by": leaving branches just named ("there's a hall
+# on your left, go on past it"; "there are two halls on the left, go past them")
+_GO_PAST = (
+    r"(?:youll want to |you want to |you need to |you have to |youll |you |just |id )*"
+    r"(?:go on past|go past|pass|skip|walk past|keep going past|ignore|walk on by|walk by"
+    r"|go on by|go by)"
+)
 _PARAPHRASES = tuple(
     (tuple(triggers.split("/")), re.compile(pattern), canonical)
     for triggers, pattern, canonical in (
@@ -287,10 +294,7 @@ _PARAPHRASES = tuple(
         ),
         (
             "theres a/there is a",  # "there's a hall on your left, go on past it"
-            r"\bthere(?:s| is) (?:a|an) (\w+) on (?:the|your) (left|right) \|"
-            r" (?:youll want to |you want to |you need to |you have to |youll |you |just |id )*"
-            r"(?:go on past|go past|pass|skip|walk past|keep going past|ignore|walk on by"
-            r"|walk by|go on by|go by) it\b",
+            rf"\bthere(?:s| is) (?:a|an) (\w+) on (?:the|your) (left|right) \| {_GO_PAST} it\b",
             r"go past the \1 on your \2",
         ),
         (
@@ -304,10 +308,7 @@ _PARAPHRASES = tuple(
             # "there are two halls on the left, go past them"
             "past them/pass them/skip them/by them",
             r"\bthere(?: are| is|s be| will be| are going to be|s going to be) (n\d+) (\w+)"
-            r" on (?:the|your) (left|right) \|"
-            r" (?:youll want to |you want to |you need to |you have to |just |youll |you )*"
-            r"(?:go past|pass|skip|walk past|keep going past|go on past|walk on by)"
-            r" (?:them|those)\b",
+            rf" on (?:the|your) (left|right) \| {_GO_PAST} (?:them|those)\b",
             r"go past \1 \2 on your \3",
         ),
         (
