@@ -16,13 +16,17 @@ from __future__ import annotations
 from typing import Final
 
 from dialnav.dialogue.rules_cues import wordset
+from dialnav.dialogue.rules_numbers import CARDINALS
 
 __all__ = ["drop_strays"]
 
 
 # Words the recogniser inserts (apostrophes are already gone: "i'll" is "ill").
 _LIGHT_IS_RIGHT = wordset("the a your to on swing hang hook make take bear veer turn")
-_STRAY: Final = wordset("it and the a to for in with i im ill you them my got want car whole light")
+_STRAY: Final = wordset(
+    "it and the a to for in with i im ill you them my got want car whole light"
+    " there going are all on that now or out were"
+)
 _DETERMINER = wordset("the a an your this these")  # not "that", "its": "after that it (it's) right"
 _HALL = wordset(
     "hall halls hallway hallways corridor corridors passage passages walkway walkways aisle aisles"
@@ -33,7 +37,9 @@ _NAMED = _HALL | wordset(
     "intersection junction crossing corner bend curve end t elevator elevators lift stairs first"
     " second third fourth fifth next last left right other way door doors room office far very"
 )
-_PREPOSITION = wordset("on at to past pass around into onto through toward towards passing skip")
+_PREPOSITION = wordset(
+    "on at to past pass around round by into onto through toward towards passing skip"
+)
 _SIDES = wordset("left right")
 _MOVING = wordset(
     "go going goes turn turning stay keep bear veer swing swings bend bends curves jogs come coming"
@@ -43,7 +49,8 @@ _DIRECTION = _SIDES | wordset("straight forward around round back ahead to")
 _HALL_DOES = wordset("turns bends curves swings opens goes jogs veers splits ends around on to")
 _BEND = wordset("corner bend curve")
 # What a verb takes after "the": "take it the second left", "take and the lift".
-_TAKEN = _SIDES | wordset("first second third fourth fifth next last")
+_ORDINAL = wordset("first second third fourth fifth sixth next last other")
+_TAKEN = _SIDES | _ORDINAL
 _RIDDEN = wordset("elevator lift stairs")
 _COUNT = wordset("two three four five couple few")
 _COUNTED = wordset(
@@ -65,7 +72,18 @@ _COMPOUND: Final = {
     "after": wordset("that"),
     "be": wordset("facing"),
     "turn": wordset("around round"),
+    "i": wordset("mean"),
+    "dont": wordset("take turn go make"),
+    "you": wordset("get reach hit come see step"),  # "when you [are] get to the end"
+    "level": frozenset(CARDINALS),  # "down to level [now] one"
+    "floor": frozenset(CARDINALS),
 }
+# What an ordinal or a side names: "the first [or] opening", "the other [and] way".
+_ORDINAL_NAMES = _HALL | _SIDES | wordset("way turn door doors one room office")
+
+
+# After these "going" is the verb itself: "keep going right by the lockers".
+_GOING_AFTER = wordset("keep keeps kept get start started continue just")
 
 
 def drop_strays(words: list[str]) -> list[str]:
@@ -75,7 +93,7 @@ def drop_strays(words: list[str]) -> list[str]:
     for i, w in enumerate(words):
         if w in _DETERMINER and out and out[-1] in _DETERMINER:
             continue  # "to the an end", "the a aisle": one of them is a stray
-        if w in _STRAY and out and i + 1 < n:
+        if w in _STRAY and out and i + 1 < n and _may_stray(w, out[-1], words[i + 1 :]):
             after = words[i + 2] if i + 2 < n else ""
             if _tight(
                 w, out[-1], words[i + 1], after, passing=bool(_PASSING.intersection(out[-4:]))
@@ -83,6 +101,19 @@ def drop_strays(words: list[str]) -> list[str]:
                 continue
         out.append(w)
     return out
+
+
+def _may_stray(w: str, prev: str, following: list[str]) -> bool:
+    """Whether ``w`` may be a stray at all after ``prev``, before ``following``: "all the way",
+    "from there", "right there", "keep going", "a hallway going left", "make that left", "the hall
+    that turns" are phrases of their own."""
+    if w == "all":
+        return following[:2] != ["the", "way"]
+    if w == "there":
+        return prev not in {"to", "from", "right", "left", "over", "out"}
+    if w == "that":  # "make that left" (a correction), "the hallway that goes left"
+        return prev != "make" and prev not in _HALL and prev not in _BEND
+    return w != "going" or (prev not in _GOING_AFTER and prev not in _HALL and prev != "way")
 
 
 def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
@@ -104,7 +135,12 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return False  # "(follow) it around", "take it to two"
     if prev in _DETERMINER and nxt in _NAMED:
         return True  # "past the it opening"
-    phrase_word = w in _DETERMINER or w == "to"  # "around to the left", "go the end" (to)
+    phrase_word = w in _DETERMINER or w in {"to", "on"}  # "around to the left", "go the end" (to)
+    named = (prev in _ORDINAL and nxt in _ORDINAL_NAMES) or (prev in _SIDES and nxt in _HALL)
+    if named and w not in _DETERMINER and w not in {"to", "that", "and", "going"}:
+        # (but "next, the hall turns", "next, that hallway", "the first two halls", "first,
+        # going right")
+        return True  # "the first [or] opening", "the second [are] right", "the left [it] opening"
     if (
         prev in _PREPOSITION
         and (nxt in _DETERMINER or nxt in {"level", "floor"})
@@ -122,6 +158,11 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return True  # "the corridor swings it left", "stay i straight", "take it the first left"
     if (prev in _PASSING or prev in _COUNT) and (nxt in _COUNT or nxt in _COUNTED) and w != "to":
         return True  # "pass it two halls", "two it lefts"
+    if prev in _COUNTED and nxt in {"on", "go", "to"} and w != "and":
+        return True  # "two walkways [on] go by", "two corridors [all] on your left"
+    bending = prev in _HALL_DOES and prev not in {"on", "to", "around"}
+    if bending and nxt in _DIRECTION and w != "and":
+        return True  # "the hallway bends [all] to the left", "it'll jog [you] right"
     if (prev in _HALL or prev in _BEND) and nxt in _HALL_DOES:
         # "the hall i'll opens", "the corner and to the right"; before "on" a hallway's "it" and
         # "and" are strays only for a branch passed: "at the next hallway it (it's) on the left",
