@@ -56,6 +56,9 @@ from dialnav.dialogue.rules_normalize import normalize
         ("turn the light on", "turn the light on"),
         ("go alright from here", "go right from here"),
         ("go okay, at the end", "at the end"),
+        ("go to start, head left", "to start | head left"),
+        ("um come you're going to turn right", "turn right"),
+        ("come this way", "come this way"),
     ],
 )
 def test_normalize(text: str, words: str) -> None:

@@ -13,6 +13,21 @@ from dialnav.plan import Plan
     ("heard", "meant"),
     [
         ("go trade ahead", "go straight ahead"),
+        ("turn ill the way around", "turn all the way around"),
+        ("its right i front of you", "its right in front of you"),
+        ("the opening them your left", "the opening on your left"),
+        ("its from your right", "its on your right"),
+        ("turn and as the other way", "turn and face the other way"),
+        ("youll mean facing it", "youll be facing it"),
+        ("go nice the first right", "go by the first right"),
+        ("where a walkway go off to the left", "where a walkway goes off to the left"),
+        ("you need to a it", "you need to follow it"),
+        ("take on hallway on your left", "take the hallway on your left"),
+        ("skip and first left", "skip the first left"),
+        # kept: the words have their own meaning here
+        ("i mean facing the door", "i mean facing the door"),
+        ("it came from your left", "it came from your left"),
+        ("go past them", "go past them"),
         ("the rate thing", "the rate thing"),  # no route context: kept
         ("at the feet junction", "at the t junction"),
         ("about forty feet", "about forty feet"),

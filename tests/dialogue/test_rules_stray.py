@@ -43,6 +43,8 @@ from dialnav.plan import Plan
         ("go down to level now one", "go down to level one"),
         ("round it the corner", "round the corner"),
         ("go by now the first left", "go by the first left"),
+        ("let going me think", "let me think"),
+        ("sorry going i dont know", "sorry i dont know"),
         # kept: the phrase takes the word
         ("go all the way down", "go all the way down"),
         ("from there the hallway turns", "from there the hallway turns"),
@@ -54,6 +56,9 @@ from dialnav.plan import Plan
         ("ignore the first to walkways", "ignore the first to walkways"),
         ("the fourth and right when you get off", "the fourth and right when you get off"),
         ("first going right", "first going right"),
+        ("keep going turn left", "keep going turn left"),
+        ("going down the hall", "going down the hall"),
+        ("a hallway going lift", "a hallway going lift"),
         ("go past on your left", "go past on your left"),
         ("follow it around", "follow it around"),
         ("go it around the corner", "go it around the corner"),

@@ -117,6 +117,9 @@ _COUNTED_NOUNS = HALL_WORDS | wordset(
     " window desk sign painting poster"
 )
 _SIDE_PHRASE = r"(?:the|your) (?:left|right)\b"  # "the left", "your right"
+_AFTER_HALL = "|".join(f"(?<={hall} )" for hall in sorted(HALL_WORDS))  # "the hallway [go] off"
+# What "the" is heard before: "take on hallway", "go past be opening", "skip and first left".
+_THE_NEXT = "hallway|hall|corridor|passage|walkway|aisle|opening|corner|first|second|third|next"
 
 
 # Misrecognitions spread over several words.
@@ -145,7 +148,17 @@ _PHRASES = re.compile(
     r"|(?P<stray>(?:(?<=the first )|(?<=the second )|(?<=the third )|(?<=the next ))going"
     r"(?= (?:left|right)\b))"
     r"|(?P<follow>(?:(?<=turns )|(?<=bends )|(?<=curves ))it"
-    r"(?= (?:\||then\b|and\b|so\b|after\b|from\b|until\b|till\b)|$)))\b"
+    r"(?= (?:\||then\b|and\b|so\b|after\b|from\b|until\b|till\b)|$)"
+    r"|(?:(?<=to )|(?<=turns )|(?<=bends )|(?<=curves ))a it)"
+    r"|(?P<all>ill(?= the way (?:around|round|down|to|back|along|through)\b))"
+    r"|(?P<in>i(?= front of\b))"
+    rf"|(?P<on>them(?= {_SIDE_PHRASE})"
+    r"|(?:(?<=its )|(?<=is )|(?<=be ))from(?= your (?:left|right)\b))"
+    r"|(?P<face>(?:(?<=turn )|(?<=and ))as(?= the (?:other|opposite) (?:way|direction)\b))"
+    r"|(?P<be>(?<!i )mean(?= facing\b))|(?P<by>(?<=go )nice(?= the\b))"
+    rf"|(?P<goes>(?:{_AFTER_HALL})go(?= off\b))"
+    rf"|(?P<the>(?:(?<=take )|(?<=pass )|(?<=past )|(?<=skip ))(?:on|be|and)"
+    rf"(?= (?:{_THE_NEXT})\b)))\b"
 )
 _PHRASE_FOR = {
     "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
@@ -156,6 +169,8 @@ _PHRASE_FOR = {
     "forget": "i forget the rest",
     "intersection": "intersection", "deadend": "dead end",
     "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
+    "all": "all", "in": "in", "on": "on", "face": "face", "be": "be", "by": "by", "goes": "goes",
+    "the": "the",
 }  # fmt: skip
 
 

@@ -89,7 +89,8 @@ _RIDE_LEAD = DIRECTION_LEAD | _BENDS | wordset("going turning heading look looki
 _RIDE_NEXT = wordset("it the up down to elevator them that an a one")
 _REACHED = wordset("down end further farther anymore can")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad", "make that"})
-_GO_OPENING = _FILLERS | wordset("sure at when once i im")  # after an opening "go" ("oh")
+_GO_OPENING = _FILLERS | wordset("sure at when once i im thats")  # after an opening "go" ("oh")
+_COME_OPENING = wordset("youre youll its im i")  # after an opening "come" ("um": "come you're …")
 _A_SIDE = (["left"], ["right"])
 _ON_YOU = tuple(
     [lead, on] for lead in ("is", "its", "be", "are", "turn", "go", "look") for on in ("on", "to")
@@ -429,7 +430,12 @@ def _map_words(raw: list[str]) -> list[str]:
     raw = raw[opening_acknowledgement(raw) :]  # "right, so turn around": agreement, not a turn
     words: list[str] = []
     for n, w in enumerate(raw):
-        if n == 0 and w == "go" and len(raw) > 1 and raw[1] in _GO_OPENING - {"alright"}:
+        opening = n + 1 < len(raw) and (
+            (n == 0 and w == "go" and raw[1] in _GO_OPENING - {"alright"})
+            or (n == 0 and w == "go" and raw[1:3] == ["to", "start"])
+            or (not words and w == "come" and raw[n + 1] in _COME_OPENING)
+        )
+        if opening:
             continue  # "go okay, at the end …": "so" heard as "go" (but "go alright": "a right")
         if (
             w == "like"

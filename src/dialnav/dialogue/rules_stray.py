@@ -83,7 +83,14 @@ _ORDINAL_NAMES = _HALL | _SIDES | wordset("way turn door doors one room office")
 
 
 # After these "going" is the verb itself: "keep going right by the lockers".
-_GOING_AFTER = wordset("keep keeps kept get start started continue just")
+_GOING_AFTER = wordset("keep keeps kept key get start started continue just on want")
+# What a stray "going" is followed by, words a moving "going" never is: "let [going] me think",
+# "sorry [going] i don't know", "when you [going] get to" (misheard route words are not listed:
+# "going laughed" is "going left").
+_NOT_GOING = wordset(
+    "i me my mine you we he she they him her them get gets got turn take make have has had let see"
+    " head go goes keep think know mean im ive id ill youll youre its is was were be"
+)
 
 
 def drop_strays(words: list[str]) -> list[str]:
@@ -93,6 +100,8 @@ def drop_strays(words: list[str]) -> list[str]:
     for i, w in enumerate(words):
         if w in _DETERMINER and out and out[-1] in _DETERMINER:
             continue  # "to the an end", "the a aisle": one of them is a stray
+        if w == "going" and _going_nowhere(out[-1] if out else "", words[i + 1 :]):
+            continue
         if w in _STRAY and out and i + 1 < n and _may_stray(w, out[-1], words[i + 1 :]):
             after = words[i + 2] if i + 2 < n else ""
             if _tight(
@@ -116,6 +125,13 @@ def _may_stray(w: str, prev: str, following: list[str]) -> bool:
     return w != "going" or (prev not in _GOING_AFTER and prev not in _HALL and prev != "way")
 
 
+def _going_nowhere(prev: str, following: list[str]) -> bool:
+    """Whether a "going" after ``prev`` is a stray by what follows it: "let [going] me think"."""
+    if not following or prev in _GOING_AFTER or prev in _HALL or prev == "way":
+        return False  # "keep going", "a hallway going [you] left"
+    return following[0] in _NOT_GOING
+
+
 def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
     """Whether ``prev`` and ``nxt`` (then ``after``) form a phrase that takes no word ``w``.
 
@@ -128,7 +144,7 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return nxt in _LIGHT_NEXT and prev not in _LIGHT_IS_RIGHT
     if nxt in _UNITS and prev not in _DETERMINER and prev not in _PREPOSITION:
         return True  # "fifty the feet" (but "at the feet junction": the "t")
-    if w == "it" and (
+    if w in {"it", "that"} and (
         (nxt in {"around", "round"} and prev not in {"turn", "look"})
         or (nxt == "to" and prev in _TAKES_IT)
     ):
@@ -158,10 +174,10 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return True  # "the corridor swings it left", "stay i straight", "take it the first left"
     if (prev in _PASSING or prev in _COUNT) and (nxt in _COUNT or nxt in _COUNTED) and w != "to":
         return True  # "pass it two halls", "two it lefts"
-    if prev in _COUNTED and nxt in {"on", "go", "to"} and w != "and":
+    if prev in _COUNTED and nxt in {"on", "go", "to"} and w != "and" and (w, nxt) != ("it", "on"):
         return True  # "two walkways [on] go by", "two corridors [all] on your left"
     bending = prev in _HALL_DOES and prev not in {"on", "to", "around"}
-    if bending and nxt in _DIRECTION and w != "and":
+    if bending and (nxt in _SIDES or nxt in {"to", "around", "round"}) and w != "and":
         return True  # "the hallway bends [all] to the left", "it'll jog [you] right"
     if (prev in _HALL or prev in _BEND) and nxt in _HALL_DOES:
         # "the hall i'll opens", "the corner and to the right"; before "on" a hallway's "it" and
