@@ -59,6 +59,7 @@ from dialnav.dialogue.rules_normalize import normalize
         ("go to start, head left", "to start | head left"),
         ("um come you're going to turn right", "turn right"),
         ("come this way", "come this way"),
+        ("you know so by the next right", "go by the next right"),
     ],
 )
 def test_normalize(text: str, words: str) -> None:

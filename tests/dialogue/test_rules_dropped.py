@@ -25,6 +25,7 @@ HEARD = [
     ("go straight and you'll run straight it", "[forward, goal-F]"),
     ("take the elevator up to three, off that elevator go left", "[?, change-floor, left, ?]"),
     ("go left and that's as far as know", "[left, ?]"),
+    ("where the hallway meet turn left", "[?, int-L, left, ?]"),
     (
         "follow the hallway around to the left, it will be northern the right",
         "[forward, elbow, left, goal-R]",

@@ -57,6 +57,7 @@ _SIDE_END = wordset(
     " where once it next no sorry wait i or err good just so okay hope out"
 )
 _FOLLOW_LEAD = wordset(f"{BOUNDARY} just you please then and to should turns bends curves")
+_A_FOLLOW_LEAD = wordset("just to turns bends curves")  # "follow" heard as "a" ("just a it")
 _ASK_LEAD = wordset(f"{BOUNDARY} you should will youll then just to that")
 _ASK_NEXT = wordset("the a an two")
 _BRANCH_LEAD = wordset(
@@ -117,9 +118,22 @@ _COUNTED_NOUNS = HALL_WORDS | wordset(
     " window desk sign painting poster"
 )
 _SIDE_PHRASE = r"(?:the|your) (?:left|right)\b"  # "the left", "your right"
-_AFTER_HALL = "|".join(f"(?<={hall} )" for hall in sorted(HALL_WORDS))  # "the hallway [go] off"
-# What "the" is heard before: "take on hallway", "go past be opening", "skip and first left".
-_THE_NEXT = "hallway|hall|corridor|passage|walkway|aisle|opening|corner|first|second|third|next"
+
+
+def _after(*words: str) -> str:
+    """A regex that matches where one of ``words`` (and a space) stands just before."""
+    return "(?:" + "|".join(rf"(?<=\b{w} )" for w in words) + ")"
+
+
+_AFTER_HALL = _after(*sorted(HALL_WORDS))  # "the hallway [go] off"
+# What "the" is heard as, after and before what: "take on hallway", "go past be opening", "skip
+# and first left", "around be corner", "at and end", "to be right", "past it first right" (but
+# "you need to and left" is "head left").
+_THE_LEAD = _after("take", "pass", "past", "skip", "around", "round", "at")
+_THE_NEXT = (
+    "hallway|hall|corridor|passage|walkway|aisle|opening|corner|bend|curve|end|intersection"
+    "|first|second|third|next"
+)
 
 
 # Misrecognitions spread over several words.
@@ -149,16 +163,25 @@ _PHRASES = re.compile(
     r"(?= (?:left|right)\b))"
     r"|(?P<follow>(?:(?<=turns )|(?<=bends )|(?<=curves ))it"
     r"(?= (?:\||then\b|and\b|so\b|after\b|from\b|until\b|till\b)|$)"
-    r"|(?:(?<=to )|(?<=turns )|(?<=bends )|(?<=curves ))a it)"
+    r")"
     r"|(?P<all>ill(?= the way (?:around|round|down|to|back|along|through)\b))"
     r"|(?P<in>i(?= front of\b))"
     rf"|(?P<on>them(?= {_SIDE_PHRASE})"
-    r"|(?:(?<=its )|(?<=is )|(?<=be ))from(?= your (?:left|right)\b))"
-    r"|(?P<face>(?:(?<=turn )|(?<=and ))as(?= the (?:other|opposite) (?:way|direction)\b))"
-    r"|(?P<be>(?<!i )mean(?= facing\b))|(?P<by>(?<=go )nice(?= the\b))"
+    rf"|{_after('its', 'is', 'be', 'door', 'opening', 'room', 'hall', 'hallway')}"
+    r"from(?= your (?:left|right)\b))"
+    rf"|(?P<face>{_after('turn', 'and')}as(?= the (?:other|opposite) (?:way|direction)\b))"
+    r"|(?P<be>(?<!\bi )mean(?= facing\b)"
+    rf"|{_after('itll', 'will', 'youll')}mean(?= (?:right |straight )?(?:in front|on|ahead)\b))"
+    r"|(?P<by>(?<=\bgo )nice(?= the\b))|(?P<been>(?<=\bnever )in(?= to\b))"
+    r"|(?P<go>(?<!\bthe )(?<!\ba )dog(?= (?:left|right|straight|down|past)\b))"
+    rf"|(?P<level>{_after('down to', 'up to')}the"
+    r"(?= (?:one|two|three|four|five|six|seven)\b(?! of)))"
+    rf"|(?P<that>{_after('scratch', 'after')}they\b)|(?P<as>(?<=\bthats )it(?= far as\b))"
+    r"|(?P<youre>(?<=\bonce )going(?= there\b))"
     rf"|(?P<goes>(?:{_AFTER_HALL})go(?= off\b))"
-    rf"|(?P<the>(?:(?<=take )|(?<=pass )|(?<=past )|(?<=skip ))(?:on|be|and)"
-    rf"(?= (?:{_THE_NEXT})\b)))\b"
+    rf"|(?P<the>(?:{_THE_LEAD})(?:on|be|and)(?= (?:{_THE_NEXT})\b)"
+    r"|(?<=\bto )(?:be|it)(?= (?:left|right)\b)|(?<=\bpast )it(?= (?:first|second|third)\b)"
+    r"))\b"
 )
 _PHRASE_FOR = {
     "corridor": "corridor", "ahead": "ahead", "corridors": "corridors", "hang": "hang a",
@@ -170,7 +193,8 @@ _PHRASE_FOR = {
     "intersection": "intersection", "deadend": "dead end",
     "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
     "all": "all", "in": "in", "on": "on", "face": "face", "be": "be", "by": "by", "goes": "goes",
-    "the": "the",
+    "the": "the", "been": "been", "go": "go", "level": "level", "that": "that", "as": "as",
+    "youre": "youre",
 }  # fmt: skip
 
 
@@ -340,8 +364,12 @@ def _one(
         return "my"  # "left, my bad, right": a correction
     if w == "my":
         return "that" if prev == "after" else "the"  # "on my right", "after my" (after that)
-    if w in {"of", "ill", "load", "ouch", "aro"} and nxt == "it" and prev in _FOLLOW_LEAD:
-        return "follow"  # "the hallway turns, just of it"
+    if (
+        (w in {"of", "ill", "load", "ouch", "aro"} or (w == "a" and prev in _A_FOLLOW_LEAD))
+        and nxt == "it"
+        and prev in _FOLLOW_LEAD
+    ):
+        return "follow"  # "the hallway turns, just of it", "you need to just a it"
     if (
         (prev in ORDINAL_WORDS or prev == "next")
         and out_before == "the"

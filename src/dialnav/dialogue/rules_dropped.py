@@ -66,6 +66,8 @@ _RESTORE: Final = tuple(
         (r"(?<!\bit )(?<!\bthat )\btakes (?=(?:the|a|an) )", "take "),
         # "take the hallways going off to the left": one hallway is taken
         (rf"\b(take the \w*?{_HALL})s\b", r"\1"),
+        # "where the hallway meet": where two meet
+        (rf"\bthe ({_HALL}) (?=(?:meet|cross)\b)", r"the \1s "),
         # "the walkway curve right, go with it"
         (
             rf"\b({_HALL} )(curve|bend)"

@@ -492,13 +492,17 @@ def _heads_off(following: list[str], said: list[str], *, opening: bool) -> bool:
     """Whether "and"/"so" before ``following`` is a misheard "head"/"go" setting off somewhere.
 
     "and right then …" opening a reply, "step out and to the left" ("head to the left"), "you've
-    got to and to the right" (no verb after "to"); "so to your left" anywhere ("go to your left").
+    got to and to the right" (no verb after "to"); "so to your left", "so by the next right"
+    anywhere ("go to your left", "go by …").
     Said after another word, "and right" is a bare turn.
     """
     to_side = following[:1] == ["to"] and following[1:2] in (["the"], ["your"])
     to_side = to_side and following[2:3] in (["left"], ["right"])
     if not opening or (said and said[-1] in {"to", "here"}):
-        return to_side  # "you've got to and to the right", "from here and to the left": "head"
+        # "you've got to and to the right", "from here and to the left": "head"; "you know, so by
+        # the next right": "go"
+        passing = not opening and following[:1] in (["by"], ["past"]) and following[1:2] == ["the"]
+        return to_side or passing
     first = not said or said[-1] in {"out", "off", "sure", "anything", "problem", "thing"}
     return first and (
         to_side or following[:1] in (["left"], ["right"]) or following[:2] == ["down", "the"]

@@ -190,10 +190,11 @@ _PHRASES: Final = (
         re.compile(r"(?<!\bthe )(?<!\ba )\band end (?=(?:or|it|its|go|turn|take|youll|you)\b)"),
         "and then ",
     ),
-    # "two halls on right": the "the" before a side lost (not "on right away", "right there").
+    # "two halls on right": the "the" before a side lost (not "on right away", "right there"; in
+    # "the on right" the "on" is a stray, dropped later).
     (
         (wordset("on"), wordset("left right")),
-        re.compile(rf"\bon (?=(?:left|right)\b(?! {_NOT_A_SIDE}\b))"),
+        re.compile(rf"(?<!\bthe )(?<!\byour )\bon (?=(?:left|right)\b(?! {_NOT_A_SIDE}\b))"),
         "on the ",
     ),
     # "you're gonna goes past": "go", its "-es" gained.

@@ -25,7 +25,7 @@ __all__ = ["drop_strays"]
 _LIGHT_IS_RIGHT = wordset("the a your to on swing hang hook make take bear veer turn")
 _STRAY: Final = wordset(
     "it and the a to for in with i im ill you them my got want car whole light"
-    " there going are all on that now or out were"
+    " there going are all on that now or out were key hundred"
 )
 _DETERMINER = wordset("the a an your this these")  # not "that", "its": "after that it (it's) right"
 _HALL = wordset(
@@ -70,11 +70,16 @@ _COMPOUND: Final = {
     "go": wordset("any"),
     "way": wordset("left right around"),
     "after": wordset("that"),
-    "be": wordset("facing"),
     "turn": wordset("around round"),
     "i": wordset("mean"),
     "dont": wordset("take turn go make"),
     "you": wordset("get reach hit come see step"),  # "when you [are] get to the end"
+    "ahead": wordset("and"),  # "go ahead [you] and turn"
+    "ignore": wordset("it that"),  # "ignore [you] it"
+    "follow": wordset("the"),  # "follow [you] the curve"
+    "be": wordset("facing on to in"),  # "it'll be [you] to your left"
+    "make": wordset("a"),
+    "all": wordset("the"),  # "go all [hundred] the way"
     "level": frozenset(CARDINALS),  # "down to level [now] one"
     "floor": frozenset(CARDINALS),
 }
@@ -116,10 +121,14 @@ def _may_stray(w: str, prev: str, following: list[str]) -> bool:
     """Whether ``w`` may be a stray at all after ``prev``, before ``following``: "all the way",
     "from there", "right there", "keep going", "a hallway going left", "make that left", "the hall
     that turns" are phrases of their own."""
+    if w in {"it", "that"} and following[:1] == [w]:
+        return False  # "ignore it it": one of the two is said, the repeat is dropped later
     if w == "all":
         return following[:2] != ["the", "way"]
     if w == "there":
-        return prev not in {"to", "from", "right", "left", "over", "out"}
+        return prev not in {"to", "from", "right", "left", "over", "out", "be", "is", "its"}
+    if w == "hundred":  # "two hundred", "room to [two] hundred"
+        return prev not in CARDINALS and prev not in {"a", "to", "too", "for"}
     if w == "that":  # "make that left" (a correction), "the hallway that goes left"
         return prev != "make" and prev not in _HALL and prev not in _BEND
     return w != "going" or (prev not in _GOING_AFTER and prev not in _HALL and prev != "way")
@@ -138,6 +147,8 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
     ``passing``: a verb of passing a branch came just before ("pass the hallway [it] on …").
     """
     if nxt in _COMPOUND.get(prev, ()):
+        if prev == "all":
+            return after == "way" and w != "and"  # (but "the third room all on the right")
         return prev != "way" or w != "and"  # (but "on the way and left at the next opening")
     if w == "light":  # a stray before a direction or a phrase ("go light around", "follow light
         # the hall"); "right" misheard after a side's lead or elsewhere ("to your light next")
@@ -174,6 +185,8 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return True  # "the corridor swings it left", "stay i straight", "take it the first left"
     if (prev in _PASSING or prev in _COUNT) and (nxt in _COUNT or nxt in _COUNTED) and w != "to":
         return True  # "pass it two halls", "two it lefts"
+    if prev in _COUNT and nxt in _SIDES and w not in _DETERMINER and w not in {"to", "and"}:
+        return True  # "past two [are] left turns" (but "around the corner two [to] the left")
     if prev in _COUNTED and nxt in {"on", "go", "to"} and w != "and" and (w, nxt) != ("it", "on"):
         return True  # "two walkways [on] go by", "two corridors [all] on your left"
     bending = prev in _HALL_DOES and prev not in {"on", "to", "around"}
