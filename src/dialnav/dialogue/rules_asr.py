@@ -120,16 +120,36 @@ _COUNTED_NOUNS = HALL_WORDS | wordset(
 _SIDE_PHRASE = r"(?:the|your) (?:left|right)\b"  # "the left", "your right"
 
 
-def _after(*words: str) -> str:
-    """A regex that matches where one of ``words`` (and a space) stands just before."""
-    return "(?:" + "|".join(rf"(?<=\b{w} )" for w in words) + ")"
+_WORD_START = r"\b"
 
 
-_AFTER_HALL = _after(*sorted(HALL_WORDS))  # "the hallway [go] off"
+def _after(heard: str | tuple[str, ...], *leads: str) -> str:
+    """A regex for ``heard`` (a word or phrase, or one of several) said right after one of
+    ``leads`` (regexes of fixed width). The words come first and the leads are looked behind at,
+    so the search skips quickly past every other word (a lookbehind first is tried everywhere)."""
+    words = (heard,) if isinstance(heard, str) else heard
+    behind = "|".join(
+        f"(?<={_WORD_START if lead[0].isalpha() else ''}{lead} {w})"
+        for lead in leads
+        for w in words
+    )
+    return f"(?:{'|'.join(words)})(?:{behind})"
+
+
 # What "the" is heard as, after and before what: "take on hallway", "go past be opening", "skip
 # and first left", "around be corner", "at and end", "to be right", "past it first right" (but
 # "you need to and left" is "head left").
-_THE_LEAD = _after("take", "pass", "past", "skip", "around", "round", "at")
+_FROM_LEAD = (
+    "its",
+    "is",
+    "be",
+    "door",
+    "opening",
+    "room",
+    "hall",
+    "hallway",
+)  # "door [from] your left"
+_THE_LEAD = ("take", "pass", "past", "skip", "around", "round", "at")
 _THE_NEXT = (
     "hallway|hall|corridor|passage|walkway|aisle|opening|corner|bend|curve|end|intersection"
     "|first|second|third|next"
@@ -139,48 +159,53 @@ _THE_NEXT = (
 # Misrecognitions spread over several words.
 _PHRASES = re.compile(
     r"\b(?:(?P<corridor>car (?:with more|reward|report|over|more|remote|radar|ridor))"
-    r"|(?P<ahead>a head(?= of\b)|(?<=straight )a head"
-    r"|(?<=its )a (?:had|head)(?= a little\b| there\b| \||$))"
+    rf"|(?P<ahead>a head(?= of\b)|{_after('a head', 'straight')}"
+    rf"|{_after(('a had', 'a head'), 'its')}(?= a little\b| there\b| \||$))"
     r"|(?P<corridors>karim or)"
     r"|(?P<hang>hangar)|(?P<hook>hooker)"
-    rf"|(?P<opening>(?:(?<=the )|(?<=first )|(?<=next ))open(?= on {_SIDE_PHRASE}))"
-    rf"|(?P<opening_to>(?:(?<=the )|(?<=first )|(?<=next ))open (?:in)?to(?= {_SIDE_PHRASE}))"
-    r"|(?P<door_straight>(?<=the )worst rate)|(?P<scratch>crash (?:mat|that|have))"
-    r"|(?P<its>(?:(?<=then )|(?<=and )|(?<=\| ))(?:a|into|in a)(?= straight (?:ahead|head)\b))"
+    rf"|(?P<opening>{_after('open', 'the', 'first', 'next')}(?= on {_SIDE_PHRASE}))"
+    rf"|(?P<opening_to>{_after(('open to', 'open into'), 'the', 'first', 'next')}"
+    rf"(?= {_SIDE_PHRASE}))"
+    rf"|(?P<door_straight>{_after('worst rate', 'the')})|(?P<scratch>crash (?:mat|that|have))"
+    rf"|(?P<its>{_after(('a', 'into', 'in a'), 'then', 'and', '[|]')}"
+    r"(?= straight (?:ahead|head)\b))"
     r"|(?P<after_it>after the (?:bit|bid|vid) is)"
-    r"|(?P<there_ahead>their head(?= of (?:you|view)\b))|(?P<of_you>(?<=head of )view)"
-    r"|(?P<other_way>(?<=the )runner way)"
+    rf"|(?P<there_ahead>their head(?= of (?:you|view)\b))|(?P<of_you>{_after('view', 'head of')})"
+    rf"|(?P<other_way>{_after('runner way', 'the')})"
     r"|(?P<after_that>after the(?= (?:pass|take|go|head|make|follow|keep|walk|skip|hang|hook)\b))"
     r"|(?P<about_face>(?:im |come )?out face(?! (?:left|right|forward|ahead|straight)\b))"
-    r"|(?P<passage>(?<=the )pass in)|(?P<forget>(?:type |i |eye )?or get (?:the|a) rest"
-    r"|(?<=i )get (?:the|a) rest|(?<=i )to the rest)"
-    r"|(?P<intersection>(?:end|in|an) or section|(?<=at the )section)"
-    r"|(?P<deadend>(?<=at the )(?:men|man|bed|event|net) (?:and|end|in))"
-    r"|(?P<end>(?<=the far )and|(?<=the dead )(?:and|an|in)(?! end\b))"
-    r"|(?P<no>(?<=left )i know(?= right\b)|(?<=right )i know(?= left\b))"
-    r"|(?P<eighty>(?<=one )a (?:d|b|be))"
-    r"|(?P<stray>(?:(?<=the first )|(?<=the second )|(?<=the third )|(?<=the next ))going"
+    rf"|(?P<passage>{_after('pass in', 'the')})"
+    r"|(?P<forget>(?:type or|i or|eye or|or) get (?:the|a) rest"
+    rf"|{_after(('get the rest', 'get a rest', 'to the rest'), 'i')})"
+    rf"|(?P<intersection>(?:end|in|an) or section|{_after('section', 'at the')})"
+    rf"|(?P<deadend>{_after(('men', 'man', 'bed', 'event', 'net'), 'at the')} (?:and|end|in))"
+    rf"|(?P<end>{_after('and', 'the far')}|{_after(('and', 'an', 'in'), 'the dead')}(?! end\b))"
+    rf"|(?P<no>{_after('i know', 'left')}(?= right\b)|{_after('i know', 'right')}(?= left\b))"
+    rf"|(?P<eighty>{_after(('a d', 'a b', 'a be'), 'one')})"
+    rf"|(?P<stray>{_after('going', 'the first', 'the second', 'the third', 'the next')}"
     r"(?= (?:left|right)\b))"
-    r"|(?P<follow>(?:(?<=turns )|(?<=bends )|(?<=curves ))it"
-    r"(?= (?:\||then\b|and\b|so\b|after\b|from\b|until\b|till\b)|$)"
-    r")"
+    rf"|(?P<follow>{_after('it', 'turns', 'bends', 'curves')}"
+    r"(?= (?:\||then\b|and\b|so\b|after\b|from\b|until\b|till\b)|$))"
     r"|(?P<all>ill(?= the way (?:around|round|down|to|back|along|through)\b))"
     r"|(?P<in>i(?= front of\b))"
     rf"|(?P<on>them(?= {_SIDE_PHRASE})"
-    rf"|{_after('its', 'is', 'be', 'door', 'opening', 'room', 'hall', 'hallway')}"
-    r"from(?= your (?:left|right)\b))"
-    rf"|(?P<face>{_after('turn', 'and')}as(?= the (?:other|opposite) (?:way|direction)\b))"
-    r"|(?P<be>(?<!\bi )mean(?= facing\b)"
-    rf"|{_after('itll', 'will', 'youll')}mean(?= (?:right |straight )?(?:in front|on|ahead)\b))"
-    r"|(?P<by>(?<=\bgo )nice(?= the\b))|(?P<been>(?<=\bnever )in(?= to\b))"
-    r"|(?P<go>(?<!\bthe )(?<!\ba )dog(?= (?:left|right|straight|down|past)\b))"
-    rf"|(?P<level>{_after('down to', 'up to')}the"
+    rf"|{_after('from', *_FROM_LEAD)}"
+    r"(?= your (?:left|right)\b))"
+    rf"|(?P<face>{_after('as', 'turn', 'and')}(?= the (?:other|opposite) (?:way|direction)\b))"
+    r"|(?P<be>mean(?<!\bi mean)(?= facing\b)"
+    rf"|{_after('mean', 'itll', 'will', 'youll')}"
+    r"(?= (?:right |straight )?(?:in front|on|ahead)\b))"
+    rf"|(?P<by>{_after('nice', 'go')}(?= the\b))|(?P<been>{_after('in', 'never')}(?= to\b))"
+    r"|(?P<go>dog(?<!\bthe dog)(?<!\ba dog)(?= (?:left|right|straight|down|past)\b))"
+    rf"|(?P<level>{_after('the', 'down to', 'up to')}"
     r"(?= (?:one|two|three|four|five|six|seven)\b(?! of)))"
-    rf"|(?P<that>{_after('scratch', 'after')}they\b)|(?P<as>(?<=\bthats )it(?= far as\b))"
-    r"|(?P<youre>(?<=\bonce )going(?= there\b))"
-    rf"|(?P<goes>(?:{_AFTER_HALL})go(?= off\b))"
-    rf"|(?P<the>(?:{_THE_LEAD})(?:on|be|and)(?= (?:{_THE_NEXT})\b)"
-    r"|(?<=\bto )(?:be|it)(?= (?:left|right)\b)|(?<=\bpast )it(?= (?:first|second|third)\b)"
+    rf"|(?P<that>{_after('they', 'scratch', 'after')})"
+    rf"|(?P<as>{_after('it', 'thats')}(?= far as\b))"
+    rf"|(?P<youre>{_after('going', 'once')}(?= there\b))"
+    rf"|(?P<goes>{_after('go', *sorted(HALL_WORDS))}(?= off\b))"
+    rf"|(?P<the>{_after(('on', 'be', 'and'), *_THE_LEAD)}(?= (?:{_THE_NEXT})\b)"
+    rf"|{_after(('be', 'it'), 'to')}(?= (?:left|right)\b)"
+    rf"|{_after('it', 'past')}(?= (?:first|second|third)\b)"
     r"))\b"
 )
 _PHRASE_FOR = {

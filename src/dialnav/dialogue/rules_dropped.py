@@ -21,55 +21,68 @@ _HALL = r"(?:hallway|hall|corridor|passage|walkway|aisle)"
 _HALLISH = r"(?:hallway|hall|corridor|passage|walkway|aisle|opening|door|room|office)"
 _ORDINAL = r"(?:first|second|third|fourth|fifth|sixth|o\d+)"
 
-# (pattern, replacement) over the words joined by spaces; applied in order.
+_PLURAL_HALLS = "hallways halls corridors passages walkways aisles"
+# (words one of which the pattern needs, pattern, replacement) over the words joined by spaces;
+# applied in order, each only where its words were heard (latency: most cannot match a reply).
 _RESTORE: Final = tuple(
-    (re.compile(pattern), replacement)
-    for pattern, replacement in (
+    (frozenset(needs.split()), re.compile(pattern), replacement)
+    for needs, pattern, replacement in (
         # "take the third corridor your right": the "on" of the branch's side
         (
+            "your",
             rf"\b((?:take|at|past|pass) the (?:{_ORDINAL}|next) {_HALLISH})"
             r" (?=your (?:left|right)\b)",
             r"\1 on ",
         ),
         # "it's the door on right", "one of the rooms on uh right"
-        (r"\b((?:its|is|be|one|room|door|office) on) (?=(?:left|right)\b)", r"\1 the "),
+        ("on", r"\b((?:its|is|be|one|room|door|office) on) (?=(?:left|right)\b)", r"\1 the "),
         # "around the corner to left", "veers off to right": the side's "the"
         (
+            "to",
             r"\b((?:corner|bend|curve|go|head|turns|bends|curves|veers|off) to)"
             r" (?=(?:left|right)\b)",
             r"\1 the ",
         ),
         # "it's right front of you"
-        (r"\b(right|directly|straight|just|is|its|be) front of\b", r"\1 in front of"),
+        ("front", r"\b(right|directly|straight|just|is|its|be) front of\b", r"\1 in front of"),
         # "follow this the way down": "all the way"
-        (r"\b(follow (?:this|it|that|the \w+)) the way (?=down|to|along)\b", r"\1 all the way "),
-        (r"\ball way (?=down|to|along|through)\b", "all the way "),
+        (
+            "way",
+            r"\b(follow (?:this|it|that|the \w+)) the way (?=down|to|along)\b",
+            r"\1 all the way ",
+        ),
+        ("way", r"\ball way (?=down|to|along|through)\b", "all the way "),
         # "off that elevator", "out of a elevator", "go with a bend"
-        (r"\b(off|out of|of) (?:that|a) (?=elevator\b)", r"\1 the "),
-        (r"\bwith a (?=(?:bend|curve|corner)\b)", "with the "),
+        ("elevator", r"\b(off|out of|of) (?:that|a) (?=elevator\b)", r"\1 the "),
+        ("with", r"\bwith a (?=(?:bend|curve|corner)\b)", "with the "),
         # "as far as know", "that's as far as i"
-        (r"\bas far as (?:i )?know\b|\bas far as i\b(?= \||$)", "as far as i know"),
+        ("far", r"\bas far as (?:i )?know\b|\bas far as i\b(?= \||$)", "as far as i know"),
         # "hit the intersections", "when you see a hallways on your left"
-        (r"\bthe intersections\b", "the intersection"),
-        (rf"\ba ({_HALL})s\b", r"a \1"),
+        ("intersections", r"\bthe intersections\b", "the intersection"),
+        (_PLURAL_HALLS, rf"\ba ({_HALL})s\b", r"a \1"),
         # "take it the end", "follow it the end"
-        (r"\b((?:take|follow) (?:it|this|that)) (?=the (?:very |far )?end\b)", r"\1 to "),
+        ("end", r"\b((?:take|follow) (?:it|this|that)) (?=the (?:very |far )?end\b)", r"\1 to "),
         # "keep following around", "where curves"
-        (r"\b(following|follow) (?=around\b)", r"\1 it "),
-        (r"\bwhere (?=(?:curves|bends|turns|hooks|swings)\b)", "where it "),
+        ("around", r"\b(following|follow) (?=around\b)", r"\1 it "),
+        ("where", r"\bwhere (?=(?:curves|bends|turns|hooks|swings)\b)", "where it "),
         # "you'll run straight it"
-        (r"\b(run|bump) straight (?=it\b)", r"\1 straight into "),
+        ("straight", r"\b(run|bump) straight (?=it\b)", r"\1 straight into "),
         # "ton around", "term yourself around", "ton off to the right"
-        (r"\b(?:ton|term|tern) (?=(?:around|yourself|back|off|left|right)\b)", "turn "),
-        (r"\bu (?:ton|term|tern)\b", "u turn"),
+        (
+            "ton term tern",
+            r"\b(?:ton|term|tern) (?=(?:around|yourself|back|off|left|right)\b)",
+            "turn ",
+        ),
+        ("ton term tern", r"\bu (?:ton|term|tern)\b", "u turn"),
         # "you're going to takes the next right" (not "it takes a while")
-        (r"(?<!\bit )(?<!\bthat )\btakes (?=(?:the|a|an) )", "take "),
+        ("takes", r"(?<!\bit )(?<!\bthat )\btakes (?=(?:the|a|an) )", "take "),
         # "take the hallways going off to the left": one hallway is taken
-        (rf"\b(take the \w*?{_HALL})s\b", r"\1"),
+        (_PLURAL_HALLS, rf"\b(take the \w*?{_HALL})s\b", r"\1"),
         # "where the hallway meet": where two meet
-        (rf"\bthe ({_HALL}) (?=(?:meet|cross)\b)", r"the \1s "),
+        ("meet cross", rf"\bthe ({_HALL}) (?=(?:meet|cross)\b)", r"the \1s "),
         # "the walkway curve right, go with it"
         (
+            "curve bend",
             rf"\b({_HALL} )(curve|bend)"
             r"(?= (?:to the |to your |around to the )?(?:left|right)\b)",
             r"\1\2s",
@@ -80,7 +93,11 @@ _RESTORE: Final = tuple(
 
 def restore_dropped(words: list[str]) -> list[str]:
     """``words`` with the small words a recogniser dropped put back (see the module docstring)."""
+    heard = set(words)
     text = " ".join(words)
-    for pattern, replacement in _RESTORE:
-        text = pattern.sub(replacement, text)
+    for needs, pattern, replacement in _RESTORE:
+        if not needs.isdisjoint(heard):
+            text, changed = pattern.subn(replacement, text)
+            if changed:
+                heard = set(text.split())
     return text.split()
