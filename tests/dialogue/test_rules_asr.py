@@ -26,6 +26,8 @@ from dialnav.plan import Plan
         ("skip and first left", "skip the first left"),
         ("itll mean right in front of you", "itll be right in front of you"),
         ("please dog right", "please go right"),
+        ("wearing a hallway meet turn right", "where a hallway meet turn right"),
+        ("itll jarg right", "itll jog right"),
         ("go down to the one first", "go down to level one first"),
         ("scratch they right", "scratch that right"),
         ("thats it far as i know", "thats as far as i know"),

@@ -38,7 +38,7 @@ _ALWAYS: Final = {
     "thaimin": "mean", "dome": "go", "caridorm": "corridor", "caridor": "corridor",
     "carridor": "corridor", "afternap": "after that", "afternet": "after that",
     "afternoon": "after that", "buy": "by", "alleymaker": "elevator", "alligator": "elevator",
-    "iles": "aisles", "sit": "it", "mend": "bend", "despite": "by",
+    "iles": "aisles", "sit": "it", "mend": "bend", "despite": "by", "jarg": "jog",
 }  # fmt: skip
 
 
@@ -202,6 +202,7 @@ _PHRASES = re.compile(
     rf"|(?P<that>{_after('they', 'scratch', 'after')})"
     rf"|(?P<as>{_after('it', 'thats')}(?= far as\b))"
     rf"|(?P<youre>{_after('going', 'once')}(?= there\b))"
+    r"|(?P<where>wearing(?= (?:a|the) \w+ (?:meet|cross)\b))"
     rf"|(?P<goes>{_after('go', *sorted(HALL_WORDS))}(?= off\b))"
     rf"|(?P<the>{_after(('on', 'be', 'and'), *_THE_LEAD)}(?= (?:{_THE_NEXT})\b)"
     rf"|{_after(('be', 'it'), 'to')}(?= (?:left|right)\b)"
@@ -219,7 +220,7 @@ _PHRASE_FOR = {
     "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
     "all": "all", "in": "in", "on": "on", "face": "face", "be": "be", "by": "by", "goes": "goes",
     "the": "the", "been": "been", "go": "go", "level": "level", "that": "that", "as": "as",
-    "youre": "youre",
+    "youre": "youre", "where": "where",
 }  # fmt: skip
 
 

@@ -79,7 +79,7 @@ _RESTORE: Final = tuple(
         # "take the hallways going off to the left": one hallway is taken
         (_PLURAL_HALLS, rf"\b(take the \w*?{_HALL})s\b", r"\1"),
         # "where the hallway meet": where two meet
-        ("meet cross", rf"\bthe ({_HALL}) (?=(?:meet|cross)\b)", r"the \1s "),
+        ("meet cross", rf"\b(?:the|a) ({_HALL}) (?=(?:meet|cross)\b)", r"the \1s "),
         # "the walkway curve right, go with it"
         (
             "curve bend",

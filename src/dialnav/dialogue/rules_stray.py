@@ -43,7 +43,8 @@ _PREPOSITION = wordset(
 _SIDES = wordset("left right")
 _MOVING = wordset(
     "go going goes turn turning stay keep bear veer swing swings bend bends curves jogs come coming"
-    " hang head heading get back take make look pass past ignore skip"
+    " hang head heading get back take make look pass past ignore skip flip spin branch step"
+    " stepping walk walking"
 )  # not "follow": "follow it around" is the phrase itself
 _DIRECTION = _SIDES | wordset("straight forward around round back ahead to")
 _HALL_DOES = wordset("turns bends curves swings opens goes jogs veers splits ends around on to")
@@ -60,6 +61,7 @@ _UNITS = wordset("feet foot meters metres yards steps")
 _TAKES_IT = wordset("take ride follow bring")  # "take it to two": "it" is the elevator
 _LIGHT_NEXT = _DIRECTION | _DETERMINER | wordset("direction on")
 _PASSING = wordset("pass past passing skip skipping by ignore")
+_MOVING_THROUGH = wordset("past by into through off")  # "walk [it] past the lockers"
 _MARKER = wordset("no sorry wait oops actually nope")
 # Fixed compounds: "t junction", "u turn", "in front of", "be facing", "turn around".
 _COMPOUND: Final = {
@@ -75,6 +77,7 @@ _COMPOUND: Final = {
     "dont": wordset("take turn go make"),
     "you": wordset("get reach hit come see step"),  # "when you [are] get to the end"
     "ahead": wordset("and"),  # "go ahead [you] and turn"
+    "theres": _DETERMINER,  # "there's [it] the study area"
     "ignore": wordset("it that"),  # "ignore [you] it"
     "follow": wordset("the"),  # "follow [you] the curve"
     "be": wordset("facing on to in"),  # "it'll be [you] to your left"
@@ -94,7 +97,8 @@ _GOING_AFTER = wordset("keep keeps kept key get start started continue just on w
 # "going laughed" is "going left").
 _NOT_GOING = wordset(
     "i me my mine you we he she they him her them get gets got turn take make have has had let see"
-    " head go goes keep think know mean im ive id ill youll youre its is was were be"
+    " head go goes keep think know mean im ive id ill youll youre its is was were be at so when"
+    " once"
 )
 
 
@@ -138,6 +142,8 @@ def _going_nowhere(prev: str, following: list[str]) -> bool:
     """Whether a "going" after ``prev`` is a stray by what follows it: "let [going] me think"."""
     if not following or prev in _GOING_AFTER or prev in _HALL or prev == "way":
         return False  # "keep going", "a hallway going [you] left"
+    if prev in _DETERMINER:
+        return True  # "the [going] farmer"
     return following[0] in _NOT_GOING
 
 
@@ -156,7 +162,7 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
     if nxt in _UNITS and prev not in _DETERMINER and prev not in _PREPOSITION:
         return True  # "fifty the feet" (but "at the feet junction": the "t")
     if w in {"it", "that"} and (
-        (nxt in {"around", "round"} and prev not in {"turn", "look"})
+        (nxt in {"around", "round"} and prev not in {"turn", "look", "flip", "spin"})
         or (nxt == "to" and prev in _TAKES_IT)
     ):
         return False  # "(follow) it around", "take it to two"
@@ -179,11 +185,29 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         and not phrase_word
         and (
             nxt in _DIRECTION
-            or (nxt in {"a", "the"} and (after in _TAKEN or (prev == "take" and after in _RIDDEN)))
+            or (
+                nxt in {"a", "an", "the"}
+                and (after in _TAKEN or (prev == "take" and after in _RIDDEN))
+            )
         )
     ):
         return True  # "the corridor swings it left", "stay i straight", "take it the first left"
-    if (prev in _PASSING or prev in _COUNT) and (nxt in _COUNT or nxt in _COUNTED) and w != "to":
+    if (
+        prev in _MOVING
+        and not phrase_word
+        and ((nxt == "all" and after == "the") or nxt in _MOVING_THROUGH)
+        and (w != "it" or (prev not in _TAKES_IT and prev not in _PASSING))
+    ):  # (but "ignore it past the copy room", "take it by the stairs")
+        return True  # "turn [it] all the way around", "you'll walk [it] past", "branch [it] off"
+    if not phrase_word and (
+        (prev == "off" and nxt == "to" and after in {"the", "your"})
+        or (prev in {"hit", "reach"} and nxt in _DETERMINER)
+        or (prev in _MARKER and nxt == "the" and after == "other")
+        or (prev in _ORDINAL and nxt in _MARKER)
+    ):
+        return True  # "branch off [it] to the left", "hit [it] the wall", "no [it] the other way"
+    counting = prev in _PASSING or prev in _COUNT or prev in {"count", "let"}
+    if counting and (nxt in _COUNT or nxt in _COUNTED) and w != "to":
         return True  # "pass it two halls", "two it lefts"
     if prev in _COUNT and nxt in _SIDES and w not in _DETERMINER and w not in {"to", "and"}:
         return True  # "past two [are] left turns" (but "around the corner two [to] the left")
