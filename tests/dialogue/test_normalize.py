@@ -60,6 +60,8 @@ from dialnav.dialogue.rules_normalize import normalize
         ("um come you're going to turn right", "turn right"),
         ("come this way", "come this way"),
         ("you know so by the next right", "go by the next right"),
+        ("when you get to to the hall", "when you get to the hall"),
+        ("you're gonna gonna pass the hall", "pass the hall"),
     ],
 )
 def test_normalize(text: str, words: str) -> None:

@@ -91,6 +91,10 @@ _REACHED = wordset("down end further farther anymore can")
 _CORRECTING_PAIRS = frozenset({"other way", "scratch that", "not that", "my bad", "make that"})
 _GO_OPENING = _FILLERS | wordset("sure at when once i im thats")  # after an opening "go" ("oh")
 _COME_OPENING = wordset("youre youll its im i")  # after an opening "come" ("um": "come you're …")
+# Words a stutter says twice that would be read before the repeat is dropped ("get to to the
+# hall" is not "to two", "you're gonna gonna pass" not two lead-ins).
+_STUTTERED = wordset("to gonna wanna youre going")
+_AFTER_TO_TO = tuple([w] for w in ("the", "a", "an", "your", "pass", "go", "turn", "take", "head"))
 _A_SIDE = (["left"], ["right"])
 _ON_YOU = tuple(
     [lead, on] for lead in ("is", "its", "be", "are", "turn", "go", "look") for on in ("on", "to")
@@ -435,7 +439,10 @@ def _map_words(raw: list[str]) -> list[str]:
             or (n == 0 and w == "go" and raw[1:3] == ["to", "start"])
             or (not words and w == "come" and raw[n + 1] in _COME_OPENING)
         )
-        if opening:
+        stutter = w in _STUTTERED and n and raw[n - 1] == w
+        if w == "to" and raw[n + 1 : n + 2] not in _AFTER_TO_TO:
+            stutter = False  # "go up to to": "to two"
+        if opening or stutter:
             continue  # "go okay, at the end …": "so" heard as "go" (but "go alright": "a right")
         if (
             w == "like"
