@@ -149,7 +149,7 @@ _FROM_LEAD = (
     "hall",
     "hallway",
 )  # "door [from] your left"
-_THE_LEAD = ("take", "pass", "past", "skip", "around", "round", "at")
+_THE_LEAD = ("take", "pass", "past", "skip", "ignore", "around", "round", "at")
 _THE_NEXT = (
     "hallway|hall|corridor|passage|walkway|aisle|opening|corner|bend|curve|end|intersection"
     "|first|second|third|next"
@@ -203,10 +203,23 @@ _PHRASES = re.compile(
     rf"|(?P<as>{_after('it', 'thats')}(?= far as\b))"
     rf"|(?P<youre>{_after('going', 'once')}(?= there\b))"
     r"|(?P<where>wearing(?= (?:a|the) \w+ (?:meet|cross)\b))"
+    rf"|(?P<it>{_after(('more', 'mord', 'go', 'as', 'a'), 'ignore')}(?= (?:and|after|then)\b| \||$)"
+    rf"|{_after(('go', 'did', 'a'), 'where')}(?= (?:bends|turns|curves|stops|ends)\b)"
+    rf"|(?:more|mord)(?= turns (?:left|right)\b)|{_after('mord', 'take')}"
+    rf"|{_after('did', 'ride', 'take')}(?= (?:down|up)\b))"
+    rf"|(?P<scratch_that>{_after(('and', 'mat', 'net', 'afternet', 'it'), 'scratch')}"
+    r"(?= (?:left|right)\b))"
+    rf"|(?P<the_t>{_after(('that tea', 'on tee', 'that tee'), 'at')}\b)"
+    rf"|(?P<to>{_after('drop', 'be', 'go', 'down')}(?= (?:your|one|two|three|four|five)\b)"
+    rf"|{_after('enter', 'get')}(?= the\b)"
+    rf"|{_after('open', 'going')}(?= (?:turn|go|take|make|head)\b)"
+    rf"|{_after('open', 'opening')}(?= {_SIDE_PHRASE}))"
+    rf"|(?P<that_at>{_after('it', 'after')}(?= at the\b))"
     rf"|(?P<goes>{_after('go', *sorted(HALL_WORDS))}(?= off\b))"
     rf"|(?P<the>{_after(('on', 'be', 'and'), *_THE_LEAD)}(?= (?:{_THE_NEXT})\b)"
     rf"|{_after(('be', 'it'), 'to')}(?= (?:left|right)\b)"
     rf"|{_after('it', 'past')}(?= (?:first|second|third)\b)"
+    rf"|{_after('be', 'on')}(?= (?:left|right)\b)"
     r"))\b"
 )
 _PHRASE_FOR = {
@@ -220,7 +233,8 @@ _PHRASE_FOR = {
     "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
     "all": "all", "in": "in", "on": "on", "face": "face", "be": "be", "by": "by", "goes": "goes",
     "the": "the", "been": "been", "go": "go", "level": "level", "that": "that", "as": "as",
-    "youre": "youre", "where": "where",
+    "youre": "youre", "where": "where", "it": "it", "scratch_that": "that", "the_t": "the t",
+    "to": "to", "that_at": "that",
 }  # fmt: skip
 
 
