@@ -26,6 +26,7 @@ HEARD = [
     ("take the elevator up to three, off that elevator go left", "[?, change-floor, left, ?]"),
     ("go left and that's as far as know", "[left, ?]"),
     ("where the hallway meet turn left", "[?, int-L, left, ?]"),
+    ("skip the first on left and it's on your right", "[forward, int-L, forward, goal-R]"),
     (
         "follow the hallway around to the left, it will be northern the right",
         "[forward, elbow, left, goal-R]",

@@ -149,7 +149,7 @@ _FROM_LEAD = (
     "hall",
     "hallway",
 )  # "door [from] your left"
-_THE_LEAD = ("take", "pass", "past", "skip", "ignore", "around", "round", "at")
+_THE_LEAD = ("take", "pass", "past", "skip", "ignore", "around", "round", "at", "down")
 _THE_NEXT = (
     "hallway|hall|corridor|passage|walkway|aisle|opening|corner|bend|curve|end|intersection"
     "|first|second|third|next"
@@ -189,7 +189,7 @@ _PHRASES = re.compile(
     r"|(?P<all>ill(?= the way (?:around|round|down|to|back|along|through)\b))"
     r"|(?P<in>i(?= front of\b))"
     rf"|(?P<on>them(?= {_SIDE_PHRASE})"
-    rf"|{_after('from', *_FROM_LEAD)}"
+    r"|from(?<!\baway from)(?<!\bcome from)(?<!\bcoming from)(?<!\bcame from)"
     r"(?= your (?:left|right)\b))"
     rf"|(?P<face>{_after('as', 'turn', 'and')}(?= the (?:other|opposite) (?:way|direction)\b))"
     r"|(?P<be>mean(?<!\bi mean)(?= facing\b)"
@@ -198,19 +198,27 @@ _PHRASES = re.compile(
     rf"|(?P<by>{_after('nice', 'go')}(?= the\b))|(?P<been>{_after('in', 'never')}(?= to\b))"
     r"|(?P<go>dog(?<!\bthe dog)(?<!\ba dog)(?= (?:left|right|straight|down|past)\b))"
     rf"|(?P<level>{_after('the', 'down to', 'up to')}"
-    r"(?= (?:one|two|three|four|five|six|seven)\b(?! of)))"
+    r"(?= (?:one|two|three|four|five|six|seven)\b(?! of))"
+    rf"|{_after('the', 'go to', 'yourself to')}(?= (?:two|three|four|five|six|seven)\b(?! of)))"
     rf"|(?P<that>{_after('they', 'scratch', 'after')})"
     rf"|(?P<as>{_after('it', 'thats')}(?= far as\b))"
     rf"|(?P<youre>{_after('going', 'once')}(?= there\b))"
+    rf"|(?P<its_at>{_after('at', 'there', 'that', 'then', 'and')}(?= straight ahead\b))"
+    r"|(?P<go_ahead>i(?= ahead and\b))|(?P<about>a bout(?= face\b))"
+    rf"|(?P<have>{_after('come', 'i')}(?= no idea\b))"
+    rf"|(?P<follow_the>{_after(('a', 'of'), 'to', 'youll', 'so', 'down', 'then')}"
+    r"(?= the (?:bend|curve)\b))"
+    rf"|(?P<i>{_after('is', 'left', 'right')}(?= mean (?:left|right)\b))"
     r"|(?P<where>wearing(?= (?:a|the) \w+ (?:meet|cross)\b))"
     rf"|(?P<it>{_after(('more', 'mord', 'go', 'as', 'a'), 'ignore')}(?= (?:and|after|then)\b| \||$)"
     rf"|{_after(('go', 'did', 'a'), 'where')}(?= (?:bends|turns|curves|stops|ends)\b)"
-    rf"|(?:more|mord)(?= turns (?:left|right)\b)|{_after('mord', 'take')}"
-    rf"|{_after('did', 'ride', 'take')}(?= (?:down|up)\b))"
+    rf"|(?:more|mord)(?= (?:turns|bends|curves)\b)|{_after('mord', 'take')}"
+    rf"|{_after(('did', 'more'), 'ride', 'take')}(?= (?:down|up)\b))"
     rf"|(?P<scratch_that>{_after(('and', 'mat', 'net', 'afternet', 'it'), 'scratch')}"
     r"(?= (?:left|right)\b))"
     rf"|(?P<the_t>{_after(('that tea', 'on tee', 'that tee'), 'at')}\b)"
-    rf"|(?P<to>{_after('drop', 'be', 'go', 'down')}(?= (?:your|one|two|three|four|five)\b)"
+    rf"|(?P<to>{_after(('drop', 'enter'), 'be', 'go', 'up', 'down')}"
+    r"(?= (?:your|one|two|three|four|five|six|seven)\b)"
     rf"|{_after('enter', 'get')}(?= the\b)"
     rf"|{_after('open', 'going')}(?= (?:turn|go|take|make|head)\b)"
     rf"|{_after('open', 'opening')}(?= {_SIDE_PHRASE}))"
@@ -220,6 +228,8 @@ _PHRASES = re.compile(
     rf"|{_after(('be', 'it'), 'to')}(?= (?:left|right)\b)"
     rf"|{_after('it', 'past')}(?= (?:first|second|third)\b)"
     rf"|{_after('be', 'on')}(?= (?:left|right)\b)"
+    rf"|{_after('it', 'take')}(?= (?:first|second|third)\b)"
+    rf"|{_after('it', 'on')}(?= (?:left|right)\b)"
     r"))\b"
 )
 _PHRASE_FOR = {
@@ -233,7 +243,9 @@ _PHRASE_FOR = {
     "follow": "follow it", "end": "end", "no": "no", "stray": "", "eighty": "eighty",
     "all": "all", "in": "in", "on": "on", "face": "face", "be": "be", "by": "by", "goes": "goes",
     "the": "the", "been": "been", "go": "go", "level": "level", "that": "that", "as": "as",
-    "youre": "youre", "where": "where", "it": "it", "scratch_that": "that", "the_t": "the t",
+    "youre": "youre", "where": "where", "it": "it", "about": "about", "have": "have", "i": "i",
+    "its_at": "its", "go_ahead": "go", "follow_the": "follow", "scratch_that": "that",
+    "the_t": "the t",
     "to": "to", "that_at": "that",
 }  # fmt: skip
 

@@ -191,10 +191,13 @@ _PHRASES: Final = (
         "and then ",
     ),
     # "two halls on right": the "the" before a side lost (not "on right away", "right there"; in
-    # "the on right" the "on" is a stray, dropped later).
+    # "the on right", "the first on left" the "on" is a stray, dropped later).
     (
         (wordset("on"), wordset("left right")),
-        re.compile(rf"(?<!\bthe )(?<!\byour )\bon (?=(?:left|right)\b(?! {_NOT_A_SIDE}\b))"),
+        re.compile(
+            r"(?<!\bthe )(?<!\byour )(?<!\bfirst )(?<!\bsecond )(?<!\bthird )(?<!\bnext )"
+            rf"\bon (?=(?:left|right)\b(?! {_NOT_A_SIDE}\b))"
+        ),
         "on the ",
     ),
     # "you're gonna goes past": "go", its "-es" gained.

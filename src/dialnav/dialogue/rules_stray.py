@@ -44,7 +44,7 @@ _SIDES = wordset("left right")
 _MOVING = wordset(
     "go going goes turn turning stay keep bear veer swing swings bend bends curves jogs come coming"
     " hang head heading get back take make look pass past ignore skip flip spin branch step"
-    " stepping walk walking"
+    " stepping walk walking duck"
 )  # not "follow": "follow it around" is the phrase itself
 _DIRECTION = _SIDES | wordset("straight forward around round back ahead to")
 _HALL_DOES = wordset("turns bends curves swings opens goes jogs veers splits ends around on to")
@@ -75,6 +75,9 @@ _COMPOUND: Final = {
     "turn": wordset("around round"),
     "i": wordset("mean"),
     "dont": wordset("take turn go make"),
+    "get": wordset("yourself"),  # "get [it] yourself to the second"
+    "never": wordset("been"),
+    "in": wordset("front"),
     "you": wordset("get reach hit come see step"),  # "when you [are] get to the end"
     "ahead": wordset("and"),  # "go ahead [you] and turn"
     "theres": _DETERMINER,  # "there's [it] the study area"
@@ -182,7 +185,7 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return True  # "at and the end", "on i'll the left", "down to and level four"
     if (
         prev in _MOVING
-        and not phrase_word
+        and (not phrase_word or (w == "on" and nxt in {"a", "the"} and after in _ORDINAL))
         and (
             nxt in _DIRECTION
             or (
