@@ -158,7 +158,8 @@ _THE_NEXT = (
 
 # Misrecognitions spread over several words.
 _PHRASES = re.compile(
-    r"\b(?:(?P<corridor>car (?:with more|reward|report|over|more|remote|radar|ridor))"
+    # (?<!\w): a word starts here, as \b before a letter, but found faster by the search
+    r"(?<!\w)(?:(?P<corridor>car (?:with more|reward|report|over|more|remote|radar|ridor))"
     rf"|(?P<ahead>a head(?= of\b)|{_after('a head', 'straight')}"
     rf"|{_after(('a had', 'a head'), 'its')}(?= a little\b| there\b| \||$))"
     r"|(?P<corridors>karim or)"
