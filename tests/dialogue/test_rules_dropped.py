@@ -27,6 +27,7 @@ HEARD = [
     ("go left and that's as far as know", "[left, ?]"),
     ("where the hallway meet turn left", "[?, int-L, left, ?]"),
     ("skip the first on left and it's on your right", "[forward, int-L, forward, goal-R]"),
+    ("go right then branch to the left", "[right, int-L, left, ?]"),
     (
         "follow the hallway around to the left, it will be northern the right",
         "[forward, elbow, left, goal-R]",

@@ -149,6 +149,7 @@ _FROM_LEAD = (
     "hall",
     "hallway",
 )  # "door [from] your left"
+_PLURAL_HALLS = tuple(f"{hall}s" for hall in sorted(HALL_WORDS))  # "three aisles [from] the left"
 _THE_LEAD = ("take", "pass", "past", "skip", "ignore", "around", "round", "at", "down")
 _THE_NEXT = (
     "hallway|hall|corridor|passage|walkway|aisle|opening|corner|bend|curve|end|intersection"
@@ -191,12 +192,14 @@ _PHRASES = re.compile(
     r"|(?P<in>i(?= front of\b))"
     rf"|(?P<on>them(?= {_SIDE_PHRASE})"
     r"|from(?<!\baway from)(?<!\bcome from)(?<!\bcoming from)(?<!\bcame from)"
-    r"(?= your (?:left|right)\b))"
+    r"(?= your (?:left|right)\b)"
+    rf"|{_after('from', 'be', *_PLURAL_HALLS)}(?= the (?:left|right)\b))"
     rf"|(?P<face>{_after('as', 'turn', 'and')}(?= the (?:other|opposite) (?:way|direction)\b))"
     r"|(?P<be>mean(?<!\bi mean)(?= facing\b)"
     rf"|{_after('mean', 'itll', 'will', 'youll')}"
     r"(?= (?:right |straight )?(?:in front|on|ahead)\b))"
-    rf"|(?P<by>{_after('nice', 'go')}(?= the\b))|(?P<been>{_after('in', 'never')}(?= to\b))"
+    rf"|(?P<by>{_after('nice', 'go', 'right')}(?= (?:the|a)\b))"
+    rf"|(?P<been>{_after('in', 'never')}(?= to\b))"
     r"|(?P<go>dog(?<!\bthe dog)(?<!\ba dog)(?= (?:left|right|straight|down|past)\b))"
     rf"|(?P<level>{_after('the', 'down to', 'up to')}"
     r"(?= (?:one|two|three|four|five|six|seven)\b(?! of))"
@@ -204,7 +207,8 @@ _PHRASES = re.compile(
     rf"|(?P<that>{_after('they', 'scratch', 'after')})"
     rf"|(?P<as>{_after('it', 'thats')}(?= far as\b))"
     rf"|(?P<youre>{_after('going', 'once')}(?= there\b))"
-    rf"|(?P<its_at>{_after('at', 'there', 'that', 'then', 'and')}(?= straight ahead\b))"
+    rf"|(?P<its_at>{_after('at', 'there', 'that', 'then', 'and', 'know')}(?= straight ahead\b)"
+    rf"|{_after('is', 'right', 'left')}(?= after the\b))"
     r"|(?P<go_ahead>i(?= ahead and\b))|(?P<about>a bout(?= face\b))"
     rf"|(?P<have>{_after('come', 'i')}(?= no idea\b))"
     rf"|(?P<follow_the>{_after(('a', 'of'), 'to', 'youll', 'so', 'down', 'then')}"
@@ -213,7 +217,7 @@ _PHRASES = re.compile(
     r"|(?P<where>wearing(?= (?:a|the) \w+ (?:meet|cross)\b))"
     rf"|(?P<it>{_after(('more', 'mord', 'go', 'as', 'a'), 'ignore')}(?= (?:and|after|then)\b| \||$)"
     rf"|{_after(('go', 'did', 'a'), 'where')}(?= (?:bends|turns|curves|stops|ends)\b)"
-    rf"|(?:more|mord)(?= (?:turns|bends|curves)\b)|{_after('mord', 'take')}"
+    rf"|(?:more|mord)(?= (?:turns|bends|curves)\b)|{_after(('mord', 'massive'), 'take', 'where')}"
     rf"|{_after(('did', 'more'), 'ride', 'take')}(?= (?:down|up)\b))"
     rf"|(?P<scratch_that>{_after(('and', 'mat', 'net', 'afternet', 'it'), 'scratch')}"
     r"(?= (?:left|right)\b))"
@@ -222,7 +226,12 @@ _PHRASES = re.compile(
     r"(?= (?:your|one|two|three|four|five|six|seven)\b)"
     rf"|{_after('enter', 'get')}(?= the\b)"
     rf"|{_after('open', 'going')}(?= (?:turn|go|take|make|head)\b)"
-    rf"|{_after('open', 'opening')}(?= {_SIDE_PHRASE}))"
+    rf"|{_after('open', 'opening')}(?= {_SIDE_PHRASE})"
+    rf"|{_after('open', 'look', 'get')}(?= (?:your|floor|level|the)\b))"
+    rf"|(?P<go_out>{_after('i', 'out', 'and')}(?= (?:the other|left|right)\b)"
+    rf"|{_after('the', 'gonna', 'going to')}(?= (?:up|down|around|past)\b))"
+    rf"|(?P<is>{_after('in', 'office', 'door', 'room')}"
+    r"(?= the (?:last|first|second|third|fourth|fifth) door\b))"
     rf"|(?P<that_at>{_after('it', 'after')}(?= at the\b))"
     rf"|(?P<goes>{_after('go', *sorted(HALL_WORDS))}(?= off\b))"
     rf"|(?P<the>{_after(('on', 'be', 'and'), *_THE_LEAD)}(?= (?:{_THE_NEXT})\b)"
@@ -231,6 +240,9 @@ _PHRASES = re.compile(
     rf"|{_after('be', 'on')}(?= (?:left|right)\b)"
     rf"|{_after('it', 'take')}(?= (?:first|second|third)\b)"
     rf"|{_after('it', 'on')}(?= (?:left|right)\b)"
+    rf"|{_after(('that', 'it', 'be'), 'no')}(?= other way\b)|{_after('it', 'all')}(?= way\b)"
+    rf"|{_after('that', 'around', 'round')}(?= (?:bend|corner|curve)\b)"
+    rf"|{_after('on', 'to')}(?= (?:left|right|first|second|third)\b)"
     r"))\b"
 )
 _PHRASE_FOR = {
@@ -246,6 +258,7 @@ _PHRASE_FOR = {
     "the": "the", "been": "been", "go": "go", "level": "level", "that": "that", "as": "as",
     "youre": "youre", "where": "where", "it": "it", "about": "about", "have": "have", "i": "i",
     "its_at": "its", "go_ahead": "go", "follow_the": "follow", "scratch_that": "that",
+    "go_out": "go", "is": "is",
     "the_t": "the t",
     "to": "to", "that_at": "that",
 }  # fmt: skip
@@ -420,7 +433,7 @@ def _one(
     if (
         (w in {"of", "ill", "load", "ouch", "aro"} or (w == "a" and prev in _A_FOLLOW_LEAD))
         and nxt == "it"
-        and prev in _FOLLOW_LEAD
+        and (prev in _FOLLOW_LEAD or (w == "of" and after == "around"))
     ):
         return "follow"  # "the hallway turns, just of it", "you need to just a it"
     if (

@@ -78,6 +78,8 @@ _RESTORE: Final = tuple(
         ("takes", r"(?<!\bit )(?<!\bthat )\btakes (?=(?:the|a|an) )", "take "),
         # "take the hallways going off to the left": one hallway is taken
         (_PLURAL_HALLS, rf"\b(take the \w*?{_HALL})s\b", r"\1"),
+        # "branch to the left": "branch off"
+        ("branch", r"\bbranch (?=to (?:the|your) (?:left|right)\b)", "branch off "),
         # "where the hallway meet": where two meet
         ("meet cross", rf"\b(?:the|a) ({_HALL}) (?=(?:meet|cross)\b)", r"the \1s "),
         # "the walkway curve right, go with it"

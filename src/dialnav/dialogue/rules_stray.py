@@ -25,7 +25,7 @@ __all__ = ["drop_strays"]
 _LIGHT_IS_RIGHT = wordset("the a your to on swing hang hook make take bear veer turn")
 _STRAY: Final = wordset(
     "it and the a to for in with i im ill you them my got want car whole light"
-    " there going are all on that now or out were key hundred"
+    " there going are all on that now or out were key hundred make"
 )
 _DETERMINER = wordset("the a an your this these")  # not "that", "its": "after that it (it's) right"
 _HALL = wordset(
@@ -77,6 +77,7 @@ _COMPOUND: Final = {
     "dont": wordset("take turn go make"),
     "get": wordset("yourself"),  # "get [it] yourself to the second"
     "never": wordset("been"),
+    "will": wordset("be"),  # "it will [there] be"
     "in": wordset("front"),
     "you": wordset("get reach hit come see step"),  # "when you [are] get to the end"
     "ahead": wordset("and"),  # "go ahead [you] and turn"
@@ -134,6 +135,8 @@ def _may_stray(w: str, prev: str, following: list[str]) -> bool:
         return following[:2] != ["the", "way"]
     if w == "there":
         return prev not in {"to", "from", "right", "left", "over", "out", "be", "is", "its"}
+    if w == "make":  # "turn [make] left" (but "you're going to make a left")
+        return prev in {"turn", "go"} and following[:1] in (["left"], ["right"])
     if w == "hundred":  # "two hundred", "room to [two] hundred"
         return prev not in CARDINALS and prev not in {"a", "to", "too", "for"}
     if w == "that":  # "make that left" (a correction), "the hallway that goes left"
@@ -171,6 +174,10 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return False  # "(follow) it around", "take it to two"
     if prev in _DETERMINER and nxt in _NAMED:
         return True  # "past the it opening"
+    if prev in _SIDES and nxt in {"turn", "turns"} and w in _DETERMINER:
+        return True  # "walk past the right [the] turn"
+    if prev == "back" and nxt == "the" and after == "way":
+        return True  # "go back [to] the way you came"
     phrase_word = w in _DETERMINER or w in {"to", "on"}  # "around to the left", "go the end" (to)
     named = (prev in _ORDINAL and nxt in _ORDINAL_NAMES) or (prev in _SIDES and nxt in _HALL)
     if named and w not in _DETERMINER and w not in {"to", "that", "and", "going"}:
@@ -185,7 +192,11 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return True  # "at and the end", "on i'll the left", "down to and level four"
     if (
         prev in _MOVING
-        and (not phrase_word or (w == "on" and nxt in {"a", "the"} and after in _ORDINAL))
+        and (
+            not phrase_word
+            or (w == "on" and nxt in {"a", "the"} and after in _ORDINAL)
+            or (w == "to" and prev == "take" and after in _RIDDEN)
+        )
         and (
             nxt in _DIRECTION
             or (
@@ -207,6 +218,7 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         or (prev in {"hit", "reach"} and nxt in _DETERMINER)
         or (prev in _MARKER and nxt == "the" and after == "other")
         or (prev in _ORDINAL and nxt in _MARKER)
+        or (prev == "right" and (nxt == "into" or (nxt == "in" and after == "front")))
     ):
         return True  # "branch off [it] to the left", "hit [it] the wall", "no [it] the other way"
     counting = prev in _PASSING or prev in _COUNT or prev in {"count", "let"}
