@@ -75,6 +75,10 @@ from dialnav.plan import Plan
         ("walk past the right the turn", "walk past the right turn"),
         ("take on the second right", "take the second right"),
         ("it will there be on your right", "it will be on your right"),
+        ("make a right make no sorry left", "make a right no sorry left"),
+        ("take on the hallway on your left", "take the hallway on your left"),
+        ("keep are going straight", "keep going straight"),
+        ("take the corridor to on your right", "take the corridor on your right"),
         ("let going me think", "let me think"),
         ("sorry going i dont know", "sorry i dont know"),
         # kept: the phrase takes the word
@@ -94,6 +98,7 @@ from dialnav.plan import Plan
         ("youre going to make a left", "youre going to make a left"),
         ("go right it turns left", "go right it turns left"),
         ("head back to the elevator", "head back to the elevator"),
+        ("round the corner to on left", "round the corner to on left"),
         ("go past it past a cork board", "go past it past a cork board"),
         ("close to room two hundred the seven", "close to room two hundred the seven"),
         ("close to room to hundred the seven", "close to room to hundred the seven"),

@@ -150,9 +150,9 @@ _FROM_LEAD = (
     "hallway",
 )  # "door [from] your left"
 _PLURAL_HALLS = tuple(f"{hall}s" for hall in sorted(HALL_WORDS))  # "three aisles [from] the left"
-_THE_LEAD = ("take", "pass", "past", "skip", "ignore", "around", "round", "at", "down")
+_THE_LEAD = ("take", "pass", "past", "skip", "ignore", "around", "round", "at", "down", "into")
 _THE_NEXT = (
-    "hallway|hall|corridor|passage|walkway|aisle|opening|corner|bend|curve|end|intersection"
+    "hallway|hall|corridor|passage|walkway|aisle|opening|corner|bend|curve|end|intersection|t"
     "|first|second|third|next"
 )
 
@@ -216,29 +216,40 @@ _PHRASES = re.compile(
     rf"|(?P<i>{_after('is', 'left', 'right')}(?= mean (?:left|right)\b))"
     r"|(?P<where>wearing(?= (?:a|the) \w+ (?:meet|cross)\b))"
     rf"|(?P<it>{_after(('more', 'mord', 'go', 'as', 'a'), 'ignore')}(?= (?:and|after|then)\b| \||$)"
-    rf"|{_after(('go', 'did', 'a'), 'where')}(?= (?:bends|turns|curves|stops|ends)\b)"
-    rf"|(?:more|mord)(?= (?:turns|bends|curves)\b)|{_after(('mord', 'massive'), 'take', 'where')}"
+    rf"|{_after(('go', 'did', 'a', 'as', 'more'), 'where', 'then')}"
+    r"(?= (?:bends|turns|curves|stops|ends)\b)"
+    rf"|(?:more|mord|massive)(?= (?:turns|bends|curves)\b)"
+    rf"|{_after(('mord', 'massive'), 'take', 'where')}|{_after('a', 'follow')}(?= around\b)"
     rf"|{_after(('did', 'more'), 'ride', 'take')}(?= (?:down|up)\b))"
     rf"|(?P<scratch_that>{_after(('and', 'mat', 'net', 'afternet', 'it'), 'scratch')}"
     r"(?= (?:left|right)\b))"
     rf"|(?P<the_t>{_after(('that tea', 'on tee', 'that tee'), 'at')}\b)"
-    rf"|(?P<to>{_after(('drop', 'enter'), 'be', 'go', 'up', 'down')}"
+    rf"|(?P<to>{_after('into', 'be')}(?= your (?:left|right)\b)"
+    rf"|{_after('drop', 'going', 'come')}(?= (?:round|the)\b)"
+    rf"|{_after(('drop', 'enter'), 'be', 'go', 'up', 'down')}"
     r"(?= (?:your|one|two|three|four|five|six|seven)\b)"
     rf"|{_after('enter', 'get')}(?= the\b)"
     rf"|{_after('open', 'going')}(?= (?:turn|go|take|make|head)\b)"
     rf"|{_after('open', 'opening')}(?= {_SIDE_PHRASE})"
     rf"|{_after('open', 'look', 'get')}(?= (?:your|floor|level|the)\b))"
-    rf"|(?P<go_out>{_after('i', 'out', 'and')}(?= (?:the other|left|right)\b)"
+    rf"|(?P<go_out>{_after('i', 'out', 'and', 'going to', 'gonna')}(?= (?:the other|left|right)\b)"
+    rf"|{_after('i', *_PLURAL_HALLS)}(?= by\b)"
     rf"|{_after('the', 'gonna', 'going to')}(?= (?:up|down|around|past)\b))"
-    rf"|(?P<is>{_after('in', 'office', 'door', 'room')}"
+    rf"|(?P<is>{_after('busy', 'office', 'door', 'room')}(?= the\b)"
+    rf"|{_after('in', 'office', 'door', 'room')}"
     r"(?= the (?:last|first|second|third|fourth|fifth) door\b))"
     rf"|(?P<that_at>{_after('it', 'after')}(?= at the\b))"
-    rf"|(?P<goes>{_after('go', *sorted(HALL_WORDS))}(?= off\b))"
+    rf"|(?P<goes>{_after('go', *sorted(HALL_WORDS))}(?= (?:off|to the)\b))"
+    rf"|(?P<off>{_after('after', 'branch')}(?= to\b))"
+    rf"|(?P<a_u>{_after('to you', 'do', 'make')}(?= turn\b))"
+    rf"|(?P<end_at>{_after('ends', 'at the')}(?= (?:turn|go|take|make|hang|swing)\b))"
     rf"|(?P<the>{_after(('on', 'be', 'and'), *_THE_LEAD)}(?= (?:{_THE_NEXT})\b)"
     rf"|{_after(('be', 'it'), 'to')}(?= (?:left|right)\b)"
     rf"|{_after('it', 'past')}(?= (?:first|second|third)\b)"
     rf"|{_after('be', 'on')}(?= (?:left|right)\b)"
     rf"|{_after('it', 'take')}(?= (?:first|second|third)\b)"
+    rf"|{_after('it', 'follow')}(?= (?:bend|curve|corner)\b)"
+    rf"|{_after('it', 'by')}(?= (?:next|first|second|third)\b)"
     rf"|{_after('it', 'on')}(?= (?:left|right)\b)"
     rf"|{_after(('that', 'it', 'be'), 'no')}(?= other way\b)|{_after('it', 'all')}(?= way\b)"
     rf"|{_after('that', 'around', 'round')}(?= (?:bend|corner|curve)\b)"
@@ -258,7 +269,7 @@ _PHRASE_FOR = {
     "the": "the", "been": "been", "go": "go", "level": "level", "that": "that", "as": "as",
     "youre": "youre", "where": "where", "it": "it", "about": "about", "have": "have", "i": "i",
     "its_at": "its", "go_ahead": "go", "follow_the": "follow", "scratch_that": "that",
-    "go_out": "go", "is": "is",
+    "go_out": "go", "is": "is", "off": "off", "a_u": "a u", "end_at": "end",
     "the_t": "the t",
     "to": "to", "that_at": "that",
 }  # fmt: skip

@@ -195,7 +195,7 @@ _PHRASES: Final = (
     (
         (wordset("on"), wordset("left right")),
         re.compile(
-            r"(?<!\bthe )(?<!\byour )(?<!\bfirst )(?<!\bsecond )(?<!\bthird )(?<!\bnext )"
+            r"(?<!\bthe )(?<!\byour )(?<!\bfirst )(?<!\bsecond )(?<!\bthird )(?<!\bnext )(?<!\bto )"
             rf"\bon (?=(?:left|right)\b(?! {_NOT_A_SIDE}\b))"
         ),
         "on the ",

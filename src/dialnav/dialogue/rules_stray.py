@@ -78,6 +78,7 @@ _COMPOUND: Final = {
     "get": wordset("yourself"),  # "get [it] yourself to the second"
     "never": wordset("been"),
     "will": wordset("be"),  # "it will [there] be"
+    "keep": wordset("going"),  # "keep [are] going"
     "in": wordset("front"),
     "you": wordset("get reach hit come see step"),  # "when you [are] get to the end"
     "ahead": wordset("and"),  # "go ahead [you] and turn"
@@ -135,8 +136,10 @@ def _may_stray(w: str, prev: str, following: list[str]) -> bool:
         return following[:2] != ["the", "way"]
     if w == "there":
         return prev not in {"to", "from", "right", "left", "over", "out", "be", "is", "its"}
-    if w == "make":  # "turn [make] left" (but "you're going to make a left")
-        return prev in {"turn", "go"} and following[:1] in (["left"], ["right"])
+    if w == "make":  # "turn [make] left", "a right [make] no" (but "you're going to make a left")
+        return (prev in {"turn", "go", "going"} and following[:1] in (["left"], ["right"])) or (
+            prev in _SIDES and following[0] in _MARKER
+        )
     if w == "hundred":  # "two hundred", "room to [two] hundred"
         return prev not in CARDINALS and prev not in {"a", "to", "too", "for"}
     if w == "that":  # "make that left" (a correction), "the hallway that goes left"
@@ -178,6 +181,8 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return True  # "walk past the right [the] turn"
     if prev == "back" and nxt == "the" and after == "way":
         return True  # "go back [to] the way you came"
+    if prev == "take" and w == "on" and nxt in {"the", "a"}:
+        return True  # "take [on] the hallway on your left"
     phrase_word = w in _DETERMINER or w in {"to", "on"}  # "around to the left", "go the end" (to)
     named = (prev in _ORDINAL and nxt in _ORDINAL_NAMES) or (prev in _SIDES and nxt in _HALL)
     if named and w not in _DETERMINER and w not in {"to", "that", "and", "going"}:
@@ -235,6 +240,10 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         # "the hall i'll opens", "the corner and to the right"; before "on" a hallway's "it" and
         # "and" are strays only for a branch passed: "at the next hallway it (it's) on the left",
         # "into the walkway and on your right is the door"
+        if w == "to" and nxt == "on":
+            return (
+                after not in _SIDES
+            )  # "the hallway [to] on your left" (but "the corner to on left")
         return passing or nxt != "on" or w not in {"it", "and"}
     if prev in _SIDES and nxt in _MARKER:
         return True  # "left a no right" ("uh" heard as "a")
