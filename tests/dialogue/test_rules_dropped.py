@@ -28,6 +28,8 @@ HEARD = [
     ("where the hallway meet turn left", "[?, int-L, left, ?]"),
     ("skip the first on left and it's on your right", "[forward, int-L, forward, goal-R]"),
     ("go right then branch to the left", "[right, int-L, left, ?]"),
+    ("when you run of hallway go right", "[?, end, right, ?]"),
+    ("the walkway swings alright, follow it around", "[?, elbow, right, ?]"),
     (
         "follow the hallway around to the left, it will be northern the right",
         "[forward, elbow, left, goal-R]",

@@ -193,8 +193,10 @@ _PHRASES = re.compile(
     rf"|(?P<on>them(?= {_SIDE_PHRASE})"
     r"|from(?<!\baway from)(?<!\bcome from)(?<!\bcoming from)(?<!\bcame from)"
     r"(?= your (?:left|right)\b)"
-    rf"|{_after('from', 'be', *_PLURAL_HALLS)}(?= the (?:left|right)\b))"
-    rf"|(?P<face>{_after('as', 'turn', 'and')}(?= the (?:other|opposite) (?:way|direction)\b))"
+    rf"|{_after('from', 'be', 'opening', 'room', 'door', 'office', *_PLURAL_HALLS)}"
+    r"(?= the (?:left|right)\b))"
+    rf"|(?P<face>{_after('as', 'turn', 'and')}(?= the (?:other|opposite) (?:way|direction)\b)"
+    rf"|{_after('as', 'going to', 'gonna')}(?= (?:left|right)\b))"
     r"|(?P<be>mean(?<!\bi mean)(?= facing\b)"
     rf"|{_after('mean', 'itll', 'will', 'youll')}"
     r"(?= (?:right |straight )?(?:in front|on|ahead)\b))"
@@ -206,10 +208,11 @@ _PHRASES = re.compile(
     rf"|{_after('the', 'go to', 'yourself to')}(?= (?:two|three|four|five|six|seven)\b(?! of)))"
     rf"|(?P<that>{_after('they', 'scratch', 'after')})"
     rf"|(?P<as>{_after('it', 'thats')}(?= far as\b))"
-    rf"|(?P<youre>{_after('going', 'once')}(?= there\b))"
+    rf"|(?P<youre>{_after('going', 'once')}(?= (?:there|up there|down there|out)\b))"
+    rf"|(?P<youre_off>{_after('going', 'once')}(?= the elevator\b))"
     rf"|(?P<its_at>{_after('at', 'there', 'that', 'then', 'and', 'know')}(?= straight ahead\b)"
     rf"|{_after('is', 'right', 'left')}(?= after the\b))"
-    r"|(?P<go_ahead>i(?= ahead and\b))|(?P<about>a bout(?= face\b))"
+    r"|(?P<go_ahead>(?:i|the)(?= ahead and\b))|(?P<about>a bout(?= face\b))"
     rf"|(?P<have>{_after('come', 'i')}(?= no idea\b))"
     rf"|(?P<follow_the>{_after(('a', 'of'), 'to', 'youll', 'so', 'down', 'then')}"
     r"(?= the (?:bend|curve)\b))"
@@ -241,6 +244,9 @@ _PHRASES = re.compile(
     rf"|(?P<that_at>{_after('it', 'after')}(?= at the\b))"
     rf"|(?P<goes>{_after('go', *sorted(HALL_WORDS))}(?= (?:off|to the)\b))"
     rf"|(?P<off>{_after('after', 'branch')}(?= to\b))"
+    rf"|(?P<corner>{_after('corners', 'the')}(?= to the (?:left|right)\b))"
+    rf"|(?P<your>{_after('when', 'on')}(?= (?:left|right)\b))"
+    rf"|(?P<for>{_after('or', 'button')}(?= the\b))"
     rf"|(?P<a_u>{_after('to you', 'do', 'make')}(?= turn\b))"
     rf"|(?P<end_at>{_after('ends', 'at the')}(?= (?:turn|go|take|make|hang|swing)\b))"
     rf"|(?P<the>{_after(('on', 'be', 'and'), *_THE_LEAD)}(?= (?:{_THE_NEXT})\b)"
@@ -270,6 +276,7 @@ _PHRASE_FOR = {
     "youre": "youre", "where": "where", "it": "it", "about": "about", "have": "have", "i": "i",
     "its_at": "its", "go_ahead": "go", "follow_the": "follow", "scratch_that": "that",
     "go_out": "go", "is": "is", "off": "off", "a_u": "a u", "end_at": "end",
+    "youre_off": "youre off", "corner": "corner", "your": "your", "for": "for",
     "the_t": "the t",
     "to": "to", "that_at": "that",
 }  # fmt: skip

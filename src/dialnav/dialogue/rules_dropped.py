@@ -78,6 +78,8 @@ _RESTORE: Final = tuple(
         ("takes", r"(?<!\bit )(?<!\bthat )\btakes (?=(?:the|a|an) )", "take "),
         # "take the hallways going off to the left": one hallway is taken
         (_PLURAL_HALLS, rf"\b(take the \w*?{_HALL})s\b", r"\1"),
+        # "when you run of hallway": "run out of"
+        ("run", r"\brun (?=of\b)", "run out "),
         # "branch to the left": "branch off"
         ("branch", r"\bbranch (?=to (?:the|your) (?:left|right)\b)", "branch off "),
         # "where the hallway meet": where two meet

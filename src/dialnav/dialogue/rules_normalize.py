@@ -101,7 +101,7 @@ _ON_YOU = tuple(
 )
 _ALRIGHT_BEFORE = wordset(
     "your the a to turn make take swing go head hang hook bear veer going turning heading"
-    " first second third fourth fifth next mean no sorry on"
+    " first second third fourth fifth next mean no sorry on swings bends curves turns jogs"
 )
 _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
