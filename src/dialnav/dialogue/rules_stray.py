@@ -144,13 +144,18 @@ def _may_stray(w: str, prev: str, following: list[str]) -> bool:
         return prev not in CARDINALS and prev not in {"a", "to", "too", "for"}
     if w == "that":  # "make that left" (a correction), "the hallway that goes left"
         return prev != "make" and prev not in _HALL and prev not in _BEND
-    return w != "going" or (prev not in _GOING_AFTER and prev not in _HALL and prev != "way")
+    return w != "going" or not _going_verb(prev)
+
+
+def _going_verb(prev: str) -> bool:
+    """Whether "going" after ``prev`` is the verb itself: "keep going", "a hallway going left"."""
+    return prev in _GOING_AFTER or prev in _HALL or prev == "way"
 
 
 def _going_nowhere(prev: str, following: list[str]) -> bool:
     """Whether a "going" after ``prev`` is a stray by what follows it: "let [going] me think"."""
-    if not following or prev in _GOING_AFTER or prev in _HALL or prev == "way":
-        return False  # "keep going", "a hallway going [you] left"
+    if not following or _going_verb(prev):
+        return False
     if prev in _DETERMINER:
         return True  # "the [going] farmer"
     return following[0] in _NOT_GOING
@@ -240,10 +245,8 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         # "the hall i'll opens", "the corner and to the right"; before "on" a hallway's "it" and
         # "and" are strays only for a branch passed: "at the next hallway it (it's) on the left",
         # "into the walkway and on your right is the door"
-        if w == "to" and nxt == "on":
-            return (
-                after not in _SIDES
-            )  # "the hallway [to] on your left" (but "the corner to on left")
+        if w == "to" and nxt == "on":  # "the hallway [to] on your left" (not "corner to on left")
+            return after not in _SIDES
         return passing or nxt != "on" or w not in {"it", "and"}
     if prev in _SIDES and nxt in _MARKER:
         return True  # "left a no right" ("uh" heard as "a")
