@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import enum
+import re
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 __all__ = [
@@ -13,6 +15,9 @@ __all__ = [
     "PASSING",
     "Cue",
     "CueKind",
+    "Rewrite",
+    "rewrite",
+    "rewrites",
     "wordset",
 ]
 
@@ -22,6 +27,27 @@ BOUNDARY = "|"  # the clause-break word of normalised text (punctuation, "and", 
 def wordset(words: str) -> frozenset[str]:
     """The set of the space-separated ``words`` (how every rule module writes its word lists)."""
     return frozenset(words.split())
+
+
+# A rewrite of normalised text: (strings one of which the text must hold for the pattern to
+# match, pattern, replacement). Most patterns cannot match most replies, so each runs only where
+# one of its strings is in the text (latency).
+Replacement = str | Callable[[re.Match[str]], str]
+Rewrite = tuple[tuple[str, ...], re.Pattern[str], Replacement]
+
+
+def rewrites(table: Iterable[tuple[str, str, Replacement]]) -> tuple[Rewrite, ...]:
+    """Compile ``(triggers, pattern, replacement)`` rows; ``triggers`` are "/"-separated."""
+    return tuple((tuple(t.split("/")), re.compile(p), r) for t, p, r in table)
+
+
+def rewrite(text: str, table: Iterable[Rewrite]) -> str:
+    """``text`` with each rewrite of ``table`` applied in order, where one of its triggers is in
+    the text as it stands then."""
+    for triggers, pattern, replacement in table:
+        if any(t in text for t in triggers):
+            text = pattern.sub(replacement, text)
+    return text
 
 
 # Words both repair passes read (:mod:`rules_asr`, :mod:`rules_glue`).

@@ -12,8 +12,9 @@ your left", "it takes a minute").
 
 from __future__ import annotations
 
-import re
 from typing import Final
+
+from dialnav.dialogue.rules_cues import rewrite, rewrites
 
 __all__ = ["restore_dropped"]
 
@@ -21,12 +22,11 @@ _HALL = r"(?:hallway|hall|corridor|passage|walkway|aisle)"
 _HALLISH = r"(?:hallway|hall|corridor|passage|walkway|aisle|opening|door|room|office)"
 _ORDINAL = r"(?:first|second|third|fourth|fifth|sixth|o\d+)"
 
-_PLURAL_HALLS = "hallways halls corridors passages walkways aisles"
-# (words one of which the pattern needs, pattern, replacement) over the words joined by spaces;
-# applied in order, each only where its words were heard (latency: most cannot match a reply).
-_RESTORE: Final = tuple(
-    (frozenset(needs.split()), re.compile(pattern), replacement)
-    for needs, pattern, replacement in (
+_PLURAL_HALLS = "hallways/halls/corridors/passages/walkways/aisles"
+# (strings one of which the pattern needs, pattern, replacement) over the words joined by spaces;
+# applied in order (:func:`rules_cues.rewrite`).
+_RESTORE: Final = rewrites(
+    (
         # "take the third corridor your right": the "on" of the branch's side
         (
             "your",
@@ -69,11 +69,11 @@ _RESTORE: Final = tuple(
         ("straight", r"\b(run|bump) straight (?=it\b)", r"\1 straight into "),
         # "ton around", "term yourself around", "ton off to the right"
         (
-            "ton term tern",
+            "ton/term/tern",
             r"\b(?:ton|term|tern) (?=(?:around|yourself|back|off|left|right)\b)",
             "turn ",
         ),
-        ("ton term tern", r"\bu (?:ton|term|tern)\b", "u turn"),
+        ("ton/term/tern", r"\bu (?:ton|term|tern)\b", "u turn"),
         # "you're going to takes the next right" (not "it takes a while")
         ("takes", r"(?<!\bit )(?<!\bthat )\btakes (?=(?:the|a|an) )", "take "),
         # "take the hallways going off to the left": one hallway is taken
@@ -83,10 +83,10 @@ _RESTORE: Final = tuple(
         # "branch to the left": "branch off"
         ("branch", r"\bbranch (?=to (?:the|your) (?:left|right)\b)", "branch off "),
         # "where the hallway meet": where two meet
-        ("meet cross", rf"\b(?:the|a) ({_HALL}) (?=(?:meet|cross)\b)", r"the \1s "),
+        ("meet/cross", rf"\b(?:the|a) ({_HALL}) (?=(?:meet|cross)\b)", r"the \1s "),
         # "the walkway curve right, go with it"
         (
-            "curve bend",
+            "curve/bend",
             rf"\b({_HALL} )(curve|bend)"
             r"(?= (?:to the |to your |around to the )?(?:left|right)\b)",
             r"\1\2s",
@@ -97,11 +97,4 @@ _RESTORE: Final = tuple(
 
 def restore_dropped(words: list[str]) -> list[str]:
     """``words`` with the small words a recogniser dropped put back (see the module docstring)."""
-    heard = set(words)
-    text = " ".join(words)
-    for needs, pattern, replacement in _RESTORE:
-        if not needs.isdisjoint(heard):
-            text, changed = pattern.subn(replacement, text)
-            if changed:
-                heard = set(text.split())
-    return text.split()
+    return rewrite(" ".join(words), _RESTORE).split()

@@ -16,7 +16,7 @@ import unicodedata
 from itertools import pairwise
 
 from dialnav.dialogue.rules_asr import repair
-from dialnav.dialogue.rules_cues import BOUNDARY, wordset
+from dialnav.dialogue.rules_cues import BOUNDARY, rewrite, rewrites, wordset
 from dialnav.dialogue.rules_dropped import restore_dropped
 from dialnav.dialogue.rules_numbers import CARDINALS, ORDINALS, join_numbers
 from dialnav.dialogue.rules_right import (
@@ -216,9 +216,8 @@ _GO_PAST = (
     r"(?:go on past|go past|pass|skip|walk past|keep going past|ignore|walk on by|walk by"
     r"|go on by|go by)"
 )
-_PARAPHRASES = tuple(
-    (tuple(triggers.split("/")), re.compile(pattern), canonical)
-    for triggers, pattern, canonical in (
+_PARAPHRASES = rewrites(
+    (
         # (words one of which the phrase holds, so the pattern runs only where it can match)
         ("glance/peek/peer", r"\b(?:glance|peek|peer)(?: over)?\b", "look"),
         ("veers off", r"\bveers off\b", "veers"),
@@ -422,9 +421,7 @@ def normalize(text: str) -> str:
     s = _HALF_OFF.sub("off ", s)
     s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub(r"\g<new>", s)
-    for triggers, pattern, canonical in _PARAPHRASES:  # after the corrections: "leave the first
-        if any(t in s for t in triggers):  # right, no, left alone"
-            s = pattern.sub(canonical, s)
+    s = rewrite(s, _PARAPHRASES)  # after the corrections: "leave the first right, no, left alone"
     s = _GO_BY.sub("go by ", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
     return s.strip(" |")
