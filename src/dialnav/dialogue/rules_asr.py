@@ -23,7 +23,7 @@ from dialnav.dialogue.rules_cues import (
     wordset,
 )
 from dialnav.dialogue.rules_glue import glue
-from dialnav.dialogue.rules_numbers import is_number
+from dialnav.dialogue.rules_numbers import CARDINALS, is_number
 
 __all__ = ["repair"]
 
@@ -118,6 +118,13 @@ _COUNTED_NOUNS = HALL_WORDS | wordset(
     " window desk sign painting poster"
 )
 _SIDE_PHRASE = r"(?:the|your) (?:left|right)\b"  # "the left", "your right"
+_MOVE_NEXT = wordset("down up forward ahead straight on along to past through back over")
+_OH_NEXT = wordset("sorry like okay ok yeah well")  # "go sorry, first of all …" (oh)
+_RIGHT_AFTER = wordset("first second third fourth next")  # "take the first ride"
+# Before "of" where it is "of" ("the end of the bend", "sort of the curve") and not "follow"
+_OF_KEEP = wordset("end side out middle top rest part sort kind front back outside edge")
+_FOLLOW_LEAD_HALL = wordset(f"{BOUNDARY} so then and elevator ways just please")
+_BY_LEAD = wordset("right go walk pass")
 
 
 _WORD_START = r"\b"
@@ -234,7 +241,8 @@ _PHRASES = re.compile(
     rf"|{_after('enter', 'get')}(?= the\b)"
     rf"|{_after('open', 'going')}(?= (?:turn|go|take|make|head)\b)"
     rf"|{_after('open', 'opening')}(?= {_SIDE_PHRASE})"
-    rf"|{_after('open', 'look', 'get')}(?= (?:your|floor|level|the)\b))"
+    rf"|{_after('open', 'look', 'get', 'around', 'round', 'up', 'down', 'bend', 'corner')}"
+    r"(?= (?:your|floor|level|the)\b))"
     rf"|(?P<go_out>{_after('i', 'out', 'and', 'going to', 'gonna')}(?= (?:the other|left|right)\b)"
     rf"|{_after('i', *_PLURAL_HALLS)}(?= by\b)"
     rf"|{_after('the', 'gonna', 'going to')}(?= (?:up|down|around|past)\b))"
@@ -376,6 +384,42 @@ def _one(
         return ""  # "it's on your go right"
     if w == "always" and prev in {"too", "to", "two", "three", "four", "the", "pass", "skip"}:
         return "hallways"  # "skip too always on your right"
+    if w == "move" and prev in {"a", "the", "im"} and nxt not in _MOVE_NEXT:
+        return "new"  # "a move bicycle", "i'm move here myself"
+    if w == "ride" and (
+        nxt == "into"
+        or (nxt == "not" and prev != BOUNDARY)
+        or (nxt in {"turn", "turns"} and prev in CARDINALS)
+        or (prev in _RIGHT_AFTER and out_before == "the")
+        or (prev == "way" and nxt in {BOUNDARY, "and", "then", "its"})
+    ):
+        return "right"  # "you'll run ride into it", "take the first ride", "past three ride turns"
+    if w == "go" and prev == BOUNDARY and nxt in _OH_NEXT:
+        return "oh"
+    if w == "go" and (
+        (prev == "see" and nxt in {"on", "in"})
+        or (nxt in {"bends", "curves", "turns", "swings"} and prev in {"and", "are", "then"})
+        or (prev in {"ride", "take"} and nxt in {"up", "down"})
+    ):
+        return "it"  # "you'll see go on your right", "and go bends, go with it", "ride go up"
+    if (
+        w == "of"
+        and nxt in {"the", "this", "that"}
+        and (
+            (after in {"bend", "curve"} and prev not in _OF_KEEP)
+            or (after in HALL_WORDS and prev in _FOLLOW_LEAD_HALL)
+        )
+    ):
+        return "follow"  # "so of the bend to the right", "off the elevator, of this passage"
+    if w == "on" and (
+        (prev == "forget" and nxt == "rest")
+        or (prev in {"follow", "around"} and nxt in {"bend", "curve", "corner"})
+        or (prev == "all" and nxt == "way")
+        or (prev == "for" and nxt in ORDINAL_WORDS)
+    ):
+        return "the"  # "i forget on rest", "follow on bend", "go all on way down"
+    if w == "i" and prev in _BY_LEAD and (nxt in {"a", "an", "some"} or nxt in CARDINALS):
+        return "by"  # "keep going straight right i a row of chairs", "go i two hallways"
     if w == "adjust" and nxt in _STRAIGHTISH | {"straight", "go", "keep"}:
         return "just"
     if w == "what" and prev == "your":

@@ -47,7 +47,9 @@ _MOVING = wordset(
     " stepping walk walking duck"
 )  # not "follow": "follow it around" is the phrase itself
 _DIRECTION = _SIDES | wordset("straight forward around round back ahead to")
-_HALL_DOES = wordset("turns bends curves swings opens goes jogs veers splits ends around on to")
+_HALL_DOES = wordset(
+    "turns bends curves swings opens goes jogs veers splits ends meet meets cross around on to"
+)
 _BEND = wordset("corner bend curve")
 # What a verb takes after "the": "take it the second left", "take and the lift".
 _ORDINAL = wordset("first second third fourth fifth sixth next last other")
@@ -61,7 +63,9 @@ _UNITS = wordset("feet foot meters metres yards steps")
 _TAKES_IT = wordset("take ride follow bring")  # "take it to two": "it" is the elevator
 _LIGHT_NEXT = _DIRECTION | _DETERMINER | wordset("direction on")
 _PASSING = wordset("pass past passing skip skipping by ignore")
+_BRANCHING = _PASSING | wordset("take taking")
 _MOVING_THROUGH = wordset("past by into through off")  # "walk [it] past the lockers"
+_PLACES = wordset("elevator elevators lift lifts office room place door")
 _MARKER = wordset("no sorry wait oops actually nope")
 # Fixed compounds: "t junction", "u turn", "in front of", "be facing", "turn around".
 _COMPOUND: Final = {
@@ -76,6 +80,7 @@ _COMPOUND: Final = {
     "i": wordset("mean"),
     "dont": wordset("take turn go make"),
     "get": wordset("yourself"),  # "get [it] yourself to the second"
+    "yourself": wordset("to"),  # "get yourself [there] to the first"
     "never": wordset("been"),
     "will": wordset("be"),  # "it will [there] be"
     "keep": wordset("going"),  # "keep [are] going"
@@ -103,7 +108,7 @@ _GOING_AFTER = wordset("keep keeps kept key get start started continue just on w
 _NOT_GOING = wordset(
     "i me my mine you we he she they him her them get gets got turn take make have has had let see"
     " head go goes keep think know mean im ive id ill youll youre its is was were be at so when"
-    " once"
+    " once should dont swing hang hook ends"
 )
 
 
@@ -119,7 +124,7 @@ def drop_strays(words: list[str]) -> list[str]:
         if w in _STRAY and out and i + 1 < n and _may_stray(w, out[-1], words[i + 1 :]):
             after = words[i + 2] if i + 2 < n else ""
             if _tight(
-                w, out[-1], words[i + 1], after, passing=bool(_PASSING.intersection(out[-4:]))
+                w, out[-1], words[i + 1], after, branch=bool(_BRANCHING.intersection(out[-4:]))
             ):
                 continue
         out.append(w)
@@ -136,9 +141,14 @@ def _may_stray(w: str, prev: str, following: list[str]) -> bool:
         return following[:2] != ["the", "way"]
     if w == "there":
         return prev not in {"to", "from", "right", "left", "over", "out", "be", "is", "its"}
-    if w == "make":  # "turn [make] left", "a right [make] no" (but "you're going to make a left")
-        return (prev in {"turn", "go", "going"} and following[:1] in (["left"], ["right"])) or (
-            prev in _SIDES and following[0] in _MARKER
+    if w == "make":  # "turn [make] left", "a right [make] no", "two [make] halls", "the other
+        # [make] way" (but "you're going to make a left", "make two lefts")
+        return (
+            (prev in {"turn", "go", "going"} and following[:1] in (["left"], ["right"]))
+            or (prev in _SIDES and following[0] in _MARKER)
+            or (prev in _COUNT and following[0] in _COUNTED)
+            or (prev == "other" and following[0] == "way")
+            or (prev == "dont" and following[0] == "take")
         )
     if w == "hundred":  # "two hundred", "room to [two] hundred"
         return prev not in CARDINALS and prev not in {"a", "to", "too", "for"}
@@ -154,6 +164,8 @@ def _going_verb(prev: str) -> bool:
 
 def _going_nowhere(prev: str, following: list[str]) -> bool:
     """Whether a "going" after ``prev`` is a stray by what follows it: "let [going] me think"."""
+    if prev == "get" and following[0] in {"off", "out"}:
+        return True  # "when you get [going] off"
     if not following or _going_verb(prev):
         return False
     if prev in _DETERMINER:
@@ -161,10 +173,11 @@ def _going_nowhere(prev: str, following: list[str]) -> bool:
     return following[0] in _NOT_GOING
 
 
-def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
+def _tight(w: str, prev: str, nxt: str, after: str, *, branch: bool) -> bool:
     """Whether ``prev`` and ``nxt`` (then ``after``) form a phrase that takes no word ``w``.
 
-    ``passing``: a verb of passing a branch came just before ("pass the hallway [it] on …").
+    ``branch``: a verb of passing or taking a branch came just before ("pass the hallway [it] on
+    …", "take the corridor [it] on your right").
     """
     if nxt in _COMPOUND.get(prev, ()):
         if prev == "all":
@@ -186,6 +199,18 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         return True  # "walk past the right [the] turn"
     if prev == "back" and nxt == "the" and after == "way":
         return True  # "go back [to] the way you came"
+    if w == "the" and (
+        (prev == "other" and nxt in {"way", "direction", "side"})
+        or (prev == "turn" and nxt == "back" and after in {"around", "round"})
+    ):
+        return True  # "no, the other [the] way", "turn [the] back around"
+    if w == "there" and (
+        (prev in {"down", "up"} and nxt in _DETERMINER and after in _HALL)
+        or (nxt == "is" and (prev in _HALL or prev in _PLACES))
+    ):
+        return True  # "go down [there] the aisle", "the elevator [there] is on your left"
+    if w == "it" and prev == "opens" and nxt == "on":
+        return True  # "when a passage opens [it] on your left"
     if prev == "take" and w == "on" and nxt in {"the", "a"}:
         return True  # "take [on] the hallway on your left"
     phrase_word = w in _DETERMINER or w in {"to", "on"}  # "around to the left", "go the end" (to)
@@ -247,7 +272,7 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, passing: bool) -> bool:
         # "into the walkway and on your right is the door"
         if w == "to" and nxt == "on":  # "the hallway [to] on your left" (not "corner to on left")
             return after not in _SIDES
-        return passing or nxt != "on" or w not in {"it", "and"}
+        return branch or nxt != "on" or w not in {"it", "and"}
     if prev in _SIDES and nxt in _MARKER:
         return True  # "left a no right" ("uh" heard as "a")
     return prev in _MARKER and (nxt in _MARKER or nxt in _SIDES)  # "no car sorry right"
