@@ -178,6 +178,63 @@ SAID_ANOTHER_WAY = [
         "there's a hall on your right, just walk on by it, it's on your left",
         "[forward, int-R, forward, goal-L]",
     ),
+    # a formal speaker
+    ("turn left, I beg your pardon, I mean right, and it's on your left", "[right, goal-L]"),
+    ("turn left, no, I tell a lie, right", "[right, ?]"),
+    ("bear left, oh, do forgive me, right, then it's ahead", "[right, goal-F]"),
+    (
+        "go straight and the corridor curves off to the right, follow it",
+        "[forward, elbow, right, ?]",
+    ),
+    ("carry straight on down the hall, it's on your left", "[forward, goal-L]"),
+    ("upon reaching the opening on your left, carry straight on", "[?, int-L, forward, ?]"),
+    ("when you can go no further, turn to your left", "[?, end, left, ?]"),
+    ("face right from where you're standing and it's on your left", "[right, goal-L]"),
+    ("go straight, it's the third room along on the right", "[forward, goal-R]"),
+    # a casual speaker
+    (
+        "go straight, hallway on your right, just skip it, it's on the left",
+        "[forward, int-R, forward, goal-L]",
+    ),
+    (
+        "go straight, two aisles on your left, skip those, it's on your right",
+        "[forward, int-L, forward, int-L, forward, goal-R]",
+    ),
+    (
+        "first left you see, go straight past it, then it's on your right",
+        "[forward, int-L, forward, goal-R]",
+    ),
+    ("do a u-ey and it's on your left", "[turn-around, goal-L]"),
+    ("bust a right, then take the first left", "[right, int-L, left, ?]"),
+    ("go round the corner left-ish, it's on the right", "[forward, elbow, left, goal-R]"),
+    ("take the left, nah wait, right, and it's on the left", "[right, goal-L]"),
+    (
+        "it's on three, grab the elevator, and when you hop off go left",
+        "[?, change-floor, left, ?]",
+    ),
+    # a learner of English
+    (
+        "go straight and take the corridor of left, the room is at your right",
+        "[forward, int-L, left, goal-R]",
+    ),
+    ("when is finish the hall, turn right, is in front", "[?, end, right, goal-F]"),
+    ("first you must turn to the back", "[turn-around, ?]"),
+    ("make the half turn and go straight", "[turn-around, ?]"),
+    ("go around the corner of left, then is on your right", "[forward, elbow, left, goal-R]"),
+    ("take to the right, ah sorry, is left, and then I don't know", "[left, ?]"),
+    ("the hallway is turning, you follow it, then it's on your left", "[?, elbow, either, goal-L]"),
+    ("follow the hall in the curve, then it's on your right", "[forward, elbow, either, goal-R]"),
+    ("in the next crossing you turn left", "[?, int-L, left, ?]"),
+    (
+        "go straight, you leave two halls of right, continue straight",
+        "[forward, int-R, forward, int-R, forward, ?]",
+    ),
+    ("you arrive at end of the hall, turn to the left", "[?, end, left, ?]"),
+    (
+        "take the elevator up until five, after you go out from elevator turn right",
+        "[?, change-floor, right, ?]",
+    ),
+    ("turn right, it's carpeted there, at the end go left", "[right, end, left, ?]"),
 ]
 
 # Near misses: words a paraphrase must not take.
@@ -204,6 +261,10 @@ KEPT = [
         "[forward, int-L, forward, goal-L, change-floor, ?]",
     ),
     ("start by turning right, then it's straight ahead", "[right, goal-F]"),
+    ("you go straight, in front", "[forward, ?]"),  # ahead, not the goal
+    ("at the first right opening carry on past the snack machine", "[?, int-R, forward, ?]"),
+    ("it's right there", "[?, goal-F]"),
+    ("it's over there on the left", "[?, goal-L]"),
 ]
 
 

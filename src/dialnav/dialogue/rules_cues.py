@@ -45,8 +45,10 @@ def rewrite(text: str, table: Iterable[Rewrite]) -> str:
     """``text`` with each rewrite of ``table`` applied in order, where one of its triggers is in
     the text as it stands then."""
     for triggers, pattern, replacement in table:
-        if any(t in text for t in triggers):
-            text = pattern.sub(replacement, text)
+        for trigger in triggers:  # (a plain loop: any() over a generator costs more per row)
+            if trigger in text:
+                text = pattern.sub(replacement, text)
+                break
     return text
 
 

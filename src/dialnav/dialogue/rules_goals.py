@@ -69,7 +69,8 @@ GOAL_ON_SIDE: Final = (
 GOAL_AHEAD: Final = (
     rf"(?!are\b){COPULA}(?: (?!somewhere)\w+){{0,3}}?(?: right| just| directly| straight)?"
     r" (?:in front of you|in front"
-    r"|ahead(?: of you)?|straight ahead|straight on|dead ahead|there"
+    r"|ahead(?: of you)?|straight ahead|straight on|dead ahead"
+    r"|(?<!ed )(?<!dim )(?<!dark )(?<!quiet )(?<!busy )(?<!noisy )(?<!loud )there"
     r"|at the (?:very )?end(?: of \w+ \w+)?"
     r"|the (?:last|final) (?:door|room|office|one)|across from (?:it|you))"
     r"|(?<!hallway )(?<!hall )(?<!corridor )(?<!passage )(?<!walkway )(?<!aisle )(?<!path )"

@@ -107,7 +107,8 @@ _CORRECTION_MARKERS = (
     r"(?:no|nope|sorry|wait|oops|actually|rather|i mean|my bad|correction|scratch that|not that"
     r"|(?:the )?other way|or sorry|or no|or wait|or rather|make that|whoops|err|hold on|hang on"
     r"|ugh|i always (?:mix|get) (?:these|them|those|that) (?:up|mixed up|confused)"
-    r"|my mistake|my fault"
+    r"|my mistake|my fault|(?:i )?beg your pardon|(?:i )?tell a lie|(?:do )?forgive me|pardon me"
+    r"|nah|pardon"
     r"|(?:all|or|how) (?:sorry|no)"
     r"|(?:im|i am) sorry"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?meant to say"
@@ -119,7 +120,7 @@ _CORRECTION_MARKERS = (
 # "turn right, no, left, sorry at the end of the hall" → "turn left at the end of the hall".
 _CORRECTION = re.compile(
     rf"\b(?:left|right|straight)(?: it| go)?(?: \|)*(?: {_CORRECTION_MARKERS}(?: \|)*)+"
-    r" (?:a |an |the )?"
+    r" (?:is |a |an |the )?"
     r"(?P<new>(?:(?:go|turn|take|make|a|an|the|your|to|its|it|are|hang|head) ){0,3}"
     r"(?:lefts?|rights?|straight|turn around|around))\b"
     r"(?:(?: \|)* (?:sorry|oops|my bad|i mean)\b(?!(?: \|)*(?: \w+)? (?:left|right)\b))*"
@@ -220,7 +221,26 @@ _PARAPHRASES = rewrites(
     (
         # (words one of which the phrase holds, so the pattern runs only where it can match)
         ("glance/peek/peer", r"\b(?:glance|peek|peer)(?: over)?\b", "look"),
-        ("veers off", r"\bveers off\b", "veers"),
+        (
+            "curves off/bends off/veers off/swings off",
+            r"\b(veers|curves|bends|swings) off\b",
+            r"\1",
+        ),  # "the hall curves off to the left"
+        # British: "carry straight on", "carry on past the hall", "upon reaching the opening"
+        ("carry", r"\bcarry (?:straight on|on straight)\b", "keep going straight"),
+        (
+            "carry on",  # (but "at the first opening carry on past the snack machine": straight)
+            r"\bcarry on (?=a?round\b"
+            rf"|past (?:the |a |an |n\d+ )?(?:\w+ )?(?:{HALL}|turning|left|right)s?\b)",
+            "go ",
+        ),
+        ("reaching", r"\b(?:upon|on) reaching\b", "at"),
+        (
+            "no further/no farther",
+            r"\b(?:you )?(?:can )?go no (further|farther)\b",
+            r"you cant go any \1",
+        ),
+        (" along on", r"\b(rooms?|doors?|offices?|ones?) along (?=on )", r"\1 "),
         (
             "wraps/kinks/dog",
             r"\b(?:wraps|kinks|doglegs|dog legs)(?: back)?(?: around| round)?\b",
@@ -249,6 +269,66 @@ _PARAPHRASES = rewrites(
             r"skip \1\2\3",
         ),
         ("skip over", r"\bskip over\b", "skip"),
+        # a learner's English: "the corridor of left", "it is at your right", "when is finish the
+        # hall", "turn to the back", "follow the hall in the curve", "go up until five"
+        (
+            "at your left/at your right/at the left/at the right",
+            r"\b(is|are|its|be) at (your|the) (?=(?:left|right)\b)",
+            r"\1 on \2 ",
+        ),
+        (" of left/ of right", rf"\b((?:{HALL})s?) of (?=(?:left|right)\b)", r"\1 on the "),
+        (" of left/ of right", r"\b(corner|bend|curve) of (?=(?:left|right)\b)", r"\1 to the "),
+        ("finish", r"\bwhen (?:is |it )?finish(?:es)? the\b", "at the end of the"),
+        ("at end of", r"\bat end of\b", "at the end of"),
+        (
+            "to back/to the back/half turn",
+            r"\b(?:turn|go) to (?:the )?back\b|\bmake (?:the|a) half turn\b",
+            "turn around",
+        ),
+        (
+            "is turning/is bending/is curving",
+            r"\bis (turning|bending|curving)\b",
+            lambda m: m[1][:-3] + "s",
+        ),
+        ("in the curve/in the bend", r"\bin the (curve|bend)\b", r"around the \1"),
+        (
+            "in the next/in the o",
+            r"\bin the (?=(?:next|o\d+) (?:crossing|intersection|junction)\b)",
+            "at the ",
+        ),
+        ("always straight", r"\balways (?=straight\b)", ""),
+        (
+            "up until/down until/elevator until/lift until",
+            r"\b(up|down)(?: (?:with|in) the (?:elevator|lift))? until\b",
+            r"\1 to",
+        ),
+        (
+            "in front",  # "it's right in front" (but "go straight, in front": ahead)
+            r"in front\b(?! of)(?<!straight \| in front)(?<!straight in front)",
+            "in front of you",
+        ),
+        ("leave", rf"\bleave (?=(?:the |n\d+ )(?:\w+ )?(?:{HALL})s?\b)", "pass "),
+        (
+            "out of elevator/out of lift/out from/out of the elevator/out of the lift",
+            r"\bgo out (?:of|from) (?:the )?(?=elevator|lift)"
+            r"|\bout (?:of|from) (?=elevator|lift)",
+            lambda m: "get off the " if m[0][0] != "o" else "out of the ",
+        ),
+        ("take to", r"\btake to (?=the (?:left|right)\b)", "go to "),
+        # casual: "do a u-ey", "bust a left", "go left-ish at the hall thing", "grab the lift"
+        ("u ey/uey/u ie/uie", r"\b(?:a )?(?:u ey|uey|u ie|uie)\b", "a u turn"),
+        ("bust", r"\bbust (?=a (?:left|right)\b)", "take "),
+        ("left ish/right ish/leftish/rightish", r"\b(left|right) ?ish\b", r"\1"),
+        (
+            "corner left/corner right/bend left/bend right",
+            r"\b(a?round the (?:corner|bend)) (?=(?:left|right)\b)",
+            r"\1 to the ",
+        ),
+        (" thing", rf"\b({HALL}|t) thing\b", r"\1"),
+        ("hop off/hop out/hopping off/hopping out", r"\bhop(?:ping)? (?=off\b|out\b)", "get "),
+        # chatter of its own clause, not a goal: "turn left, it's carpeted there, at the end …"
+        ("ed there", r"\b(?:its|it is) (?:\w+ )?\w+ed there\b", r"| \g<0> |"),
+        ("hop/grab", r"\b(?:hop|grab)(?: on)? (?=(?:the |an? )?(?:elevator|lift)s?\b)", "take "),
         # heard: "it's northern the right" (on the right), "about a's, …" (about face)
         ("northern", r"\bnorthern (the|your) (?=(?:left|right)\b)", r"on \1 "),
         ("about as", r"(?:^|(?<=\| ))about as(?= \||$)", "about face"),
@@ -297,9 +377,18 @@ _PARAPHRASES = rewrites(
             "its straight ahead",
         ),
         (
-            "theres a/there is a",  # "there's a hall on your left, go on past it"
-            rf"\bthere(?:s| is) (?:a|an) (\w+) on (?:the|your) (left|right) \| {_GO_PAST} it\b",
-            r"go past the \1 on your \2",
+            # "there's a hall on your left, go on past it", "hallway on your right, just skip it",
+            # "first left you see, go straight past it"
+            "past it/pass it/skip it/ignore it/by it",
+            rf"\b(?:there(?:s| is) (?:a|an) (\w+)|(?<!\w )(?:a |an |the )?((?:\w+ )?{HALL})"
+            r"|(?<!\w )(?:the )?(o\d+|next))"
+            r" (?:on (?:the|your) )?(left|right)(?: you see| you come to)?"
+            rf" \| (?:{_GO_PAST}|(?:go|keep going|walk) straight past) it\b",
+            lambda m: (
+                f"go past the {m[3]} {m[4]}"
+                if m[3]
+                else f"go past the {m[1] or m[2]} on your {m[4]}"
+            ),
         ),
         (
             # "there's a bend, just go along with it"
@@ -310,8 +399,8 @@ _PARAPHRASES = rewrites(
         ),
         (
             # "there are two halls on the left, go past them"
-            "past them/pass them/skip them/by them",
-            r"\bthere(?: are| is|s be| will be| are going to be|s going to be) (n\d+) (\w+)"
+            "past them/pass them/skip them/by them/past those/pass those/skip those/by those",
+            r"\b(?:there(?: are| is|s be| will be| are going to be|s going to be) )?(n\d+) (\w+)"
             rf" on (?:the|your) (left|right) \| {_GO_PAST} (?:them|those)\b",
             r"go past \1 \2 on your \3",
         ),
@@ -406,20 +495,31 @@ def normalize(text: str) -> str:
     s = _HEDGE.sub("", s)
     s = _JOINER.sub("|", s)
     s = _ORDINAL_FIX.sub("", s)
-    s = _SAID_MEANT.sub(r"\3\2 fix", s)
-    s = _MEANT.sub(r"\1 fix", s)
+    if "meant" in s:
+        s = _SAID_MEANT.sub(r"\3\2 fix", s)
+        s = _MEANT.sub(r"\1 fix", s)
     s = _IT_IS.sub("its ", s)
-    s = _SAID.sub("fix", s)
-    s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
-    s = _WHOLE.sub("hall ", s)
-    s = _SIDE_SLOT.sub("on your right", s)
-    s = _YOU_ARE_SIDE.sub("your ", s)
-    s = _SPLIT_SIDE.sub(r"\1 ", s)
-    s = _SPLIT_AHEAD.sub("its ", s)
-    s = _SPLIT_WORD.sub(" ", s)
-    s = _STRAIGHT_AHEAD.sub("straight ahead", s)
-    s = _HALF_OFF.sub("off ", s)
-    s = _NOT_CORRECTION.sub(r"\1 fix", s)
+    if "said" in s:
+        s = _SAID.sub("fix", s)
+    if "elevator" in s:  # (each regex is searched only where a word it needs is said)
+        s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
+    if "whole" in s:
+        s = _WHOLE.sub("hall ", s)
+    if "on " in s:
+        s = _SIDE_SLOT.sub("on your right", s)
+    if "you" in s:
+        s = _YOU_ARE_SIDE.sub("your ", s)
+    if "on " in s:
+        s = _SPLIT_SIDE.sub(r"\1 ", s)
+    if "| " in s:
+        s = _SPLIT_AHEAD.sub("its ", s)
+        s = _SPLIT_WORD.sub(" ", s)
+    if "straight" in s:
+        s = _STRAIGHT_AHEAD.sub("straight ahead", s)
+    if "half" in s:
+        s = _HALF_OFF.sub("off ", s)
+    if "not" in s:
+        s = _NOT_CORRECTION.sub(r"\1 fix", s)
     s = _CORRECTION.sub(r"\g<new>", s)
     s = rewrite(s, _PARAPHRASES)  # after the corrections: "leave the first right, no, left alone"
     s = _GO_BY.sub("go by ", s)

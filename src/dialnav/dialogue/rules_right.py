@@ -17,7 +17,7 @@ __all__ = ["CORRECTING", "DIRECTION_LEAD", "LANDMARK_NEXT", "opening_acknowledge
 DIRECTION_LEAD = wordset(
     "turn turning heading take make hang hook swing bear veer cut duck go head keep stay stick a"
     " the your to first that next another hard sharp quick immediate immediately slight slightly"
-    " back"
+    " back face"
 )
 # Words that take back what was just said ("left, no, right"): the word after them is meant.
 CORRECTING = wordset("mean meant no nope sorry actually rather wait oops whoops")
