@@ -235,6 +235,28 @@ SAID_ANOTHER_WAY = [
         "[?, change-floor, right, ?]",
     ),
     ("turn right, it's carpeted there, at the end go left", "[right, end, left, ?]"),
+    (
+        "first you go in other direction, to back, then turn right at the end",
+        "[turn-around, end, right, ?]",
+    ),
+    (
+        "go down this hall, you return in other direction, it's on your left",
+        "[forward, turn-around, goal-L]",
+    ),
+    ("go straight, then is a corner to right, you go with the hall", "[forward, elbow, right, ?]"),
+    ("once you've gone ten yards is a corner you go around", "[?, elbow, either, ?]"),
+    (
+        "at the opening of right, you stay straight, no turn, it's on your left",
+        "[?, int-R, forward, goal-L]",
+    ),
+    (
+        "go straight and then is two hallways on your left, you don't take them, it's on your left",
+        "[forward, int-L, forward, int-L, forward, goal-L]",
+    ),
+    (
+        "turn right, then is a passage on the left, you don't take it, it's on your right",
+        "[right, int-L, forward, goal-R]",
+    ),
 ]
 
 # Near misses: words a paraphrase must not take.
@@ -265,6 +287,11 @@ KEPT = [
     ("at the first right opening carry on past the snack machine", "[?, int-R, forward, ?]"),
     ("it's right there", "[?, goal-F]"),
     ("it's over there on the left", "[?, goal-L]"),
+    ("it is a corner office", "[?, goal-F]"),
+    (
+        "hall on the left, don't take it, keep going, it's on your right",
+        "[?, int-L, forward, goal-R]",
+    ),
 ]
 
 

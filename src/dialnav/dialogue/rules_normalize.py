@@ -276,7 +276,26 @@ _PARAPHRASES = rewrites(
             r"\b(is|are|its|be) at (your|the) (?=(?:left|right)\b)",
             r"\1 on \2 ",
         ),
-        (" of left/ of right", rf"\b((?:{HALL})s?) of (?=(?:left|right)\b)", r"\1 on the "),
+        (" of left/ of right", rf"\b((?:{HALL}|opening)s?) of (?=(?:left|right)\b)", r"\1 on the "),
+        (
+            "other direction",
+            r"\b(?:go|return|turn|come) (?:back )?in (?:the )?other direction"
+            r"(?: \|)?(?: to back)?\b",
+            "turn around",
+        ),
+        (
+            "is a corner/is a bend/is a curve",
+            r"(?<!\bit )(?<!\bthat )(?<!\bthis )\b(?:there )?is a (corner|bend|curve)"
+            r"(?: to (?:the )?(left|right))?(?= \|| you)",
+            lambda m: f"the hall bends to the {m[2]}" if m[2] else "the hall bends",
+        ),
+        (
+            "is a /is an /is n",  # a learner's "(then) is a hallway on the left, you don't take it"
+            r"(?:(?<!\w )|(?<=\bthen )|(?<=\band ))is (?=(?:a|an|n\d+) (?:\w+ )?"
+            rf"(?:{HALL}|opening)s? on (?:the|your) (?:left|right)\b)",
+            "there is ",
+        ),
+        ("no turn", r"(?: \|)? no turn(?= \||$)", ""),
         (" of left/ of right", r"\b(corner|bend|curve) of (?=(?:left|right)\b)", r"\1 to the "),
         ("finish", r"\bwhen (?:is |it )?finish(?:es)? the\b", "at the end of the"),
         ("at end of", r"\bat end of\b", "at the end of"),
@@ -380,10 +399,10 @@ _PARAPHRASES = rewrites(
             # "there's a hall on your left, go on past it", "hallway on your right, just skip it",
             # "first left you see, go straight past it"
             "past it/pass it/skip it/ignore it/by it",
-            rf"\b(?:there(?:s| is) (?:a|an) (\w+)|(?<!\w )(?:a |an |the )?((?:\w+ )?{HALL})"
-            r"|(?<!\w )(?:the )?(o\d+|next))"
+            rf"\b(?:there(?:s| is) (?:a|an) (\w+)"
+            rf"|(?<!\w )(?:a |an |the )?((?:\w+ )?{HALL})|(?<!\w )(?:the )?(o\d+|next))"
             r" (?:on (?:the|your) )?(left|right)(?: you see| you come to)?"
-            rf" \| (?:{_GO_PAST}|(?:go|keep going|walk) straight past) it\b",
+            rf" (?:\| )?(?:{_GO_PAST}|(?:go|keep going|walk) straight past) it\b",
             lambda m: (
                 f"go past the {m[3]} {m[4]}"
                 if m[3]
@@ -399,9 +418,11 @@ _PARAPHRASES = rewrites(
         ),
         (
             # "there are two halls on the left, go past them"
-            "past them/pass them/skip them/by them/past those/pass those/skip those/by those",
+            "past them/pass them/skip them/by them/past those/pass those/skip those/by those"
+            "/take them",
             r"\b(?:there(?: are| is|s be| will be| are going to be|s going to be) )?(n\d+) (\w+)"
-            rf" on (?:the|your) (left|right) \| {_GO_PAST} (?:them|those)\b",
+            r" on (?:the|your) (left|right)"
+            rf" (?:\| )?(?:{_GO_PAST}|(?:you )?dont take) (?:them|those)\b",
             r"go past \1 \2 on your \3",
         ),
         (
