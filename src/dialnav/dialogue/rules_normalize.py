@@ -293,7 +293,7 @@ _PARAPHRASES = rewrites(
             "is a /is an /is n",  # a learner's "(then) is a hallway on the left, you don't take it"
             r"(?:(?<!\w )|(?<=\bthen )|(?<=\band ))is (?=(?:a|an|n\d+) (?:\w+ )?"
             rf"(?:{HALL}|opening)s? on (?:the|your) (?:left|right)\b)",
-            "there is ",
+            "theres ",
         ),
         ("no turn", r"(?: \|)? no turn(?= \||$)", ""),
         (" of left/ of right", r"\b(corner|bend|curve) of (?=(?:left|right)\b)", r"\1 to the "),
