@@ -214,6 +214,14 @@ from dialnav.plan import Plan
         ("go i mean left", "go i mean left"),
         ("follow the hall around open the right", "follow the hall around to the right"),
         ("go up open the fifth", "go up to the fifth"),
+        ("take it elevator up to six", "take the elevator up to six"),
+        ("ignore it first two passages", "ignore the first two passages"),
+        ("you dont take it next turn left", "you dont take it next turn left"),
+        ("a few doors down from the left", "a few doors down on the left"),
+        (
+            "the first left right i the charging station",
+            "the first left right by the charging station",
+        ),
     ],
 )
 def test_repair(heard: str, meant: str) -> None:

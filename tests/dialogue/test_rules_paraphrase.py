@@ -235,6 +235,8 @@ SAID_ANOTHER_WAY = [
         "[?, change-floor, right, ?]",
     ),
     ("turn right, it's carpeted there, at the end go left", "[right, end, left, ?]"),
+    ("sure, please about a's, the lights are dim, then turn left", "[turn-around, int-L, left, ?]"),
+    ("walk until you hit that wall, then go left", "[forward, end, left, ?]"),
     (
         "first you go in other direction, to back, then turn right at the end",
         "[turn-around, end, right, ?]",
@@ -288,6 +290,8 @@ KEPT = [
     ("it's right there", "[?, goal-F]"),
     ("it's over there on the left", "[?, goal-L]"),
     ("it is a corner office", "[?, goal-F]"),
+    ("turn right, that's about as far as i can get you", "[right, ?]"),
+    ("turn right, that's about as r as i can get you", "[right, ?]"),
     (
         "hall on the left, don't take it, keep going, it's on your right",
         "[?, int-L, forward, goal-R]",

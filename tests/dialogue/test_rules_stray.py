@@ -143,6 +143,19 @@ from dialnav.plan import Plan
         ("no the other the way right", "no the other way right"),
         ("turn the back around", "turn back around"),
         ("where the corridors and meet", "where the corridors meet"),
+        ("follow the curve it left", "follow the curve left"),
+        ("around the corner the right", "around the corner the right"),
+        ("follow it where it and bends", "follow it where it bends"),
+        ("take it to ends", "take it to ends"),
+        ("go around to the corner", "go around the corner"),
+        ("go to ahead and hang a right", "go ahead and hang a right"),
+        ("its on going the right", "its on the right"),
+        ("do a one going eighty", "do a one eighty"),
+        ("when you get going", "when you get going"),
+        ("go right there no sorry left", "go right no sorry left"),
+        ("turn to the make left", "turn to the left"),
+        ("when a corridor make opens on your right", "when a corridor opens on your right"),
+        ("you gotta about there face", "you gotta about face"),
     ],
 )
 def test_drop_strays(heard: str, meant: str) -> None:
@@ -153,6 +166,7 @@ _WORDS = st.sampled_from(
     [
         *("it", "and", "the", "a", "to", "left", "right", "go", "turn", "past", "pass", "on"),
         *("at", "hall", "corridor", "opens", "two", "halls", "no", "sorry", "follow", "feet"),
+        *("get", "going", "one", "eighty", "off", "there", "make", "curve", "bends"),
     ]
 )
 

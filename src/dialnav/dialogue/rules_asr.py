@@ -200,7 +200,7 @@ _PHRASES = re.compile(
     rf"|(?P<on>them(?= {_SIDE_PHRASE})"
     r"|from(?<!\baway from)(?<!\bcome from)(?<!\bcoming from)(?<!\bcame from)"
     r"(?= your (?:left|right)\b)"
-    rf"|{_after('from', 'be', 'opening', 'room', 'door', 'office', *_PLURAL_HALLS)}"
+    rf"|{_after('from', 'be', 'opening', 'room', 'door', 'office', 'down', 'its', *_PLURAL_HALLS)}"
     r"(?= the (?:left|right)\b))"
     rf"|(?P<face>{_after('as', 'turn', 'and')}(?= the (?:other|opposite) (?:way|direction)\b)"
     rf"|{_after('as', 'going to', 'gonna')}(?= (?:left|right)\b))"
@@ -261,7 +261,8 @@ _PHRASES = re.compile(
     rf"|{_after(('be', 'it'), 'to')}(?= (?:left|right)\b)"
     rf"|{_after('it', 'past')}(?= (?:first|second|third)\b)"
     rf"|{_after('be', 'on')}(?= (?:left|right)\b)"
-    rf"|{_after('it', 'take')}(?= (?:first|second|third)\b)"
+    rf"|{_after('it', 'take')}(?= (?:first|second|third|elevator|lift)\b)"
+    rf"|{_after('it', 'ignore', 'skip')}(?= (?:first|second|third)\b)"
     rf"|{_after('it', 'follow')}(?= (?:bend|curve|corner)\b)"
     rf"|{_after('it', 'by')}(?= (?:next|first|second|third)\b)"
     rf"|{_after('it', 'on')}(?= (?:left|right)\b)"
@@ -418,7 +419,11 @@ def _one(
         or (prev == "for" and nxt in ORDINAL_WORDS)
     ):
         return "the"  # "i forget on rest", "follow on bend", "go all on way down"
-    if w == "i" and prev in _BY_LEAD and (nxt in {"a", "an", "some"} or nxt in CARDINALS):
+    if (
+        w == "i"
+        and prev in _BY_LEAD
+        and (nxt in {"a", "an", "some"} or nxt in CARDINALS or (prev == "right" and nxt == "the"))
+    ):
         return "by"  # "keep going straight right i a row of chairs", "go i two hallways"
     if w == "adjust" and nxt in _STRAIGHTISH | {"straight", "go", "keep"}:
         return "just"

@@ -350,7 +350,18 @@ _PARAPHRASES = rewrites(
         ("hop/grab", r"\b(?:hop|grab)(?: on)? (?=(?:the |an? )?(?:elevator|lift)s?\b)", "take "),
         # heard: "it's northern the right" (on the right), "about a's, …" (about face)
         ("northern", r"\bnorthern (the|your) (?=(?:left|right)\b)", r"on \1 "),
-        ("about as", r"(?:^|(?<=\| ))about as(?= \||$)", "about face"),
+        (
+            "about as",  # (but "that's about as far as I can get you")
+            r"(?:^|(?<=\| ))about as(?= \||$)"
+            r"|(?<!thats )(?<!is )(?<!its )\babout as\b(?!(?: \w+){0,3} (?:far|i get|i can)\b)"
+            r"(?! (?:much|long|many|soon|good|well|big|close|fast|often)\b)",
+            "about face",
+        ),
+        (
+            "that wall/that other",
+            r"\b(hit|reach) (?:that|this) wall\b|\b(go|head) that other\b",
+            lambda m: f"{m[1]} the wall" if m[1] else f"{m[2]} the other",
+        ),
         # "the first office true your left", "the fourth room always the right" (on)
         ("true /always ", r"\b(?:true|always) (?=(?:the|your) (?:left|right)\b)", "on "),
         ("handed/eating", r"\b(?:handed|eating) (?=front of\b)", "in "),

@@ -93,6 +93,7 @@ _COMPOUND: Final = {
     "be": wordset("facing on to in"),  # "it'll be [you] to your left"
     "make": wordset("a"),
     "all": wordset("the"),  # "go all [hundred] the way"
+    "about": wordset("face"),  # "you gotta about [there] face"
     "level": frozenset(CARDINALS),  # "down to level [now] one"
     "floor": frozenset(CARDINALS),
 }
@@ -139,8 +140,11 @@ def _may_stray(w: str, prev: str, following: list[str]) -> bool:
         return False  # "ignore it it": one of the two is said, the repeat is dropped later
     if w == "all":
         return following[:2] != ["the", "way"]
-    if w == "there":
-        return prev not in {"to", "from", "right", "left", "over", "out", "be", "is", "its"}
+    if w == "there":  # (but "right there", "over there"; "go right [there] no, sorry, left")
+        marked = following[0] in _MARKER and bool(_SIDES.intersection(following[1:3]))
+        return marked or prev not in {
+            *("to", "from", "right", "left", "over", "out", "be", "is", "its"),
+        }
     if w == "make":  # "turn [make] left", "a right [make] no", "two [make] halls", "the other
         # [make] way" (but "you're going to make a left", "make two lefts")
         return (
@@ -149,6 +153,8 @@ def _may_stray(w: str, prev: str, following: list[str]) -> bool:
             or (prev in _COUNT and following[0] in _COUNTED)
             or (prev == "other" and following[0] == "way")
             or (prev == "dont" and following[0] == "take")
+            or (prev in _DETERMINER and following[0] in _SIDES)  # "to the [make] left"
+            or following[0] in {"opens", "turns", "bends"}  # "when a corridor [make] opens"
         )
     if w == "hundred":  # "two hundred", "room to [two] hundred"
         return prev not in CARDINALS and prev not in {"a", "to", "too", "for"}
@@ -164,9 +170,15 @@ def _going_verb(prev: str) -> bool:
 
 def _going_nowhere(prev: str, following: list[str]) -> bool:
     """Whether a "going" after ``prev`` is a stray by what follows it: "let [going] me think"."""
-    if prev == "get" and following[0] in {"off", "out"}:
-        return True  # "when you get [going] off"
-    if not following or _going_verb(prev):
+    if not following:
+        return False
+    if (prev == "get" and following[0] in {"off", "out"}) or (
+        (prev, following[0]) == ("one", "eighty")
+    ):
+        return True  # "when you get [going] off", "do a one [going] eighty"
+    if prev == "on" and following[:1] == ["the"] and following[1:2] in (["left"], ["right"]):
+        return True  # "it's on [going] the right"
+    if _going_verb(prev):
         return False
     if prev in _DETERMINER:
         return True  # "the [going] farmer"
@@ -211,6 +223,20 @@ def _tight(w: str, prev: str, nxt: str, after: str, *, branch: bool) -> bool:
         return True  # "go down [there] the aisle", "the elevator [there] is on your left"
     if w == "it" and prev == "opens" and nxt == "on":
         return True  # "when a passage opens [it] on your left"
+    if prev in _BEND and nxt in _SIDES and w not in {"to", "and"} and w not in _DETERMINER:
+        return True  # "follow the curve [it] left", "the curve [you] right"
+    if (
+        prev == "it"
+        and nxt in _HALL_DOES
+        and nxt not in {"on", "to", "around"}
+        and w in {"and", "on"}
+    ):
+        return True  # "follow it where it [and] bends", "where it [on] stops"
+    if w == "to" and (
+        (prev in {"around", "round"} and nxt == "the" and after in _BEND)
+        or (prev == "go" and nxt == "ahead")
+    ):
+        return True  # "go around [to] the corner", "go [to] ahead and hang a right"
     if prev == "take" and w == "on" and nxt in {"the", "a"}:
         return True  # "take [on] the hallway on your left"
     phrase_word = w in _DETERMINER or w in {"to", "on"}  # "around to the left", "go the end" (to)
