@@ -237,6 +237,8 @@ SAID_ANOTHER_WAY = [
     ("turn right, it's carpeted there, at the end go left", "[right, end, left, ?]"),
     ("sure, please about a's, the lights are dim, then turn left", "[turn-around, int-L, left, ?]"),
     ("walk until you hit that wall, then go left", "[forward, end, left, ?]"),
+    ("turn left and the place's straight ahead", "[left, goal-F]"),
+    ("go straight, the professor's office's straight ahead", "[forward, goal-F]"),
     (
         "first you go in other direction, to back, then turn right at the end",
         "[turn-around, end, right, ?]",
@@ -290,6 +292,7 @@ KEPT = [
     ("it's right there", "[?, goal-F]"),
     ("it's over there on the left", "[?, goal-L]"),
     ("it is a corner office", "[?, goal-F]"),
+    ("it goes straight ahead", "[forward, ?]"),
     ("turn right, that's about as far as i can get you", "[right, ?]"),
     ("turn right, that's about as r as i can get you", "[right, ?]"),
     (

@@ -344,6 +344,11 @@ _PARAPHRASES = rewrites(
             r"\1 to the ",
         ),
         (" thing", rf"\b({HALL}|t) thing\b", r"\1"),
+        (  # a contracted "is": "ms. nguyen's lab's straight ahead", "the place's straight ahead"
+            "s straight ahead",
+            r"\b((?:the|ms|mr|mrs|dr|professor) (?:\w+ ){0,2}?\w+?)s straight ahead\b",
+            r"\1 is straight ahead",
+        ),
         ("hop off/hop out/hopping off/hopping out", r"\bhop(?:ping)? (?=off\b|out\b)", "get "),
         # chatter of its own clause, not a goal: "turn left, it's carpeted there, at the end …"
         ("ed there", r"\b(?:its|it is) (?:\w+ )?\w+ed there\b", r"| \g<0> |"),
@@ -415,7 +420,7 @@ _PARAPHRASES = rewrites(
             r" (?:on (?:the|your) )?(left|right)(?: you see| you come to)?"
             rf" (?:\| )?(?:{_GO_PAST}|(?:go|keep going|walk) straight past) it\b",
             lambda m: (
-                f"go past the {m[3]} {m[4]}"
+                f"at the {m[3]} {m[4]} | keep going straight"
                 if m[3]
                 else f"go past the {m[1] or m[2]} on your {m[4]}"
             ),
