@@ -202,7 +202,7 @@ SAID_ANOTHER_WAY = [
     ),
     (
         "first left you see, go straight past it, then it's on your right",
-        "[forward, int-L, forward, goal-R]",
+        "[?, int-L, forward, goal-R]",
     ),
     ("do a u-ey and it's on your left", "[turn-around, goal-L]"),
     ("bust a right, then take the first left", "[right, int-L, left, ?]"),
