@@ -306,8 +306,8 @@ _PARAPHRASES = rewrites(
         ),
         (
             "is turning/is bending/is curving",
-            r"\bis (turning|bending|curving)\b",
-            lambda m: m[1][:-3] + "s",
+            r"\bis (turn|bend|curv)(?:ing)\b",
+            lambda m: {"curv": "curves"}.get(m[1], m[1] + "s"),
         ),
         ("in the curve/in the bend", r"\bin the (curve|bend)\b", r"around the \1"),
         (
@@ -328,10 +328,14 @@ _PARAPHRASES = rewrites(
         ),
         ("leave", rf"\bleave (?=(?:the |n\d+ )(?:\w+ )?(?:{HALL})s?\b)", "pass "),
         (
-            "out of elevator/out of lift/out from/out of the elevator/out of the lift",
-            r"\bgo out (?:of|from) (?:the )?(?=elevator|lift)"
-            r"|\bout (?:of|from) (?=elevator|lift)",
-            lambda m: "get off the " if m[0][0] != "o" else "out of the ",
+            "go out of/go out from",
+            r"\bgo out (?:of|from) (?:the )?(?=elevator|lift)",
+            "get off the ",
+        ),
+        (
+            "out of elevator/out of lift/out from",
+            r"\bout (?:of|from) (?=elevator|lift)",
+            "out of the ",
         ),
         ("take to", r"\btake to (?=the (?:left|right)\b)", "go to "),
         # casual: "do a u-ey", "bust a left", "go left-ish at the hall thing", "grab the lift"

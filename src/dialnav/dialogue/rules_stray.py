@@ -66,6 +66,7 @@ _PASSING = wordset("pass past passing skip skipping by ignore")
 _BRANCHING = _PASSING | wordset("take taking")
 _MOVING_THROUGH = wordset("past by into through off")  # "walk [it] past the lockers"
 _PLACES = wordset("elevator elevators lift lifts office room place door")
+_THERE_AFTER = wordset("to from right left over out be is its")  # "right there", "go to there"
 _MARKER = wordset("no sorry wait oops actually nope")
 # Fixed compounds: "t junction", "u turn", "in front of", "be facing", "turn around".
 _COMPOUND: Final = {
@@ -142,9 +143,7 @@ def _may_stray(w: str, prev: str, following: list[str]) -> bool:
         return following[:2] != ["the", "way"]
     if w == "there":  # (but "right there", "over there"; "go right [there] no, sorry, left")
         marked = following[0] in _MARKER and bool(_SIDES.intersection(following[1:3]))
-        return marked or prev not in {
-            *("to", "from", "right", "left", "over", "out", "be", "is", "its"),
-        }
+        return marked or prev not in _THERE_AFTER
     if w == "make":  # "turn [make] left", "a right [make] no", "two [make] halls", "the other
         # [make] way" (but "you're going to make a left", "make two lefts")
         return (
