@@ -16,7 +16,7 @@ import unicodedata
 from itertools import pairwise
 
 from dialnav.dialogue.rules_asr import repair
-from dialnav.dialogue.rules_cues import BOUNDARY, rewrite, rewrites, wordset
+from dialnav.dialogue.rules_cues import BOUNDARY, Rewrite, rewrite, rewrites, wordset
 from dialnav.dialogue.rules_dropped import restore_dropped
 from dialnav.dialogue.rules_numbers import CARDINALS, ORDINALS, join_numbers
 from dialnav.dialogue.rules_right import (
@@ -206,6 +206,24 @@ _GO_BY = re.compile(r"\bgo (?=the (?:o\d+|next) (?:left|right)\b(?! turn))")
 _SIDE_SLOT = re.compile(
     r"\bon (?:your |you are |you |that |the |my |new )(?:ride|light|fright|bright)"
     r"(?= \||$| side\b| hand\b| (?:youll|you|theres|its|it|is|the|there)\b)"
+)
+# The repairs after the hedges and joiners, in order, each searched only where a word it needs is
+# said (the same trigger-gated table as the paraphrases).
+_REPAIRS: tuple[Rewrite, ...] = (
+    (("meant",), _SAID_MEANT, r"\3\2 fix"),
+    (("meant",), _MEANT, r"\1 fix"),
+    (("it ", "this "), _IT_IS, "its "),
+    (("said",), _SAID, "fix"),
+    (("elevator",), _TO_THE_ELEVATOR, r"\1 \2 left"),
+    (("whole",), _WHOLE, "hall "),
+    (("on ",), _SIDE_SLOT, "on your right"),
+    (("you",), _YOU_ARE_SIDE, "your "),
+    (("on ",), _SPLIT_SIDE, r"\1 "),
+    (("| ",), _SPLIT_AHEAD, "its "),
+    (("| ",), _SPLIT_WORD, " "),
+    (("straight",), _STRAIGHT_AHEAD, "straight ahead"),
+    (("half",), _HALF_OFF, "off "),
+    (("not",), _NOT_CORRECTION, r"\1 fix"),
 )
 # Ordinary English said another way, read as the phrase the phrase table knows: "glance left" is
 # "look left", the hall "wraps around" is "bends", "leave the first right alone" is "skip the first
@@ -536,31 +554,7 @@ def normalize(text: str) -> str:
     s = _HEDGE.sub("", s)
     s = _JOINER.sub("|", s)
     s = _ORDINAL_FIX.sub("", s)
-    if "meant" in s:
-        s = _SAID_MEANT.sub(r"\3\2 fix", s)
-        s = _MEANT.sub(r"\1 fix", s)
-    s = _IT_IS.sub("its ", s)
-    if "said" in s:
-        s = _SAID.sub("fix", s)
-    if "elevator" in s:  # (each regex is searched only where a word it needs is said)
-        s = _TO_THE_ELEVATOR.sub(r"\1 \2 left", s)
-    if "whole" in s:
-        s = _WHOLE.sub("hall ", s)
-    if "on " in s:
-        s = _SIDE_SLOT.sub("on your right", s)
-    if "you" in s:
-        s = _YOU_ARE_SIDE.sub("your ", s)
-    if "on " in s:
-        s = _SPLIT_SIDE.sub(r"\1 ", s)
-    if "| " in s:
-        s = _SPLIT_AHEAD.sub("its ", s)
-        s = _SPLIT_WORD.sub(" ", s)
-    if "straight" in s:
-        s = _STRAIGHT_AHEAD.sub("straight ahead", s)
-    if "half" in s:
-        s = _HALF_OFF.sub("off ", s)
-    if "not" in s:
-        s = _NOT_CORRECTION.sub(r"\1 fix", s)
+    s = rewrite(s, _REPAIRS)
     s = _CORRECTION.sub(r"\g<new>", s)
     s = rewrite(s, _PARAPHRASES)  # after the corrections: "leave the first right, no, left alone"
     s = _GO_BY.sub("go by ", s)
