@@ -20,7 +20,12 @@ from dialnav.data.dialogue.shards import load_corpus
 from dialnav.dialogue.neural import NeuralParser
 from dialnav.errors import ConfigError, DataError
 from dialnav.plan import Plan
-from dialnav.train.parser import CHECKPOINT_FORMAT, ParserTrainConfig, train_parser
+from dialnav.train.parser import (
+    CHECKPOINT_FORMAT,
+    ParserTrainConfig,
+    train_parser,
+    training_samples,
+)
 from dialnav.train.parser_features import encode_cached
 from dialnav.train.parser_model import DecoderArgs
 
@@ -83,6 +88,34 @@ def test_exported_model_warns_when_it_truncates(
     with caplog.at_level(logging.WARNING, logger="dialnav.dialogue"):
         parser.parse(Plan.unknown(), " ".join(["hallway"] * 150))  # < 200 words, > 96 pieces
     assert "word pieces" in caplog.text
+
+
+def test_more_corpora_add_their_training_fold_samples(corpus: Path, tmp_path: Path) -> None:
+    extra = tmp_path / "extra"
+    write_corpus(extra, generate(CorpusConfig(samples=80, seed=4)))
+    base, digest = training_samples(corpus, (), (0, 1))
+    both, joint = training_samples(corpus, (extra,), (0, 1))
+    added = both[len(base) :]
+    assert both[: len(base)] == base
+    assert added and {s.fold for s in added} <= {0, 1}
+    assert {s.id for s in added} == {s.id for s in load_corpus(extra, folds=[0, 1])}
+    assert joint != digest and len(joint) == 64
+    record = train_parser(
+        corpus,
+        tmp_path / "run",
+        ParserTrainConfig(folds=(0, 1), max_steps=1, batch=16, decoder=TINY),
+        also=(extra,),
+    )
+    assert record["also"] == [str(extra)]
+    assert record["samples"] == len(both)
+
+
+def test_a_corpus_without_training_fold_samples_is_refused(corpus: Path, tmp_path: Path) -> None:
+    extra = tmp_path / "extra"
+    names = [s.speaker for s in load_corpus(corpus, folds=[3])][:1]
+    write_corpus(extra, generate(CorpusConfig(samples=20, seed=5, speakers=tuple(names))))
+    with pytest.raises(DataError, match="no generated samples of folds"):
+        training_samples(corpus, (extra,), (0, 1))
 
 
 def test_fewer_samples_than_a_batch_are_refused(corpus: Path, tmp_path: Path) -> None:

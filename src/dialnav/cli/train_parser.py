@@ -27,6 +27,8 @@ interrupted run. Fold 4 never touches training.
 examples:
   dialnav train parser --corpus data-out/dialogue --out runs/parser
   dialnav train parser --corpus data-out/dialogue --out runs/smoke --max-samples 200 --max-steps 5
+  dialnav train parser --corpus data-out/dialogue --also data-out/set-a data-out/set-b \\
+    --out runs/parser --folds 0 1 2 --calibrate-on 3
 """
 
 
@@ -34,6 +36,16 @@ examples:
 def _setup(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--corpus", type=Path, required=True, help="generated corpus folder")
     parser.add_argument("--out", type=Path, required=True, help="run folder")
+    parser.add_argument(
+        "--also",
+        type=Path,
+        nargs="+",
+        default=[],
+        metavar="CORPUS",
+        help="more corpora (for example built with `dialnav data dialogue --phrasings`) whose "
+        "samples of the training folds also train the network (not their tts-asr samples: "
+        "every corpus carries the same real shard); calibration and scoring read --corpus",
+    )
     parser.add_argument(
         "--folds", type=int, nargs="+", default=[0, 1, 2, 3], help="training folds (0-3)"
     )
@@ -87,7 +99,7 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
                 record = (
                     _trained_record(args.out / "model")
                     if args.calibrate_only
-                    else train_parser(args.corpus, args.out, cfg, progress=progress)
+                    else train_parser(args.corpus, args.out, cfg, also=args.also, progress=progress)
                 )
             except KeyboardInterrupt:
                 console.print(f"interrupted; checkpoint saved in {args.out}; rerun to resume")

@@ -20,7 +20,7 @@ import json
 import random
 import shutil
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -28,6 +28,8 @@ from typing import Any
 import numpy as np
 
 from dialnav._optional import require
+from dialnav.data.dialogue.corpus import TTS_ASR_SHARD
+from dialnav.data.dialogue.sample import Sample
 from dialnav.data.dialogue.shards import load_corpus, write_atomic
 from dialnav.dialogue.neural import FORMAT, VOCAB
 from dialnav.dialogue.rules import RuleParser
@@ -81,6 +83,26 @@ def manifest_hash(corpus: Path) -> str:
         raise DataError(f"{corpus} has no readable manifest.json: {err}") from err
 
 
+def training_samples(
+    corpus: Path, also: Sequence[Path], folds: tuple[int, ...]
+) -> tuple[list[Sample], str]:
+    """The samples of ``folds`` in ``corpus``, then in each corpus of ``also`` without its
+    tts-asr samples (every corpus carries the same real shard), and one SHA-256 naming them all.
+    """
+    samples = load_corpus(corpus, folds=folds)
+    if not samples:
+        raise DataError(f"{corpus} holds no samples of folds {list(folds)}")
+    digests = [manifest_hash(corpus)]
+    for extra in also:
+        more = [s for s in load_corpus(extra, folds=folds) if s.source != TTS_ASR_SHARD]
+        if not more:
+            raise DataError(f"{extra} holds no generated samples of folds {list(folds)}")
+        samples += more
+        digests.append(manifest_hash(extra))
+    digest = digests[0] if not also else hashlib.sha256(" ".join(digests).encode()).hexdigest()
+    return samples, digest
+
+
 def _save(path: Path, payload: dict[str, Any]) -> None:
     torch = require("torch", "train")
     buffer = io.BytesIO()
@@ -102,10 +124,12 @@ def train_parser(
     out: Path,
     cfg: ParserTrainConfig,
     *,
+    also: Sequence[Path] = (),
     encoder_dir: Path | None = None,
     progress: Progress | None = None,
 ) -> dict[str, Any]:
-    """Train on ``cfg.folds`` of ``corpus``, checkpoint into ``out``, export ``out/model``.
+    """Train on ``cfg.folds`` of ``corpus`` (and of each corpus in ``also``, for example one
+    built with hand-written phrasings), checkpoint into ``out``, export ``out/model``.
 
     Returns the training record (also in ``out/model/parser.json``).
     """
@@ -115,10 +139,7 @@ def train_parser(
         raise ConfigError(f"folds {cfg.folds} include the held-out fold {cfg.test_fold}")
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(cfg.threads)
-    digest = manifest_hash(corpus)
-    samples = load_corpus(corpus, folds=cfg.folds)
-    if not samples:
-        raise DataError(f"{corpus} holds no samples of folds {list(cfg.folds)}")
+    samples, digest = training_samples(corpus, also, cfg.folds)
     if min(len(samples), cfg.max_samples or len(samples)) < cfg.batch:
         raise ConfigError(
             f"{min(len(samples), cfg.max_samples or len(samples))} training samples make no "
@@ -153,6 +174,7 @@ def train_parser(
         "decoder_args": asdict(cfg.decoder),
         "config": _config_json(cfg),
         "corpus": str(corpus),
+        "also": [str(c) for c in also],
         "manifest_sha256": digest,
         "samples": len(samples),
         "rule_hint_accuracy": float(
