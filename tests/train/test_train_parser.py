@@ -27,7 +27,7 @@ from dialnav.train.parser import (
     training_samples,
 )
 from dialnav.train.parser_features import encode_cached
-from dialnav.train.parser_model import DecoderArgs
+from dialnav.train.parser_model import DecoderArgs, LowerHalf, build_tuned, load_encoder
 
 TINY = DecoderArgs(
     d_model=32, heads=2, layers=1, context_layers=1, ff=64, lexicon=64, lexicon_dim=8
@@ -97,9 +97,11 @@ def test_more_corpora_add_their_training_fold_samples(corpus: Path, tmp_path: Pa
     both, joint = training_samples(corpus, (extra,), (0, 1))
     added = both[len(base) :]
     assert both[: len(base)] == base
-    assert added and {s.fold for s in added} <= {0, 1}
+    assert added
+    assert {s.fold for s in added} <= {0, 1}
     assert {s.id for s in added} == {s.id for s in load_corpus(extra, folds=[0, 1])}
-    assert joint != digest and len(joint) == 64
+    assert joint != digest
+    assert len(joint) == 64
     record = train_parser(
         corpus,
         tmp_path / "run",
@@ -116,6 +118,54 @@ def test_a_corpus_without_training_fold_samples_is_refused(corpus: Path, tmp_pat
     write_corpus(extra, generate(CorpusConfig(samples=20, seed=5, speakers=tuple(names))))
     with pytest.raises(DataError, match="no generated samples of folds"):
         training_samples(corpus, (extra,), (0, 1))
+
+
+def test_lower_half_and_tuned_top_make_the_whole_encoder() -> None:
+    import torch
+
+    from dialnav.dialogue.neural import TextEncoder, load_tokenizer
+    from dialnav.train.parser import default_encoder_dir
+
+    folder = default_encoder_dir()
+    encoder = load_encoder(folder)
+    plan_in, text = Plan.parse("[forward, ?]"), "then take the second left, it's on your right"
+    lower = TextEncoder(LowerHalf(encoder, 4), load_tokenizer(folder / "tokenizer.json"), 128)
+    states, ids = lower.encode(plan_in, text)
+    _, segments = lower.pieces(plan_in, text)
+    assert segments.any()  # the transcript is the second segment
+    with torch.no_grad():
+        whole = encoder(
+            input_ids=torch.from_numpy(ids), token_type_ids=torch.from_numpy(segments)
+        ).last_hidden_state
+        tuned = build_tuned(encoder, 4, lambda memory, *_: memory).eval()
+        pad = torch.zeros(1, ids.shape[1], dtype=torch.bool)
+        top = tuned(torch.from_numpy(states), pad, None, None, None, None)
+    assert len(tuned.top) == 2
+    assert torch.allclose(top, whole, atol=1e-5)
+    assert ids[0, 0] == 101  # [CLS]
+
+
+def test_a_run_tuning_the_encoders_top_layer_exports_a_changed_encoder(
+    corpus: Path, run: Path, tmp_path: Path
+) -> None:
+    cfg = ParserTrainConfig(max_samples=32, max_steps=2, batch=16, decoder=TINY, tune_layers=1)
+    record = train_parser(corpus, tmp_path, cfg)
+    assert record["config"]["tune_layers"] == 1
+    tuned, frozen = tmp_path / "model" / "encoder.onnx", run / "model" / "encoder.onnx"
+    assert tuned.is_file()
+    assert tuned.read_bytes() != frozen.read_bytes()
+    key = json.loads((tmp_path / "features" / "key.json").read_text())
+    assert key["encoder_sha256"].endswith("/below-layer-5")
+    result = NeuralParser.load(tmp_path / "model").parse(Plan.unknown(), "turn left at the end")
+    assert isinstance(result.plan, Plan)
+
+
+@pytest.mark.parametrize("layers", [-1, 7])
+def test_tuning_more_layers_than_the_encoder_has_is_refused(
+    corpus: Path, tmp_path: Path, layers: int
+) -> None:
+    with pytest.raises(ConfigError, match="the encoder has 6 layers"):
+        train_parser(corpus, tmp_path, ParserTrainConfig(max_steps=1, tune_layers=layers))
 
 
 def test_fewer_samples_than_a_batch_are_refused(corpus: Path, tmp_path: Path) -> None:

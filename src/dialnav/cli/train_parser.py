@@ -53,6 +53,13 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
     parser.add_argument("--max-steps", type=int, default=None, help="stop after N steps")
     parser.add_argument("--max-samples", type=int, default=None, help="training subset size")
     parser.add_argument(
+        "--tune-layers",
+        type=int,
+        default=0,
+        metavar="K",
+        help="fine-tune the encoder's top K layers with the network (0: the encoder is frozen)",
+    )
+    parser.add_argument(
         "--eval-samples", type=int, default=2000, help="fold-4 samples scored (0: no scoring)"
     )
     parser.add_argument(
@@ -91,6 +98,7 @@ def _setup(parser: argparse.ArgumentParser) -> Runner:
             epochs=args.epochs or base.epochs,
             max_steps=args.max_steps,
             max_samples=args.max_samples or base.max_samples,
+            tune_layers=args.tune_layers,
         )
         console = Console(stderr=True)
         with warn_once(), task_progress(console) as bar:

@@ -56,6 +56,7 @@ __all__ = [
     "encoder_text",
     "has_words",
     "hint_ids",
+    "load_tokenizer",
     "model_dir",
     "weights_installed",
 ]
@@ -169,30 +170,36 @@ class TextEncoder:
     @classmethod
     def load(cls, folder: Path, max_subwords: int, threads: int = 1) -> TextEncoder:
         """The encoder of the artefact in ``folder`` (``encoder.onnx`` + ``tokenizer.json``)."""
-        tokenizers = require("tokenizers", "infer")
-        try:
-            tokenizer = tokenizers.Tokenizer.from_file(str(folder / "tokenizer.json"))
-        except Exception as err:  # tokenizers raises its own types
-            raise ModelError(f"cannot read {folder / 'tokenizer.json'}: {err}") from err
+        tokenizer = load_tokenizer(folder / "tokenizer.json")
         return cls(open_session(folder / "encoder.onnx", threads), tokenizer, max_subwords)
 
-    def encode(self, plan_in: Plan, text: str) -> tuple[np.ndarray, np.ndarray]:
-        """Token states (1, T, H) float32 and word-piece ids (1, T) int64 of
-        ``[CLS] plan [SEP] text [SEP]`` (text cut to fit, with a warning)."""
+    def pieces(self, plan_in: Plan, text: str) -> tuple[np.ndarray, np.ndarray]:
+        """Word-piece ids and segment ids (each (1, T) int64) of ``[CLS] plan [SEP] text [SEP]``
+        (text cut to fit, with a warning)."""
         enc = self.tokenizer.encode(encoder_text(plan_in), text)
         if enc.overflowing:
             log.warning(
                 "transcript is longer than %d word pieces with its plan; the rest is dropped",
                 self.max_subwords,
             )
-        ids = np.array([enc.ids], dtype=np.int64)
-        feeds = {
-            "input_ids": ids,
-            "attention_mask": np.ones_like(ids),
-            "token_type_ids": np.array([enc.type_ids], dtype=np.int64),
-        }
+        return np.array([enc.ids], dtype=np.int64), np.array([enc.type_ids], dtype=np.int64)
+
+    def encode(self, plan_in: Plan, text: str) -> tuple[np.ndarray, np.ndarray]:
+        """Token states (1, T, H) float32 and word-piece ids (1, T) int64 of
+        ``[CLS] plan [SEP] text [SEP]`` (text cut to fit, with a warning)."""
+        ids, segments = self.pieces(plan_in, text)
+        feeds = {"input_ids": ids, "attention_mask": np.ones_like(ids), "token_type_ids": segments}
         (memory,) = self.session.run(None, feeds)
         return np.asarray(memory, dtype=np.float32), ids
+
+
+def load_tokenizer(path: Path) -> Any:
+    """The encoder's ``tokenizers.Tokenizer`` in ``path`` (``ModelError`` if unreadable)."""
+    tokenizers = require("tokenizers", "infer")
+    try:
+        return tokenizers.Tokenizer.from_file(str(path))
+    except Exception as err:  # tokenizers raises its own types
+        raise ModelError(f"cannot read {path}: {err}") from err
 
 
 @dataclass(frozen=True, slots=True)

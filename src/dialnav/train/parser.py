@@ -9,6 +9,10 @@ Checkpoints (``checkpoint.pt``, every ``checkpoint_every`` steps, on Ctrl-C and 
 the network arguments, config, corpus manifest hash, step and losses; a run with the same config
 resumes from one (and reuses its encoder export and cached states). The export (``model/``) is
 the artefact :class:`NeuralParser` loads.
+
+With ``tune_layers`` K > 0 the encoder's top K layers are fine-tuned with the network (at their
+own learning rate): the cache then holds the states entering them, computed by the frozen lower
+layers in torch, and the export writes the encoder with the tuned layers in place.
 """
 
 from __future__ import annotations
@@ -31,12 +35,20 @@ from dialnav._optional import require
 from dialnav.data.dialogue.corpus import TTS_ASR_SHARD
 from dialnav.data.dialogue.sample import Sample
 from dialnav.data.dialogue.shards import load_corpus, write_atomic
-from dialnav.dialogue.neural import FORMAT, VOCAB
+from dialnav.dialogue.neural import FORMAT, VOCAB, TextEncoder, load_tokenizer
 from dialnav.dialogue.rules import RuleParser
 from dialnav.errors import ConfigError, DataError, ModelError
 from dialnav.train.parser_batches import HintNoise, batches, lexicon_table, noisy_hint, tensors
-from dialnav.train.parser_features import encode_cached
-from dialnav.train.parser_model import DecoderArgs, build_decoder, export_decoder, export_encoder
+from dialnav.train.parser_features import StateSource, encode_cached, file_hash
+from dialnav.train.parser_model import (
+    DecoderArgs,
+    LowerHalf,
+    build_decoder,
+    build_tuned,
+    export_decoder,
+    export_encoder,
+    load_encoder,
+)
 
 __all__ = ["CHECKPOINT_FORMAT", "ParserTrainConfig", "default_encoder_dir", "train_parser"]
 
@@ -67,6 +79,8 @@ class ParserTrainConfig:
     max_steps: int | None = None  # stop after this many optimiser steps (smoke runs)
     batch: int = 64
     lr: float = 1e-3
+    tune_layers: int = 0  # the encoder's top layers fine-tuned with the network (0: frozen)
+    tune_lr: float = 1e-4  # their peak learning rate
     checkpoint_every: int = 200  # steps
     threads: int = 1  # torch CPU threads (more only spin on a shared machine)
     seed: int = 0
@@ -151,24 +165,56 @@ def train_parser(
     model_dir = out / "model"
     model_dir.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
-    if not (model_dir / "encoder.onnx").is_file():  # a resumed run keeps its export
+    source, encoder = None, None
+    if cfg.tune_layers:
+        encoder_dir = encoder_dir or default_encoder_dir()
+        encoder = load_encoder(encoder_dir)
+        n_layers = len(encoder.encoder.layer)
+        split = n_layers - cfg.tune_layers
+        if not 0 <= split < n_layers:
+            raise ConfigError(
+                f"--tune-layers {cfg.tune_layers}: the encoder has {n_layers} layers; tune 1 "
+                f"to {n_layers} of them, or 0 to keep it frozen"
+            )
+        shutil.copyfile(encoder_dir / "tokenizer.json", model_dir / "tokenizer.json")
+        lower = LowerHalf(encoder, split)
+        source = StateSource(
+            f"{file_hash(encoder_dir / 'model.safetensors')}/below-layer-{split}",
+            lambda: TextEncoder(
+                lower, load_tokenizer(model_dir / "tokenizer.json"), cfg.max_subwords
+            ),
+        )
+    elif not (model_dir / "encoder.onnx").is_file():  # a resumed run keeps its export
         encoder_dir = encoder_dir or default_encoder_dir()
         export_encoder(encoder_dir, model_dir / "encoder.onnx", quantize=cfg.quantize)
         shutil.copyfile(encoder_dir / "tokenizer.json", model_dir / "tokenizer.json")
     encoded = encode_cached(
-        samples, model_dir, out / "features", cfg.max_subwords, progress, threads=cfg.threads
+        samples,
+        model_dir,
+        out / "features",
+        cfg.max_subwords,
+        progress,
+        threads=cfg.threads,
+        source=source,
     )
     rules = RuleParser()
     hints = [rules.parse(s.plan_in, s.text).plan for s in samples]
     encode_s = time.perf_counter() - started
     table = lexicon_table(encoded, cfg.decoder.lexicon, cfg.decoder.tokenizer_size)
-    model = build_decoder(cfg.decoder, table)
-    optim = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=0.01)
+    plan_model = build_decoder(cfg.decoder, table)
+    groups = [{"params": list(plan_model.parameters()), "lr": cfg.lr}]
+    model = plan_model
+    if encoder is not None:
+        model = build_tuned(encoder, split, plan_model)
+        groups.append({"params": list(model.top.parameters()), "lr": cfg.tune_lr})
+    optim = torch.optim.AdamW(groups, weight_decay=0.01)
     steps_per_epoch = max(1, len(samples) // cfg.batch)
     total = steps_per_epoch * cfg.epochs
     if cfg.max_steps is not None:
         total = min(total, cfg.max_steps)
-    sched = torch.optim.lr_scheduler.OneCycleLR(optim, cfg.lr, total_steps=total, pct_start=0.1)
+    sched = torch.optim.lr_scheduler.OneCycleLR(
+        optim, [g["lr"] for g in groups], total_steps=total, pct_start=0.1
+    )
     record: dict[str, Any] = {
         "format": CHECKPOINT_FORMAT,
         "decoder_args": asdict(cfg.decoder),
@@ -244,7 +290,12 @@ def train_parser(
         "encode_seconds": round(encode_s, 1),
         "train_seconds": round(seconds + time.perf_counter() - resumed_at, 1),
     }
-    export(model.eval(), model_dir, cfg, record)
+    model.eval()
+    if encoder_dir is not None and cfg.tune_layers:
+        export_encoder(
+            encoder_dir, model_dir / "encoder.onnx", quantize=cfg.quantize, top=model.top
+        )
+    export(plan_model, model_dir, cfg, record)
     return record
 
 

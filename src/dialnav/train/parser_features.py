@@ -12,6 +12,9 @@ chunks of :data:`CHUNK` samples, ``chunk-NNNNN.npz`` holding::
 Each chunk is written atomically and named by its position in the sample list, and the cache's
 ``key.json`` names the encoder file hash, the input length and the sample ids, so an interrupted
 encoding resumes at the first missing chunk and a cache made for other inputs is never read.
+
+Where the encoder's top layers are fine-tuned (``dialnav train parser --tune-layers K``), only
+its lower part is frozen: a :class:`StateSource` then caches the states entering the tuned layers.
 """
 
 from __future__ import annotations
@@ -30,7 +33,7 @@ from dialnav.data.dialogue.shards import write_atomic
 from dialnav.dialogue.neural import TextEncoder
 from dialnav.errors import DataError
 
-__all__ = ["CHUNK", "EncodedSamples", "encode_cached", "file_hash"]
+__all__ = ["CHUNK", "EncodedSamples", "StateSource", "encode_cached", "file_hash"]
 
 CHUNK = 2048  # samples per cache file
 Progress = Callable[[str, int, int], None]  # (phase, done, total)
@@ -51,6 +54,14 @@ class EncodedSamples:
     def rows(self, i: int) -> slice:
         """The rows of sample ``i``."""
         return slice(int(self.offsets[i]), int(self.offsets[i + 1]))
+
+
+@dataclass(frozen=True, slots=True)
+class StateSource:
+    """What computes the cached states: a name for the cache key and an opener of the encoder."""
+
+    fingerprint: str  # e.g. the SHA-256 of the encoder file
+    open: Callable[[], TextEncoder]
 
 
 def file_hash(path: Path) -> str:
@@ -86,10 +97,16 @@ def encode_cached(
     progress: Progress,
     *,
     threads: int = 1,
+    source: StateSource | None = None,
 ) -> EncodedSamples:
-    """The encoder states of ``samples`` (in order), from ``cache`` or computed into it."""
+    """The encoder states of ``samples`` (in order), from ``cache`` or computed into it, by
+    ``source`` (default: the ONNX encoder in ``model_dir``)."""
+    source = source or StateSource(
+        file_hash(model_dir / "encoder.onnx"),
+        lambda: TextEncoder.load(model_dir, max_subwords, threads),
+    )
     key = {
-        "encoder_sha256": file_hash(model_dir / "encoder.onnx"),
+        "encoder_sha256": source.fingerprint,
         "max_subwords": max_subwords,
         "samples": hashlib.sha256("\n".join(s.id for s in samples).encode()).hexdigest(),
         "chunk": CHUNK,
@@ -108,7 +125,7 @@ def encode_cached(
         chunk = samples[start : start + CHUNK]
         path = cache / f"chunk-{start // CHUNK:05d}.npz"
         if not path.is_file():
-            encoder = encoder or TextEncoder.load(model_dir, max_subwords, threads)
+            encoder = encoder or source.open()
             buffer = io.BytesIO()
             np.savez(buffer, **_encode_chunk(encoder, chunk))  # type: ignore[arg-type]
             write_atomic(path, buffer.getvalue())

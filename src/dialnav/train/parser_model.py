@@ -13,10 +13,16 @@
 
 The two halves are exported as two ONNX graphs (``context.onnx``, ``decoder.onnx``) so the
 runtime computes the context once and only the decoder per concept.
+
+Where the encoder's top layers are fine-tuned, :func:`build_tuned` puts copies of them (trained
+with the plan model) between the cached states of the encoder's frozen lower part
+(:class:`LowerHalf`) and the plan model, and :func:`export_encoder` writes the whole encoder
+with the tuned layers in place, so the runtime is unchanged.
 """
 
 from __future__ import annotations
 
+import copy
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,7 +33,15 @@ import numpy as np
 from dialnav._optional import require
 from dialnav.dialogue.neural import VOCAB
 
-__all__ = ["DecoderArgs", "build_decoder", "export_decoder", "export_encoder"]
+__all__ = [
+    "DecoderArgs",
+    "LowerHalf",
+    "build_decoder",
+    "build_tuned",
+    "export_decoder",
+    "export_encoder",
+    "load_encoder",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -249,11 +263,78 @@ def export_decoder(model: Any, folder: Path, *, quantize: bool) -> None:
             _quantize(target, path)
 
 
-def export_encoder(encoder_dir: Path, path: Path, *, quantize: bool) -> None:
-    """Write the frozen encoder as ONNX (int8 dynamic quantisation when ``quantize``)."""
-    torch = require("torch", "train")
+def load_encoder(encoder_dir: Path) -> Any:
+    """The pretrained encoder (a transformers ``BertModel``, eval mode) in ``encoder_dir``."""
     transformers = require("transformers", "train")
-    model = transformers.AutoModel.from_pretrained(str(encoder_dir), local_files_only=True).eval()
+    return transformers.AutoModel.from_pretrained(str(encoder_dir), local_files_only=True).eval()
+
+
+def _run_layer(layer: Any, states: Any, mask: Any) -> Any:
+    """One ``BertLayer`` on ``states`` with an additive attention ``mask`` (or ``None``)."""
+    out = layer(states, attention_mask=mask)
+    return out[0] if isinstance(out, tuple) else out
+
+
+class LowerHalf:
+    """The encoder's embeddings and first ``split`` layers, frozen, in torch; called like an
+    onnxruntime session (``run(None, feeds)`` → ``[states]``) so a
+    :class:`~dialnav.dialogue.neural.TextEncoder` wraps it and tokenises as at run time."""
+
+    def __init__(self, encoder: Any, split: int) -> None:
+        """Wrap the first ``split`` layers of ``encoder`` (:func:`load_encoder`)."""
+        self.encoder, self.split = encoder, split
+
+    def run(self, _outputs: Any, feeds: dict[str, np.ndarray]) -> list[np.ndarray]:
+        """The states entering layer ``split`` of one unpadded input, (1, T, H) float32."""
+        torch = require("torch", "train")
+        with torch.no_grad():
+            states = self.encoder.embeddings(
+                input_ids=torch.from_numpy(feeds["input_ids"]),
+                token_type_ids=torch.from_numpy(feeds["token_type_ids"]),
+            )
+            for layer in self.encoder.encoder.layer[: self.split]:
+                states = _run_layer(layer, states, None)
+        return [states.numpy()]
+
+
+def build_tuned(encoder: Any, split: int, plan_model: Any) -> Any:
+    """A torch module of trainable copies of ``encoder``'s layers from ``split`` on, then
+    ``plan_model``; it takes ``plan_model``'s inputs with the states entering layer ``split`` as
+    ``memory``. Its ``top`` layers go back into the encoder at export (:func:`export_encoder`)."""
+    torch = require("torch", "train")
+
+    class TunedModel(torch.nn.Module):  # type: ignore[misc, name-defined]
+        def __init__(self) -> None:
+            super().__init__()
+            self.top = torch.nn.ModuleList(copy.deepcopy(encoder.encoder.layer[split:]))
+            self.plan = plan_model
+
+        def forward(  # noqa: PLR0917 (PlanModel's inputs)
+            self,
+            memory: Any,
+            memory_pad: Any,
+            input_ids: Any,
+            plan_in: Any,
+            hint: Any,
+            prefix: Any,
+        ) -> Any:
+            mask = memory_pad[:, None, None, :].float() * torch.finfo(torch.float32).min
+            for layer in self.top:
+                memory = _run_layer(layer, memory, mask)
+            return self.plan(memory, memory_pad, input_ids, plan_in, hint, prefix)
+
+    return TunedModel()
+
+
+def export_encoder(encoder_dir: Path, path: Path, *, quantize: bool, top: Any = None) -> None:
+    """Write the encoder as ONNX (int8 dynamic quantisation when ``quantize``): the pretrained
+    one, or with its last layers replaced by the tuned ``top`` (:func:`build_tuned`)."""
+    torch = require("torch", "train")
+    model = load_encoder(encoder_dir)
+    if top is not None:
+        split = len(model.encoder.layer) - len(top)
+        for k, layer in enumerate(top):
+            model.encoder.layer[split + k].load_state_dict(layer.state_dict())
 
     class Hidden(torch.nn.Module):  # type: ignore[misc, name-defined]
         def __init__(self) -> None:
