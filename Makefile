@@ -6,7 +6,7 @@ PIP := $(PY) -m pip --disable-pip-version-check -q
 # torch comes first and pinned, so that no later requirement can resolve a CUDA build.
 TORCH := torch==2.13.0
 
-.PHONY: demo test bench lint format clean
+.PHONY: demo test bench lint format clean parser-model
 
 $(VENV)/bin/python:
 	$(PYTHON) -m venv $(VENV)
@@ -38,6 +38,11 @@ test: $(VENV)/.dev
 
 bench: $(VENV)/.dev
 	$(PY) -m benchmarks
+
+# The shipped neural parser's weights, made again from nothing (about an hour on 2 CPU cores):
+# make parser-model OUT=runs/parser (see docs/models/parser/MODEL_CARD.md).
+parser-model: $(VENV)/.dev
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH bash scripts/train-parser.sh $(or $(OUT),runs/parser)
 
 lint: $(VENV)/.dev
 	$(VENV)/bin/ruff check src tests benchmarks
