@@ -309,19 +309,12 @@ def build_tuned(encoder: Any, split: int, plan_model: Any) -> Any:
             self.top = torch.nn.ModuleList(copy.deepcopy(encoder.encoder.layer[split:]))
             self.plan = plan_model
 
-        def forward(  # noqa: PLR0917 (PlanModel's inputs)
-            self,
-            memory: Any,
-            memory_pad: Any,
-            input_ids: Any,
-            plan_in: Any,
-            hint: Any,
-            prefix: Any,
-        ) -> Any:
+        def forward(self, memory: Any, memory_pad: Any, *rest: Any) -> Any:
+            """``plan_model``'s inputs, ``memory`` the states entering layer ``split``."""
             mask = memory_pad[:, None, None, :].float() * torch.finfo(torch.float32).min
             for layer in self.top:
                 memory = _run_layer(layer, memory, mask)
-            return self.plan(memory, memory_pad, input_ids, plan_in, hint, prefix)
+            return self.plan(memory, memory_pad, *rest)
 
     return TunedModel()
 
