@@ -16,13 +16,13 @@ from dialnav.data.dialogue.pools import HELD_OUT_FOLD
 from dialnav.errors import DialnavError
 
 DESCRIPTION = """\
-Train the neural parser on a generated corpus (frozen all-MiniLM-L6-v2 encoder, its token states
-cached in OUT/features/; a trained context network reading them with the current plan and the
-rule parser's reading as a hint; grammar-constrained decoding), export it to ONNX in OUT/model/,
-then score it, the same network without the hint (neural-alone) and the rule parser side by
-side on held-out fold 4 (a random --eval-samples subset plus every tts-asr sample of the fold):
-OUT/model/metrics.json. Checkpoints go to OUT/checkpoint.pt; the same command resumes an
-interrupted run. Fold 4 never touches training.
+Train the neural parser on a generated corpus (all-MiniLM-L6-v2 encoder, frozen unless
+--tune-layers, its token states cached in OUT/features/; a trained context network reading them
+with the current plan and the rule parser's reading as a hint; grammar-constrained decoding),
+export it to ONNX in OUT/model/, then score it, the same network without the hint (neural-alone)
+and the rule parser side by side on held-out fold 4 (a random --eval-samples subset plus every
+tts-asr sample of the fold): OUT/model/metrics.json. Checkpoints go to OUT/checkpoint.pt; the
+same command resumes an interrupted run. Fold 4 never touches training.
 
 examples:
   dialnav train parser --corpus data-out/dialogue --out runs/parser
