@@ -175,7 +175,7 @@ def _going_nowhere(prev: str, following: list[str]) -> bool:
         (prev, following[0]) == ("one", "eighty")
     ):
         return True  # "when you get [going] off", "do a one [going] eighty"
-    if prev == "on" and following[:1] == ["the"] and following[1:2] in (["left"], ["right"]):
+    if prev == "on" and following[0] == "the" and following[1:2] and following[1] in _SIDES:
         return True  # "it's on [going] the right"
     if _going_verb(prev):
         return False

@@ -117,6 +117,37 @@ def training_samples(
     return samples, digest
 
 
+@dataclass(frozen=True, slots=True)
+class _Tuned:
+    """A run that fine-tunes the encoder's top layers: the pretrained encoder (in ``folder``),
+    where its tuned part starts, and the source of the cached states entering it."""
+
+    folder: Path
+    encoder: Any
+    split: int
+    source: StateSource
+
+
+def _tuned(encoder_dir: Path, model_dir: Path, cfg: ParserTrainConfig) -> _Tuned:
+    """Set up a run tuning ``cfg.tune_layers`` layers (``ConfigError`` for a count the encoder
+    has not); the artefact gets the encoder's tokenizer now, the encoder at export."""
+    encoder = load_encoder(encoder_dir)
+    n_layers = len(encoder.encoder.layer)
+    split = n_layers - cfg.tune_layers
+    if not 0 <= split < n_layers:
+        raise ConfigError(
+            f"--tune-layers {cfg.tune_layers}: the encoder has {n_layers} layers; tune 1 "
+            f"to {n_layers} of them, or 0 to keep it frozen"
+        )
+    shutil.copyfile(encoder_dir / "tokenizer.json", model_dir / "tokenizer.json")
+    lower = LowerHalf(encoder, split)
+    source = StateSource(
+        f"{file_hash(encoder_dir / 'model.safetensors')}/below-layer-{split}",
+        lambda: TextEncoder(lower, load_tokenizer(model_dir / "tokenizer.json"), cfg.max_subwords),
+    )
+    return _Tuned(encoder_dir, encoder, split, source)
+
+
 def _save(path: Path, payload: dict[str, Any]) -> None:
     torch = require("torch", "train")
     buffer = io.BytesIO()
@@ -165,26 +196,11 @@ def train_parser(
     model_dir = out / "model"
     model_dir.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
-    source, encoder = None, None
-    if cfg.tune_layers:
-        encoder_dir = encoder_dir or default_encoder_dir()
-        encoder = load_encoder(encoder_dir)
-        n_layers = len(encoder.encoder.layer)
-        split = n_layers - cfg.tune_layers
-        if not 0 <= split < n_layers:
-            raise ConfigError(
-                f"--tune-layers {cfg.tune_layers}: the encoder has {n_layers} layers; tune 1 "
-                f"to {n_layers} of them, or 0 to keep it frozen"
-            )
-        shutil.copyfile(encoder_dir / "tokenizer.json", model_dir / "tokenizer.json")
-        lower = LowerHalf(encoder, split)
-        source = StateSource(
-            f"{file_hash(encoder_dir / 'model.safetensors')}/below-layer-{split}",
-            lambda: TextEncoder(
-                lower, load_tokenizer(model_dir / "tokenizer.json"), cfg.max_subwords
-            ),
-        )
-    elif not (model_dir / "encoder.onnx").is_file():  # a resumed run keeps its export
+    tuned = (
+        _tuned(encoder_dir or default_encoder_dir(), model_dir, cfg) if cfg.tune_layers else None
+    )
+    # a frozen encoder is exported once (a resumed run keeps its export)
+    if tuned is None and not (model_dir / "encoder.onnx").is_file():
         encoder_dir = encoder_dir or default_encoder_dir()
         export_encoder(encoder_dir, model_dir / "encoder.onnx", quantize=cfg.quantize)
         shutil.copyfile(encoder_dir / "tokenizer.json", model_dir / "tokenizer.json")
@@ -195,7 +211,7 @@ def train_parser(
         cfg.max_subwords,
         progress,
         threads=cfg.threads,
-        source=source,
+        source=tuned.source if tuned is not None else None,
     )
     rules = RuleParser()
     hints = [rules.parse(s.plan_in, s.text).plan for s in samples]
@@ -204,8 +220,8 @@ def train_parser(
     plan_model = build_decoder(cfg.decoder, table)
     groups = [{"params": list(plan_model.parameters()), "lr": cfg.lr}]
     model = plan_model
-    if encoder is not None:
-        model = build_tuned(encoder, split, plan_model)
+    if tuned is not None:
+        model = build_tuned(tuned.encoder, tuned.split, plan_model)
         groups.append({"params": list(model.top.parameters()), "lr": cfg.tune_lr})
     optim = torch.optim.AdamW(groups, weight_decay=0.01)
     steps_per_epoch = max(1, len(samples) // cfg.batch)
@@ -291,9 +307,9 @@ def train_parser(
         "train_seconds": round(seconds + time.perf_counter() - resumed_at, 1),
     }
     model.eval()
-    if encoder_dir is not None and cfg.tune_layers:
+    if tuned is not None:
         export_encoder(
-            encoder_dir, model_dir / "encoder.onnx", quantize=cfg.quantize, top=model.top
+            tuned.folder, model_dir / "encoder.onnx", quantize=cfg.quantize, top=model.top
         )
     export(plan_model, model_dir, cfg, record)
     return record
