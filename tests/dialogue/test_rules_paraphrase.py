@@ -261,6 +261,94 @@ SAID_ANOTHER_WAY = [
         "turn right, then is a passage on the left, you don't take it, it's on your right",
         "[right, int-L, forward, goal-R]",
     ),
+    # South-Asian English
+    ("go straight only, when the hallway finishes turn left", "[forward, end, left, ?]"),
+    ("go left, then on your left side only you will see it", "[left, goal-L]"),
+    ("go straight, there is one bend to the left, go along with it", "[forward, elbow, left, ?]"),
+    (
+        "go straight, the hallway will take one bend, go along with it",
+        "[forward, elbow, either, ?]",
+    ),
+    (
+        "go straight, the hallway itself will turn to the right, just follow it",
+        "[forward, elbow, right, ?]",
+    ),
+    ("go straight, then it is just opposite to you", "[forward, goal-F]"),
+    (
+        "take the elevator up to four, after getting down from the lift, go left",
+        "[?, change-floor, left, ?]",
+    ),
+    (
+        "go straight, you will see one corridor on your right side, leave that and keep going",
+        "[forward, int-R, forward, ?]",
+    ),
+    ("go straight, leave the right side aisle and go straight", "[forward, int-R, forward, ?]"),
+    ("go to your left, i am telling wrong, right, then it'll be on the right", "[right, goal-R]"),
+    (
+        "turn right, the lift is there left side, then in the lift go up to three",
+        "[right, goal-L, change-floor, ?]",
+    ),
+    (
+        "go straight, on your right side itself there is the lift",
+        "[forward, goal-R, change-floor, ?]",
+    ),
+    ("turn left, there is a turning, simply follow the walkway", "[left, elbow, either, ?]"),
+    ("where the corridor comes on your left, continue straight itself", "[?, int-L, forward, ?]"),
+    (
+        "follow the corridor as it goes right side, you will get it at the end",
+        "[forward, elbow, right, goal-F]",
+    ),
+    # terse, a guard's or a radio operator's
+    ("then right at next aisle, then it's on the left", "[?, int-R, right, goal-L]"),
+    ("go straight, kind of right into next hall", "[forward, int-R, right, ?]"),
+    (
+        "go straight, opening on right, skip it, then it's on the left",
+        "[forward, int-R, forward, goal-L]",
+    ),
+    ("go straight, follow bend, then third room, left side", "[forward, elbow, either, goal-L]"),
+    ("go straight, at first left opening, straight on", "[forward, int-L, forward, ?]"),
+    ("turn right, negative, left at the next hallway", "[?, int-L, left, ?]"),
+    (
+        "go straight, okay, lift on your left, then ride lift up to four",
+        "[forward, goal-L, change-floor, ?]",
+    ),
+    ("take the elevator up to four, out of lift, take a right", "[?, change-floor, right, ?]"),
+    (
+        "go straight, corner to right, only way, follow it, the door right side",
+        "[forward, elbow, right, goal-R]",
+    ),
+    ("keep going straight. room 2263, left side.", "[forward, goal-L]"),
+    ("go straight, then the place, straight ahead", "[forward, goal-F]"),
+    (
+        "at the corner go left and skip two on left",
+        "[?, elbow, left, int-L, forward, int-L, forward, ?]",
+    ),
+    ("the office left i mean right side", "[?, goal-R]"),
+    # hesitant, thinking aloud
+    ("make a left, then the hall, um, sort of bends round to the right", "[left, elbow, right, ?]"),
+    (
+        "go straight, there's a bend to the right, there's no other way, you just follow it round",
+        "[forward, elbow, right, ?]",
+    ),
+    (
+        "go straight, there's a corner, I believe, you just go around it",
+        "[forward, elbow, either, ?]",
+    ),
+    (
+        "when you come to the uh the intersection turn right oh let me think no left",
+        "[?, int-L, left, ?]",
+    ),
+    (
+        "go straight and the elevator is on your left, no, wait, i believe it's right",
+        "[forward, goal-R, change-floor, ?]",
+    ),
+    ("head off to the left, yes, the left and it's the second door on your left", "[left, goal-L]"),
+    ("at the first hall you come to, um, let me think, go left", "[?, int-L, left, ?]"),
+    (
+        "where the first hallway comes in on your right, keep straight on past it",
+        "[?, int-R, forward, ?]",
+    ),
+    ("go straight, the elevator is over on the right side", "[forward, goal-R, change-floor, ?]"),
 ]
 
 # Near misses: words a paraphrase must not take.
@@ -270,6 +358,17 @@ KEPT = [
         "[forward, elbow, either, ?]",
     ),
     ("start by turning around, it's on your right", "[turn-around, goal-R]"),
+    ("you arrive at end of the corridor turn to the left", "[?, end, left, ?]"),
+    (
+        "go past three passages on the right then you'll find it on your left",
+        "[forward, int-R, forward, int-R, forward, int-R, forward, goal-L]",
+    ),
+    ("on the left side you'll see it in front of you", "[?, goal-F]"),
+    ("go straight, at the end turn left, straight on", "[forward, end, left, ?]"),
+    (
+        "go right, follow it around the corner to the left, then follow it",
+        "[right, elbow, left, ?]",
+    ),
     ("where the hall goes off to the right, carry on straight", "[?, int-R, forward, ?]"),
     ("go to the junction ahead and turn left", "[forward, int-L, left, ?]"),
     (

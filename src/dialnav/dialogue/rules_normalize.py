@@ -28,7 +28,7 @@ from dialnav.dialogue.rules_right import (
 )
 from dialnav.dialogue.rules_sounds import resound
 from dialnav.dialogue.rules_stray import drop_strays
-from dialnav.dialogue.rules_words import HALL
+from dialnav.dialogue.rules_words import DOOR, HALL
 
 __all__ = ["BOUNDARY", "normalize"]
 
@@ -108,7 +108,8 @@ _CORRECTION_MARKERS = (
     r"|(?:the )?other way|or sorry|or no|or wait|or rather|make that|whoops|err|hold on|hang on"
     r"|ugh|i always (?:mix|get) (?:these|them|those|that) (?:up|mixed up|confused)"
     r"|my mistake|my fault|(?:i )?beg your pardon|(?:i )?tell a lie|(?:do )?forgive me|pardon me"
-    r"|nah|pardon"
+    r"|nah|pardon|negative|(?:im|i am|i was) (?:telling|saying) (?:it )?wrong"
+    r"|not (?:left|right)"
     r"|(?:all|or|how) (?:sorry|no)"
     r"|(?:im|i am) sorry"
     r"|(?:i |i \| |ive |i ve |night |or |eye )?meant to say"
@@ -140,8 +141,9 @@ _IT_IS = re.compile(
     r"|at the (?:very )?end of (?:the |this |that )?\w+$)"
     r"|\b(?:it|this) (?:the )?(?=straight ahead\b)"
 )
-# A clause break heard inside a phrase: "its the | double doors", "in | front of you".
-_SPLIT_WORD = re.compile(r"(?<=\bthe) \| | \| (?=front\b)")
+# A clause break heard inside a phrase: "its the | double doors", "in | front of you" (and a
+# "the" said again after it: "to the, uh, the intersection").
+_SPLIT_WORD = re.compile(r"(?<=\bthe) \| (?:the )?| \| (?=front\b)")
 # "it's, uh, straight ahead" → "its straight ahead".
 _SPLIT_AHEAD = re.compile(r"\bits \| (?=(?:straight|ahead|in front|right in front)\b)")
 # "room 347 is on, your right" (a clause break heard inside "on your right") → "on your right".
@@ -238,7 +240,20 @@ _GO_PAST = (
 _PARAPHRASES = rewrites(
     (
         # (words one of which the phrase holds, so the pattern runs only where it can match)
+        (
+            " its left/ its right",  # a correction "on your left, no, I believe it's right"
+            r"\b(your|the|on|to|turn|go|take|make|a) its (?=(?:left|right)\b)",
+            r"\1 ",
+        ),
         ("glance/peek/peer", r"\b(?:glance|peek|peer)(?: over)?\b", "look"),
+        # South-Asian English "go straight only", "from here itself", "on your left side itself
+        # there is the lift" (first, so the phrases below read the words without them)
+        (
+            " itself/ only",
+            rf"\b(here|there|straight|ahead|side|front|{HALL}|left|right|back|direction|end)"
+            r" (?:itself|only)\b(?! way\b)",
+            r"\1",
+        ),
         (
             "curves off/bends off/veers off/swings off",
             r"\b(veers|curves|bends|swings) off\b",
@@ -414,6 +429,12 @@ _PARAPHRASES = rewrites(
             r"\b(follow it a?round) (?:where|as) it (?:curves|bends|turns|goes)\b",
             r"\1",
         ),
+        (
+            " turning",
+            r"\bthere(?:s| is) (?:a|n1|one) turning\b(?: \|)?"
+            rf" (?:youll |you |you are going to )?(?:simply )?follow the ({HALL})\b",
+            r"follow the \1 around the bend",
+        ),
         # British: "give the first right a miss", "the next turning on your left"
         ("a miss", r"\bgive ((?:\w+ ){1,4}?)a miss\b", r"skip \1"),
         (
@@ -438,7 +459,7 @@ _PARAPHRASES = rewrites(
             # "first left you see, go straight past it"
             "past it/pass it/skip it/ignore it/by it",
             rf"\b(?:there(?:s| is) (?:a|an) (\w+)"
-            rf"|(?<!\w )(?:a |an |the )?((?:\w+ )?{HALL})|(?<!\w )(?:the )?(o\d+|next))"
+            rf"|(?<!\w )(?:a |an |the )?((?:\w+ )?(?:{HALL}|opening))|(?<!\w )(?:the )?(o\d+|next))"
             r" (?:on (?:the|your) )?(left|right)(?: you see| you come to)?"
             rf" (?:\| )?(?:{_GO_PAST}|(?:go|keep going|walk) straight past) it\b",
             lambda m: (
@@ -450,7 +471,7 @@ _PARAPHRASES = rewrites(
         (
             # "there's a bend, just go along with it"
             "theres a bend/theres a curve/theres a corner",
-            r"\bthere(?:s| is) (?:a|an) (bend|curve|corner) \| (?:youll |you |just )?"
+            r"\bthere(?:s| is) (?:a|an|n1|one) (bend|curve|corner) \| (?:youll |you |just )*"
             r"(?:go along with it|go with it|follow it|stay with it|go around it)\b",
             r"follow the \1",
         ),
@@ -525,6 +546,124 @@ _PARAPHRASES = rewrites(
         ("about", r"\b(?:turn about|about turn)\b", "turn around"),
         ("facing you", r"\bfacing you\b", "in front of you"),
         ("button", r"\b(?:hit|push|punch|tap)(?= (?:the |a )?button)", "press"),
+        # South-Asian English: "go straight only", "from here itself", "the hallway will take one
+        # bend, go along with it", "when the hallway finishes", "it is just opposite to you",
+        # "after getting down from the lift", "you will see one corridor, leave that"
+        (
+            "follow it",  # "corner to right, only way, follow it" (before "only" goes)
+            r"(?:^|(?<=\| ))(?:next )?(?:(?:a|the) )?(corner|bend|curve)"
+            r" to (?:the |your )?(left|right)"
+            r"(?: \|)?"
+            r"(?: (?:only way|no other way|theres no other way|theres only the one way))?(?: \|)?"
+            r" (?:just )?follow it\b",
+            r"follow the \1 to the \2",
+        ),
+        (
+            " side you/ side youll",
+            r"\bon (?:your|the) (left|right)(?: hand)?(?: side)? (?:\| )?(?:you will|youll|you can)"
+            r" (?:see|find|spot) it\b(?! (?:in front|ahead|straight|right|at|there|down|on|to)\b)",
+            r"its on your \1",
+        ),
+        (
+            "finish/ over/ stops/ runs out",
+            rf"\b(when|once|where|as soon as|till|until) (?:the|this|that|your) ({HALL})"
+            r" (?:finishes|is finished|is over|gets over|stops|runs out)\b",
+            r"\1 the \2 ends",
+        ),
+        ("opposite", r"\b(?:just |directly )?opposite (?:to )?you\b", "in front of you"),
+        (
+            "getting/coming/stepping/ down from",
+            r"\b(?:after|on|upon|when|once) (?:getting|coming|stepping|you get|you come|you step)"
+            r" (?:down|out|off) (?:from|of) (?:the )?elevator\b",
+            "when you get off the elevator",
+        ),
+        (
+            " bend/ curve/ corner",
+            r"\bthere(?:s| is| will be| is going to be| comes) (?:n1|a|an|one)"
+            r" (?:bend|curve|corner|turn)"
+            r" (?=(?:to|towards) (?:the |your )?(?:left|right)\b)",
+            "the hallway bends ",
+        ),
+        (
+            " bend/ curve",
+            rf"\b({HALL}) (?:will |is going to )?(?:take|takes|make|makes|have|has) (?:n1|a|an|one)"
+            r" (?:bend|curve|turn)\b",
+            r"\1 bends",
+        ),
+        (
+            " turn to/ turns to/ goes to/ go to",
+            rf"(?:^|(?<=\| ))the ({HALL}) (?:will |is going to )?(?:turn|turns|go|goes)"
+            r" (?=(?:to|towards) (?:the |your )?(?:left|right)\b)",
+            r"the \1 bends ",
+        ),
+        ("along with it", r"\b(?:go|goes|going|move) along with it\b", "follow it"),
+        (
+            "leave th/leave it",
+            r"\bleave (that|it|this|them|those)(?: one)?\b"
+            r"(?= (?:\| )*(?:and )?(?:keep|go|continue|walk|carry|proceed|move))",
+            r"skip \1",
+        ),
+        (
+            "| bends/| curves/| turns/| goes/| veers/| swings",
+            rf"\bthe ({HALL}) \| (?=(?:bends|curves|turns|goes|veers|swings)\b)",
+            r"the \1 ",
+        ),  # "the hall, um, sort of bends round to the right"
+        ("the left/the right", r"\b(left|right)(?: \|)? (?:the|your) \1(?= \||$)", r"\1"),
+        ("over on/over to", r"\b(is|are|its|be) over (?=(?:on|to) )", r"\1 "),
+        # terse: "follow bend", "at first left opening, straight on", "the fourth room, left side"
+        (
+            "follow bend/follow curve/follow corner",
+            r"\bfollow (?=(?:bend|curve|corner)\b)",
+            "follow the ",
+        ),
+        ("at o", rf"\bat (?=o\d+ (?:left|right|{HALL}|opening)\b)", "at the "),
+        (
+            "straight on/straight through",
+            rf"\b(at the (?:o\d+ |next )?(?:(?:left|right) (?:{HALL}|opening)"
+            rf"|(?:{HALL}|opening) on (?:the|your) (?:left|right)))"
+            r"(?: \|)? (?:go )?straight (?:on|through)\b",
+            r"\1 | keep straight",
+        ),
+        (
+            " side",
+            r"\b((?:o\d+|the|a|n1) (?:\w+ )?(?:room|door|office|lab|suite|classroom|one|entrance)"
+            r"|(?:room|office|suite) n\d+|(?:it|its)) (?:\| )?(?:the |your )?(left|right) side\b",
+            r"\1 on the \2 side",
+        ),
+        (
+            "| straight ahead/| dead ahead/| in front",
+            rf"\b((?:the|a) (?:\w+ )?{DOOR}|(?:room|office|suite) n\d+)"
+            r" \| (?=(?:straight ahead|dead ahead|in front of you|directly ahead)\b)",
+            r"\1 is ",
+        ),
+        (
+            "is there/are there",
+            r"\b(is|are) there (?:\| )?(?:on )?(?:the |your )?(left|right) side\b",
+            r"\1 on the \2 side",
+        ),
+        (
+            "leave the/leave that",
+            rf"\bleave (?:the|that) (left|right) side ({HALL}|opening)\b",
+            r"go past the \2 on your \1",
+        ),
+        (
+            "comes on/comes in on/comes up on/opens on",
+            rf"\bwhere the ((?:o\d+ )?{HALL}) (?:comes|opens)(?: in| up)?"
+            r" (?=on (?:your|the) (?:left|right)\b)",
+            r"at the \1 ",
+        ),
+        (
+            "you come to/you see/you reach",
+            rf"\b(at the (?:o\d+|next) (?:{HALL}|opening|intersection))"
+            r" you (?:come to|see|reach)\b",
+            r"\1",
+        ),
+        ("get it", r"\b(youll|you will) get it\b", r"\1 find it"),
+        (
+            "skip n",
+            r"\bskip (n\d+) on (?:the |your )?(left|right)\b",
+            r"skip \1 hallways on the \2",
+        ),
     )
 )
 # "swing a left right away", "turn right right away": the second "right" says when.
@@ -554,6 +693,7 @@ def normalize(text: str) -> str:
     s = _HEDGE.sub("", s)
     s = _JOINER.sub("|", s)
     s = _ORDINAL_FIX.sub("", s)
+    s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s))  # what a hedge or filler leaves between
     s = rewrite(s, _REPAIRS)
     s = _CORRECTION.sub(r"\g<new>", s)
     s = rewrite(s, _PARAPHRASES)  # after the corrections: "leave the first right, no, left alone"
@@ -713,7 +853,9 @@ def _map_one(w: str, prev: str, nxt: str) -> list[str]:
     if w == "lift" and prev in {"the", "your"}:
         return ["lift"]  # decided with more context by _lift_after_the
     if w == "lift":
-        elevator = prev in {"ride", "use", "in", "into", "elevator"} or nxt in {
+        elevator = (prev in {"", BOUNDARY} and nxt == "on") or prev in {  # "| lift on your left"
+            "ride", "use", "in", "into", "elevator", "of", "from",
+        } or nxt in {
             "up", "down", "to", "lobby", "is", "are", "doors",
         }  # fmt: skip
         return ["elevator" if elevator else "left"]

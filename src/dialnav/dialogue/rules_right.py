@@ -147,6 +147,8 @@ def read_right(prev: str, nxt: str, after: str, *, reached: bool = False) -> lis
         return ["right"]
     if (prev == "" and nxt in _DISCOURSE_NEXT) or (prev == BOUNDARY and nxt in _DISCOURSE_VERB):
         return []  # "right, take a left": a discourse marker
+    if nxt in {"at", "into"} and (after == "next" or (after[:1] == "o" and after[1:].isdigit())):
+        return ["right"]  # terse: "then right at next hall", "right into next corridor"
     if prev == "" and (nxt == "at" or (nxt, after) == ("after", "that")):
         return []  # "right, at the corner go right", "right, after that, …" (a reply's opening)
     if prev in {"", BOUNDARY} and nxt == BOUNDARY and after in _DISCOURSE_AFTER:
@@ -169,7 +171,7 @@ def read_right(prev: str, nxt: str, after: str, *, reached: bool = False) -> lis
         return []  # "it's right at the end"
     if prev in {"thats", "is", "be"} and nxt in {BOUNDARY, "", "and"}:
         return []  # "that's right"; "it'll be right, in front of you" (an intensifier)
-    if prev in {"its", "was"} and nxt in {BOUNDARY, "and"} and after in _INTENSIFIED:
+    if prev in {"its", "was"} and nxt in {BOUNDARY, "and"} and after in _INTENSIFIED - {"after"}:
         return []  # "it's right, in front of you" (but "it's right, not left")
     if nxt in _NEW_INSTRUCTION and prev in _STRAY_AFTER:
         return []  # a stray "right" (the recogniser inserts it): "at the t right take a right"

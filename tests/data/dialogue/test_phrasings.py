@@ -14,7 +14,7 @@ from dialnav.errors import ConfigError, DataError
 
 ROOT = Path(__file__).resolve().parents[3]
 SHIPPED = ROOT / "eval_sets" / "phrasings-v1.json"
-SHIPPED_SETS = (SHIPPED, *(ROOT / "eval_sets" / f"phrasings-v{n}.json" for n in (2, 3)))
+SHIPPED_SETS = (SHIPPED, *(ROOT / "eval_sets" / f"phrasings-v{n}.json" for n in (2, 3, 4)))
 
 
 def test_a_set_replaces_the_rare_variants_of_the_slots_it_names() -> None:
