@@ -349,6 +349,31 @@ SAID_ANOTHER_WAY = [
         "[?, int-R, forward, ?]",
     ),
     ("go straight, the elevator is over on the right side", "[forward, goal-R, change-floor, ?]"),
+    (
+        "walk past the next right, no, wait, i believe it's left, uh, that's not the one",
+        "[forward, int-L, forward, ?]",
+    ),
+    (
+        "go straight, there's a corner i believe you just go around it",
+        "[forward, elbow, either, ?]",
+    ),
+    (
+        "head down the corridor, then on the left side, the third corridor, take that one",
+        "[forward, int-L, forward, int-L, forward, int-L, left, ?]",
+    ),
+    ("keep going straight and the door in front only that is the room", "[forward, goal-F]"),
+    (
+        "at the crossing turn left and follow the hall as it go left side",
+        "[?, int-L, left, elbow, left, ?]",
+    ),
+    (
+        "first hall on left, straight through, and then make a left",
+        "[?, int-L, forward, int-L, left, ?]",
+    ),
+    (
+        "turn right at the next corridor, second corridor on right, take it, then the office right side",
+        "[?, int-R, right, int-R, forward, int-R, right, goal-R]",
+    ),
 ]
 
 # Near misses: words a paraphrase must not take.
@@ -358,6 +383,16 @@ KEPT = [
         "[forward, elbow, either, ?]",
     ),
     ("start by turning around, it's on your right", "[turn-around, goal-R]"),
+    ("turn left at the first walkway you come to", "[?, int-L, left, ?]"),
+    (
+        "take the second corridor on your right then take it all the way to the end",
+        "[forward, int-R, forward, int-R, right, goal-F]",
+    ),
+    ("take the next right it's right there in front", "[forward, int-R, right, goal-F]"),
+    (
+        "go till the corridor ends then turn right the right",
+        "[forward, end, right, int-R, right, ?]",
+    ),
     ("you arrive at end of the corridor turn to the left", "[?, end, left, ?]"),
     (
         "go past three passages on the right then you'll find it on your left",

@@ -145,7 +145,9 @@ _IT_IS = re.compile(
 # "the" said again after it: "to the, uh, the intersection").
 _SPLIT_WORD = re.compile(r"(?<=\bthe) \| (?:the )?| \| (?=front\b)")
 # "it's, uh, straight ahead" → "its straight ahead".
-_SPLIT_AHEAD = re.compile(r"\bits \| (?=(?:straight|ahead|in front|right in front)\b)")
+_SPLIT_AHEAD = re.compile(
+    r"(?:\bits|(?:^|(?<=\| ))it) \| (?=(?:straight|ahead|in front|right in front|dead ahead)\b)"
+)
 # "room 347 is on, your right" (a clause break heard inside "on your right") → "on your right".
 _SPLIT_SIDE = re.compile(
     r"\b(on (?:your|the)|on(?= \| (?:your|the) )) \| (?=(?:your |the )?(?:left|right)\b)"
@@ -240,11 +242,6 @@ _GO_PAST = (
 _PARAPHRASES = rewrites(
     (
         # (words one of which the phrase holds, so the pattern runs only where it can match)
-        (
-            " its left/ its right",  # a correction "on your left, no, I believe it's right"
-            r"\b(your|the|on|to|turn|go|take|make|a) its (?=(?:left|right)\b)",
-            r"\1 ",
-        ),
         ("glance/peek/peer", r"\b(?:glance|peek|peer)(?: over)?\b", "look"),
         # South-Asian English "go straight only", "from here itself", "on your left side itself
         # there is the lift" (first, so the phrases below read the words without them)
@@ -471,7 +468,7 @@ _PARAPHRASES = rewrites(
         (
             # "there's a bend, just go along with it"
             "theres a bend/theres a curve/theres a corner",
-            r"\bthere(?:s| is) (?:a|an|n1|one) (bend|curve|corner) \| (?:youll |you |just )*"
+            r"\bthere(?:s| is) (?:a|an|n1|one) (bend|curve|corner)(?: \|)? (?:youll |you |just )*"
             r"(?:go along with it|go with it|follow it|stay with it|go around it)\b",
             r"follow the \1",
         ),
@@ -592,9 +589,10 @@ _PARAPHRASES = rewrites(
         ),
         (
             " turn to/ turns to/ goes to/ go to",
-            rf"(?:^|(?<=\| ))the ({HALL}) (?:will |is going to )?(?:turn|turns|go|goes)"
-            r" (?=(?:to|towards) (?:the |your )?(?:left|right)\b)",
-            r"the \1 bends ",
+            rf"(?:(?:^|(?<=\| ))the ({HALL}) (?:will |is going to )?"
+            rf"|\bthe ({HALL}) (?:will|is going to) )"
+            r"(?:turn|turns|go|goes) (?=(?:to|towards) (?:the |your )?(?:left|right)\b)",
+            lambda m: f"the {m[1] or m[2]} bends ",
         ),
         ("along with it", r"\b(?:go|goes|going|move) along with it\b", "follow it"),
         (
@@ -608,7 +606,11 @@ _PARAPHRASES = rewrites(
             rf"\bthe ({HALL}) \| (?=(?:bends|curves|turns|goes|veers|swings)\b)",
             r"the \1 ",
         ),  # "the hall, um, sort of bends round to the right"
-        ("the left/the right", r"\b(left|right)(?: \|)? (?:the|your) \1(?= \||$)", r"\1"),
+        (
+            "the left/the right",  # "head off to the left, yes, the left"
+            r"\b((?:to|on) (?:the|your) (left|right))(?: \|)? (?:the|your) \2(?= \||$)",
+            r"\1",
+        ),
         ("over on/over to", r"\b(is|are|its|be) over (?=(?:on|to) )", r"\1 "),
         # terse: "follow bend", "at first left opening, straight on", "the fourth room, left side"
         (
@@ -619,15 +621,28 @@ _PARAPHRASES = rewrites(
         ("at o", rf"\bat (?=o\d+ (?:left|right|{HALL}|opening)\b)", "at the "),
         (
             "straight on/straight through",
-            rf"\b(at the (?:o\d+ |next )?(?:(?:left|right) (?:{HALL}|opening)"
+            r"(?:\bat |(?:^|(?<=\| )))(?:the )?"
+            rf"((?:o\d+ |next )?(?:(?:left|right) (?:{HALL}|opening)"
             rf"|(?:{HALL}|opening) on (?:the|your) (?:left|right)))"
             r"(?: \|)? (?:go )?straight (?:on|through)\b",
-            r"\1 | keep straight",
+            r"at the \1 | keep straight",
+        ),
+        (
+            "end of",
+            rf"(?:^|(?<=\| ))(?:at )?(?:the )?end of (?:the )?({HALL}) \| (?=(?:left|right)\b)",
+            r"at the end of the \1 turn ",
+        ),
+        (
+            "take it",
+            rf"\b((?:the )?o\d+ (?:{HALL}|opening) on (?:the|your) (?:left|right))"
+            r" \| take it(?= \||$)",
+            r"take the \1",
         ),
         (
             " side",
-            r"\b((?:o\d+|the|a|n1) (?:\w+ )?(?:room|door|office|lab|suite|classroom|one|entrance)"
-            r"|(?:room|office|suite) n\d+|(?:it|its)) (?:\| )?(?:the |your )?(left|right) side\b",
+            r"\b((?:rooms?|doors?|doorway|office|lab|suite|classroom|one|entrance|place|destination"
+            r"|elevators?|kitchen|bathroom|restroom)(?: n\d+| [a-z]\d*)?|it|its)"
+            r" (?:\| )?(?:the |your )?(left|right) side\b",
             r"\1 on the \2 side",
         ),
         (
@@ -654,11 +669,23 @@ _PARAPHRASES = rewrites(
         ),
         (
             "you come to/you see/you reach",
-            rf"\b(at the (?:o\d+|next) (?:{HALL}|opening|intersection))"
+            rf"(?:^|(?<=\| ))(at the (?:o\d+|next) (?:{HALL}|opening|intersection))"
             r" you (?:come to|see|reach)\b",
             r"\1",
         ),
         ("get it", r"\b(youll|you will) get it\b", r"\1 find it"),
+        (
+            " take that/ take it",
+            r"\bon the (left|right) side(?: \|)? the (o\d+)"
+            rf" ({HALL})(?: \|)? take (?:that|it)(?: one)?\b",
+            r"take the \2 \3 on the \1",
+        ),
+        (
+            "in front",
+            r"\bthe (door|room|office|place) in front\b(?! of)",
+            r"the \1 is in front of you",
+        ),
+        ("as it go ", r"\bas it go\b", "as it goes"),
         (
             "skip n",
             r"\bskip (n\d+) on (?:the |your )?(left|right)\b",
@@ -695,11 +722,25 @@ def normalize(text: str) -> str:
     s = _ORDINAL_FIX.sub("", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s))  # what a hedge or filler leaves between
     s = rewrite(s, _REPAIRS)
-    s = _CORRECTION.sub(r"\g<new>", s)
+    s = _CORRECTION.sub(_corrected, s)
     s = rewrite(s, _PARAPHRASES)  # after the corrections: "leave the first right, no, left alone"
     s = _GO_BY.sub("go by ", s)
     s = _BOUNDARIES.sub("| ", _SPACES.sub(" ", s).strip() + " ")
     return s.strip(" |")
+
+
+def _corrected(m: re.Match[str]) -> str:
+    """What a self-correction (:data:`_CORRECTION`) leaves: the new word, without the "it's" it
+    was said with where it replaces a side in a phrase ("on your left, no, I believe it's right":
+    "on your right")."""
+    new = m["new"]
+    before = m.string[max(0, m.start() - 8) : m.start()].split()[-1:]
+    if before and (before[0] in _SIDE_LEAD or _ordinal(before[0])):
+        new = re.sub(r"^(?:its|it) ", "", new)
+    return new
+
+
+_SIDE_LEAD = wordset("the your on to turn go take make a next past")
 
 
 def _map_words(raw: list[str]) -> list[str]:

@@ -171,7 +171,11 @@ def read_right(prev: str, nxt: str, after: str, *, reached: bool = False) -> lis
         return []  # "it's right at the end"
     if prev in {"thats", "is", "be"} and nxt in {BOUNDARY, "", "and"}:
         return []  # "that's right"; "it'll be right, in front of you" (an intensifier)
-    if prev in {"its", "was"} and nxt in {BOUNDARY, "and"} and after in _INTENSIFIED - {"after"}:
+    if (
+        prev in {"its", "was"}
+        and nxt in {BOUNDARY, "and"}
+        and after in _INTENSIFIED - {"after", "from"}
+    ):
         return []  # "it's right, in front of you" (but "it's right, not left")
     if nxt in _NEW_INSTRUCTION and prev in _STRAY_AFTER:
         return []  # a stray "right" (the recogniser inserts it): "at the t right take a right"
