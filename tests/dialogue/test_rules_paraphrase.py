@@ -371,7 +371,7 @@ SAID_ANOTHER_WAY = [
         "[?, int-L, forward, int-L, left, ?]",
     ),
     (
-        "turn right at the next corridor, second corridor on right, take it, then the office right side",
+        "turn right at the next corridor, second corridor on right, take it, the office right side",
         "[?, int-R, right, int-R, forward, int-R, right, goal-R]",
     ),
 ]
