@@ -19,6 +19,7 @@ from dialnav.dialogue import RuleParser, make_parser
 from dialnav.dialogue.neural import (
     ARTEFACT_FILES,
     DEFAULT_MODEL_DIR,
+    FORMAT,
     MODEL_ENV,
     VOCAB,
     NeuralParser,
@@ -165,6 +166,40 @@ def test_decoding_follows_the_logits_where_the_grammar_allows() -> None:
     result = _parser(logits).parse(Plan.unknown(), "go to the end and turn left")
     assert result.plan == Plan.parse("[forward, end, left, goal-R]")
     assert result.question == "Got it. Thanks!"
+
+
+def _rows(*scores: dict[str, float]) -> np.ndarray:
+    """Decoder logits, one row per step: -10 for every concept but those named."""
+    logits = np.full((len(scores), len(VOCAB)), -10.0, dtype=np.float32)
+    for row, named in enumerate(scores):
+        for token, value in named.items():
+            logits[row, VOCAB.index(token)] = value
+    return logits
+
+
+def test_an_ensemble_decodes_the_members_average() -> None:
+    """Member A is sure of forward (3 against 0), B leans to left (1 against 0): the average of
+    their log-probabilities is forward's, though B alone would say left."""
+    end = {END_OF_PLAN: 0.0, "?": -5.0}
+    a = _Decoder(_rows({"forward": 3.0, "left": 0.0}, end, end))
+    b = _Decoder(_rows({"forward": 0.0, "left": 1.0}, end, end))
+    config = NeuralParserConfig(hint=False)
+    ensemble = NeuralParser(
+        (_Encoder(), _Context(), a), _Tokenizer(), config, more=[(_Context(), b)]
+    )
+    assert ensemble.read(Plan.unknown(), "go") == Plan.parse("[forward, ?]")
+    alone = NeuralParser((_Encoder(), _Context(), _Decoder(b.logits)), _Tokenizer(), config)
+    assert alone.read(Plan.unknown(), "go") == Plan.parse("[left, ?]")
+
+
+def test_a_missing_ensemble_member_is_named(tmp_path: Path) -> None:
+    for name in ARTEFACT_FILES:
+        (tmp_path / name).write_text("x")
+    meta = {"format": FORMAT, "vocab": list(VOCAB), "max_subwords": 128}
+    meta["members"] = [{"context": "context-1.onnx", "decoder": "decoder-1.onnx"}]
+    (tmp_path / "parser.json").write_text(json.dumps(meta))
+    with pytest.raises(ModelError, match=r"context-1\.onnx is missing"):
+        NeuralParser.load(tmp_path)
 
 
 @pytest.mark.parametrize(

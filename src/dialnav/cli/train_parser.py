@@ -189,3 +189,33 @@ def score_held_out(corpus: Path, model: Path, limit: int, seed: int = 0) -> dict
             tts.add(TTS_ASR, parser.parse(s.plan_in, s.text).plan == s.plan_out)
         out[name] = {"fold4": per_category.to_json(), "tts_asr": tts.to_json()}
     return out
+
+
+@command(
+    "train",
+    "parser-ensemble",
+    help="combine trained neural parsers into one ensemble artefact",
+    description="""\
+Combine two or more trained neural-parser artefacts (each OUT/model of `dialnav train parser`,
+sharing the encoder) into one: at every decoding step the networks' log-probabilities are
+averaged. The ensemble is written to OUT/model uncalibrated (it returns the rule parser's reading
+until its gate is calibrated):
+
+  dialnav train parser-ensemble --models runs/a/model runs/b/model --out runs/ab
+  dialnav train parser --corpus data-out/dialogue --out runs/ab --calibrate-only --calibrate-on 3
+""",
+)
+def _setup_ensemble(parser: argparse.ArgumentParser) -> Runner:
+    parser.add_argument(
+        "--models", type=Path, nargs="+", required=True, help="trained artefact folders"
+    )
+    parser.add_argument("--out", type=Path, required=True, help="run folder (OUT/model)")
+
+    def run(args: argparse.Namespace) -> int:
+        from dialnav.train.parser_ensemble import combine
+
+        meta = combine(args.models, args.out / "model")
+        print(f"ensemble of {len(meta['members']) + 1} networks: {args.out / 'model'}")
+        return 0
+
+    return run

@@ -11,15 +11,18 @@ returned: the network's replaces the rule reading only where the rules are doubt
 (:mod:`dialnav.dialogue.rules_doubt`) and its log-probability beats the reading's by that kind
 of doubt's calibrated margin; a sure reading is returned without running the network.
 Decoding is greedy and constrained by the plan grammar (:mod:`dialnav.dialogue.plan_grammar`),
-so every output is a valid :class:`~dialnav.plan.Plan`. Trained by ``dialnav train parser``
+so every output is a valid :class:`~dialnav.plan.Plan`. An artefact may hold more than one trained
+network (an ensemble, ``dialnav train parser-ensemble``): each reads the same encoder states, and
+at every decoding step their log-probabilities are averaged. Trained by ``dialnav train parser``
 (:mod:`dialnav.train.parser`); the runtime needs only ``onnxruntime``, ``tokenizers`` and numpy
 — no torch.
 
 The artefact is a folder (default: the shipped ``dialnav/assets/models/parser/``) holding
 ``encoder.onnx`` (frozen encoder), ``context.onnx`` (context, once per turn), ``decoder.onnx``
 (one concept per run), ``tokenizer.json`` and ``parser.json`` (vocabulary, input lengths,
-training record). :meth:`NeuralParser.load` reads it and raises :class:`ModelError`
-naming the missing path when no weights are installed; the constructor touches no disk.
+training record, and the files of any further ensemble members under ``members``).
+:meth:`NeuralParser.load` reads it and raises :class:`ModelError` naming the missing path when no
+weights are installed; the constructor touches no disk.
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -57,6 +61,7 @@ __all__ = [
     "has_words",
     "hint_ids",
     "load_tokenizer",
+    "member_files",
     "model_dir",
     "weights_installed",
 ]
@@ -117,6 +122,22 @@ def weights_installed(folder: Path | None = None) -> bool:
     """
     folder = model_dir(folder)
     return all((folder / name).is_file() for name in ARTEFACT_FILES)
+
+
+def member_files(folder: Path, meta: dict[str, Any]) -> list[tuple[Path, Path]]:
+    """The (context, decoder) files of the ensemble members after the first that ``parser.json``
+    (``meta``) of the artefact in ``folder`` lists; ``ModelError`` naming one that is missing."""
+    files = []
+    for member in meta.get("members", []):
+        try:
+            paths = (folder / str(member["context"]), folder / str(member["decoder"]))
+        except (KeyError, TypeError) as err:
+            raise ModelError(f"{folder / 'parser.json'}: a member without {err}") from err
+        for path in paths:
+            if not path.is_file():
+                raise ModelError(f"neural parser ensemble member {path} is missing")
+        files.append(paths)
+    return files
 
 
 @dataclass(frozen=True, slots=True)
@@ -231,11 +252,15 @@ class NeuralParser:
         sessions: tuple[Any, Any, Any],
         tokenizer: Any,
         config: NeuralParserConfig | None = None,
+        *,
+        more: Sequence[tuple[Any, Any]] = (),
     ) -> None:
         """Wrap loaded parts: the encoder, context and decoder onnxruntime sessions and a
-        ``tokenizers.Tokenizer``."""
+        ``tokenizers.Tokenizer``; ``more`` holds the (context, decoder) sessions of further
+        ensemble members."""
         self.config = config or NeuralParserConfig()
         encoder, self.context, self.decoder = sessions
+        self.members: tuple[tuple[Any, Any], ...] = ((self.context, self.decoder), *more)
         self.encoder = TextEncoder(encoder, tokenizer, self.config.max_subwords)
         self.rules = RuleParser()
 
@@ -261,6 +286,7 @@ class NeuralParser:
                 f"{folder / 'parser.json'} is format {meta.get('format')!r} with another "
                 f"vocabulary; this dialnav reads {FORMAT!r}: retrain with `dialnav train parser`"
             )
+        extra = member_files(folder, meta)  # (named if missing before any file is opened)
         cfg = config or NeuralParserConfig(
             max_subwords=int(meta["max_subwords"]),
             hint_margin=_nats(meta.get("hint_margin", 0.0)),
@@ -271,7 +297,8 @@ class NeuralParser:
         encoder = TextEncoder.load(folder, cfg.max_subwords, cfg.threads)
         context = open_session(folder / "context.onnx", cfg.threads)
         decoder = open_session(folder / "decoder.onnx", cfg.threads)
-        return cls((encoder.session, context, decoder), encoder.tokenizer, cfg)
+        more = [tuple(open_session(path, cfg.threads) for path in paths) for paths in extra]
+        return cls((encoder.session, context, decoder), encoder.tokenizer, cfg, more=more)
 
     def parse(self, plan_in: Plan, text: str) -> ParseResult:
         """The updated plan, category and follow-up question after ``text``."""
@@ -315,42 +342,47 @@ class NeuralParser:
         if hint is not None and len(hint) > self.config.max_plan:
             hint = None  # longer than the network may write: it parses alone
         memory, pieces = self.encoder.encode(plan_in, text)
-        (context,) = self.context.run(
-            None,
-            {
-                "memory": memory,
-                "input_ids": pieces,
-                "plan_in": plan_ids(plan_in),
-                "hint": np.array([hint_ids(hint)], dtype=np.int64),
-            },
-        )
-        plan = self.decode(context, plan_in)
+        feeds = {
+            "memory": memory,
+            "input_ids": pieces,
+            "plan_in": plan_ids(plan_in),
+            "hint": np.array([hint_ids(hint)], dtype=np.int64),
+        }
+        contexts = [context.run(None, feeds)[0] for context, _ in self.members]
+        plan = self.decode(contexts, plan_in)
         if hint is None or hint == plan:
             return Candidates(plan, hint, float("inf"), doubt)
-        margin = self.log_prob(context, plan) - self.log_prob(context, hint)
+        margin = self.log_prob(contexts, plan) - self.log_prob(contexts, hint)
         return Candidates(plan, hint, margin, doubt)
 
-    def log_prob(self, context: np.ndarray, plan: Plan) -> float:
-        """log P(plan, then end) under the network, given the turn's ``context`` (1, M, d)."""
-        ids = [_ID[BOS], *(_ID[t] for t in plan.tokens)]
-        total = 0.0
-        for k, target in enumerate([*ids[1:], _ID[END_OF_PLAN]]):
-            (logits,) = self.decoder.run(
-                None, {"context": context, "prefix": np.array([ids[: k + 1]], dtype=np.int64)}
+    def next_log_probs(self, contexts: Sequence[np.ndarray], ids: list[int]) -> np.ndarray:
+        """log P(next concept | ``ids`` so far) (V,) float64: the members' log-softmax outputs,
+        each given its own turn ``context`` (1, M, d), averaged."""
+        rows = []
+        for context, (_, decoder) in zip(contexts, self.members, strict=True):
+            (logits,) = decoder.run(
+                None, {"context": context, "prefix": np.array([ids], dtype=np.int64)}
             )
             row = logits[0].astype(np.float64)
-            total += float(row[target] - row.max() - np.log(np.exp(row - row.max()).sum()))
-        return total
+            rows.append(row - row.max() - np.log(np.exp(row - row.max()).sum()))
+        return np.asarray(np.mean(rows, axis=0), dtype=np.float64)
 
-    def decode(self, context: np.ndarray, fallback: Plan) -> Plan:
-        """Greedy grammar-constrained decoding over the turn's ``context`` (1, M, d)."""
+    def log_prob(self, contexts: Sequence[np.ndarray], plan: Plan) -> float:
+        """log P(plan, then end) under the network(s), given each member's turn context."""
+        ids = [_ID[BOS], *(_ID[t] for t in plan.tokens)]
+        targets = [*ids[1:], _ID[END_OF_PLAN]]
+        return sum(
+            float(self.next_log_probs(contexts, ids[: k + 1])[target])
+            for k, target in enumerate(targets)
+        )
+
+    def decode(self, contexts: Sequence[np.ndarray], fallback: Plan) -> Plan:
+        """Greedy grammar-constrained decoding over each member's turn context (1, M, d)."""
         prefix: list[str] = []
         ids = [_ID[BOS]]
         for step in range(self.config.max_plan + 1):
-            (logits,) = self.decoder.run(
-                None, {"context": context, "prefix": np.array([ids], dtype=np.int64)}
-            )
-            token = constrained_argmax(logits[0], prefix, self.config.max_plan - step)
+            scores = self.next_log_probs(contexts, ids)
+            token = constrained_argmax(scores, prefix, self.config.max_plan - step)
             if token == END_OF_PLAN:
                 break
             prefix.append(token)
