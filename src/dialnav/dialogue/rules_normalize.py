@@ -16,7 +16,14 @@ import unicodedata
 from itertools import pairwise
 
 from dialnav.dialogue.rules_asr import repair
-from dialnav.dialogue.rules_cues import BOUNDARY, Rewrite, rewrite, rewrites, wordset
+from dialnav.dialogue.rules_cues import (
+    BOUNDARY,
+    HALL_WORDS,
+    Rewrite,
+    rewrite,
+    rewrites,
+    wordset,
+)
 from dialnav.dialogue.rules_dropped import restore_dropped
 from dialnav.dialogue.rules_numbers import CARDINALS, ORDINALS, join_numbers
 from dialnav.dialogue.rules_right import (
@@ -228,6 +235,11 @@ _REPAIRS: tuple[Rewrite, ...] = (
     (("straight",), _STRAIGHT_AHEAD, "straight ahead"),
     (("half",), _HALF_OFF, "off "),
     (("not",), _NOT_CORRECTION, r"\1 fix"),
+)
+# "the hallway (will) turn(s) to the left": where a hallway word turns or goes (the trigger).
+_HALL_TURNS = "/".join(
+    [f"{h} {verb}" for h in HALL_WORDS for verb in ("turn", "go")]
+    + ["will turn", "will go", "going to turn", "going to go"]
 )
 # Ordinary English said another way, read as the phrase the phrase table knows: "glance left" is
 # "look left", the hall "wraps around" is "bends", "leave the first right alone" is "skip the first
@@ -546,8 +558,9 @@ _PARAPHRASES = rewrites(
         # South-Asian English: "go straight only", "from here itself", "the hallway will take one
         # bend, go along with it", "when the hallway finishes", "it is just opposite to you",
         # "after getting down from the lift", "you will see one corridor, leave that"
+        # (terse: "corner to right, only way, follow it", before "only" goes)
         (
-            "follow it",  # "corner to right, only way, follow it" (before "only" goes)
+            "corner to/bend to/curve to",
             r"(?:^|(?<=\| ))(?:next )?(?:(?:a|the) )?(corner|bend|curve)"
             r" to (?:the |your )?(left|right)"
             r"(?: \|)?"
@@ -556,7 +569,7 @@ _PARAPHRASES = rewrites(
             r"follow the \1 to the \2",
         ),
         (
-            " side you/ side youll",
+            "see it/find it/spot it",
             r"\bon (?:your|the) (left|right)(?: hand)?(?: side)? (?:\| )?(?:you will|youll|you can)"
             r" (?:see|find|spot) it\b(?! (?:in front|ahead|straight|right|at|there|down|on|to)\b)",
             r"its on your \1",
@@ -588,7 +601,7 @@ _PARAPHRASES = rewrites(
             r"\1 bends",
         ),
         (
-            " turn to/ turns to/ goes to/ go to",
+            _HALL_TURNS,
             rf"(?:(?:^|(?<=\| ))the ({HALL}) (?:will |is going to )?"
             rf"|\bthe ({HALL}) (?:will|is going to) )"
             r"(?:turn|turns|go|goes) (?=(?:to|towards) (?:the |your )?(?:left|right)\b)",
@@ -607,7 +620,8 @@ _PARAPHRASES = rewrites(
             r"the \1 ",
         ),  # "the hall, um, sort of bends round to the right"
         (
-            "the left/the right",  # "head off to the left, yes, the left"
+            "left the left/left | the left/right the right/right | the right/left your left"
+            "/left | your left/right your right/right | your right",  # "to the left, yes, the left"
             r"\b((?:to|on) (?:the|your) (left|right))(?: \|)? (?:the|your) \2(?= \||$)",
             r"\1",
         ),
@@ -618,7 +632,11 @@ _PARAPHRASES = rewrites(
             r"\bfollow (?=(?:bend|curve|corner)\b)",
             "follow the ",
         ),
-        ("at o", rf"\bat (?=o\d+ (?:left|right|{HALL}|opening)\b)", "at the "),
+        (
+            "at o1/at o2/at o3/at o4/at o5/at o6/at o7/at o8/at o9",
+            rf"\bat (?=o\d+ (?:left|right|{HALL}|opening)\b)",
+            "at the ",
+        ),
         (
             "straight on/straight through",
             r"(?:\bat |(?:^|(?<=\| )))(?:the )?"
@@ -628,18 +646,13 @@ _PARAPHRASES = rewrites(
             r"at the \1 | keep straight",
         ),
         (
-            "end of",
-            rf"(?:^|(?<=\| ))(?:at )?(?:the )?end of (?:the )?({HALL}) \| (?=(?:left|right)\b)",
-            r"at the end of the \1 turn ",
-        ),
-        (
-            "take it",
+            "| take it",
             rf"\b((?:the )?o\d+ (?:{HALL}|opening) on (?:the|your) (?:left|right))"
             r" \| take it(?= \||$)",
             r"take the \1",
         ),
         (
-            " side",
+            "left side/right side",
             r"\b((?:rooms?|doors?|doorway|office|lab|suite|classroom|one|entrance|place|destination"
             r"|elevators?|kitchen|bathroom|restroom)(?: n\d+| [a-z]\d*)?|it|its)"
             r" (?:\| )?(?:the |your )?(left|right) side\b",
@@ -675,15 +688,10 @@ _PARAPHRASES = rewrites(
         ),
         ("get it", r"\b(youll|you will) get it\b", r"\1 find it"),
         (
-            " take that/ take it",
+            "side the o/side | the o",
             r"\bon the (left|right) side(?: \|)? the (o\d+)"
             rf" ({HALL})(?: \|)? take (?:that|it)(?: one)?\b",
             r"take the \2 \3 on the \1",
-        ),
-        (
-            "in front",
-            r"\bthe (door|room|office|place) in front\b(?! of)",
-            r"the \1 is in front of you",
         ),
         ("as it go ", r"\bas it go\b", "as it goes"),
         (
