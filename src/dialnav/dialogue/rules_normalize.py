@@ -18,7 +18,6 @@ from itertools import pairwise
 from dialnav.dialogue.rules_asr import repair
 from dialnav.dialogue.rules_cues import (
     BOUNDARY,
-    HALL_WORDS,
     Rewrite,
     rewrite,
     rewrites,
@@ -35,7 +34,7 @@ from dialnav.dialogue.rules_right import (
 )
 from dialnav.dialogue.rules_sounds import resound
 from dialnav.dialogue.rules_stray import drop_strays
-from dialnav.dialogue.rules_words import DOOR, HALL
+from dialnav.dialogue.rules_words import DOOR, HALL, HALL_NOUNS
 
 __all__ = ["BOUNDARY", "normalize"]
 
@@ -238,9 +237,11 @@ _REPAIRS: tuple[Rewrite, ...] = (
 )
 # "the hallway (will) turn(s) to the left": where a hallway word turns or goes (the trigger).
 _HALL_TURNS = "/".join(
-    [f"{h} {verb}" for h in HALL_WORDS for verb in ("turn", "go")]
+    [f"{h} {verb}" for h in HALL_NOUNS for verb in ("turn", "go")]
     + ["will turn", "will go", "going to turn", "going to go"]
 )
+# "end of hall, right": a hallway word, a break, a side (the trigger)
+_HALL_BREAK_SIDE = "/".join(f"{h} | {side}" for h in HALL_NOUNS for side in ("left", "right"))
 # Ordinary English said another way, read as the phrase the phrase table knows: "glance left" is
 # "look left", the hall "wraps around" is "bends", "leave the first right alone" is "skip the first
 # right", "the door facing you" is "in front of you", "hit the button for three" is "press".
@@ -569,7 +570,7 @@ _PARAPHRASES = rewrites(
             r"follow the \1 to the \2",
         ),
         (
-            "see it/find it/spot it",
+            " side you/ side youll",
             r"\bon (?:your|the) (left|right)(?: hand)?(?: side)? (?:\| )?(?:you will|youll|you can)"
             r" (?:see|find|spot) it\b(?! (?:in front|ahead|straight|right|at|there|down|on|to)\b)",
             r"its on your \1",
@@ -644,6 +645,11 @@ _PARAPHRASES = rewrites(
             rf"|(?:{HALL}|opening) on (?:the|your) (?:left|right)))"
             r"(?: \|)? (?:go )?straight (?:on|through)\b",
             r"at the \1 | keep straight",
+        ),
+        (
+            _HALL_BREAK_SIDE,
+            rf"(?:^|(?<=\| ))(?:at )?(?:the )?end of (?:the )?({HALL}) \| (?=(?:left|right)\b)",
+            r"at the end of the \1 turn ",
         ),
         (
             "| take it",

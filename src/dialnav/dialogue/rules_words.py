@@ -17,6 +17,7 @@ __all__ = [
     "FLOORISH",
     "GOES_ON",
     "HALL",
+    "HALL_NOUNS",
     "MOVE_VERB",
     "ON_SIDE",
     "ON_SIDE_HEARD",
@@ -32,7 +33,10 @@ ON_SIDE_HEARD = (
     r"|walking|head|heading|keep|make|making|hang|hook|swing|bear|veer|cut|start|ill|so|level"
     r"|floor|left|right)\b)\w+ ){0,3}?"
 )
-HALL = r"(?:hallway|hall|corridor|passage|passageway|aisle|walkway|path|alley|way|road)"
+HALL_NOUNS: tuple[str, ...] = tuple(
+    ["hallway", "hall", "corridor", "passage", "passageway", "aisle", "walkway", "path", "alley", "way", "road"]
+)
+HALL = rf"(?:{'|'.join(HALL_NOUNS)})"
 BRANCH = (
     r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch(?! off)"
     r"|turnoff|side hall|side hallway|side corridor|passage|passageway|walkway|aisle)"
