@@ -212,3 +212,29 @@ def test_encoder_states_are_cached_and_reused(corpus: Path, run: Path, tmp_path:
     assert sorted(p.stat().st_mtime_ns for p in tmp_path.glob("chunk-*.npz")) == stamp
     with pytest.raises(DataError, match="other samples"):
         encode_cached(samples[:3], run / "model", tmp_path, 128, lambda *_: None)
+
+
+def test_an_ensemble_of_trained_runs_loads_and_parses(run: Path, tmp_path: Path) -> None:
+    """`dialnav train parser-ensemble` on a trained run and its copy: two members that read as
+    the one network, and the rule parser's reading until the gate is calibrated."""
+    import shutil
+
+    from dialnav.dialogue import RuleParser
+
+    other = tmp_path / "other"
+    shutil.copytree(run / "model", other)
+    argv = ["train", "parser-ensemble", "--models", str(run / "model"), str(other)]
+    assert main([*argv, "--out", str(tmp_path / "ens")]) == 0
+    ensemble = NeuralParser.load(tmp_path / "ens" / "model")
+    assert len(ensemble.members) == 2
+    single = NeuralParser.load(run / "model")
+    text = "go straight and take the second left, it's on your right"
+    ours, theirs = (
+        ensemble.candidates(Plan.unknown(), text),
+        single.candidates(Plan.unknown(), text),
+    )
+    assert ours.plan == theirs.plan
+    assert ours.margin == pytest.approx(theirs.margin, abs=1e-6)
+    rules = RuleParser().parse(Plan.unknown(), text).plan
+    assert ensemble.parse(Plan.unknown(), text).plan == rules  # uncalibrated: the rules' reading
+    assert main([*argv, "--out", str(tmp_path / "ens")]) != 0  # not over a written ensemble
