@@ -33,9 +33,10 @@ ON_SIDE_HEARD = (
     r"|walking|head|heading|keep|make|making|hang|hook|swing|bear|veer|cut|start|ill|so|level"
     r"|floor|left|right)\b)\w+ ){0,3}?"
 )
-HALL_NOUNS: tuple[str, ...] = tuple(
-    ["hallway", "hall", "corridor", "passage", "passageway", "aisle", "walkway", "path", "alley", "way", "road"]
-)
+HALL_NOUNS: tuple[str, ...] = (
+    "hallway", "hall", "corridor", "passage", "passageway", "aisle", "walkway", "path", "alley",
+    "way", "road",
+)  # fmt: skip
 HALL = rf"(?:{'|'.join(HALL_NOUNS)})"
 BRANCH = (
     r"(?:intersection|junction|crossing|crossroads|cross hall|hallway|hall|corridor|branch(?! off)"
