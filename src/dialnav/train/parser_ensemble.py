@@ -24,6 +24,8 @@ from dialnav.train.parser_features import file_hash
 __all__ = ["combine"]
 
 _SHARED = ("encoder.onnx", "tokenizer.json")  # what every member must have the same
+# Training-record fields `dialnav train parser` prints: the ensemble's lists each member's.
+_LISTED = ("steps", "final_loss", "encode_seconds", "train_seconds")
 
 
 def combine(models: Sequence[Path], out: Path) -> dict[str, Any]:
@@ -60,7 +62,7 @@ def combine(models: Sequence[Path], out: Path) -> dict[str, Any]:
             "config": {"folds": folds},
             "sources": [str(model) for model in models],
             "members": records,
-            **{key: [r.get(key) for r in records] for key in _SUMMED},
+            **{key: [r.get(key) for r in records] for key in _LISTED},
         },
         "members": members,
         "hint_margin": None,  # not calibrated: the rule reading on every turn
@@ -68,10 +70,6 @@ def combine(models: Sequence[Path], out: Path) -> dict[str, Any]:
     }
     write_atomic(out / "parser.json", (json.dumps(meta, indent=2) + "\n").encode())
     return meta
-
-
-# Training-record fields `dialnav train parser` prints, listed per member in the ensemble's.
-_SUMMED = ("steps", "final_loss", "encode_seconds", "train_seconds")
 
 
 def _artefact(model: Path) -> dict[str, Any]:
