@@ -364,7 +364,8 @@ class NeuralParser:
                 None, {"context": context, "prefix": np.array([ids], dtype=np.int64)}
             )
             row = logits[0].astype(np.float64)
-            rows.append(row - row.max() - np.log(np.exp(row - row.max()).sum()))
+            row -= row.max()
+            rows.append(row - np.log(np.exp(row).sum()))
         return np.asarray(np.mean(rows, axis=0), dtype=np.float64)
 
     def log_prob(self, contexts: Sequence[np.ndarray], plan: Plan) -> float:

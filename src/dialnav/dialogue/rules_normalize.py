@@ -16,13 +16,7 @@ import unicodedata
 from itertools import pairwise
 
 from dialnav.dialogue.rules_asr import repair
-from dialnav.dialogue.rules_cues import (
-    BOUNDARY,
-    Rewrite,
-    rewrite,
-    rewrites,
-    wordset,
-)
+from dialnav.dialogue.rules_cues import BOUNDARY, Rewrite, rewrite, rewrites, wordset
 from dialnav.dialogue.rules_dropped import restore_dropped
 from dialnav.dialogue.rules_numbers import CARDINALS, ORDINALS, join_numbers
 from dialnav.dialogue.rules_right import (
@@ -556,10 +550,9 @@ _PARAPHRASES = rewrites(
         ("about", r"\b(?:turn about|about turn)\b", "turn around"),
         ("facing you", r"\bfacing you\b", "in front of you"),
         ("button", r"\b(?:hit|push|punch|tap)(?= (?:the |a )?button)", "press"),
-        # South-Asian English: "go straight only", "from here itself", "the hallway will take one
-        # bend, go along with it", "when the hallway finishes", "it is just opposite to you",
-        # "after getting down from the lift", "you will see one corridor, leave that"
-        # (terse: "corner to right, only way, follow it", before "only" goes)
+        # South-Asian English: "the hallway will take one bend, go along with it", "when the
+        # hallway finishes", "it is just opposite to you", "after getting down from the lift",
+        # "you will see one corridor, leave that"; terse: "corner to right, only way, follow it"
         (
             "corner to/bend to/curve to",
             r"(?:^|(?<=\| ))(?:next )?(?:(?:a|the) )?(corner|bend|curve)"
@@ -748,13 +741,14 @@ def _corrected(m: re.Match[str]) -> str:
     was said with where it replaces a side in a phrase ("on your left, no, I believe it's right":
     "on your right")."""
     new = m["new"]
-    before = m.string[max(0, m.start() - 8) : m.start()].split()[-1:]
-    if before and (before[0] in _SIDE_LEAD or _ordinal(before[0])):
+    before = m.string[: m.start()].rsplit(maxsplit=1)[-1:]  # the word before the corrected one
+    if before and (before[0] in _SIDE_SLOT_LEAD or _ordinal(before[0])):
         new = re.sub(r"^(?:its|it) ", "", new)
     return new
 
 
-_SIDE_LEAD = wordset("the your on to turn go take make a next past")
+# Words a side slot follows in a phrase ("on your …", "the next …"), for :func:`_corrected`.
+_SIDE_SLOT_LEAD = wordset("the your on to turn go take make a next past")
 
 
 def _map_words(raw: list[str]) -> list[str]:
